@@ -1,0 +1,115 @@
+//! A tier's accuracy contract and the bracket that checks it against the reference.
+//!
+//! A forward error bound cannot hold at a hard edge (a hair's-breadth angle error flips 0 ↔ 1), so
+//! each tier promises a mixed bound: *its output is within `output_step` of the exact value at
+//! some point whose angle is within `angle` radians, whose distance is within `distance`
+//! (relative) and whose position is within `position` units of the true ones*. The spot factor is
+//! monotone in angle and the attenuation (with `on`) monotone in distance, so the exact values at
+//! the ends of the perturbation bracket every value in between.
+
+use crate::reference::{self, Geometry};
+use crate::{Affine, SpotLight, TransformError};
+
+/// The tolerances a tier promises.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contract {
+    /// q: the output step, and the output error allowed beyond the perturbation.
+    pub output_step: f64,
+    /// δθ: angle perturbation, radians.
+    pub angle: f64,
+    /// δd: distance perturbation, relative to dL.
+    pub distance: f64,
+    /// δp: position perturbation (the point format's resolution), in world units.
+    pub position: f64,
+}
+
+/// A closed interval of exact values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    /// The smallest exact value in the perturbation.
+    pub lo: f64,
+    /// The largest exact value in the perturbation.
+    pub hi: f64,
+}
+
+impl Interval {
+    /// How far `value` lies outside [lo − q, hi + q] (0 when inside), in units of `q`.
+    pub fn excess(&self, value: f64, q: f64) -> f64 {
+        ((self.lo - value).max(value - self.hi) / q - 1.0).max(0.0)
+    }
+
+    /// Whether `value` lies in [lo − q, hi + q].
+    pub fn admits(&self, value: f64, q: f64) -> bool {
+        self.excess(value, q) == 0.0
+    }
+}
+
+/// The exact values a tier's outputs must lie near, at one point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bracket {
+    /// Spot factor.
+    pub spot: Interval,
+    /// Attenuation factor.
+    pub attenuation: Interval,
+    /// Light arriving (on × attenuation × spot × intensity).
+    pub light: Interval,
+}
+
+impl Contract {
+    /// The bracket at `point` in the light's local frame; `position_scale` converts the world
+    /// position tolerance into local units (1 without a transform).
+    pub fn bracket(&self, light: &SpotLight, point: [f64; 3], position_scale: f64) -> Bracket {
+        let Geometry { angle, distance } = reference::geometry(light, point);
+        let eps = self.position * position_scale;
+        let from_position = if eps >= distance {
+            core::f64::consts::PI
+        } else {
+            libm::asin(eps / distance)
+        };
+        let angle_lo = (angle - self.angle - from_position).max(0.0);
+        let angle_hi = angle + self.angle + from_position;
+        let distance_lo = (distance * (1.0 - self.distance) - eps).max(0.0);
+        let distance_hi = distance * (1.0 + self.distance) + eps;
+        let spot = Interval {
+            lo: reference::spot_at_angle(light, angle_hi),
+            hi: reference::spot_at_angle(light, angle_lo),
+        };
+        let attenuation = Interval {
+            lo: reference::attenuation_at_distance(light, distance_hi),
+            hi: reference::attenuation_at_distance(light, distance_lo),
+        };
+        let arriving = |d: f64, s: f64, a: f64| {
+            if reference::on_at_distance(light, d) {
+                a * s * light.intensity as f64
+            } else {
+                0.0
+            }
+        };
+        Bracket {
+            spot,
+            attenuation,
+            light: Interval {
+                lo: arriving(distance_hi, spot.lo, attenuation.lo),
+                hi: arriving(distance_lo, spot.hi, attenuation.hi),
+            },
+        }
+    }
+
+    /// The bracket at a world `point` for a light placed by `ancestors`.
+    pub fn bracket_placed(
+        &self,
+        light: &SpotLight,
+        ancestors: &Affine,
+        point: [f64; 3],
+    ) -> Result<Bracket, TransformError> {
+        let local = ancestors.to_local(point)?;
+        let inv = ancestors.inverse()?;
+        // The Frobenius norm bounds how far a world displacement moves the local point.
+        let scale = crate::math::norm([
+            crate::math::norm(inv[0]),
+            crate::math::norm(inv[1]),
+            crate::math::norm(inv[2]),
+        ]);
+        Ok(self.bracket(light, local, scale))
+    }
+}

@@ -1,0 +1,1 @@
+//! `defmt::Format` for every public type (feature `defmt`).

@@ -1,0 +1,32 @@
+//! The number formats of the fixed-point tiers.
+//!
+//! **Points** are world coordinates in [`I16F16`]: range [−32768, 32768), resolution 2⁻¹⁶ in every
+//! tier. A tier's per-point path is exact for every value the format holds; coordinates beyond it
+//! cannot be expressed, and [`point_from_f64`] saturates them to the nearest limit.
+//!
+//! **Levels** are outputs in [0, 1] with 0 and 1 exactly representable: [`U8F8`] (step 2⁻⁸) for
+//! `fast`, [`U16F16`] (step 2⁻¹⁶) for `precise`.
+
+pub use fixed::types::{I16F16, U16F16, U8F8};
+
+/// A world point: x, y, z in [`I16F16`].
+pub type Point = [I16F16; 3];
+
+/// The resolution of a point coordinate, 2⁻¹⁶.
+pub const POINT_RESOLUTION: f64 = 1.0 / 65536.0;
+
+/// Rounds an f64 point to the point format (nearest, saturating at the format's limits; NaN → 0).
+pub fn point_from_f64(p: [f64; 3]) -> Point {
+    p.map(|c| {
+        if c.is_nan() {
+            I16F16::ZERO
+        } else {
+            I16F16::saturating_from_num(c)
+        }
+    })
+}
+
+/// A point in the format, widened back to f64 (exact).
+pub fn point_to_f64(p: Point) -> [f64; 3] {
+    p.map(|c| c.to_num::<f64>())
+}

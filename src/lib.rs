@@ -1,0 +1,46 @@
+//! The VRML97 SpotLight (ISO/IEC 14772-1 §6.45, lighting model §4.14) in fixed point, for
+//! lighting rigs on microcontrollers without an FPU, checked against an f64 reference.
+//!
+//! - [`SpotLight`]: the node's ten fields as authored, with VRML97 defaults and validation.
+//! - [`reference`]: the spec transcribed in f64, the oracle for every test.
+//! - [`fast`] and [`precise`]: fixed-point tiers. A light is compiled once (a `const fn`, so it
+//!   can be baked into flash), then evaluated per point with integer arithmetic only.
+//! - [`Contract`]: what each tier promises, and the bracket that checks it.
+//!
+//! ```
+//! use spotlight::{fast, point_from_f64, SpotLight};
+//!
+//! let light = fast::Light::compile(&SpotLight {
+//!     location: [0.0, 0.0, 3.0],
+//!     beam_width: 0.3,
+//!     cut_off_angle: 0.6,
+//!     attenuation: [1.0, 0.1, 0.01],
+//!     radius: 10.0,
+//!     ..SpotLight::VRML97
+//! })?;
+//! let level = light.light(point_from_f64([0.5, 0.0, 0.0]));
+//! assert!(level > fast::Level::ZERO);
+//! # Ok::<(), spotlight::CompileError>(())
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod contract;
+#[cfg(feature = "defmt")]
+mod defmt;
+pub mod fast;
+mod fixmath;
+pub mod format;
+mod light;
+mod math;
+pub mod precise;
+pub mod reference;
+mod tier;
+mod transform;
+
+pub use contract::{Bracket, Contract, Interval};
+pub use format::{point_from_f64, point_to_f64, Point};
+pub use light::{Allowed, Field, InvalidField, SpotLight, HALF_PI_F32};
+pub use tier::{CompileError, Kernel, Light, Sample, Tier, LOCATION_LIMIT};
+pub use transform::{Affine, TransformError};

@@ -1,0 +1,59 @@
+//! The `precise` tier: 16-bit output for DMX and 16-bit PWM.
+//!
+//! Contract ([`CONTRACT`]): output within q = 2⁻¹⁶ of the exact value at a point within 2⁻¹⁶ rad in
+//! angle, 2⁻¹⁶ relative in distance and 2⁻¹⁶ in position (the point format's resolution).
+//!
+//! Per point, the offset from the light is normalised to 30-bit operands and the unit direction
+//! held in Q30, with 64-bit products; angles and factors inside the kernel are Q30.
+
+use crate::contract::Contract;
+use crate::format::U16F16;
+use crate::tier::{private::Arithmetic, Tier};
+
+/// The `precise` tier (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Precise;
+
+/// A light compiled for the `precise` tier.
+pub type Light = crate::tier::Light<Precise>;
+
+/// The `precise` tier's output: [0, 1] in steps of 2⁻¹⁶; 1.0 is 65536 raw.
+pub type Level = U16F16;
+
+/// The `precise` tier's accuracy contract.
+pub const CONTRACT: Contract = Contract {
+    output_step: 1.0 / 65536.0,
+    angle: 1.0 / 65536.0,
+    distance: 1.0 / 65536.0,
+    position: crate::format::POINT_RESOLUTION,
+};
+
+impl Tier for Precise {
+    const NAME: &'static str = "precise";
+    const CONTRACT: Contract = CONTRACT;
+    type Level = Level;
+
+    fn level(raw: u32) -> Level {
+        Level::from_bits(raw)
+    }
+
+    fn level_to_f64(level: Level) -> f64 {
+        level.to_num()
+    }
+}
+
+impl Arithmetic for Precise {
+    const OPERAND_BITS: u32 = 30;
+    const PRODUCT_SHIFT: u32 = 30;
+    const FRAC_BITS: u32 = 30;
+    const LEVEL_BITS: u32 = 16;
+    // Fitted (weighted least squares, minimax on [0, 1]); the dense test measures at most
+    // 2.6e-7 rad of error.
+    const ATAN: &'static [i64] = &[
+        1073737649, -357742511, 212684758, -142091763, 85494953, -36081974, 7314010,
+    ];
+
+    fn mul(a: i32, b: i32) -> i64 {
+        a as i64 * b as i64
+    }
+}

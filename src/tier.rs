@@ -1,0 +1,722 @@
+//! A light compiled into a tier: everything per-light precomputed once, then integer-only
+//! evaluation per point.
+//!
+//! The per-point pipeline, in the spec's terms:
+//! 1. `v` = point − location, exact in 64 bits; the apex (v = 0) takes its documented value;
+//! 2. the light's frame: for a world-frame light (no transform, or a rotation with uniform scale)
+//!    `v` is used as is, after a box test against the radius; under a non-uniform scale `v` is
+//!    mapped into the light's local frame by the inverse ancestor transform;
+//! 3. `v` is normalised by a power of two to the tier's operand width, so angles keep their
+//!    relative precision from the apex to the format's limits;
+//! 4. behind the light (v·d ≤ 0) → 0; beyond the radius (|v|² > r², inclusive) → 0;
+//! 5. the cone: θ ≥ cutOffAngle and θ ≤ beamWidth are decided without any angle, by comparing
+//!    |v × d|²·cos² against (v·d)²·sin²; only inside the ramp is θ = atan2(|v × d|, v·d) computed;
+//! 6. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1;
+//! 7. on × attenuation × spot × intensity, rounded once to the tier's level.
+//!
+//! What a light does not need is not in its compiled form: [`Kernel`] reports which parts it has.
+
+use crate::contract::Contract;
+use crate::fixmath::{self, Scaled};
+use crate::format::Point;
+use crate::light::{check_direction, check_location, InvalidField};
+use crate::math::{self, HALF_PI};
+use crate::transform::{Affine, Shape, TransformError};
+use crate::SpotLight;
+use core::cmp::Ordering;
+use core::fmt;
+use core::marker::PhantomData;
+
+/// A fixed-point tier: its contract and its output type.
+pub trait Tier: private::Arithmetic {
+    /// The tier's name, as used in tables and CSV headers.
+    const NAME: &'static str;
+    /// The tier's accuracy contract.
+    const CONTRACT: Contract;
+    /// The output type: a level in [0, 1] with the contract's output step.
+    type Level: Copy + PartialEq + fmt::Debug;
+    /// A level from its raw bits, `raw` ≤ 2^`LEVEL_BITS` (1.0).
+    fn level(raw: u32) -> Self::Level;
+    /// The level as f64.
+    fn level_to_f64(level: Self::Level) -> f64;
+}
+
+pub(crate) mod private {
+    /// The numeric parameters of a tier's kernel.
+    pub trait Arithmetic: Copy + core::fmt::Debug + PartialEq {
+        /// Normalised operands and unit directions have magnitude ≤ 2^OPERAND_BITS.
+        const OPERAND_BITS: u32;
+        /// Right shift applied to dot and cross products before they are squared.
+        const PRODUCT_SHIFT: u32;
+        /// Fraction bits of angles and factors inside the kernel.
+        const FRAC_BITS: u32;
+        /// Fraction bits of the output level.
+        const LEVEL_BITS: u32;
+        /// atan(t) = t·P(t²) on [0, 1]: P's coefficients in Q`FRAC_BITS`, lowest order first.
+        const ATAN: &'static [i64];
+        /// The product of two operands (each ≤ 2^OPERAND_BITS in magnitude).
+        fn mul(a: i32, b: i32) -> i64;
+    }
+}
+
+/// Location components (world units) a compiled light can hold: |x| ≤ 2^30.
+pub const LOCATION_LIMIT: f64 = 1073741824.0;
+
+/// The parts of the lighting model a compiled light evaluates per point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Kernel {
+    /// The light is off, has intensity 0, or attenuates below half a level everywhere: every
+    /// point gets 0 without any arithmetic.
+    pub dark: bool,
+    /// Points are mapped into the light's local frame (only under a non-uniform scale).
+    pub affine: bool,
+    /// The radius can exclude points of the point format.
+    pub radius: bool,
+    /// The cone has a ramp (beamWidth < cutOffAngle by more than the tier's angle tolerance);
+    /// otherwise it is a hard edge and no angle is ever computed.
+    pub ramp: bool,
+    /// The attenuation can be below 1 inside the radius; otherwise no distance is computed.
+    pub attenuation: bool,
+}
+
+/// Spot factor, attenuation and light arriving at one point, as levels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<L> {
+    /// The spot factor (Table 4.7).
+    pub spot: L,
+    /// 1 / max(c1 + c2·dL + c3·dL², 1).
+    pub attenuation: L,
+    /// on × attenuation × spot × intensity, with `on` false beyond the radius.
+    pub light: L,
+}
+
+/// Why a light cannot be compiled.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum CompileError {
+    /// A field is outside its VRML97 range.
+    Light(InvalidField),
+    /// The ancestor transform is not finite or not invertible.
+    Transform(TransformError),
+    /// The light's world location has a component beyond ±[`LOCATION_LIMIT`].
+    LocationOutOfRange {
+        /// Which component (0, 1, 2).
+        component: u8,
+        /// Its world value.
+        value: f64,
+    },
+}
+
+impl fmt::Display for CompileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CompileError::Light(e) => e.fmt(f),
+            CompileError::Transform(e) => e.fmt(f),
+            CompileError::LocationOutOfRange { component, value } => write!(
+                f,
+                "world location[{component}] = {value} is out of range; allowed: [-2^30, 2^30]"
+            ),
+        }
+    }
+}
+
+impl core::error::Error for CompileError {}
+
+impl From<InvalidField> for CompileError {
+    fn from(e: InvalidField) -> Self {
+        CompileError::Light(e)
+    }
+}
+
+impl From<TransformError> for CompileError {
+    fn from(e: TransformError) -> Self {
+        CompileError::Transform(e)
+    }
+}
+
+/// A SpotLight compiled for tier `T`. Use the aliases [`fast::Light`](crate::fast::Light) and
+/// [`precise::Light`](crate::precise::Light).
+///
+/// Compiling is a `const fn`, so a light known at build time can be baked into flash:
+///
+/// ```
+/// use spotlight::{fast, SpotLight};
+/// const STAGE_LEFT: fast::Light = match fast::Light::compile(&SpotLight {
+///     location: [-2.0, 0.0, 4.0],
+///     ..SpotLight::VRML97
+/// }) {
+///     Ok(light) => light,
+///     Err(_) => panic!("invalid light"),
+/// };
+/// assert!(!STAGE_LEFT.kernel().ramp);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light<T: Tier> {
+    ancestors: Affine,
+    frame: Frame,
+    location: [i64; 3],
+    direction: [i32; 3],
+    reach: Reach,
+    cone: Cone,
+    falloff: Falloff,
+    /// on × intensity in Q`FRAC_BITS`; 0 when the light is dark.
+    intensity: u64,
+    color: [u64; 3],
+    /// The attenuation at the apex, 1 / max(c1, 1), Q`FRAC_BITS`.
+    apex_attenuation: u64,
+    tier: PhantomData<T>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Frame {
+    /// Evaluate in world coordinates (the transform, if any, is folded into the light).
+    World,
+    /// Map `v` into the local frame: `to_local · 2^(exp − 30)` is the inverse linear part.
+    Local { to_local: [[i32; 3]; 3], exp: i32 },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Reach {
+    /// No point of the format is beyond the radius.
+    Unbounded,
+    /// `bound`: ⌈radius⌉ in raw point units (for the box test); r² ≤ `r2 · 2^r2_exp` raw units².
+    Bounded { bound: u64, r2: u64, r2_exp: i32 },
+}
+
+/// An angle threshold for the squared comparison |v × d|²·cos²α against (v·d)²·sin²α.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Threshold {
+    /// cos²α and sin²α in Q32.
+    cos2: u64,
+    sin2: u64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Cone {
+    /// θ ≥ cutOffAngle → 0, otherwise 1.
+    Hard { cut_off: Threshold },
+    /// The linear ramp (θ − cutOffAngle) / (beamWidth − cutOffAngle).
+    Ramp {
+        cut_off: Threshold,
+        beam_width: Threshold,
+        /// cutOffAngle in Q`FRAC_BITS` radians.
+        cut_off_angle: i64,
+        inverse_penumbra: Scaled,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Falloff {
+    /// The attenuation is 1 wherever the light reaches.
+    None,
+    /// c1 in Q32 (saturated at the cap), c2 and c3 scaled.
+    Attenuated { c1: u64, c2: Scaled, c3: Scaled },
+}
+
+/// `v` in the light's frame, normalised: v (raw units) ≈ `u · 2^exp`, |u_i| < 2^OPERAND_BITS.
+struct Normalised {
+    u: [i32; 3],
+    exp: i32,
+}
+
+impl<T: Tier> Light<T> {
+    /// Compiles `light` in world coordinates (no ancestor transform).
+    pub const fn compile(light: &SpotLight) -> Result<Self, CompileError> {
+        Self::compile_placed(light, &Affine::IDENTITY)
+    }
+
+    /// Compiles `light` placed by `ancestors` (its Transform nodes, composed).
+    ///
+    /// A rotation with uniform scale is folded into the light; any other invertible transform
+    /// makes the light evaluate each point in its local frame.
+    pub const fn compile_placed(
+        light: &SpotLight,
+        ancestors: &Affine,
+    ) -> Result<Self, CompileError> {
+        if let Err(e) = light.validate() {
+            return Err(CompileError::Light(e));
+        }
+        let shape = match ancestors.shape() {
+            Ok(shape) => shape,
+            Err(e) => return Err(CompileError::Transform(e)),
+        };
+        let (frame, length_scale) = match shape {
+            Shape::Uniform(s) => (Frame::World, s),
+            Shape::General(inverse) => (local_frame(inverse), 1.0),
+        };
+        let location = match world_location(ancestors, light.location) {
+            Ok(l) => l,
+            Err(e) => return Err(e),
+        };
+        let [c1, c2, c3] = math::widen(light.attenuation);
+        let (c2, c3) = (c2 / length_scale, c3 / (length_scale * length_scale));
+        let radius = light.radius as f64 * length_scale;
+        let falloff = falloff::<T>(c1, c2, c3, radius);
+        let apex_attenuation = fraction::<T>(1.0 / if c1 > 1.0 { c1 } else { 1.0 });
+        // The apex is the brightest point; a light that rounds to 0 there is dark everywhere.
+        let intensity = fraction::<T>(light.intensity as f64);
+        let dark = !light.on || level_bits::<T>(mul_frac::<T>(intensity, apex_attenuation)) == 0;
+        let intensity = if dark { 0 } else { intensity };
+        let c = math::widen(light.color);
+        Ok(Light {
+            ancestors: *ancestors,
+            frame,
+            location,
+            direction: aim::<T>(&frame, ancestors, light.direction),
+            reach: reach(radius),
+            cone: cone::<T>(light.beam_width as f64, light.cut_off_angle as f64),
+            falloff,
+            intensity,
+            color: [
+                fraction::<T>(c[0]),
+                fraction::<T>(c[1]),
+                fraction::<T>(c[2]),
+            ],
+            apex_attenuation,
+            tier: PhantomData,
+        })
+    }
+
+    /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
+    ///
+    /// Gives exactly the light that compiling with the new direction gives.
+    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+        check_direction(direction)?;
+        self.direction = aim::<T>(&self.frame, &self.ancestors, direction);
+        Ok(())
+    }
+
+    /// Moves the light: a new `location` in its local frame; nothing else is recomputed.
+    ///
+    /// Gives exactly the light that compiling with the new location gives.
+    pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
+        check_location(location)?;
+        self.location = world_location(&self.ancestors, location)?;
+        Ok(())
+    }
+
+    /// Which parts of the model this light evaluates.
+    pub const fn kernel(&self) -> Kernel {
+        Kernel {
+            dark: self.intensity == 0,
+            affine: matches!(self.frame, Frame::Local { .. }),
+            radius: matches!(self.reach, Reach::Bounded { .. }),
+            ramp: matches!(self.cone, Cone::Ramp { .. }),
+            attenuation: matches!(self.falloff, Falloff::Attenuated { .. }),
+        }
+    }
+
+    /// The light arriving at `point`: on × attenuation × spot × intensity.
+    pub fn light(&self, point: Point) -> T::Level {
+        T::level(level_bits::<T>(self.light_frac(point)))
+    }
+
+    /// The light arriving at `point` in colour: [`light`](Self::light) × color.
+    pub fn color(&self, point: Point) -> [T::Level; 3] {
+        let arriving = self.light_frac(point);
+        self.color
+            .map(|c| T::level(level_bits::<T>(mul_frac::<T>(arriving, c))))
+    }
+
+    /// Spot factor, attenuation and light arriving at `point`.
+    pub fn evaluate(&self, point: Point) -> Sample<T::Level> {
+        Sample {
+            spot: self.spot(point),
+            attenuation: self.attenuation(point),
+            light: self.light(point),
+        }
+    }
+
+    /// The spot factor at `point` (Table 4.7), whatever the radius and `on`.
+    pub fn spot(&self, point: Point) -> T::Level {
+        let spot = match self.position(point, u64::MAX) {
+            Position::Apex => one::<T>(),
+            Position::Beyond => 0,
+            Position::Away(n) => {
+                let s = dot::<T>(&n.u, &self.direction);
+                if s <= 0 {
+                    0
+                } else {
+                    self.cone.spot::<T>(&n.u, &self.direction, s)
+                }
+            }
+        };
+        T::level(level_bits::<T>(spot))
+    }
+
+    /// The attenuation factor at `point`, whatever the radius and `on`.
+    pub fn attenuation(&self, point: Point) -> T::Level {
+        let a = match self.position(point, u64::MAX) {
+            Position::Apex => self.apex_attenuation,
+            Position::Beyond => 0,
+            Position::Away(n) => self.falloff.attenuation::<T>(&n),
+        };
+        T::level(level_bits::<T>(a))
+    }
+
+    /// The light arriving, in Q`FRAC_BITS`.
+    fn light_frac(&self, point: Point) -> u64 {
+        if self.intensity == 0 {
+            return 0;
+        }
+        let bound = match self.reach {
+            Reach::Bounded { bound, .. } => bound,
+            Reach::Unbounded => u64::MAX,
+        };
+        let n = match self.position(point, bound) {
+            Position::Away(n) => n,
+            Position::Apex => return mul_frac::<T>(self.apex_attenuation, self.intensity),
+            Position::Beyond => return 0,
+        };
+        let s = dot::<T>(&n.u, &self.direction);
+        if s <= 0 || !self.reach.contains::<T>(&n) {
+            return 0;
+        }
+        let spot = self.cone.spot::<T>(&n.u, &self.direction, s);
+        if spot == 0 {
+            return 0;
+        }
+        let attenuation = self.falloff.attenuation::<T>(&n);
+        mul_frac::<T>(mul_frac::<T>(spot, attenuation), self.intensity)
+    }
+
+    /// Where `point` lies relative to the light, in its frame. `Beyond` when a world-frame offset
+    /// has a component beyond `bound` raw units (so it is beyond the radius).
+    fn position(&self, point: Point, bound: u64) -> Position {
+        let mut v = [0i64; 3];
+        for (i, c) in v.iter_mut().enumerate() {
+            *c = point[i].to_bits() as i64 - self.location[i];
+        }
+        let largest = max_abs(&v);
+        if largest == 0 {
+            return Position::Apex;
+        }
+        match self.frame {
+            Frame::World => {
+                if largest > bound {
+                    return Position::Beyond;
+                }
+                let (u, exp) = normalise(&v, largest, T::OPERAND_BITS);
+                Position::Away(Normalised { u: narrow(&u), exp })
+            }
+            Frame::Local { to_local, exp } => {
+                let (w, exp_world) = normalise(&v, largest, 30);
+                let mut l = [0i64; 3];
+                for (r, out) in l.iter_mut().enumerate() {
+                    *out = to_local[r][0] as i64 * w[0]
+                        + to_local[r][1] as i64 * w[1]
+                        + to_local[r][2] as i64 * w[2];
+                }
+                let (u, exp_local) = normalise(&l, max_abs(&l), T::OPERAND_BITS);
+                Position::Away(Normalised {
+                    u: narrow(&u),
+                    exp: exp_world + exp_local + exp - 30,
+                })
+            }
+        }
+    }
+}
+
+/// A point relative to a light.
+enum Position {
+    /// point == location.
+    Apex,
+    /// Outside the radius's bounding box.
+    Beyond,
+    Away(Normalised),
+}
+
+impl Reach {
+    /// |v|² ≤ r², never excluding a point at or inside the radius.
+    fn contains<T: Tier>(&self, n: &Normalised) -> bool {
+        match *self {
+            Reach::Unbounded => true,
+            Reach::Bounded { r2, r2_exp, .. } => {
+                // n2 ≤ |v|² / 4^exp, so comparing against ⌊r² / 4^exp⌋ keeps every lit point.
+                let limit = fixmath::shift_saturating(r2, r2_exp - 2 * n.exp, u64::MAX);
+                norm2::<T>(&n.u) <= limit
+            }
+        }
+    }
+}
+
+impl Threshold {
+    const fn new(angle: f64) -> Threshold {
+        let (s, c) = math::sin_cos(angle);
+        Threshold {
+            cos2: math::round(math::ldexp(c * c, 32)) as u64,
+            sin2: math::round(math::ldexp(s * s, 32)) as u64,
+        }
+    }
+
+    /// θ compared with this threshold's angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0.
+    fn compare(&self, w2: u64, s2: u64) -> Ordering {
+        // Keep the top 32 bits of both so that the products fit in 64 bits.
+        let sh = (64 - (w2 | s2).leading_zeros()).saturating_sub(32);
+        ((w2 >> sh) * self.cos2).cmp(&((s2 >> sh) * self.sin2))
+    }
+}
+
+impl Cone {
+    /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0.
+    fn spot<T: Tier>(&self, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64 {
+        let x = (s >> T::PRODUCT_SHIFT) as u64;
+        let s2 = x * x;
+        let w2 = cross_norm2::<T>(u, d);
+        match *self {
+            Cone::Hard { cut_off } => {
+                if cut_off.compare(w2, s2) == Ordering::Less {
+                    one::<T>()
+                } else {
+                    0
+                }
+            }
+            Cone::Ramp {
+                cut_off,
+                beam_width,
+                cut_off_angle,
+                inverse_penumbra,
+            } => {
+                if cut_off.compare(w2, s2) != Ordering::Less {
+                    return 0;
+                }
+                if beam_width.compare(w2, s2) != Ordering::Greater {
+                    return one::<T>();
+                }
+                let angle = fixmath::atan2_first_quadrant(
+                    fixmath::isqrt(w2),
+                    x,
+                    T::ATAN,
+                    T::FRAC_BITS,
+                    half_pi::<T>(),
+                );
+                let below_cut_off = (cut_off_angle - angle).max(0) as u64;
+                inverse_penumbra
+                    .mul_shifted(below_cut_off, 0, one::<T>())
+                    .min(one::<T>())
+            }
+        }
+    }
+}
+
+/// Attenuation sums are held in Q32 and capped where 1/sum is below a quarter of a level.
+const SUM_BITS: u32 = 32;
+
+const fn sum_cap<T: Tier>() -> u64 {
+    1 << (SUM_BITS + T::LEVEL_BITS + 2)
+}
+
+impl Falloff {
+    /// 1 / max(c1 + c2·dL + c3·dL², 1) in Q`FRAC_BITS`.
+    fn attenuation<T: Tier>(&self, n: &Normalised) -> u64 {
+        let Falloff::Attenuated { c1, c2, c3 } = *self else {
+            return one::<T>();
+        };
+        let cap = sum_cap::<T>();
+        let n2 = norm2::<T>(&n.u);
+        let mut sum = c1;
+        if c2.mant != 0 {
+            // dL = √n2 · 2^(exp − 16) world units.
+            let t = c2.mul_shifted(fixmath::isqrt(n2), n.exp - 16 + SUM_BITS as i32, cap);
+            sum = sum.saturating_add(t);
+        }
+        if c3.mant != 0 {
+            // dL² = n2 · 2^(2·exp − 32); keep n2's top 32 bits.
+            let j = (64 - n2.leading_zeros()).saturating_sub(32);
+            let t = c3.mul_shifted(n2 >> j, j as i32 + 2 * n.exp - 32 + SUM_BITS as i32, cap);
+            sum = sum.saturating_add(t);
+        }
+        if sum <= 1 << SUM_BITS {
+            one::<T>()
+        } else {
+            // sum > 2^32, so the quotient is below 2^FRAC_BITS.
+            (1u64 << (SUM_BITS + T::FRAC_BITS)) / sum.min(cap)
+        }
+    }
+}
+
+const fn one<T: Tier>() -> u64 {
+    1 << T::FRAC_BITS
+}
+
+const fn half_pi<T: Tier>() -> i64 {
+    math::round(math::ldexp(HALF_PI, T::FRAC_BITS as i32))
+}
+
+/// x in [0, 1] as Q`FRAC_BITS`, rounded.
+const fn fraction<T: Tier>(x: f64) -> u64 {
+    math::round(math::ldexp(x, T::FRAC_BITS as i32)) as u64
+}
+
+/// a·b for a, b in Q`FRAC_BITS` ≤ 1.
+const fn mul_frac<T: Tier>(a: u64, b: u64) -> u64 {
+    (a * b) >> T::FRAC_BITS
+}
+
+/// A Q`FRAC_BITS` factor ≤ 1 rounded to the level's bits.
+const fn level_bits<T: Tier>(x: u64) -> u32 {
+    let sh = T::FRAC_BITS - T::LEVEL_BITS;
+    ((x + (1 << (sh - 1))) >> sh) as u32
+}
+
+fn dot<T: Tier>(u: &[i32; 3], d: &[i32; 3]) -> i64 {
+    T::mul(u[0], d[0]) + T::mul(u[1], d[1]) + T::mul(u[2], d[2])
+}
+
+fn norm2<T: Tier>(u: &[i32; 3]) -> u64 {
+    (T::mul(u[0], u[0]) + T::mul(u[1], u[1]) + T::mul(u[2], u[2])) as u64
+}
+
+/// |u × d|², each component shifted right by `PRODUCT_SHIFT` first.
+fn cross_norm2<T: Tier>(u: &[i32; 3], d: &[i32; 3]) -> u64 {
+    let sq = |a: i64| {
+        let c = (a >> T::PRODUCT_SHIFT).unsigned_abs();
+        c * c
+    };
+    sq(T::mul(u[1], d[2]) - T::mul(u[2], d[1]))
+        + sq(T::mul(u[2], d[0]) - T::mul(u[0], d[2]))
+        + sq(T::mul(u[0], d[1]) - T::mul(u[1], d[0]))
+}
+
+fn max_abs(v: &[i64; 3]) -> u64 {
+    v[0].unsigned_abs()
+        .max(v[1].unsigned_abs())
+        .max(v[2].unsigned_abs())
+}
+
+/// Scales `v` by a power of two so that `largest` = max|v_i| > 0 lands in [2^(bits−1), 2^bits):
+/// a left shift is exact, a right shift truncates magnitudes. Returns the scaled vector and the
+/// exponent e with v ≈ result · 2^e.
+fn normalise(v: &[i64; 3], largest: u64, bits: u32) -> ([i64; 3], i32) {
+    let exp = (64 - largest.leading_zeros()) as i32 - bits as i32;
+    let scale = |c: i64| {
+        let m = c.unsigned_abs();
+        let m = if exp >= 0 { m >> exp } else { m << -exp } as i64;
+        if c < 0 {
+            -m
+        } else {
+            m
+        }
+    };
+    ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
+}
+
+/// Normalised components (below 2^30 in magnitude, so exact) as i32.
+fn narrow(v: &[i64; 3]) -> [i32; 3] {
+    v.map(|c| c as i32)
+}
+
+/// The light's direction in its evaluation frame, unit length in Q`OPERAND_BITS`.
+const fn aim<T: Tier>(frame: &Frame, ancestors: &Affine, direction: [f32; 3]) -> [i32; 3] {
+    let d = math::widen(direction);
+    let d = match frame {
+        Frame::World => ancestors.apply_linear(d),
+        Frame::Local { .. } => d,
+    };
+    let d = math::normalize(d);
+    let scale = T::OPERAND_BITS as i32;
+    [
+        math::round(math::ldexp(d[0], scale)) as i32,
+        math::round(math::ldexp(d[1], scale)) as i32,
+        math::round(math::ldexp(d[2], scale)) as i32,
+    ]
+}
+
+/// The light's world location in raw point units.
+const fn world_location(ancestors: &Affine, location: [f32; 3]) -> Result<[i64; 3], CompileError> {
+    let w = ancestors.apply(math::widen(location));
+    let mut raw = [0i64; 3];
+    let mut i = 0;
+    while i < 3 {
+        if w[i].is_nan() || w[i].abs() > LOCATION_LIMIT {
+            return Err(CompileError::LocationOutOfRange {
+                component: i as u8,
+                value: w[i],
+            });
+        }
+        raw[i] = math::round(math::ldexp(w[i], 16));
+        i += 1;
+    }
+    Ok(raw)
+}
+
+/// The inverse linear part with a shared exponent: entries in Q30 relative to 2^exp.
+const fn local_frame(inverse: [[f64; 3]; 3]) -> Frame {
+    let mut largest = 0.0f64;
+    let mut r = 0;
+    while r < 3 {
+        let mut c = 0;
+        while c < 3 {
+            largest = largest.max(inverse[r][c].abs());
+            c += 1;
+        }
+        r += 1;
+    }
+    // 2^exp > every entry, so every scaled entry is below 2^30.
+    let exp = math::exponent(largest) + 1;
+    let mut to_local = [[0i32; 3]; 3];
+    let mut r = 0;
+    while r < 3 {
+        let mut c = 0;
+        while c < 3 {
+            to_local[r][c] = math::round(math::ldexp(inverse[r][c], 30 - exp)) as i32;
+            c += 1;
+        }
+        r += 1;
+    }
+    Frame::Local { to_local, exp }
+}
+
+/// Raw offsets beyond 2^50 cannot occur (|location| ≤ 2^30, |point| < 2^15 world units).
+const UNBOUNDED_RAW: f64 = 1125899906842624.0;
+
+const fn reach(radius: f64) -> Reach {
+    let raw = math::ldexp(radius, 16);
+    if raw >= UNBOUNDED_RAW {
+        return Reach::Unbounded;
+    }
+    // raw² (exact in f64 when radius is an f32) rounded up to 62 bits and an exponent.
+    let squared = raw * raw;
+    let r2_exp = if squared >= 4611686018427387904.0 {
+        math::exponent(squared) - 61
+    } else {
+        0
+    };
+    Reach::Bounded {
+        bound: math::ceil(raw) as u64,
+        r2: math::ceil(math::ldexp(squared, -r2_exp)) as u64,
+        r2_exp,
+    }
+}
+
+const fn cone<T: Tier>(beam_width: f64, cut_off_angle: f64) -> Cone {
+    let cut_off = cut_off_angle.min(HALF_PI);
+    let beam = beam_width.min(HALF_PI);
+    // A penumbra narrower than half the angle tolerance is a hard edge within the contract.
+    if cut_off - beam <= T::CONTRACT.angle / 2.0 {
+        return Cone::Hard {
+            cut_off: Threshold::new(cut_off),
+        };
+    }
+    Cone::Ramp {
+        cut_off: Threshold::new(cut_off),
+        beam_width: Threshold::new(beam),
+        cut_off_angle: math::round(math::ldexp(cut_off, T::FRAC_BITS as i32)),
+        inverse_penumbra: Scaled::from_f64(1.0 / (cut_off - beam)),
+    }
+}
+
+const fn falloff<T: Tier>(c1: f64, c2: f64, c3: f64, radius: f64) -> Falloff {
+    // Monotone in dL, so the largest sum inside the radius is at the radius.
+    let at_radius = c1 + c2 * radius + c3 * radius * radius;
+    if at_radius <= 1.0 {
+        return Falloff::None;
+    }
+    let cap = sum_cap::<T>();
+    let c1 = math::ldexp(c1, SUM_BITS as i32);
+    Falloff::Attenuated {
+        c1: if c1 >= cap as f64 { cap } else { c1 as u64 },
+        c2: Scaled::from_f64(c2),
+        c3: Scaled::from_f64(c3),
+    }
+}
