@@ -2,7 +2,9 @@
 //! evaluation per point.
 //!
 //! The per-point pipeline, in the spec's terms:
-//! 1. `v` = point − location, exact in 64 bits; the apex (v = 0) takes its documented value;
+//! 1. `v` = point − location in units of 2⁻³², exact in 64 bits (the location keeps 32 fraction
+//!    bits, so only the point's own rounding to the format matters); the apex (v = 0) takes its
+//!    documented value;
 //! 2. the light's frame: for a world-frame light (no transform, or a rotation with uniform scale)
 //!    `v` is used as is, after a box test against the radius; under a non-uniform scale `v` is
 //!    mapped into the light's local frame by the inverse ancestor transform;
@@ -34,7 +36,7 @@ pub trait Tier: private::Arithmetic {
     /// The tier's accuracy contract.
     const CONTRACT: Contract;
     /// The output type: a level in [0, 1] with the contract's output step.
-    type Level: Copy + PartialEq + fmt::Debug;
+    type Level: Copy + Ord + fmt::Debug;
     /// A level from its raw bits, `raw` ≤ 2^`LEVEL_BITS` (1.0).
     fn level(raw: u32) -> Self::Level;
     /// The level as f64.
@@ -179,7 +181,7 @@ enum Frame {
 enum Reach {
     /// No point of the format is beyond the radius.
     Unbounded,
-    /// `bound`: ⌈radius⌉ in raw point units (for the box test); r² ≤ `r2 · 2^r2_exp` raw units².
+    /// `bound`: ⌈radius⌉ in raw units (for the box test); r² ≤ `r2 · 2^r2_exp` raw units².
     Bounded { bound: u64, r2: u64, r2_exp: i32 },
 }
 
@@ -205,13 +207,19 @@ enum Cone {
     },
 }
 
+/// The attenuation coefficients: c1 in Q32 (saturated at the cap), c2 and c3 scaled.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Falloff {
-    /// The attenuation is 1 wherever the light reaches.
-    None,
-    /// c1 in Q32 (saturated at the cap), c2 and c3 scaled.
-    Attenuated { c1: u64, c2: Scaled, c3: Scaled },
+struct Falloff {
+    c1: u64,
+    c2: Scaled,
+    c3: Scaled,
+    /// Whether the attenuation can be below 1 inside the radius. When it cannot, the light's
+    /// per-point path never evaluates it ([`Light::attenuation`] still can, beyond the radius).
+    within_radius: bool,
 }
+
+/// Fraction bits of the raw offset `v` and of the stored location.
+const RAW_BITS: i32 = 32;
 
 /// `v` in the light's frame, normalised: v (raw units) ≈ `u · 2^exp`, |u_i| < 2^OPERAND_BITS.
 struct Normalised {
@@ -302,7 +310,7 @@ impl<T: Tier> Light<T> {
             affine: matches!(self.frame, Frame::Local { .. }),
             radius: matches!(self.reach, Reach::Bounded { .. }),
             ramp: matches!(self.cone, Cone::Ramp { .. }),
-            attenuation: matches!(self.falloff, Falloff::Attenuated { .. }),
+            attenuation: self.falloff.within_radius,
         }
     }
 
@@ -376,8 +384,12 @@ impl<T: Tier> Light<T> {
         if spot == 0 {
             return 0;
         }
-        let attenuation = self.falloff.attenuation::<T>(&n);
-        mul_frac::<T>(mul_frac::<T>(spot, attenuation), self.intensity)
+        let attenuated = if self.falloff.within_radius {
+            mul_frac::<T>(spot, self.falloff.attenuation::<T>(&n))
+        } else {
+            spot
+        };
+        mul_frac::<T>(attenuated, self.intensity)
     }
 
     /// Where `point` lies relative to the light, in its frame. `Beyond` when a world-frame offset
@@ -385,7 +397,7 @@ impl<T: Tier> Light<T> {
     fn position(&self, point: Point, bound: u64) -> Position {
         let mut v = [0i64; 3];
         for (i, c) in v.iter_mut().enumerate() {
-            *c = point[i].to_bits() as i64 - self.location[i];
+            *c = ((point[i].to_bits() as i64) << (RAW_BITS - 16)) - self.location[i];
         }
         let largest = max_abs(&v);
         if largest == 0 {
@@ -450,10 +462,44 @@ impl Threshold {
     }
 
     /// θ compared with this threshold's angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0.
+    ///
+    /// Compares w2·cos²α with s2·sin²α exactly up to the 32-bit truncation of each of w2 and s2
+    /// (each keeps its own exponent, so neither loses its bits to the other).
     fn compare(&self, w2: u64, s2: u64) -> Ordering {
-        // Keep the top 32 bits of both so that the products fit in 64 bits.
-        let sh = (64 - (w2 | s2).leading_zeros()).saturating_sub(32);
-        ((w2 >> sh) * self.cos2).cmp(&((s2 >> sh) * self.sin2))
+        let (w, w_exp) = top_bits(w2);
+        let (s, s_exp) = top_bits(s2);
+        let (a, b) = (w * self.cos2, s * self.sin2);
+        // Compare a·2^w_exp with b·2^s_exp.
+        if w_exp >= s_exp {
+            compare_shifted(a, b, w_exp - s_exp)
+        } else {
+            compare_shifted(b, a, s_exp - w_exp).reverse()
+        }
+    }
+}
+
+/// `x` as `(m, e)` with `m < 2^32` and x ≈ m·2^e (truncated).
+fn top_bits(x: u64) -> (u64, u32) {
+    let e = (64 - x.leading_zeros()).saturating_sub(32);
+    (x >> e, e)
+}
+
+/// `a·2^k` compared with `b`, exactly.
+fn compare_shifted(a: u64, b: u64, k: u32) -> Ordering {
+    if k >= 64 || a > b >> k {
+        if a == 0 {
+            // 0 against b ≥ 0.
+            0.cmp(&b)
+        } else {
+            Ordering::Greater
+        }
+    } else if a < b >> k {
+        Ordering::Less
+    } else if b & ((1 << k) - 1) != 0 {
+        // Equal top parts; b has more below.
+        Ordering::Less
+    } else {
+        Ordering::Equal
     }
 }
 
@@ -509,21 +555,21 @@ const fn sum_cap<T: Tier>() -> u64 {
 impl Falloff {
     /// 1 / max(c1 + c2·dL + c3·dL², 1) in Q`FRAC_BITS`.
     fn attenuation<T: Tier>(&self, n: &Normalised) -> u64 {
-        let Falloff::Attenuated { c1, c2, c3 } = *self else {
-            return one::<T>();
-        };
+        let Falloff { c1, c2, c3, .. } = *self;
         let cap = sum_cap::<T>();
         let n2 = norm2::<T>(&n.u);
         let mut sum = c1;
         if c2.mant != 0 {
-            // dL = √n2 · 2^(exp − 16) world units.
-            let t = c2.mul_shifted(fixmath::isqrt(n2), n.exp - 16 + SUM_BITS as i32, cap);
+            // dL = √n2 · 2^(exp − RAW_BITS) world units.
+            let shift = n.exp - RAW_BITS + SUM_BITS as i32;
+            let t = c2.mul_shifted(fixmath::isqrt(n2), shift, cap);
             sum = sum.saturating_add(t);
         }
         if c3.mant != 0 {
-            // dL² = n2 · 2^(2·exp − 32); keep n2's top 32 bits.
+            // dL² = n2 · 2^(2·exp − 2·RAW_BITS); keep n2's top 32 bits.
             let j = (64 - n2.leading_zeros()).saturating_sub(32);
-            let t = c3.mul_shifted(n2 >> j, j as i32 + 2 * n.exp - 32 + SUM_BITS as i32, cap);
+            let shift = j as i32 + 2 * (n.exp - RAW_BITS) + SUM_BITS as i32;
+            let t = c3.mul_shifted(n2 >> j, shift, cap);
             sum = sum.saturating_add(t);
         }
         if sum <= 1 << SUM_BITS {
@@ -622,7 +668,7 @@ const fn aim<T: Tier>(frame: &Frame, ancestors: &Affine, direction: [f32; 3]) ->
     ]
 }
 
-/// The light's world location in raw point units.
+/// The light's world location in raw units (2⁻³²).
 const fn world_location(ancestors: &Affine, location: [f32; 3]) -> Result<[i64; 3], CompileError> {
     let w = ancestors.apply(math::widen(location));
     let mut raw = [0i64; 3];
@@ -634,7 +680,7 @@ const fn world_location(ancestors: &Affine, location: [f32; 3]) -> Result<[i64; 
                 value: w[i],
             });
         }
-        raw[i] = math::round(math::ldexp(w[i], 16));
+        raw[i] = math::round(math::ldexp(w[i], RAW_BITS));
         i += 1;
     }
     Ok(raw)
@@ -667,11 +713,11 @@ const fn local_frame(inverse: [[f64; 3]; 3]) -> Frame {
     Frame::Local { to_local, exp }
 }
 
-/// Raw offsets beyond 2^50 cannot occur (|location| ≤ 2^30, |point| < 2^15 world units).
-const UNBOUNDED_RAW: f64 = 1125899906842624.0;
+/// Offsets of 2^63 raw units cannot occur (|location| ≤ 2^30, |point| < 2^15 world units).
+const UNBOUNDED_RAW: f64 = 9223372036854775808.0;
 
 const fn reach(radius: f64) -> Reach {
-    let raw = math::ldexp(radius, 16);
+    let raw = math::ldexp(radius, RAW_BITS);
     if raw >= UNBOUNDED_RAW {
         return Reach::Unbounded;
     }
@@ -707,16 +753,17 @@ const fn cone<T: Tier>(beam_width: f64, cut_off_angle: f64) -> Cone {
 }
 
 const fn falloff<T: Tier>(c1: f64, c2: f64, c3: f64, radius: f64) -> Falloff {
-    // Monotone in dL, so the largest sum inside the radius is at the radius.
-    let at_radius = c1 + c2 * radius + c3 * radius * radius;
-    if at_radius <= 1.0 {
-        return Falloff::None;
-    }
     let cap = sum_cap::<T>();
-    let c1 = math::ldexp(c1, SUM_BITS as i32);
-    Falloff::Attenuated {
-        c1: if c1 >= cap as f64 { cap } else { c1 as u64 },
+    let c1_sum = math::ldexp(c1, SUM_BITS as i32);
+    Falloff {
+        c1: if c1_sum >= cap as f64 {
+            cap
+        } else {
+            c1_sum as u64
+        },
         c2: Scaled::from_f64(c2),
         c3: Scaled::from_f64(c3),
+        // Monotone in dL, so the largest sum inside the radius is at the radius.
+        within_radius: c1 + c2 * radius + c3 * radius * radius > 1.0,
     }
 }

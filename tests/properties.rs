@@ -1,0 +1,363 @@
+//! Property tests: every tier against the f64 reference, within its contract's bracket.
+//!
+//! 10 000 cases per property (more with `PROPTEST_CASES`). Failing inputs are kept in
+//! `tests/properties.proptest-regressions` and replayed first.
+
+use proptest::prelude::*;
+use spotlight::{
+    fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Light,
+    SpotLight, Tier,
+};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+const CASES: u32 = 10_000;
+
+/// log-uniform in [lo, hi].
+fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    (lo.ln()..hi.ln()).prop_map(f64::exp)
+}
+
+/// Cones from 1e-3 rad to π/2, penumbras from 1e-4 rad to the whole cone, and hard edges.
+fn angles() -> impl Strategy<Value = (f32, f32)> {
+    prop_oneof![
+        // A ramp: beamWidth = cutOffAngle − penumbra.
+        (log_uniform(1e-3, FRAC_PI_2), log_uniform(1e-4, 1.0)).prop_filter_map(
+            "penumbra wider than the cone",
+            |(cut, pen)| {
+                let beam = (cut - pen) as f32;
+                (beam > 0.0).then_some((beam, cut as f32))
+            }
+        ),
+        // A hard edge: beamWidth ≥ cutOffAngle.
+        (log_uniform(1e-3, FRAC_PI_2), 0.0..1.0f64).prop_map(|(cut, t)| {
+            let beam = cut + t * (FRAC_PI_2 - cut);
+            (beam as f32, cut as f32)
+        }),
+        Just((spotlight::HALF_PI_F32, spotlight::HALF_PI_F32)),
+    ]
+}
+
+fn coefficient() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        Just(0.0f32),
+        Just(1.0f32),
+        log_uniform(1e-6, 1e6).prop_map(|c| c as f32)
+    ]
+}
+
+fn unit_vector() -> impl Strategy<Value = [f64; 3]> {
+    (-1.0..1.0f64, 0.0..2.0 * PI).prop_map(|(z, phi)| {
+        let r = (1.0 - z * z).sqrt();
+        [r * phi.cos(), r * phi.sin(), z]
+    })
+}
+
+fn light() -> impl Strategy<Value = SpotLight> {
+    (
+        angles(),
+        prop::array::uniform3(-100.0..100.0f32),
+        (unit_vector(), -30i32..30),
+        prop_oneof![log_uniform(1e-2, 1e4).prop_map(|r| r as f32), Just(1e30f32)],
+        prop::array::uniform3(coefficient()),
+        (
+            0.0..=1.0f32,
+            prop::array::uniform3(0.0..=1.0f32),
+            prop::bool::weighted(0.95),
+        ),
+    )
+        .prop_map(
+            |((beam, cut), location, (d, exp), radius, attenuation, (intensity, color, on))| {
+                let scale = 10f64.powi(exp);
+                SpotLight {
+                    beam_width: beam,
+                    cut_off_angle: cut,
+                    location,
+                    direction: d.map(|c| (c * scale) as f32),
+                    radius,
+                    attenuation,
+                    intensity,
+                    color,
+                    on,
+                    ..SpotLight::VRML97
+                }
+            },
+        )
+        .prop_filter("direction rounds to zero", |l| l.validate().is_ok())
+}
+
+/// A point near `light`: at an angle from its axis drawn densest around the cone's edges, and at
+/// a distance from 1e-4 to beyond the radius (at most 1.5 × `reach`).
+fn point_near(light: SpotLight, reach: f64) -> impl Strategy<Value = [f64; 3]> {
+    let (beam, cut) = (light.beam_width as f64, light.cut_off_angle as f64);
+    let radius = (light.radius as f64).min(reach);
+    (
+        prop_oneof![
+            0.0..PI,
+            (beam.min(cut) - 1e-3).max(0.0)..(cut + 1e-3),
+            (cut - 1e-5).max(0.0)..(cut + 1e-5),
+            (beam - 1e-5).max(0.0)..(beam + 1e-5),
+        ],
+        0.0..2.0 * PI,
+        prop_oneof![log_uniform(1e-4, 1.5 * radius.max(1e-3)), Just(radius)],
+    )
+        .prop_map(move |(theta, phi, dist)| {
+            let d = normalized(light.direction.map(f64::from));
+            let (e1, e2) = basis(d);
+            let l = light.location.map(f64::from);
+            let mut p = [0.0; 3];
+            for i in 0..3 {
+                p[i] = l[i]
+                    + dist
+                        * (theta.cos() * d[i]
+                            + theta.sin() * (phi.cos() * e1[i] + phi.sin() * e2[i]));
+            }
+            p.map(|c| c.clamp(-32767.0, 32767.0))
+        })
+}
+
+fn normalized(v: [f64; 3]) -> [f64; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|c| c / n)
+}
+
+/// Two unit vectors completing `d` to an orthonormal basis.
+fn basis(d: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let a = if d[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let e1 = normalized(cross(d, a));
+    (e1, cross(d, e1))
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn light_and_point(reach: f64) -> impl Strategy<Value = (SpotLight, [f64; 3])> {
+    light().prop_flat_map(move |l| (Just(l), point_near(l, reach)))
+}
+
+/// Every output of tier `T` at `p` lies within the contract's bracket around `local`, and in [0, 1].
+fn check_contract<T: Tier>(
+    compiled: &Light<T>,
+    light: &SpotLight,
+    bracket: spotlight::Bracket,
+    p: [f64; 3],
+) -> Result<(), TestCaseError> {
+    let q = T::CONTRACT.output_step;
+    let point = point_from_f64(p);
+    let s = compiled.evaluate(point);
+    let (spot, att, arriving) = (
+        T::level_to_f64(s.spot),
+        T::level_to_f64(s.attenuation),
+        T::level_to_f64(s.light),
+    );
+    for v in [spot, att, arriving] {
+        prop_assert!(
+            (0.0..=1.0).contains(&v),
+            "{} output {v} outside [0, 1]",
+            T::NAME
+        );
+    }
+    prop_assert!(
+        bracket.spot.admits(spot, q),
+        "{} spot {spot} not in {:?}",
+        T::NAME,
+        bracket.spot
+    );
+    prop_assert!(
+        bracket.attenuation.admits(att, q),
+        "{} attenuation {att} not in {:?}",
+        T::NAME,
+        bracket.attenuation
+    );
+    prop_assert!(
+        bracket.light.admits(arriving, q),
+        "{} light {arriving} not in {:?}",
+        T::NAME,
+        bracket.light
+    );
+    prop_assert_eq!(compiled.light(point), s.light);
+    for (channel, &c) in compiled.color(point).iter().zip(&light.color) {
+        let interval = spotlight::Interval {
+            lo: bracket.light.lo * c as f64,
+            hi: bracket.light.hi * c as f64,
+        };
+        let v = T::level_to_f64(*channel);
+        prop_assert!(
+            interval.admits(v, q),
+            "{} colour {v} not in {interval:?}",
+            T::NAME
+        );
+    }
+    Ok(())
+}
+
+fn world_contract<T: Tier>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
+    let compiled = Light::<T>::compile(light).expect("a valid light compiles");
+    check_contract(&compiled, light, T::CONTRACT.bracket(light, p, 1.0), p)
+}
+
+/// A composed ancestor transform: translation · rotation · scale (uniform or not).
+fn ancestors() -> impl Strategy<Value = Affine> {
+    (
+        prop::array::uniform3(-50.0..50.0f32),
+        (prop::array::uniform3(-1.0..1.0f32), -PI..PI),
+        prop_oneof![
+            (0.25..4.0f32).prop_map(|s| [s, s, s]),
+            prop::array::uniform3(0.25..4.0f32),
+        ],
+    )
+        .prop_map(|(t, (axis, angle), s)| {
+            Affine::translation(t)
+                .then_apply(&Affine::rotation(axis, angle as f32))
+                .then_apply(&Affine::scale(s))
+        })
+}
+
+fn placed_contract<T: Tier>(
+    light: &SpotLight,
+    ancestors: &Affine,
+    local: [f64; 3],
+) -> Result<(), TestCaseError> {
+    let compiled = Light::<T>::compile_placed(light, ancestors).expect("compiles");
+    let world = ancestors.apply(local);
+    prop_assume!(world.iter().all(|c| c.abs() < 32767.0));
+    let bracket = T::CONTRACT
+        .bracket_placed(light, ancestors, world)
+        .expect("invertible");
+    check_contract(&compiled, light, bracket, world)
+}
+
+fn config() -> ProptestConfig {
+    ProptestConfig {
+        // PROPTEST_CASES raises the count for a deeper search.
+        cases: std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(CASES),
+        failure_persistence: Some(Box::new(
+            proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"),
+        )),
+        ..ProptestConfig::default()
+    }
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn fast_within_contract((light, p) in light_and_point(1e4)) {
+        world_contract::<Fast>(&light, p)?;
+    }
+
+    #[test]
+    fn precise_within_contract((light, p) in light_and_point(1e4)) {
+        world_contract::<Precise>(&light, p)?;
+    }
+
+    #[test]
+    fn placed_lights_within_contract((light, p) in light_and_point(3e3), a in ancestors()) {
+        placed_contract::<Fast>(&light, &a, p)?;
+        placed_contract::<Precise>(&light, &a, p)?;
+    }
+
+    #[test]
+    fn reaiming_equals_compiling(
+        light in light(),
+        a in ancestors(),
+        (d, _) in (unit_vector(), Just(())),
+        location in prop::array::uniform3(-100.0..100.0f32),
+    ) {
+        let direction = d.map(|c| c as f32);
+        prop_assume!(spotlight::SpotLight { direction, ..light }.validate().is_ok());
+        reaim::<Fast>(&light, &a, direction, location)?;
+        reaim::<Precise>(&light, &a, direction, location)?;
+    }
+
+    /// The reference is monotone: non-increasing in angle at any distance, and in distance at
+    /// any angle.
+    #[test]
+    fn reference_is_monotone(light in light(), t1 in 0.0..PI, t2 in 0.0..PI, d1 in 0.0..1e4f64, d2 in 0.0..1e4f64) {
+        let (ta, tb) = (t1.min(t2), t1.max(t2));
+        let (da, db) = (d1.min(d2), d1.max(d2));
+        prop_assert!(reference::spot_at_angle(&light, tb) <= reference::spot_at_angle(&light, ta));
+        prop_assert!(
+            reference::attenuation_at_distance(&light, db)
+                <= reference::attenuation_at_distance(&light, da)
+        );
+    }
+
+    /// Along any ray from the apex whose points are exact in the point format, each tier's
+    /// attenuation never increases with distance.
+    #[test]
+    fn tier_attenuation_is_monotone_in_distance(
+        light in light(),
+        step in prop::array::uniform3(-64i32..64),
+        k in 1i64..20_000,
+    ) {
+        prop_assume!(step != [0, 0, 0]);
+        let located = SpotLight {
+            location: light.location.map(|c| (c * 256.0).round() / 256.0),
+            ..light
+        };
+        ray_monotone::<Fast>(&located, step, k)?;
+        ray_monotone::<Precise>(&located, step, k)?;
+    }
+}
+
+fn reaim<T: Tier>(
+    light: &SpotLight,
+    a: &Affine,
+    direction: [f32; 3],
+    location: [f32; 3],
+) -> Result<(), TestCaseError> {
+    let mut moved = Light::<T>::compile_placed(light, a).unwrap();
+    moved.set_direction(direction).unwrap();
+    let expected = Light::<T>::compile_placed(
+        &SpotLight {
+            direction,
+            ..*light
+        },
+        a,
+    )
+    .unwrap();
+    prop_assert_eq!(moved, expected);
+    moved.set_location(location).unwrap();
+    let expected = Light::<T>::compile_placed(
+        &SpotLight {
+            direction,
+            location,
+            ..*light
+        },
+        a,
+    )
+    .unwrap();
+    prop_assert_eq!(moved, expected);
+    Ok(())
+}
+
+/// Points location + j·step·2⁻⁸ for j = k, k + 1 (exact in the point format, collinear with the
+/// apex) never gain attenuation.
+fn ray_monotone<T: Tier>(light: &SpotLight, step: [i32; 3], k: i64) -> Result<(), TestCaseError> {
+    let compiled = Light::<T>::compile(light).unwrap();
+    let at = |j: i64| {
+        let p: [f64; 3] =
+            std::array::from_fn(|i| light.location[i] as f64 + (j * step[i] as i64) as f64 / 256.0);
+        point_from_f64(p)
+    };
+    let (near, far) = (at(k), at(k + 1));
+    prop_assume!(point_to_f64(far).iter().all(|c| c.abs() < 32767.0));
+    prop_assert!(
+        compiled.attenuation(far) <= compiled.attenuation(near),
+        "{} attenuation rose along a ray",
+        T::NAME
+    );
+    Ok(())
+}
