@@ -56,9 +56,14 @@ pub struct Bracket {
 }
 
 impl Contract {
+    /// The bracket at `point` for a light without an ancestor transform.
+    pub fn bracket(&self, light: &SpotLight, point: [f64; 3]) -> Bracket {
+        self.bracket_local(light, point, 1.0)
+    }
+
     /// The bracket at `point` in the light's local frame; `position_scale` converts the world
-    /// position tolerance into local units (1 without a transform).
-    pub fn bracket(&self, light: &SpotLight, point: [f64; 3], position_scale: f64) -> Bracket {
+    /// position tolerance into local units.
+    fn bracket_local(&self, light: &SpotLight, point: [f64; 3], position_scale: f64) -> Bracket {
         let Geometry { angle, distance } = reference::geometry(light, point);
         let eps = self.position * position_scale;
         let from_position = if eps >= distance {
@@ -110,6 +115,6 @@ impl Contract {
             crate::math::norm(inv[1]),
             crate::math::norm(inv[2]),
         ]);
-        Ok(self.bracket(light, local, scale))
+        Ok(self.bracket_local(light, local, scale))
     }
 }

@@ -21,13 +21,9 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
 fn angles() -> impl Strategy<Value = (f32, f32)> {
     prop_oneof![
         // A ramp: beamWidth = cutOffAngle − penumbra.
-        (log_uniform(1e-3, FRAC_PI_2), log_uniform(1e-4, 1.0)).prop_filter_map(
-            "penumbra wider than the cone",
-            |(cut, pen)| {
-                let beam = (cut - pen) as f32;
-                (beam > 0.0).then_some((beam, cut as f32))
-            }
-        ),
+        log_uniform(1e-3, FRAC_PI_2).prop_flat_map(|cut| {
+            log_uniform(1e-4, 0.999 * cut).prop_map(move |pen| ((cut - pen) as f32, cut as f32))
+        }),
         // A hard edge: beamWidth ≥ cutOffAngle.
         (log_uniform(1e-3, FRAC_PI_2), 0.0..1.0f64).prop_map(|(cut, t)| {
             let beam = cut + t * (FRAC_PI_2 - cut);
@@ -201,7 +197,7 @@ fn check_contract<T: Tier>(
 
 fn world_contract<T: Tier>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
     let compiled = Light::<T>::compile(light).expect("a valid light compiles");
-    check_contract(&compiled, light, T::CONTRACT.bracket(light, p, 1.0), p)
+    check_contract(&compiled, light, T::CONTRACT.bracket(light, p), p)
 }
 
 /// A composed ancestor transform: translation · rotation · scale (uniform or not).
