@@ -76,15 +76,26 @@ pub(crate) fn isqrt(n: u64) -> u64 {
     root
 }
 
-/// atan(t) for t in [0, 2^frac] (that is [0, 1]) in Q`frac`, as t·P(t²) with coefficients
-/// `coeffs` in Q`frac` (lowest order first).
+/// Fraction bits of the atan polynomial's coefficients and of its evaluation.
+pub(crate) const ATAN_BITS: u32 = 30;
+
+/// atan(t) for t in [0, 2^frac] (that is [0, 1]) in Q`frac`, `frac` ≤ 30, as t·P(t²) with
+/// coefficients `coeffs` in Q30 (lowest order first), evaluated in Q30 and rounded once, so the
+/// result never decreases as t grows.
 pub(crate) fn atan_unit(t: i64, coeffs: &[i64], frac: u32) -> i64 {
-    let t2 = (t * t) >> frac;
+    let sh = ATAN_BITS - frac;
+    let t = t << sh;
+    let t2 = (t * t) >> ATAN_BITS;
     let mut acc = 0i64;
     for &c in coeffs.iter().rev() {
-        acc = ((acc * t2) >> frac) + c;
+        acc = ((acc * t2) >> ATAN_BITS) + c;
     }
-    (acc * t) >> frac
+    let r = (acc * t) >> ATAN_BITS;
+    if sh == 0 {
+        r
+    } else {
+        (r + (1 << (sh - 1))) >> sh
+    }
 }
 
 /// atan2(y, x) for x > 0, y ≥ 0, both below 2^(63 − frac), in Q`frac` radians, folded through

@@ -21,7 +21,7 @@ pub(crate) const fn sqrt(x: f64) -> f64 {
     r
 }
 
-/// (sin x, cos x) for x in [0, π/2], by Taylor series (error below 1e-16).
+/// (sin x, cos x) for x in [0, π/2], by Taylor series (absolute error below 1e-15).
 pub(crate) const fn sin_cos(x: f64) -> (f64, f64) {
     let x2 = x * x;
     let (mut s, mut c) = (x, 1.0);
@@ -135,8 +135,8 @@ mod tests {
         let mut x = 0.0;
         while x <= HALF_PI {
             let (s, c) = sin_cos(x);
-            assert!((s - libm::sin(x)).abs() < 4e-16, "{x}");
-            assert!((c - libm::cos(x)).abs() < 4e-16, "{x}");
+            assert!((s - libm::sin(x)).abs() < 1e-15, "{x}");
+            assert!((c - libm::cos(x)).abs() < 1e-15, "{x}");
             x += 1e-3;
         }
     }

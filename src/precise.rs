@@ -47,13 +47,33 @@ impl Arithmetic for Precise {
     const PRODUCT_SHIFT: u32 = 30;
     const FRAC_BITS: u32 = 30;
     const LEVEL_BITS: u32 = 16;
-    // Fitted (weighted least squares, minimax on [0, 1]); the dense test measures at most
-    // 2.6e-7 rad of error.
+    // Fitted (iteratively reweighted least squares, near-minimax on [0, 1]); the dense test
+    // measures at most 2.6e-7 rad of error.
     const ATAN: &'static [i64] = &[
         1073737649, -357742511, 212684758, -142091763, 85494953, -36081974, 7314010,
     ];
 
     fn mul(a: i32, b: i32) -> i64 {
         a as i64 * b as i64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixmath::atan_unit;
+
+    /// 2^20 + 1 arguments evenly over [0, 1]: the documented 2.6e-7 rad bound.
+    #[test]
+    fn atan_dense() {
+        let frac = Precise::FRAC_BITS;
+        let mut worst = 0.0f64;
+        for i in 0..=1i64 << 20 {
+            let t = i << (frac - 20);
+            let x = t as f64 / (1u64 << frac) as f64;
+            let got = atan_unit(t, Precise::ATAN, frac) as f64 / (1u64 << frac) as f64;
+            worst = worst.max((got - libm::atan(x)).abs());
+        }
+        assert!(worst <= 2.6e-7, "{worst}");
     }
 }

@@ -54,7 +54,7 @@ pub(crate) mod private {
         const FRAC_BITS: u32;
         /// Fraction bits of the output level.
         const LEVEL_BITS: u32;
-        /// atan(t) = t·P(t²) on [0, 1]: P's coefficients in Q`FRAC_BITS`, lowest order first.
+        /// atan(t) = t·P(t²) on [0, 1]: P's coefficients in Q30, lowest order first.
         const ATAN: &'static [i64];
         /// The product of two operands (each ≤ 2^OPERAND_BITS in magnitude).
         fn mul(a: i32, b: i32) -> i64;

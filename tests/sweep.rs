@@ -331,3 +331,34 @@ fn dense_sweep_within_contract() {
     assert_eq!(precise.violations, 0);
     assert!(fast.flat_error <= 1.0 && precise.flat_error <= 1.0);
 }
+
+/// Every one of 65 536 consecutive point-format values of x along a line across the soft
+/// spot's ramp and the default light's hard edge: exhaustive in one 16-bit coordinate step.
+#[test]
+fn every_raw_x_across_the_edges() {
+    fn line<T: Tier>(light: &SpotLight, y: f64, z: f64, x0: f64) -> usize {
+        let compiled = Light::<T>::compile(light).unwrap();
+        let q = T::CONTRACT.output_step;
+        let mut violations = 0;
+        for i in 0..65_536 {
+            let p = [x0 + i as f64 / 65_536.0, y, z];
+            let out = T::level_to_f64(compiled.light(point_from_f64(p)));
+            if !T::CONTRACT.bracket(light, p).light.admits(out, q) {
+                violations += 1;
+            }
+        }
+        violations
+    }
+    let s = soft();
+    // On the floor 3 below the soft spot, the ramp spans x from 3·tan 0.3 to 3·tan 0.6.
+    let (ramp, edge) = (3.0 * 0.3f64.tan(), 3.0 * 0.6f64.tan());
+    for (light, z, x0) in [
+        (s, 0.0, ramp - 0.2),
+        (s, 0.0, (ramp + edge) / 2.0 - 0.5),
+        (s, 0.0, edge - 0.5),
+        (SpotLight::VRML97, -3.0, 2.5),
+    ] {
+        assert_eq!(line::<Fast>(&light, 0.1, z, x0), 0);
+        assert_eq!(line::<Precise>(&light, 0.1, z, x0), 0);
+    }
+}
