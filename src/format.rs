@@ -15,6 +15,22 @@ pub type Point = [I16F16; 3];
 /// The resolution of a point coordinate, 2⁻¹⁶.
 pub const POINT_RESOLUTION: f64 = 1.0 / 65536.0;
 
+/// The smallest point coordinate, −32768.
+pub const POINT_MIN: f64 = -32768.0;
+
+/// The largest point coordinate, 32768 − 2⁻¹⁶.
+pub const POINT_MAX: f64 = 32768.0 - POINT_RESOLUTION;
+
+/// Rounds an f64 point to the point format, or `None` when a coordinate is NaN or outside
+/// [[`POINT_MIN`], [`POINT_MAX`]] after rounding.
+pub fn try_point_from_f64(p: [f64; 3]) -> Option<Point> {
+    let mut out = [I16F16::ZERO; 3];
+    for (o, &c) in out.iter_mut().zip(&p) {
+        *o = I16F16::checked_from_num(c)?;
+    }
+    Some(out)
+}
+
 /// Rounds an f64 point to the point format (nearest, saturating at the format's limits; NaN → 0).
 pub fn point_from_f64(p: [f64; 3]) -> Point {
     p.map(|c| {

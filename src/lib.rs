@@ -39,8 +39,13 @@ pub mod reference;
 mod tier;
 mod transform;
 
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
+
 pub use contract::{Bracket, Contract, Interval};
-pub use format::{point_from_f64, point_to_f64, Point};
+pub use format::{point_from_f64, point_to_f64, try_point_from_f64, Point};
 pub use light::{Allowed, Field, InvalidField, SpotLight, HALF_PI_F32};
 pub use tier::{CompileError, Kernel, Light, Sample, Tier, LOCATION_LIMIT};
 pub use transform::{Affine, TransformError};

@@ -59,43 +59,25 @@ impl SpotLight {
     pub const fn validate(&self) -> Result<(), InvalidField> {
         use Allowed::*;
         use Field::*;
-        let scalars = [
-            (AmbientIntensity, self.ambient_intensity, UnitInterval),
-            (BeamWidth, self.beam_width, Angle),
+        let checks = [
+            check(AmbientIntensity, None, self.ambient_intensity, UnitInterval),
+            check_vector(Attenuation, self.attenuation, NonNegative),
+            check(BeamWidth, None, self.beam_width, Angle),
+            check_vector(Color, self.color, UnitInterval),
+            check(CutOffAngle, None, self.cut_off_angle, Angle),
+            check_direction(self.direction),
+            check(Intensity, None, self.intensity, UnitInterval),
+            check_location(self.location),
+            check(Radius, None, self.radius, NonNegative),
         ];
         let mut i = 0;
-        while i < scalars.len() {
-            let (field, value, allowed) = scalars[i];
-            if let Err(e) = check(field, None, value, allowed) {
+        while i < checks.len() {
+            if let Err(e) = checks[i] {
                 return Err(e);
             }
             i += 1;
         }
-        let vectors = [
-            (Attenuation, self.attenuation, NonNegative),
-            (Color, self.color, UnitInterval),
-        ];
-        let mut i = 0;
-        while i < vectors.len() {
-            let (field, value, allowed) = vectors[i];
-            if let Err(e) = check_vector(field, value, allowed) {
-                return Err(e);
-            }
-            i += 1;
-        }
-        if let Err(e) = check(CutOffAngle, None, self.cut_off_angle, Angle) {
-            return Err(e);
-        }
-        if let Err(e) = check_direction(self.direction) {
-            return Err(e);
-        }
-        if let Err(e) = check(Intensity, None, self.intensity, UnitInterval) {
-            return Err(e);
-        }
-        if let Err(e) = check_vector(Location, self.location, Finite) {
-            return Err(e);
-        }
-        check(Radius, None, self.radius, NonNegative)
+        Ok(())
     }
 }
 

@@ -10,6 +10,9 @@ use spotlight::{
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
+mod common;
+use common::{basis, unit};
+
 const CASES: u32 = 10_000;
 
 /// log-uniform in [lo, hi].
@@ -97,7 +100,7 @@ fn point_near(light: SpotLight, reach: f64) -> impl Strategy<Value = [f64; 3]> {
         prop_oneof![log_uniform(1e-4, 1.5 * radius.max(1e-3)), Just(radius)],
     )
         .prop_map(move |(theta, phi, dist)| {
-            let d = normalized(light.direction.map(f64::from));
+            let d = unit(light.direction.map(f64::from));
             let (e1, e2) = basis(d);
             let l = light.location.map(f64::from);
             let mut p = [0.0; 3];
@@ -109,30 +112,6 @@ fn point_near(light: SpotLight, reach: f64) -> impl Strategy<Value = [f64; 3]> {
             }
             p.map(|c| c.clamp(-32767.0, 32767.0))
         })
-}
-
-fn normalized(v: [f64; 3]) -> [f64; 3] {
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    v.map(|c| c / n)
-}
-
-/// Two unit vectors completing `d` to an orthonormal basis.
-fn basis(d: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let a = if d[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = normalized(cross(d, a));
-    (e1, cross(d, e1))
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 fn light_and_point(reach: f64) -> impl Strategy<Value = (SpotLight, [f64; 3])> {

@@ -9,6 +9,9 @@ use spotlight::{
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
+mod common;
+use common::{basis, unit};
+
 /// A light under test, with the ancestor transform that places it.
 struct Case {
     name: &'static str,
@@ -183,14 +186,8 @@ fn points(light: &SpotLight) -> Vec<[f64; 3]> {
         .map(|i| 1e-4 * (1.1 * radius / 1e-4).powf(i as f64 / 48.0))
         .collect();
     distances.push(radius);
-    let d = normalized(light.direction.map(f64::from));
-    let a = if d[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = normalized(cross(d, a));
-    let e2 = cross(d, e1);
+    let d = unit(light.direction.map(f64::from));
+    let (e1, e2) = basis(d);
     let l = light.location.map(f64::from);
     let mut out = vec![l];
     for &theta in &angles {
@@ -205,19 +202,6 @@ fn points(light: &SpotLight) -> Vec<[f64; 3]> {
         }
     }
     out
-}
-
-fn normalized(v: [f64; 3]) -> [f64; 3] {
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    v.map(|c| c / n)
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// The worst cases of one tier over the sweep.

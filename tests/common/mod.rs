@@ -1,0 +1,163 @@
+//! Helpers shared by the integration tests: tier outputs as f64, the contract check, and
+//! points placed by angle and distance around a light.
+
+// Each test crate uses a different subset.
+#![allow(dead_code)]
+
+use spotlight::format::I16F16;
+use spotlight::{point_from_f64, point_to_f64, Affine, Bracket, Light, SpotLight, Tier};
+
+/// 2^-16, the point format's resolution.
+pub const STEP: f64 = 1.0 / 65536.0;
+
+/// A point as the tiers see it: rounded to the point format (and saturated at its limits).
+pub fn rounded(p: [f64; 3]) -> [f64; 3] {
+    point_to_f64(point_from_f64(p))
+}
+
+/// The format's limits: −32768 and 32768 − 2^-16.
+pub fn format_min() -> f64 {
+    I16F16::MIN.to_num::<f64>()
+}
+
+pub fn format_max() -> f64 {
+    I16F16::MAX.to_num::<f64>()
+}
+
+/// A tier's outputs at one point, as f64.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Out {
+    pub light: f64,
+    pub spot: f64,
+    pub attenuation: f64,
+    pub color: [f64; 3],
+}
+
+pub fn eval<T: Tier>(compiled: &Light<T>, p: [f64; 3]) -> Out {
+    let q = point_from_f64(p);
+    Out {
+        light: T::level_to_f64(compiled.light(q)),
+        spot: T::level_to_f64(compiled.spot(q)),
+        attenuation: T::level_to_f64(compiled.attenuation(q)),
+        color: compiled.color(q).map(T::level_to_f64),
+    }
+}
+
+pub fn compile<T: Tier>(light: &SpotLight) -> Light<T> {
+    Light::<T>::compile(light).unwrap_or_else(|e| panic!("{}: {light:?}: {e}", T::NAME))
+}
+
+pub fn assert_admits<T: Tier>(b: &Bracket, out: &Out, light: &SpotLight, p: [f64; 3], extra: &str) {
+    let q = T::CONTRACT.output_step;
+    for (name, interval, value) in [
+        ("light", b.light, out.light),
+        ("spot", b.spot, out.spot),
+        ("attenuation", b.attenuation, out.attenuation),
+    ] {
+        assert!(
+            interval.admits(value, q),
+            "{}: {name} = {value} at {p:?} is outside [{} - q, {} + q] (q = {q}, excess {} q)\n\
+             light: {light:?}{extra}",
+            T::NAME,
+            interval.lo,
+            interval.hi,
+            interval.excess(value, q),
+        );
+    }
+}
+
+/// Evaluates `compiled` at `p` (rounded to the point format) and asserts the contract bracket
+/// for light(), spot() and attenuation(). Returns the outputs.
+pub fn check<T: Tier>(light: &SpotLight, compiled: &Light<T>, p: [f64; 3]) -> Out {
+    let p = rounded(p);
+    let out = eval(compiled, p);
+    let b = T::CONTRACT.bracket(light, p);
+    assert_admits::<T>(&b, &out, light, p, "");
+    out
+}
+
+/// The same for a light placed by `ancestors`, at a world point.
+pub fn check_placed<T: Tier>(
+    light: &SpotLight,
+    ancestors: &Affine,
+    compiled: &Light<T>,
+    world: [f64; 3],
+) -> Out {
+    let p = rounded(world);
+    let out = eval(compiled, p);
+    let b = T::CONTRACT
+        .bracket_placed(light, ancestors, p)
+        .expect("an invertible transform");
+    assert_admits::<T>(&b, &out, light, p, &format!("\nancestors: {ancestors:?}"));
+    out
+}
+
+/// The reference's light, spot and attenuation at `p` (rounded to the point format).
+pub fn reference_at(light: &SpotLight, p: [f64; 3]) -> (f64, f64, f64) {
+    let p = rounded(p);
+    (
+        spotlight::reference::light_arriving(light, p),
+        spotlight::reference::spot_factor(light, p),
+        spotlight::reference::attenuation(light, p),
+    )
+}
+
+/// Two unit vectors completing the unit vector `d` to an orthonormal basis.
+pub fn basis(d: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let helper = if d[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let e1 = unit(cross(d, helper));
+    (e1, cross(d, e1))
+}
+
+pub fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+pub fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub fn unit(a: [f64; 3]) -> [f64; 3] {
+    let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    scale(a, 1.0 / n)
+}
+
+pub fn widen(v: [f32; 3]) -> [f64; 3] {
+    v.map(|c| c as f64)
+}
+
+/// The point at `angle` from the light's axis, azimuth `phi` around it, `distance` from its apex
+/// (in the light's local frame, not yet rounded).
+pub fn point_at(light: &SpotLight, angle: f64, phi: f64, distance: f64) -> [f64; 3] {
+    let d = unit(widen(light.direction));
+    let (e1, e2) = basis(d);
+    let radial = add(scale(e1, phi.cos()), scale(e2, phi.sin()));
+    let offset = add(scale(d, angle.cos()), scale(radial, angle.sin()));
+    add(widen(light.location), scale(offset, distance))
+}
+
+/// A regular grid of points around `centre`.
+pub fn grid(centre: [f64; 3], half: f64, n: i32) -> Vec<[f64; 3]> {
+    let mut points = Vec::new();
+    let s = half / n as f64;
+    for i in -n..=n {
+        for j in -n..=n {
+            for k in -n..=n {
+                points.push(add(centre, [i as f64 * s, j as f64 * s, k as f64 * s]));
+            }
+        }
+    }
+    points
+}
