@@ -269,6 +269,19 @@ proptest! {
         );
     }
 
+    /// In angle, each tier is monotone to within one output step where its angle error moves
+    /// the spot factor by less than half a step.
+    #[test]
+    fn tiers_are_monotone_in_angle(
+        (fast, precise) in (wide_ramp(0.1), wide_ramp(2e-3)),
+        angles in (0.0..PI, 0.0..PI),
+        phi in 0.0..2.0 * PI,
+        distance in log_uniform(1e-2, 100.0),
+    ) {
+        angle_monotone::<Fast>(&fast, angles, phi, distance)?;
+        angle_monotone::<Precise>(&precise, angles, phi, distance)?;
+    }
+
     /// Along any ray from the apex whose points are exact in the point format, each tier's
     /// attenuation never increases with distance.
     #[test]
@@ -285,6 +298,49 @@ proptest! {
         ray_monotone::<Fast>(&located, step, k)?;
         ray_monotone::<Precise>(&located, step, k)?;
     }
+}
+
+/// Lights whose ramp is wide enough that each tier's angle error moves the spot factor by less
+/// than half an output step: 0.1 rad for `fast`, 2e-3 rad for `precise`.
+fn wide_ramp(min_penumbra: f64) -> impl Strategy<Value = SpotLight> {
+    (light(), 0.2..FRAC_PI_2, 0.0..1.0f64).prop_map(move |(l, cut, t)| {
+        let pen = min_penumbra + t * (cut - min_penumbra) * 0.99;
+        SpotLight {
+            cut_off_angle: cut as f32,
+            beam_width: (cut - pen.min(cut * 0.99)) as f32,
+            ..l
+        }
+    })
+}
+
+/// Spot factors at two points the same distance from the apex: the one the reference puts at
+/// the larger angle is never brighter by more than one output step.
+fn angle_monotone<T: Tier>(
+    light: &SpotLight,
+    angles: (f64, f64),
+    phi: f64,
+    distance: f64,
+) -> Result<(), TestCaseError> {
+    let compiled = Light::<T>::compile(light).unwrap();
+    let p = |theta: f64| {
+        let (e1, e2) = basis(unit(light.direction.map(f64::from)));
+        let d = unit(light.direction.map(f64::from));
+        let l = light.location.map(f64::from);
+        point_from_f64(std::array::from_fn(|i| {
+            l[i] + distance
+                * (theta.cos() * d[i] + theta.sin() * (phi.cos() * e1[i] + phi.sin() * e2[i]))
+        }))
+    };
+    let (a, b) = (p(angles.0), p(angles.1));
+    let angle = |q| reference::geometry(light, point_to_f64(q)).angle;
+    let (near, far) = if angle(a) <= angle(b) { (a, b) } else { (b, a) };
+    let q = T::CONTRACT.output_step;
+    prop_assert!(
+        T::level_to_f64(compiled.spot(far)) <= T::level_to_f64(compiled.spot(near)) + q,
+        "{} spot rose with the angle",
+        T::NAME
+    );
+    Ok(())
 }
 
 fn reaim<T: Tier>(
