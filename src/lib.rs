@@ -2,7 +2,7 @@
 //! lighting rigs on microcontrollers without an FPU, checked against an f64 reference.
 //!
 //! - [`SpotLight`]: the node's ten fields as authored, with VRML97 defaults and validation.
-//! - [`reference`]: the spec transcribed in f64, the oracle for every test.
+//! - [`reference`](mod@reference): the spec transcribed in f64, the oracle for every test.
 //! - [`fast`] and [`precise`]: fixed-point tiers. A light is compiled once (a `const fn`, so it
 //!   can be baked into flash), then evaluated per point with integer arithmetic only.
 //! - [`Contract`]: what each tier promises, and the bracket that checks it.

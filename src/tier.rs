@@ -72,7 +72,8 @@ pub struct Kernel {
     pub dark: bool,
     /// Points are mapped into the light's local frame (only under a non-uniform scale).
     pub affine: bool,
-    /// The radius can exclude points of the point format.
+    /// A radius test is made per point: the radius is below 2³¹ units (a larger one covers every
+    /// point the format can hold).
     pub radius: bool,
     /// The cone has a ramp (beamWidth < cutOffAngle by more than the tier's angle tolerance);
     /// otherwise it is a hard edge and no angle is ever computed.
