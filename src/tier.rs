@@ -535,7 +535,7 @@ impl Cone {
                     x,
                     T::ATAN,
                     T::FRAC_BITS,
-                    half_pi::<T>(),
+                    const { half_pi::<T>() },
                 );
                 let below_cut_off = (cut_off_angle - angle).max(0) as u64;
                 inverse_penumbra

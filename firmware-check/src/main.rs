@@ -1,0 +1,114 @@
+//! A Cortex-M0 firmware (nRF51, micro:bit v1) that evaluates both tiers per point, for
+//! `check.sh` to inspect: the linked ELF must contain no soft-float routine and no panic path.
+//!
+//! The lights are compiled at build time (`static` initialisers are const-evaluated, so the f64
+//! compile code is never linked). Points are read through `black_box` and every light is
+//! passed through `black_box`, so the linked code is the general per-point path, for any light and
+//! any point, with nothing constant-folded away.
+#![no_std]
+#![no_main]
+#![forbid(unsafe_code)]
+
+use core::hint::black_box;
+use core::panic::PanicInfo;
+use core::sync::atomic::{compiler_fence, Ordering};
+use cortex_m_rt::entry;
+use spotlight::format::I16F16;
+use spotlight::{fast, precise, Affine, Light, Point, SpotLight, Tier};
+
+/// A soft-edged, attenuated light 3 units up, pointing down.
+const SOFT: SpotLight = SpotLight {
+    location: [0.0, 0.0, 3.0],
+    beam_width: 0.3,
+    cut_off_angle: 0.6,
+    attenuation: [1.0, 0.1, 0.01],
+    radius: 10.0,
+    ..SpotLight::VRML97
+};
+
+/// A non-uniform scale: the light evaluates every point in its local frame.
+const SQUASH: Affine = Affine::scale([2.0, 1.0, 0.5]);
+
+/// A light compiled during const evaluation: an invalid one fails the build.
+macro_rules! bake {
+    ($compiled:expr) => {
+        match $compiled {
+            Ok(light) => light,
+            Err(_) => panic!("invalid light"),
+        }
+    };
+}
+
+static FAST_HARD: fast::Light = bake!(fast::Light::compile(&SpotLight::VRML97));
+static FAST_SOFT: fast::Light = bake!(fast::Light::compile(&SOFT));
+static FAST_SQUASHED: fast::Light = bake!(fast::Light::compile_placed(&SOFT, &SQUASH));
+static PRECISE_HARD: precise::Light = bake!(precise::Light::compile(&SpotLight::VRML97));
+static PRECISE_SOFT: precise::Light = bake!(precise::Light::compile(&SOFT));
+static PRECISE_SQUASHED: precise::Light = bake!(precise::Light::compile_placed(&SOFT, &SQUASH));
+
+const POINT_COUNT: usize = 8;
+
+/// Points as raw I16F16 bits (x, y, z); read through `black_box`, so the compiler knows none.
+static POINTS: [[i32; 3]; POINT_COUNT] = [
+    [0, 0, -65536],                 // on the default light's axis
+    [32768, 0, 0],                  // in the soft light's ramp
+    [0, 0, 3 << 16],                // the soft light's apex
+    [0, 0, 5 << 16],                // behind the soft light
+    [0, 11 << 16, 3 << 16],         // beyond its radius
+    [65536, 65536, -65536],         // off-axis
+    [i32::MIN, i32::MIN, i32::MIN], // the format's corners
+    [i32::MAX, i32::MIN, i32::MAX],
+];
+
+/// Point `i` (< POINT_COUNT), opaque to the optimiser.
+fn point(i: usize) -> Point {
+    black_box(&POINTS)[i].map(I16F16::from_bits)
+}
+
+/// Every per-point entry of a light.
+#[inline(never)]
+fn shade<T: Tier>(light: &Light<T>, p: Point) {
+    black_box(light.light(p));
+    black_box(light.color(p));
+    black_box(light.spot(p));
+    black_box(light.attenuation(p));
+    black_box(light.evaluate(p));
+}
+
+#[entry]
+fn main() -> ! {
+    loop {
+        for i in 0..POINT_COUNT {
+            let p = point(i);
+            shade(black_box(&FAST_HARD), p);
+            shade(black_box(&FAST_SOFT), p);
+            shade(black_box(&FAST_SQUASHED), p);
+            shade(black_box(&PRECISE_HARD), p);
+            shade(black_box(&PRECISE_SOFT), p);
+            shade(black_box(&PRECISE_SQUASHED), p);
+        }
+        #[cfg(feature = "canary")]
+        canary();
+    }
+}
+
+/// Links what check.sh must catch: f64 arithmetic (re-aiming at run time) and a bounds check.
+#[cfg(feature = "canary")]
+#[inline(never)]
+fn canary() {
+    let mut light = black_box(FAST_SOFT);
+    let aimed = light.set_direction(black_box([0.0, 1.0, -1.0]));
+    black_box(aimed.is_ok());
+    black_box(&light);
+    let table = [1u8, 2, 3];
+    black_box(table[black_box(7usize)]);
+}
+
+/// Nothing may call this: check.sh fails if it is linked at all.
+#[inline(never)]
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    loop {
+        compiler_fence(Ordering::SeqCst);
+    }
+}
