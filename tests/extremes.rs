@@ -639,6 +639,14 @@ fn transforms() -> Vec<(&'static str, Affine, bool)> {
                 .then_apply(&rotation),
             true,
         ),
+        (
+            // Strongly anisotropic: scales 2^10 apart.
+            "rotate · scale (32, 1, 1/32) · rotate",
+            Affine::rotation([0.2, 1.0, 0.0], 0.9)
+                .then_apply(&Affine::scale([32.0, 1.0, 1.0 / 32.0]))
+                .then_apply(&rotation),
+            true,
+        ),
     ]
 }
 
