@@ -3,9 +3,15 @@
 //! Contract ([`CONTRACT`]): output within q = 2⁻⁸ of the exact value at a point within 2⁻¹⁰ rad in
 //! angle, 2⁻¹⁰ relative in distance and 2⁻¹⁶ in position (the point format's resolution).
 //!
+//! Points are [`Point`](crate::Point)s: `I16F16` world coordinates, range [−32768, 32768),
+//! resolution 2⁻¹⁶. Every value the format holds is evaluated within the contract; a coordinate
+//! outside it cannot be expressed ([`point_from_f64`](crate::point_from_f64) saturates,
+//! [`try_point_from_f64`](crate::try_point_from_f64) refuses).
+//!
 //! Per point, the offset from the light is normalised to operands below 2¹⁴ and the unit
 //! direction held in Q14, so every dot- and cross-product term is one 16×16 → 32-bit multiply
-//! (a single `MULS` on a Cortex-M0). Angles and factors inside the kernel are Q15.
+//! (a single `MULS` on a Cortex-M0). Angles and factors inside the kernel are Q15; the cone's
+//! threshold comparisons, the ramp's atan and the attenuation use 64-bit intermediates.
 
 use crate::contract::Contract;
 use crate::format::U8F8;

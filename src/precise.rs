@@ -3,6 +3,11 @@
 //! Contract ([`CONTRACT`]): output within q = 2⁻¹⁶ of the exact value at a point within 2⁻¹⁶ rad in
 //! angle, 2⁻¹⁶ relative in distance and 2⁻¹⁶ in position (the point format's resolution).
 //!
+//! Points are [`Point`](crate::Point)s: `I16F16` world coordinates, range [−32768, 32768),
+//! resolution 2⁻¹⁶. Every value the format holds is evaluated within the contract; a coordinate
+//! outside it cannot be expressed ([`point_from_f64`](crate::point_from_f64) saturates,
+//! [`try_point_from_f64`](crate::try_point_from_f64) refuses).
+//!
 //! Per point, the offset from the light is normalised to 30-bit operands and the unit direction
 //! held in Q30, with 64-bit products; angles and factors inside the kernel are Q30.
 
