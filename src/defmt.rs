@@ -42,19 +42,7 @@ impl Format for SpotLight {
 
 impl Format for Field {
     fn format(&self, f: Formatter<'_>) {
-        // The VRML names, as `Display` prints them.
-        match self {
-            Field::AmbientIntensity => write!(f, "ambientIntensity"),
-            Field::Attenuation => write!(f, "attenuation"),
-            Field::BeamWidth => write!(f, "beamWidth"),
-            Field::Color => write!(f, "color"),
-            Field::CutOffAngle => write!(f, "cutOffAngle"),
-            Field::Direction => write!(f, "direction"),
-            Field::Intensity => write!(f, "intensity"),
-            Field::Location => write!(f, "location"),
-            Field::On => write!(f, "on"),
-            Field::Radius => write!(f, "radius"),
-        }
+        write!(f, "{=str}", self.vrml_name())
     }
 }
 
