@@ -1,0 +1,862 @@
+//! The fuzz harness: one function per cargo-fuzz target, each taking the raw input and panicking
+//! on a finding. The fuzz targets call it, and so does `tests/fuzz_replay.rs`, which replays the
+//! committed seeds and regressions in `cargo test`: one harness, not a copy.
+//!
+//! Inputs are structured with `arbitrary`; [`Encode`] writes the same layout, so that the seeds
+//! (the spec's edge cases, [`seeds`]) are built from readable values.
+
+#![allow(dead_code)]
+
+use arbitrary::{Arbitrary, Unstructured};
+use spotlight::{
+    fast::Fast, point_to_f64, precise::Precise, reference, Affine, CompileError, Field, Light,
+    Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
+};
+
+/// The ten SpotLight fields, any bit pattern.
+#[derive(Arbitrary, Clone, Copy, Debug, PartialEq)]
+pub struct Fields {
+    pub ambient_intensity: f32,
+    pub attenuation: [f32; 3],
+    pub beam_width: f32,
+    pub color: [f32; 3],
+    pub cut_off_angle: f32,
+    pub direction: [f32; 3],
+    pub intensity: f32,
+    pub location: [f32; 3],
+    pub on: bool,
+    pub radius: f32,
+}
+
+/// Where the point is: near the light (by angle and distance in its local frame) or anywhere
+/// in the point format (raw bits).
+#[derive(Arbitrary, Clone, Copy, Debug, PartialEq)]
+pub struct Where {
+    pub near: bool,
+    pub bits: [i32; 3],
+    pub angle: f32,
+    pub azimuth: f32,
+    pub distance: f32,
+}
+
+/// An ancestor transform: translation · rotation · scale.
+#[derive(Arbitrary, Clone, Copy, Debug, PartialEq)]
+pub struct Placement {
+    pub translation: [f32; 3],
+    pub axis: [f32; 3],
+    pub angle: f32,
+    pub scale: [f32; 3],
+    pub uniform: bool,
+}
+
+/// The `eval` target's input.
+#[derive(Arbitrary, Clone, Copy, Debug, PartialEq)]
+pub struct EvalInput {
+    pub fields: Fields,
+    pub at: Where,
+    pub placement: Option<Placement>,
+}
+
+/// The `reaim` target's input.
+#[derive(Arbitrary, Clone, Copy, Debug, PartialEq)]
+pub struct ReaimInput {
+    pub fields: Fields,
+    pub placement: Option<Placement>,
+    pub direction: [f32; 3],
+    pub location: [f32; 3],
+}
+
+fn decode<'a, T: Arbitrary<'a>>(data: &'a [u8]) -> Option<T> {
+    T::arbitrary(&mut Unstructured::new(data)).ok()
+}
+
+// ---------------------------------------------------------------------------------------------
+// light: validation never panics and names the right field; accepted lights compile
+// ---------------------------------------------------------------------------------------------
+
+/// Any field values: `validate` agrees with an independent reading of the spec's ranges, and
+/// every accepted light compiles in every tier (or, beyond ±2^30, is refused for its location).
+pub fn light(data: &[u8]) {
+    let Some(fields) = decode::<Fields>(data) else {
+        return;
+    };
+    let light = fields.light();
+    let expected = first_invalid(&light);
+    match light.validate() {
+        Ok(()) => {
+            assert_eq!(expected, None, "validate accepted {light:?}");
+            compiles::<Fast>(&light);
+            compiles::<Precise>(&light);
+        }
+        Err(e) => {
+            let (field, component) = expected.unwrap_or_else(|| panic!("rejected {light:?}: {e}"));
+            assert_eq!((e.field, e.component), (field, component), "{light:?}: {e}");
+            let shown = e.to_string();
+            assert!(shown.contains(field.vrml_name()), "{shown}");
+            assert!(shown.contains("allowed"), "{shown}");
+        }
+    }
+}
+
+/// The first invalid field and component in node order, from the spec's table.
+fn first_invalid(l: &SpotLight) -> Option<(Field, Option<u8>)> {
+    let unit = |x: f32| (0.0..=1.0).contains(&x);
+    let non_negative = |x: f32| x >= 0.0 && x.is_finite();
+    let angle = |x: f32| x > 0.0 && x <= HALF_PI_F32;
+    let finite = |x: f32| x.is_finite();
+    let scalar = |field, ok: bool| (!ok).then_some((field, None));
+    let vector = |field, v: [f32; 3], ok: &dyn Fn(f32) -> bool| {
+        (0..3).find(|&i| !ok(v[i])).map(|i| (field, Some(i as u8)))
+    };
+    scalar(Field::AmbientIntensity, unit(l.ambient_intensity))
+        .or_else(|| vector(Field::Attenuation, l.attenuation, &non_negative))
+        .or_else(|| scalar(Field::BeamWidth, angle(l.beam_width)))
+        .or_else(|| vector(Field::Color, l.color, &unit))
+        .or_else(|| scalar(Field::CutOffAngle, angle(l.cut_off_angle)))
+        .or_else(|| vector(Field::Direction, l.direction, &finite))
+        .or_else(|| scalar(Field::Direction, l.direction != [0.0; 3]))
+        .or_else(|| scalar(Field::Intensity, unit(l.intensity)))
+        .or_else(|| vector(Field::Location, l.location, &finite))
+        .or_else(|| scalar(Field::Radius, non_negative(l.radius)))
+}
+
+fn compiles<T: Tier>(light: &SpotLight) {
+    match Light::<T>::compile(light) {
+        Ok(_) => assert!(light
+            .location
+            .iter()
+            .all(|c| (*c as f64).abs() <= LOCATION_LIMIT)),
+        Err(CompileError::LocationOutOfRange { component, value }) => {
+            assert!(value.abs() > LOCATION_LIMIT, "{}: {light:?}", T::NAME);
+            assert_eq!(value, light.location[component as usize] as f64);
+        }
+        Err(e) => panic!(
+            "{}: a valid light fails to compile: {light:?}: {e}",
+            T::NAME
+        ),
+    }
+}
+
+impl Fields {
+    /// The fields as authored, unchanged.
+    pub fn light(&self) -> SpotLight {
+        SpotLight {
+            ambient_intensity: self.ambient_intensity,
+            attenuation: self.attenuation,
+            beam_width: self.beam_width,
+            color: self.color,
+            cut_off_angle: self.cut_off_angle,
+            direction: self.direction,
+            intensity: self.intensity,
+            location: self.location,
+            on: self.on,
+            radius: self.radius,
+        }
+    }
+
+    /// A valid light: every field folded into its range (a valid value is kept as it is), the
+    /// location within the point format and, below 256, on its 2⁻¹⁶ grid.
+    pub fn valid(&self) -> SpotLight {
+        let unit = |x: f32| fold(x, 0.0, 1.0);
+        let angle = |x: f32| fold(x, f32::MIN_POSITIVE, HALF_PI_F32);
+        let on_grid = |x: f32| {
+            let x = fold(x, -30000.0, 30000.0);
+            if x.abs() < 256.0 {
+                (x * 65536.0).round() / 65536.0
+            } else {
+                x
+            }
+        };
+        let direction =
+            if self.direction.iter().all(|c| c.is_finite()) && self.direction != [0.0; 3] {
+                self.direction
+            } else {
+                [0.0, 0.0, -1.0]
+            };
+        SpotLight {
+            ambient_intensity: unit(self.ambient_intensity),
+            attenuation: self.attenuation.map(|c| fold(c, 0.0, f32::MAX)),
+            beam_width: angle(self.beam_width),
+            color: self.color.map(unit),
+            cut_off_angle: angle(self.cut_off_angle),
+            direction,
+            intensity: unit(self.intensity),
+            location: self.location.map(on_grid),
+            on: self.on,
+            radius: fold(self.radius, 0.0, f32::MAX),
+        }
+    }
+}
+
+/// `x` if it lies in [lo, hi]; otherwise |x| clamped into it (NaN → lo).
+fn fold(x: f32, lo: f32, hi: f32) -> f32 {
+    if (lo..=hi).contains(&x) {
+        x
+    } else if x.is_nan() {
+        lo
+    } else {
+        x.abs().clamp(lo, hi)
+    }
+}
+
+impl Placement {
+    /// The transform, with scales folded into ±[1/16, 16] (signs kept: reflections) and the
+    /// translation into ±1000.
+    pub fn affine(&self) -> Affine {
+        let scale = |s: f32| {
+            let m = fold(s, 1.0 / 16.0, 16.0);
+            if s.is_sign_negative() {
+                -m
+            } else {
+                m
+            }
+        };
+        let s = if self.uniform {
+            [scale(self.scale[0]); 3]
+        } else {
+            self.scale.map(scale)
+        };
+        let finite = |v: [f32; 3]| v.map(|c| if c.is_finite() { c } else { 0.0 });
+        Affine::translation(
+            self.translation
+                .map(|t| fold(t, -1000.0, 1000.0).copysign(t)),
+        )
+        .then_apply(&Affine::rotation(
+            finite(self.axis),
+            fold(self.angle, 0.0, 7.0),
+        ))
+        .then_apply(&Affine::scale(s))
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// eval: every tier within its contract, in [0, 1], monotone along rays and in angle
+// ---------------------------------------------------------------------------------------------
+
+/// Penumbras from which each tier's angle error moves the spot factor by less than half an
+/// output step, so that it is monotone in angle to within one step: `fast`, `precise`.
+pub const MONOTONE_PENUMBRA: [f64; 2] = [0.1, 2e-3];
+
+/// A valid light, a point and (maybe) an ancestor transform: every tier evaluates without
+/// panic or overflow, within its contract, in [0, 1], and monotone.
+pub fn eval(data: &[u8]) {
+    let Some(input) = decode::<EvalInput>(data) else {
+        return;
+    };
+    let light = input.fields.valid();
+    let ancestors = input.placement.map_or(Affine::IDENTITY, |p| p.affine());
+    let Some(point) = input.at.point(&light, &ancestors) else {
+        return;
+    };
+    eval_tier::<Fast>(&light, &ancestors, point, MONOTONE_PENUMBRA[0]);
+    eval_tier::<Precise>(&light, &ancestors, point, MONOTONE_PENUMBRA[1]);
+}
+
+impl Where {
+    /// The world point, or `None` when it falls outside the point format.
+    fn point(&self, light: &SpotLight, ancestors: &Affine) -> Option<Point> {
+        if !self.near {
+            return Some(self.bits.map(spotlight::format::I16F16::from_bits));
+        }
+        let angle = fold(self.angle, 0.0, core::f32::consts::PI) as f64;
+        let azimuth = fold(self.azimuth, 0.0, 7.0) as f64;
+        let distance = fold(self.distance, 0.0, 1e4) as f64;
+        let world = ancestors.apply(at_angle(light, angle, azimuth, distance));
+        spotlight::try_point_from_f64(world)
+    }
+}
+
+/// The local point at `angle` from the axis, `azimuth` around it, `distance` from the apex.
+pub fn at_angle(light: &SpotLight, angle: f64, azimuth: f64, distance: f64) -> [f64; 3] {
+    let d = unit(light.direction.map(f64::from));
+    let helper = if d[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let e1 = unit(cross(d, helper));
+    let e2 = cross(d, e1);
+    let l = light.location.map(f64::from);
+    std::array::from_fn(|i| {
+        let radial = azimuth.cos() * e1[i] + azimuth.sin() * e2[i];
+        l[i] + distance * (angle.cos() * d[i] + angle.sin() * radial)
+    })
+}
+
+fn unit(v: [f64; 3]) -> [f64; 3] {
+    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|c| c / n)
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn eval_tier<T: Tier>(light: &SpotLight, ancestors: &Affine, point: Point, monotone_penumbra: f64) {
+    let compiled = Light::<T>::compile_placed(light, ancestors)
+        .unwrap_or_else(|e| panic!("{}: {light:?} under {ancestors:?}: {e}", T::NAME));
+    if let Err(finding) = within_contract(&compiled, light, ancestors, point) {
+        panic!("{finding}\nlight: {light:?}\nancestors: {ancestors:?}\npoint: {point:?}");
+    }
+    doubling_never_brightens(&compiled, ancestors, light, point);
+    let (cut, beam) = (light.cut_off_angle as f64, light.beam_width as f64);
+    if cut - beam >= monotone_penumbra {
+        monotone_in_angle(&compiled, light, ancestors, point);
+    }
+}
+
+/// Every output of `compiled` at world `point` lies in [0, 1] and within the contract's bracket.
+pub fn within_contract<T: Tier>(
+    compiled: &Light<T>,
+    light: &SpotLight,
+    ancestors: &Affine,
+    point: Point,
+) -> Result<(), String> {
+    let q = T::CONTRACT.output_step;
+    let world = point_to_f64(point);
+    let b = T::CONTRACT
+        .bracket_placed(light, ancestors, world)
+        .map_err(|e| e.to_string())?;
+    let s = compiled.evaluate(point);
+    if compiled.light(point) != s.light {
+        return Err(format!(
+            "{}: light() differs from evaluate().light",
+            T::NAME
+        ));
+    }
+    let color = compiled.color(point);
+    let mut checks = vec![
+        ("spot", T::level_to_f64(s.spot), b.spot),
+        ("attenuation", T::level_to_f64(s.attenuation), b.attenuation),
+        ("light", T::level_to_f64(s.light), b.light),
+    ];
+    for (i, c) in color.iter().enumerate() {
+        let k = light.color[i] as f64;
+        let interval = spotlight::Interval {
+            lo: b.light.lo * k,
+            hi: b.light.hi * k,
+        };
+        checks.push(("color", T::level_to_f64(*c), interval));
+    }
+    for (what, value, interval) in checks {
+        if !(0.0..=1.0).contains(&value) || !interval.admits(value, q) {
+            return Err(format!(
+                "{}: {what} {value} outside [{} - q, {} + q], q = {q}",
+                T::NAME,
+                interval.lo,
+                interval.hi
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The point twice as far from the apex along the same ray (exact when the world location is
+/// on the point grid) has the same spot factor and no more attenuation or light.
+fn doubling_never_brightens<T: Tier>(
+    compiled: &Light<T>,
+    ancestors: &Affine,
+    light: &SpotLight,
+    point: Point,
+) {
+    let location = ancestors.apply(light.location.map(f64::from));
+    if location.iter().any(|c| (c * 65536.0).fract() != 0.0) {
+        return;
+    }
+    let far: Option<Vec<_>> = (0..3)
+        .map(|i| {
+            let apex = (location[i] * 65536.0) as i64;
+            let p = 2 * point[i].to_bits() as i64 - apex;
+            i32::try_from(p)
+                .ok()
+                .map(spotlight::format::I16F16::from_bits)
+        })
+        .collect();
+    let Some(far) = far else { return };
+    let far: Point = [far[0], far[1], far[2]];
+    let (near, farther) = (compiled.evaluate(point), compiled.evaluate(far));
+    assert_eq!(
+        near.spot,
+        farther.spot,
+        "{}: spot changed along a ray: {point:?}",
+        T::NAME
+    );
+    assert!(
+        farther.attenuation <= near.attenuation,
+        "{}: attenuation rose: {point:?}",
+        T::NAME
+    );
+    assert!(
+        farther.light <= near.light,
+        "{}: light rose along a ray: {point:?}",
+        T::NAME
+    );
+}
+
+/// A point 0.01 rad farther from the axis, at the same distance: whichever the reference puts
+/// at the larger angle is not brighter by more than one output step.
+fn monotone_in_angle<T: Tier>(
+    compiled: &Light<T>,
+    light: &SpotLight,
+    ancestors: &Affine,
+    point: Point,
+) {
+    let Ok(local) = ancestors.to_local(point_to_f64(point)) else {
+        return;
+    };
+    let g = reference::geometry(light, local);
+    if g.distance == 0.0 {
+        return;
+    }
+    let l = light.location.map(f64::from);
+    let d = unit(light.direction.map(f64::from));
+    let v: [f64; 3] = std::array::from_fn(|i| local[i] - l[i]);
+    // Rotate v away from the axis by 0.01 rad in the plane of v and d.
+    let along: f64 = (0..3).map(|i| v[i] * d[i]).sum();
+    let radial: [f64; 3] = std::array::from_fn(|i| v[i] - along * d[i]);
+    let r = (radial.iter().map(|c| c * c).sum::<f64>()).sqrt();
+    if r == 0.0 {
+        return;
+    }
+    let turned = g.angle + 0.01;
+    let other: [f64; 3] = std::array::from_fn(|i| {
+        l[i] + g.distance * (turned.cos() * d[i] + turned.sin() * radial[i] / r)
+    });
+    let Some(other) = spotlight::try_point_from_f64(ancestors.apply(other)) else {
+        return;
+    };
+    let angle = |p: Point| {
+        let local = ancestors.to_local(point_to_f64(p)).unwrap();
+        reference::geometry(light, local).angle
+    };
+    let (a, b) = if angle(point) <= angle(other) {
+        (point, other)
+    } else {
+        (other, point)
+    };
+    let q = T::CONTRACT.output_step;
+    let (spot_a, spot_b) = (
+        T::level_to_f64(compiled.spot(a)),
+        T::level_to_f64(compiled.spot(b)),
+    );
+    assert!(
+        spot_b <= spot_a + q,
+        "{}: spot rose with the angle: {a:?} → {b:?}",
+        T::NAME
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// reaim: moving a compiled light is compiling the moved light
+// ---------------------------------------------------------------------------------------------
+
+/// Re-aiming or moving a compiled light gives exactly what compiling the moved light gives, and
+/// refuses exactly what compiling refuses (leaving the light as it was).
+pub fn reaim(data: &[u8]) {
+    let Some(input) = decode::<ReaimInput>(data) else {
+        return;
+    };
+    let light = input.fields.valid();
+    let ancestors = input.placement.map_or(Affine::IDENTITY, |p| p.affine());
+    reaim_tier::<Fast>(&light, &ancestors, input.direction, input.location);
+    reaim_tier::<Precise>(&light, &ancestors, input.direction, input.location);
+}
+
+fn reaim_tier<T: Tier>(
+    light: &SpotLight,
+    ancestors: &Affine,
+    direction: [f32; 3],
+    location: [f32; 3],
+) {
+    let original = Light::<T>::compile_placed(light, ancestors).unwrap();
+    let mut moved = original;
+    let aimed = SpotLight {
+        direction,
+        ..*light
+    };
+    match (
+        moved.set_direction(direction),
+        Light::<T>::compile_placed(&aimed, ancestors),
+    ) {
+        (Ok(()), Ok(expected)) => assert_eq!(moved, expected, "{}: set_direction", T::NAME),
+        (Err(e), Err(CompileError::Light(f))) => {
+            same_error(&e, &f);
+            assert_eq!(
+                moved,
+                original,
+                "{}: a refused direction changed the light",
+                T::NAME
+            );
+            return;
+        }
+        (got, expected) => panic!("{}: set_direction {got:?}, compile {expected:?}", T::NAME),
+    }
+    let before = moved;
+    let placed = SpotLight { location, ..aimed };
+    match (
+        moved.set_location(location),
+        Light::<T>::compile_placed(&placed, ancestors),
+    ) {
+        (Ok(()), Ok(expected)) => assert_eq!(moved, expected, "{}: set_location", T::NAME),
+        (Err(e), Err(f)) => {
+            same_error(&e, &f);
+            assert_eq!(
+                moved,
+                before,
+                "{}: a refused location changed the light",
+                T::NAME
+            );
+        }
+        (got, expected) => panic!("{}: set_location {got:?}, compile {expected:?}", T::NAME),
+    }
+}
+
+/// The same error, a NaN value included (its Debug text compares NaN as equal).
+fn same_error<E: core::fmt::Debug>(a: &E, b: &E) {
+    assert_eq!(format!("{a:?}"), format!("{b:?}"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Seeds: the spec's edge cases, written in the inputs' byte layout
+// ---------------------------------------------------------------------------------------------
+
+/// Writes a value the way `arbitrary` reads it (little-endian integers, f32 by its bits, a
+/// bool as one byte, an `Option` as a bool then the value, fields in order).
+pub trait Encode {
+    fn encode(&self, out: &mut Vec<u8>);
+}
+
+impl Encode for f32 {
+    fn encode(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&self.to_bits().to_le_bytes());
+    }
+}
+
+impl Encode for i32 {
+    fn encode(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(&self.to_le_bytes());
+    }
+}
+
+impl Encode for bool {
+    fn encode(&self, out: &mut Vec<u8>) {
+        out.push(*self as u8);
+    }
+}
+
+impl<T: Encode, const N: usize> Encode for [T; N] {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.iter().for_each(|x| x.encode(out));
+    }
+}
+
+impl<T: Encode> Encode for Option<T> {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.is_some().encode(out);
+        if let Some(x) = self {
+            x.encode(out);
+        }
+    }
+}
+
+impl Encode for Fields {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.ambient_intensity.encode(out);
+        self.attenuation.encode(out);
+        self.beam_width.encode(out);
+        self.color.encode(out);
+        self.cut_off_angle.encode(out);
+        self.direction.encode(out);
+        self.intensity.encode(out);
+        self.location.encode(out);
+        self.on.encode(out);
+        self.radius.encode(out);
+    }
+}
+
+impl Encode for Where {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.near.encode(out);
+        self.bits.encode(out);
+        self.angle.encode(out);
+        self.azimuth.encode(out);
+        self.distance.encode(out);
+    }
+}
+
+impl Encode for Placement {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.translation.encode(out);
+        self.axis.encode(out);
+        self.angle.encode(out);
+        self.scale.encode(out);
+        self.uniform.encode(out);
+    }
+}
+
+impl Encode for EvalInput {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.fields.encode(out);
+        self.at.encode(out);
+        self.placement.encode(out);
+    }
+}
+
+impl Encode for ReaimInput {
+    fn encode(&self, out: &mut Vec<u8>) {
+        self.fields.encode(out);
+        self.placement.encode(out);
+        self.direction.encode(out);
+        self.location.encode(out);
+    }
+}
+
+fn bytes(x: &impl Encode) -> Vec<u8> {
+    let mut out = Vec::new();
+    x.encode(&mut out);
+    out
+}
+
+fn fields(light: SpotLight) -> Fields {
+    Fields {
+        ambient_intensity: light.ambient_intensity,
+        attenuation: light.attenuation,
+        beam_width: light.beam_width,
+        color: light.color,
+        cut_off_angle: light.cut_off_angle,
+        direction: light.direction,
+        intensity: light.intensity,
+        location: light.location,
+        on: light.on,
+        radius: light.radius,
+    }
+}
+
+/// A seed: target, file name, bytes.
+pub struct Seed {
+    pub target: &'static str,
+    pub name: String,
+    pub bytes: Vec<u8>,
+}
+
+const SOFT: SpotLight = SpotLight {
+    beam_width: 0.3,
+    cut_off_angle: 0.6,
+    attenuation: [1.0, 0.1, 0.01],
+    radius: 10.0,
+    location: [0.0, 0.0, 3.0],
+    ..SpotLight::VRML97
+};
+
+/// The edge-case lights of the spec, by name.
+fn edge_lights() -> Vec<(&'static str, SpotLight)> {
+    vec![
+        ("default", SpotLight::VRML97),
+        ("soft", SOFT),
+        (
+            "equal-angles",
+            SpotLight {
+                beam_width: 0.6,
+                ..SOFT
+            },
+        ),
+        (
+            "half-pi",
+            SpotLight {
+                beam_width: 0.5,
+                cut_off_angle: HALF_PI_F32,
+                ..SOFT
+            },
+        ),
+        (
+            "cone-1e-3",
+            SpotLight {
+                beam_width: 0.5e-3,
+                cut_off_angle: 1e-3,
+                ..SOFT
+            },
+        ),
+        (
+            "penumbra-1e-4",
+            SpotLight {
+                beam_width: 0.5,
+                cut_off_angle: 0.5001,
+                ..SOFT
+            },
+        ),
+        (
+            "radius-0",
+            SpotLight {
+                radius: 0.0,
+                ..SOFT
+            },
+        ),
+        (
+            "attenuation-0",
+            SpotLight {
+                attenuation: [0.0; 3],
+                ..SOFT
+            },
+        ),
+        (
+            "c2-1e6",
+            SpotLight {
+                attenuation: [0.0, 1e6, 0.0],
+                ..SOFT
+            },
+        ),
+        (
+            "c3-1e6",
+            SpotLight {
+                attenuation: [1.0, 0.0, 1e6],
+                ..SOFT
+            },
+        ),
+        (
+            "tiny-direction",
+            SpotLight {
+                direction: [1e-45, 0.0, -1e-45],
+                ..SOFT
+            },
+        ),
+        (
+            "huge-radius",
+            SpotLight {
+                radius: f32::MAX,
+                ..SOFT
+            },
+        ),
+    ]
+}
+
+/// The committed seeds of every target.
+pub fn seeds() -> Vec<Seed> {
+    let mut out = Vec::new();
+    let invalid = [
+        (
+            "nan-beam",
+            SpotLight {
+                beam_width: f32::NAN,
+                ..SpotLight::VRML97
+            },
+        ),
+        (
+            "inf-radius",
+            SpotLight {
+                radius: f32::INFINITY,
+                ..SpotLight::VRML97
+            },
+        ),
+        (
+            "neg-zero-angle",
+            SpotLight {
+                cut_off_angle: -0.0,
+                ..SpotLight::VRML97
+            },
+        ),
+        (
+            "zero-direction",
+            SpotLight {
+                direction: [0.0; 3],
+                ..SpotLight::VRML97
+            },
+        ),
+        (
+            "above-half-pi",
+            SpotLight {
+                cut_off_angle: HALF_PI_F32.next_up(),
+                ..SpotLight::VRML97
+            },
+        ),
+        (
+            "subnormal-colour",
+            SpotLight {
+                color: [1e-45, -1e-45, 0.0],
+                ..SpotLight::VRML97
+            },
+        ),
+        (
+            "far-location",
+            SpotLight {
+                location: [3e9, 0.0, 0.0],
+                ..SpotLight::VRML97
+            },
+        ),
+    ];
+    for (name, light) in edge_lights().into_iter().chain(invalid) {
+        out.push(Seed {
+            target: "light",
+            name: name.into(),
+            bytes: bytes(&fields(light)),
+        });
+    }
+    let squash = Placement {
+        translation: [1.0, -2.0, 0.5],
+        axis: [1.0, 2.0, 3.0],
+        angle: 0.7,
+        scale: [2.0, 1.0, 0.5],
+        uniform: false,
+    };
+    for (name, light) in edge_lights() {
+        let (cut, beam) = (
+            light.cut_off_angle,
+            light.beam_width.min(light.cut_off_angle),
+        );
+        for (at, placement, angle, distance) in [
+            ("cut-off", None, cut, 2.0),
+            ("beam", None, beam, 2.0),
+            ("squashed", Some(squash), 0.5 * (cut + beam), 2.0),
+            ("apex", None, 0.0, 0.0),
+            ("radius", None, 0.0, light.radius),
+        ] {
+            let point = Where {
+                near: true,
+                bits: [0; 3],
+                angle,
+                azimuth: 0.4,
+                distance,
+            };
+            let input = EvalInput {
+                fields: fields(light),
+                at: point,
+                placement,
+            };
+            out.push(Seed {
+                target: "eval",
+                name: format!("{name}-{at}"),
+                bytes: bytes(&input),
+            });
+        }
+        let input = ReaimInput {
+            fields: fields(light),
+            placement: Some(squash),
+            direction: [0.3, -1.0, 0.2],
+            location: [4.0, 5.0, -6.0],
+        };
+        out.push(Seed {
+            target: "reaim",
+            name: name.into(),
+            bytes: bytes(&input),
+        });
+    }
+    out
+}
+
+/// Whether `seed` decodes to an input that encodes back to the same bytes (so [`Encode`]
+/// matches `arbitrary`'s layout).
+pub fn round_trips(seed: &Seed) -> bool {
+    fn again<T: for<'a> Arbitrary<'a> + Encode>(data: &[u8]) -> Vec<u8> {
+        decode::<T>(data).map(|x| bytes(&x)).unwrap_or_default()
+    }
+    let back = match seed.target {
+        "light" => again::<Fields>(&seed.bytes),
+        "eval" => again::<EvalInput>(&seed.bytes),
+        _ => again::<ReaimInput>(&seed.bytes),
+    };
+    // NaN payloads survive: bytes compare exactly.
+    back == seed.bytes
+}
