@@ -9,8 +9,8 @@
 
 use arbitrary::{Arbitrary, Unstructured};
 use spotlight::{
-    fast::Fast, point_to_f64, precise::Precise, reference, Affine, CompileError, Field, Light,
-    Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
+    fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, CompileError,
+    Field, Light, Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
 };
 
 /// The ten SpotLight fields, any bit pattern.
@@ -245,24 +245,26 @@ pub fn eval(data: &[u8]) {
     };
     let light = input.fields.valid();
     let ancestors = input.placement.map_or(Affine::IDENTITY, |p| p.affine());
-    let Some(point) = input.at.point(&light, &ancestors) else {
+    let Some(world) = input.at.point(&light, &ancestors) else {
         return;
     };
-    eval_tier::<Fast>(&light, &ancestors, point, MONOTONE_PENUMBRA[0]);
-    eval_tier::<Precise>(&light, &ancestors, point, MONOTONE_PENUMBRA[1]);
+    eval_tier::<Fast>(&light, &ancestors, world, MONOTONE_PENUMBRA[0]);
+    eval_tier::<Precise>(&light, &ancestors, world, MONOTONE_PENUMBRA[1]);
 }
 
 impl Where {
     /// The world point, or `None` when it falls outside the point format.
-    fn point(&self, light: &SpotLight, ancestors: &Affine) -> Option<Point> {
+    fn point(&self, light: &SpotLight, ancestors: &Affine) -> Option<[f64; 3]> {
         if !self.near {
-            return Some(self.bits.map(spotlight::format::I16F16::from_bits));
+            return Some(point_to_f64(
+                self.bits.map(spotlight::format::I16F16::from_bits),
+            ));
         }
         let angle = fold(self.angle, 0.0, core::f32::consts::PI) as f64;
         let azimuth = fold(self.azimuth, 0.0, 7.0) as f64;
         let distance = fold(self.distance, 0.0, 1e4) as f64;
         let world = ancestors.apply(at_angle(light, angle, azimuth, distance));
-        spotlight::try_point_from_f64(world)
+        spotlight::try_point_from_f64(world).map(|_| world)
     }
 }
 
@@ -296,12 +298,18 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn eval_tier<T: Tier>(light: &SpotLight, ancestors: &Affine, point: Point, monotone_penumbra: f64) {
+fn eval_tier<T: Tier>(
+    light: &SpotLight,
+    ancestors: &Affine,
+    world: [f64; 3],
+    monotone_penumbra: f64,
+) {
     let compiled = Light::<T>::compile_placed(light, ancestors)
         .unwrap_or_else(|e| panic!("{}: {light:?} under {ancestors:?}: {e}", T::NAME));
-    if let Err(finding) = within_contract(&compiled, light, ancestors, point) {
-        panic!("{finding}\nlight: {light:?}\nancestors: {ancestors:?}\npoint: {point:?}");
+    if let Err(finding) = within_contract(&compiled, light, ancestors, world) {
+        panic!("{finding}\nlight: {light:?}\nancestors: {ancestors:?}\npoint: {world:?}");
     }
+    let point = point_from_f64(world);
     doubling_never_brightens(&compiled, ancestors, light, point);
     let (cut, beam) = (light.cut_off_angle as f64, light.beam_width as f64);
     if cut - beam >= monotone_penumbra {
@@ -309,15 +317,16 @@ fn eval_tier<T: Tier>(light: &SpotLight, ancestors: &Affine, point: Point, monot
     }
 }
 
-/// Every output of `compiled` at world `point` lies in [0, 1] and within the contract's bracket.
+/// Every output of `compiled` at the world point `world`, rounded to the point format, lies in
+/// [0, 1] and within the contract's bracket around `world`.
 pub fn within_contract<T: Tier>(
     compiled: &Light<T>,
     light: &SpotLight,
     ancestors: &Affine,
-    point: Point,
+    world: [f64; 3],
 ) -> Result<(), String> {
     let q = T::CONTRACT.output_step;
-    let world = point_to_f64(point);
+    let point = point_from_f64(world);
     let b = T::CONTRACT
         .bracket_placed(light, ancestors, world)
         .map_err(|e| e.to_string())?;

@@ -109,12 +109,13 @@ impl Contract {
     ) -> Result<Bracket, TransformError> {
         let local = ancestors.to_local(point)?;
         let inv = ancestors.inverse()?;
-        // The Frobenius norm bounds how far a world displacement moves the local point.
-        let scale = crate::math::norm([
-            crate::math::norm(inv[0]),
-            crate::math::norm(inv[1]),
-            crate::math::norm(inv[2]),
-        ]);
+        // How far a world displacement can move the local point: ‖A⁻¹‖₂ ≤ √(‖A⁻¹‖₁·‖A⁻¹‖∞),
+        // exact for the identity and for scales along the axes.
+        let column = |c: usize| inv[0][c].abs() + inv[1][c].abs() + inv[2][c].abs();
+        let row = |r: usize| inv[r][0].abs() + inv[r][1].abs() + inv[r][2].abs();
+        let one = column(0).max(column(1)).max(column(2));
+        let infinity = row(0).max(row(1)).max(row(2));
+        let scale = crate::math::sqrt(one * infinity);
         Ok(self.bracket_local(light, local, scale))
     }
 }

@@ -13,6 +13,9 @@ use std::f64::consts::{FRAC_PI_2, PI};
 mod common;
 use common::{basis, unit};
 
+#[path = "../fuzz/harness.rs"]
+mod harness;
+
 const CASES: u32 = 10_000;
 
 /// log-uniform in [lo, hi].
@@ -118,65 +121,9 @@ fn light_and_point(reach: f64) -> impl Strategy<Value = (SpotLight, [f64; 3])> {
     light().prop_flat_map(move |l| (Just(l), point_near(l, reach)))
 }
 
-/// Every output of tier `T` at `p` lies within the contract's bracket around `local`, and in [0, 1].
-fn check_contract<T: Tier>(
-    compiled: &Light<T>,
-    light: &SpotLight,
-    bracket: spotlight::Bracket,
-    p: [f64; 3],
-) -> Result<(), TestCaseError> {
-    let q = T::CONTRACT.output_step;
-    let point = point_from_f64(p);
-    let s = compiled.evaluate(point);
-    let (spot, att, arriving) = (
-        T::level_to_f64(s.spot),
-        T::level_to_f64(s.attenuation),
-        T::level_to_f64(s.light),
-    );
-    for v in [spot, att, arriving] {
-        prop_assert!(
-            (0.0..=1.0).contains(&v),
-            "{} output {v} outside [0, 1]",
-            T::NAME
-        );
-    }
-    prop_assert!(
-        bracket.spot.admits(spot, q),
-        "{} spot {spot} not in {:?}",
-        T::NAME,
-        bracket.spot
-    );
-    prop_assert!(
-        bracket.attenuation.admits(att, q),
-        "{} attenuation {att} not in {:?}",
-        T::NAME,
-        bracket.attenuation
-    );
-    prop_assert!(
-        bracket.light.admits(arriving, q),
-        "{} light {arriving} not in {:?}",
-        T::NAME,
-        bracket.light
-    );
-    prop_assert_eq!(compiled.light(point), s.light);
-    for (channel, &c) in compiled.color(point).iter().zip(&light.color) {
-        let interval = spotlight::Interval {
-            lo: bracket.light.lo * c as f64,
-            hi: bracket.light.hi * c as f64,
-        };
-        let v = T::level_to_f64(*channel);
-        prop_assert!(
-            interval.admits(v, q),
-            "{} colour {v} not in {interval:?}",
-            T::NAME
-        );
-    }
-    Ok(())
-}
-
 fn world_contract<T: Tier>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
     let compiled = Light::<T>::compile(light).expect("a valid light compiles");
-    check_contract(&compiled, light, T::CONTRACT.bracket(light, p), p)
+    harness::within_contract(&compiled, light, &Affine::IDENTITY, p).map_err(TestCaseError::fail)
 }
 
 /// A composed ancestor transform: translation · rotation · scale (uniform or not).
@@ -204,10 +151,7 @@ fn placed_contract<T: Tier>(
     let compiled = Light::<T>::compile_placed(light, ancestors).expect("compiles");
     let world = ancestors.apply(local);
     prop_assume!(world.iter().all(|c| c.abs() < 32767.0));
-    let bracket = T::CONTRACT
-        .bracket_placed(light, ancestors, world)
-        .expect("invertible");
-    check_contract(&compiled, light, bracket, world)
+    harness::within_contract(&compiled, light, ancestors, world).map_err(TestCaseError::fail)
 }
 
 fn config() -> ProptestConfig {
