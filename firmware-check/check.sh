@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the Cortex-M0 firmware in this folder and fails unless the linked ELF is free of
-# floating point and of panics: the proof that the tiers' per-point paths
-# (light, color, spot, attenuation, evaluate) need no FPU and cannot panic.
+# floating point, of panics and of integer division: the proof that the tiers' per-point paths
+# (light, color, spot, attenuation, evaluate) need no FPU, cannot panic and never divide.
 #
 #   bash firmware-check/check.sh
 #
@@ -11,8 +11,8 @@
 # Informational: release-checked (overflow checks and debug assertions on) lists the panic paths
 # those would add; it never fails the check.
 #
-# Before anything else the detector tests itself on a `canary` build that links f64 arithmetic
-# and a bounds check on purpose: a check that cannot fail proves nothing.
+# Before anything else the detector tests itself on a `canary` build that links f64 arithmetic,
+# a bounds check and a division on purpose: a check that cannot fail proves nothing.
 #
 # Needs rustup (the target thumbv6m-none-eabi and the component llvm-tools are added here);
 # falls back to llvm-nm/llvm-objdump/llvm-size on PATH, then to GNU nm.
@@ -54,6 +54,9 @@ echo "tools: $NM${OBJDUMP:+, $OBJDUMP}${SIZE:+, $SIZE}"
 
 # Soft-float routines (ARM EABI and libgcc names), Rust's float code, and the crate's f64 helpers.
 readonly FLOAT_RE='^__aeabi_[fd]|^__aeabi_u?[il]2[fd]$|^__[a-z]+[sdtxh]f[23]$|^__(extend|trunc)[sdtxh]f[sdtxh]f2$|^__fix(uns)?[sdtxh]f[sdt]i$|^__float(un)?[sdt]i[sdtxh]f$|compiler_builtins::float::|^libm::|core::num::(flt2dec|dec2flt)|[<( ]f(32|64)( as|>|\)|$)|spotlight::math::'
+# Integer division routines: the M0 has no divide instruction, and the per-point paths use a
+# table-seeded reciprocal instead.
+readonly DIVIDE_RE='^__aeabi_u?l?div|^__aeabi_u?idiv|^__u?divmod[sd]i4$|^__u?div[sd]i3$|^__u?mod[sd]i3$|::(u|i)(32|64|128)_div_rem'
 # Every way to reach the panic handler, and the handler itself (rust_begin_unwind).
 readonly PANIC_RE='panic|rust_begin_unwind|unwrap_failed|expect_failed|assert_failed|slice_(start_|end_)?index|slice_index_fail|index_out_of_bounds|len_mismatch_fail|str_index_overflow'
 
@@ -99,14 +102,23 @@ build() { # build PROFILE [cargo args...]: prints the ELF path
 report=$(mktemp)
 trap 'rm -f "$report"' EXIT
 
-# scan ELF: prints offending symbols with their callers; sets FLOATS and PANICS (counts)
+# scan ELF: prints offending symbols with their callers; sets FLOATS, PANICS and DIVISIONS
 scan() {
-    local elf=$1 all floats panics
+    local elf=$1 all floats panics divisions
     all=$(names "$elf")
     floats=$(grep -E "$FLOAT_RE" <<<"$all" | sort -u || true)
     panics=$(grep -Ei "$PANIC_RE" <<<"$all" | sort -u || true)
+    divisions=$(grep -E "$DIVIDE_RE" <<<"$all" | { grep -Ev "$FLOAT_RE" || true; } | sort -u || true)
     FLOATS=$(grep -c . <<<"$floats" || true)
     PANICS=$(grep -c . <<<"$panics" || true)
+    DIVISIONS=$(grep -c . <<<"$divisions" || true)
+    if [[ -n "$divisions" ]]; then
+        echo "  integer division ($DIVISIONS symbols):"
+        sed 's/^/    /' <<<"$divisions"
+        echo "  called from:"
+        mapfile -t list <<<"$divisions"
+        callers "$elf" "${list[@]}"
+    fi
     if [[ -n "$floats" ]]; then
         echo "  floating point ($FLOATS symbols):"
         sed 's/^/    /' <<<"$floats"
@@ -123,15 +135,15 @@ scan() {
     fi
 }
 
-echo "== self-test: a canary build that links f64 code and a bounds check"
+echo "== self-test: a canary build that links f64 code, a bounds check and a 64-bit division"
 elf=$(build release --features canary)
 scan "$elf" >"$report"
-if (( FLOATS == 0 || PANICS == 0 )); then
+if (( FLOATS == 0 || PANICS == 0 || DIVISIONS == 0 )); then
     cat "$report"
-    echo "FAIL: the detector missed the canary's float ($FLOATS) or panic ($PANICS) symbols: the check itself is broken"
+    echo "FAIL: the detector missed the canary's float ($FLOATS), panic ($PANICS) or division ($DIVISIONS) symbols: the check itself is broken"
     exit 1
 fi
-echo "  detected $FLOATS float and $PANICS panic symbols, as it must"
+echo "  detected $FLOATS float, $PANICS panic and $DIVISIONS division symbols, as it must"
 
 failed=()
 for profile in $PROFILES; do
@@ -145,14 +157,14 @@ for profile in $PROFILES; do
             name = $0; sub(/^[^ ]+ [^ ]+ [^ ]+ /, "", name)
             if (name ~ /^<?spotlight::/) printf "    %5d  %s\n", $2, name
         }' | sort -k2 | awk '{ print; total += $1 } END { printf "    %5d  in all\n", total }'
-    echo "  runtime helpers linked (integer; the M0 has no 64-bit multiply, divide or shift):"
+    echo "  runtime helpers linked (integer; the M0 has no 64-bit multiply or shift):"
     names "$elf" | { grep -E '^__(aeabi_|[a-z]+di[0-9]|clz)' || true; } | { grep -Ev "$FLOAT_RE" || true; } | sort -u | tr '\n' ' ' | fold -s -w 92 | sed 's/^/    /'
     echo
     scan "$elf"
-    if (( FLOATS > 0 || PANICS > 0 )); then
-        failed+=("$profile ($FLOATS float, $PANICS panic symbols)")
+    if (( FLOATS > 0 || PANICS > 0 || DIVISIONS > 0 )); then
+        failed+=("$profile ($FLOATS float, $PANICS panic, $DIVISIONS division symbols)")
     else
-        echo "  no soft-float routine, no panic path"
+        echo "  no soft-float routine, no panic path, no division"
     fi
 done
 
@@ -173,7 +185,7 @@ fi
 
 echo
 if (( ${#failed[@]} > 0 )); then
-    echo "firmware-check: FAIL: floating point or panic paths linked in: ${failed[*]}"
+    echo "firmware-check: FAIL: floating point, panic paths or division linked in: ${failed[*]}"
     exit 1
 fi
-echo "firmware-check: PASS: no soft-float routine and no panic path in the $TARGET firmware ($PROFILES)"
+echo "firmware-check: PASS: no soft-float routine, no panic path and no division in the $TARGET firmware ($PROFILES)"

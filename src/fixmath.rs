@@ -1,7 +1,7 @@
 //! Integer primitives of the tiers' per-point paths: no floating point, no panics, no wrapping.
 //!
 //! Every function here is total over its argument types; shifts saturate or flush instead of
-//! overflowing, and the only division is by a value proven non-zero by its caller.
+//! overflowing, and nothing divides: quotients come from a table-seeded Newton reciprocal.
 
 use crate::math;
 
@@ -98,13 +98,59 @@ pub(crate) fn atan_unit(t: i64, coeffs: &[i64], frac: u32) -> i64 {
     }
 }
 
-/// atan2(y, x) for x > 0, y ≥ 0, both below 2^(63 − frac), in Q`frac` radians, folded through
+/// ⌊2^63 / d⌋ for d in [2^31, 2^32), exactly, without dividing: a 256-entry seed (9 bits),
+/// two Newton steps (about 2^-30 relative) and a final correction to the exact floor.
+fn reciprocal(d: u64) -> u64 {
+    let mut y = (RECIPROCAL_SEED[((d >> 23) & 0xff) as usize] as u64) << 16;
+    for _ in 0..2 {
+        // y ← y·(2 − d·y / 2^63); d·y stays within 2^63 ± 2^55, so e fits comfortably.
+        let e = (1i64 << 62) - ((d * y) >> 1) as i64;
+        y = (y as i64 + ((y as i64 * (e >> 30)) >> 32)) as u64;
+    }
+    // Newton lands within one or two units; a fixed number of steps (not a loop to a fixed
+    // point, which the compiler would turn back into a division) corrects it, as the
+    // exhaustive test shows.
+    for _ in 0..2 {
+        if d * y > 1 << 63 {
+            y -= 1;
+        }
+        if d * (y + 1) <= 1 << 63 {
+            y += 1;
+        }
+    }
+    y
+}
+
+/// 2^63 / d at the middle of each of the 256 intervals of d in [2^31, 2^32), in units of 2^16.
+const RECIPROCAL_SEED: [u16; 256] = {
+    let mut table = [0u16; 256];
+    let mut i = 0;
+    while i < 256 {
+        let mid = (1u64 << 31) + ((i as u64) << 23) + (1 << 22);
+        table[i] = (((1u64 << 63) / mid) >> 16) as u16;
+        i += 1;
+    }
+    table
+};
+
+/// num · 2^frac / den for 0 ≤ num ≤ den, den > 0, frac ≤ 30, within 1 + 2^(frac − 30) units of
+/// the exact quotient: normalised operands and [`reciprocal`], no division. Non-decreasing in
+/// `num` and non-increasing in `den`.
+pub(crate) fn quotient(num: u64, den: u64, frac: u32) -> u64 {
+    let s = den.leading_zeros();
+    let d = (den << s) >> 32;
+    let n = (num << s) >> 32;
+    // n ≤ d and d·⌊2^63/d⌋ ≤ 2^63, so the product cannot overflow.
+    (n * reciprocal(d.max(1 << 31))) >> (63 - frac)
+}
+
+/// atan2(y, x) for x > 0, y ≥ 0, in Q`frac` radians, folded through
 /// π/2 − atan(x/y) so the polynomial only sees [0, 1]. `half_pi` is π/2 in Q`frac`.
 pub(crate) fn atan2_first_quadrant(y: u64, x: u64, coeffs: &[i64], frac: u32, half_pi: i64) -> i64 {
     if y <= x {
-        atan_unit(((y << frac) / x.max(1)) as i64, coeffs, frac)
+        atan_unit(quotient(y, x.max(1), frac) as i64, coeffs, frac)
     } else {
-        half_pi - atan_unit(((x << frac) / y) as i64, coeffs, frac)
+        half_pi - atan_unit(quotient(x, y, frac) as i64, coeffs, frac)
     }
 }
 
@@ -126,6 +172,44 @@ mod tests {
                 assert!(r * r <= m && (r + 1).checked_mul(r + 1).is_none_or(|s| s > m));
             }
             n = n * 3 + 7;
+        }
+    }
+
+    /// Every 16-bit prefix of the divisor (and both ends of each): the reciprocal is exact.
+    #[test]
+    fn reciprocal_is_exact() {
+        for k in 0..1u64 << 16 {
+            let base = (1u64 << 31) + (k << 15);
+            for d in [base, base + 1, base + (1 << 14), base + (1 << 15) - 1] {
+                assert_eq!(reciprocal(d), ((1u128 << 63) / d as u128) as u64, "{d}");
+            }
+        }
+    }
+
+    #[test]
+    fn quotient_is_close_and_monotone() {
+        let cases = (1..2000u64)
+            .chain((0..64).map(|e| 1 << e))
+            .chain([u64::MAX, u64::MAX / 3]);
+        for den in cases {
+            for num in [0, 1, den / 3, den / 2, den - 1, den]
+                .into_iter()
+                .filter(|&n| n <= den)
+            {
+                for frac in [15, 30] {
+                    let exact = ((num as u128) << frac) / den as u128;
+                    let got = quotient(num, den, frac) as u128;
+                    let slack = 1 + (1u128 << frac >> 30);
+                    assert!(
+                        got + slack >= exact && got <= exact + slack,
+                        "{num}/{den} at {frac}"
+                    );
+                }
+            }
+            if den > 1 {
+                assert!(quotient(den - 1, den, 30) <= quotient(den - 1, den - 1, 30));
+                assert!(quotient(den / 2, den, 30) <= quotient(den / 2, den - 1, 30));
+            }
         }
     }
 

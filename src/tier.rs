@@ -576,8 +576,8 @@ impl Falloff {
         if sum <= 1 << SUM_BITS {
             one::<T>()
         } else {
-            // sum > 2^32, so the quotient is below 2^FRAC_BITS.
-            (1u64 << (SUM_BITS + T::FRAC_BITS)) / sum.min(cap)
+            // 2^32 / sum, with sum > 2^32.
+            fixmath::quotient(1 << SUM_BITS, sum.min(cap), T::FRAC_BITS)
         }
     }
 }

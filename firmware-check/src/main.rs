@@ -92,7 +92,8 @@ fn main() -> ! {
     }
 }
 
-/// Links what check.sh must catch: f64 arithmetic (re-aiming at run time) and a bounds check.
+/// Links what check.sh must catch: f64 arithmetic (re-aiming at run time), a bounds check and a
+/// 64-bit division.
 #[cfg(feature = "canary")]
 #[inline(never)]
 fn canary() {
@@ -102,6 +103,7 @@ fn canary() {
     black_box(&light);
     let table = [1u8, 2, 3];
     black_box(table[black_box(7usize)]);
+    black_box(black_box(7u64) / black_box(3u64).max(1));
 }
 
 /// Nothing may call this: check.sh fails if it is linked at all.
