@@ -338,16 +338,16 @@ impl<T: Tier> Light<T> {
 
     /// The spot factor at `point` (Table 4.7), whatever the radius and `on`.
     pub fn spot(&self, point: Point) -> T::Level {
-        let spot = match self.position(point, u64::MAX) {
-            Position::Apex => one::<T>(),
-            Position::Beyond => 0,
-            Position::Away(n) => {
-                let s = dot::<T>(&n.u, &self.direction);
-                if s <= 0 {
-                    0
-                } else {
-                    self.cone.spot::<T>(&n.u, &self.direction, s)
-                }
+        let (v, largest) = self.offset(point);
+        let spot = if largest == 0 {
+            one::<T>()
+        } else {
+            let n = self.normalised(&v, largest);
+            let s = dot::<T>(&n.u, &self.direction);
+            if s <= 0 {
+                0
+            } else {
+                self.cone.spot::<T>(&n.u, &self.direction, s)
             }
         };
         T::level(level_bits::<T>(spot))
@@ -355,10 +355,11 @@ impl<T: Tier> Light<T> {
 
     /// The attenuation factor at `point`, whatever the radius and `on`.
     pub fn attenuation(&self, point: Point) -> T::Level {
-        let a = match self.position(point, u64::MAX) {
-            Position::Apex => self.apex_attenuation,
-            Position::Beyond => 0,
-            Position::Away(n) => self.falloff.attenuation::<T>(&n),
+        let (v, largest) = self.offset(point);
+        let a = if largest == 0 {
+            self.apex_attenuation
+        } else {
+            self.falloff.attenuation::<T>(&self.normalised(&v, largest))
         };
         T::level(level_bits::<T>(a))
     }
@@ -368,15 +369,14 @@ impl<T: Tier> Light<T> {
         if self.intensity == 0 {
             return 0;
         }
-        let bound = match self.reach {
-            Reach::Bounded { bound, .. } => bound,
-            Reach::Unbounded => u64::MAX,
-        };
-        let n = match self.position(point, bound) {
-            Position::Away(n) => n,
-            Position::Apex => return mul_frac::<T>(self.apex_attenuation, self.intensity),
-            Position::Beyond => return 0,
-        };
+        let (v, largest) = self.offset(point);
+        if largest == 0 {
+            return mul_frac::<T>(self.apex_attenuation, self.intensity);
+        }
+        if self.outside_box(largest) {
+            return 0;
+        }
+        let n = self.normalised(&v, largest);
         let s = dot::<T>(&n.u, &self.direction);
         if s <= 0 || !self.reach.contains::<T>(&n) {
             return 0;
@@ -393,27 +393,33 @@ impl<T: Tier> Light<T> {
         mul_frac::<T>(attenuated, self.intensity)
     }
 
-    /// Where `point` lies relative to the light, in its frame. `Beyond` when a world-frame offset
-    /// has a component beyond `bound` raw units (so it is beyond the radius).
-    fn position(&self, point: Point, bound: u64) -> Position {
+    /// point − location in raw units (2⁻³²), exact, and its largest component's magnitude.
+    fn offset(&self, point: Point) -> ([i64; 3], u64) {
         let mut v = [0i64; 3];
         for (i, c) in v.iter_mut().enumerate() {
             *c = ((point[i].to_bits() as i64) << (RAW_BITS - 16)) - self.location[i];
         }
-        let largest = max_abs(&v);
-        if largest == 0 {
-            return Position::Apex;
+        (v, max_abs(&v))
+    }
+
+    /// Whether a world-frame offset has a component beyond the radius, so it is beyond it:
+    /// the box test that spares such points every multiply.
+    fn outside_box(&self, largest: u64) -> bool {
+        match (self.frame, self.reach) {
+            (Frame::World, Reach::Bounded { bound, .. }) => largest > bound,
+            _ => false,
         }
+    }
+
+    /// The non-zero offset `v` in the light's frame, normalised.
+    fn normalised(&self, v: &[i64; 3], largest: u64) -> Normalised {
         match self.frame {
             Frame::World => {
-                if largest > bound {
-                    return Position::Beyond;
-                }
-                let (u, exp) = normalise(&v, largest, T::OPERAND_BITS);
-                Position::Away(Normalised { u: narrow(&u), exp })
+                let (u, exp) = normalise(v, largest, T::OPERAND_BITS);
+                Normalised { u: narrow(&u), exp }
             }
             Frame::Local { to_local, exp } => {
-                let (w, exp_world) = normalise(&v, largest, 30);
+                let (w, exp_world) = normalise(v, largest, 30);
                 let mut l = [0i64; 3];
                 for (r, out) in l.iter_mut().enumerate() {
                     *out = to_local[r][0] as i64 * w[0]
@@ -421,22 +427,13 @@ impl<T: Tier> Light<T> {
                         + to_local[r][2] as i64 * w[2];
                 }
                 let (u, exp_local) = normalise(&l, max_abs(&l), T::OPERAND_BITS);
-                Position::Away(Normalised {
+                Normalised {
                     u: narrow(&u),
                     exp: exp_world + exp_local + exp - 30,
-                })
+                }
             }
         }
     }
-}
-
-/// A point relative to a light.
-enum Position {
-    /// point == location.
-    Apex,
-    /// Outside the radius's bounding box.
-    Beyond,
-    Away(Normalised),
 }
 
 impl Reach {
