@@ -102,7 +102,19 @@ build() { # build PROFILE [cargo args...]: prints the ELF path
 report=$(mktemp)
 trap 'rm -f "$report"' EXIT
 
-# scan ELF: prints offending symbols with their callers; sets FLOATS, PANICS and DIVISIONS
+# listing ELF LABEL SYMBOLS: the offending symbols found, and the functions that call them
+listing() {
+    local elf=$1 label=$2 found=$3 list
+    [[ -n "$found" ]] || return 0
+    echo "  $label ($(grep -c . <<<"$found") symbols):"
+    sed 's/^/    /' <<<"$found"
+    echo "  called from:"
+    mapfile -t list <<<"$found"
+    callers "$elf" "${list[@]}"
+}
+
+# scan ELF: prints offending symbols with their callers (panic paths last: the release-checked
+# summary reads from there to the end); sets FLOATS, PANICS and DIVISIONS (counts)
 scan() {
     local elf=$1 all floats panics divisions
     all=$(names "$elf")
@@ -112,27 +124,9 @@ scan() {
     FLOATS=$(grep -c . <<<"$floats" || true)
     PANICS=$(grep -c . <<<"$panics" || true)
     DIVISIONS=$(grep -c . <<<"$divisions" || true)
-    if [[ -n "$divisions" ]]; then
-        echo "  integer division ($DIVISIONS symbols):"
-        sed 's/^/    /' <<<"$divisions"
-        echo "  called from:"
-        mapfile -t list <<<"$divisions"
-        callers "$elf" "${list[@]}"
-    fi
-    if [[ -n "$floats" ]]; then
-        echo "  floating point ($FLOATS symbols):"
-        sed 's/^/    /' <<<"$floats"
-        echo "  called from:"
-        mapfile -t list <<<"$floats"
-        callers "$elf" "${list[@]}"
-    fi
-    if [[ -n "$panics" ]]; then
-        echo "  panic paths ($PANICS symbols):"
-        sed 's/^/    /' <<<"$panics"
-        echo "  called from:"
-        mapfile -t list <<<"$panics"
-        callers "$elf" "${list[@]}"
-    fi
+    listing "$elf" "integer division" "$divisions"
+    listing "$elf" "floating point" "$floats"
+    listing "$elf" "panic paths" "$panics"
 }
 
 echo "== self-test: a canary build that links f64 code, a bounds check and a 64-bit division"
