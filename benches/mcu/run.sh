@@ -3,7 +3,8 @@
 # its regions with calls of `bench_marker`; QEMU's single-step execution trace logs every
 # executed instruction, and this script counts them between marker hits.
 #
-#   bash benches/mcu/run.sh
+#   bash benches/mcu/run.sh             # the table
+#   bash benches/mcu/run.sh --profile   # and, per region, instructions per eval by function
 #
 # Needs qemu-system-arm (Debian: apt-get install qemu-system-arm) and the rustup target
 # thumbv6m-none-eabi (added here). Prints a markdown table.
@@ -42,3 +43,12 @@ awk -v m="$marker" '
             printf "| %s | (%s) | %.0f |\n", t[1], t[2], n[r] / 256 - base
         }
     }' "$trace"
+
+if [[ "${1:-}" == --profile ]]; then
+    awk -v m="$marker" '
+        { split($4, f, "/"); if (f[2] == m) region++; if (region >= 2 && region <= 5) c[region, $5]++ }
+        END {
+            split("fast,a fast,b precise,a precise,b", names, " ")
+            for (k in c) { split(k, rk, SUBSEP); printf "%s (%s)\t%.0f\t%s\n", names[rk[1] - 1], rk[1], c[k] / 256, rk[2] }
+        }' "$trace" | sort -t$'\t' -k2,2nr | awk -F'\t' '{ print $1 "  " $2 "  " $3 }' | sed 's/,/ scene /' | sort -s -k1,1
+fi
