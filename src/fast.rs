@@ -47,6 +47,10 @@ impl Tier for Fast {
     fn level_to_f64(level: Level) -> f64 {
         level.to_num()
     }
+
+    fn raw(level: Level) -> u32 {
+        level.to_bits().into()
+    }
 }
 
 impl Arithmetic for Fast {

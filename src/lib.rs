@@ -36,6 +36,8 @@ mod light;
 mod math;
 pub mod precise;
 pub mod reference;
+pub mod rig;
+pub mod scene;
 mod tier;
 mod transform;
 

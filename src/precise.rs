@@ -45,6 +45,10 @@ impl Tier for Precise {
     fn level_to_f64(level: Level) -> f64 {
         level.to_num()
     }
+
+    fn raw(level: Level) -> u32 {
+        level.to_bits()
+    }
 }
 
 impl Arithmetic for Precise {

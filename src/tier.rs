@@ -41,6 +41,10 @@ pub trait Tier: private::Arithmetic {
     fn level(raw: u32) -> Self::Level;
     /// The level as f64.
     fn level_to_f64(level: Self::Level) -> f64;
+    /// The level's raw bits (2^`LEVEL_BITS` is 1.0).
+    fn raw(level: Self::Level) -> u32;
+    /// Full scale (1.0) in raw bits.
+    const FULL_SCALE: u32 = 1 << <Self as private::Arithmetic>::LEVEL_BITS;
 }
 
 pub(crate) mod private {

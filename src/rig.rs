@@ -1,0 +1,96 @@
+//! Rigs: a scene's lights compiled into one tier, lighting points and LED maps.
+//!
+//! A rig's output for a point is the sum over its lights of each light's colour output, per
+//! channel, saturating at full scale. Each term is within its tier's contract, so a channel is
+//! within `N·q` of the sum of the lights' brackets (before saturation).
+
+use crate::scene::Scene;
+use crate::tier::{CompileError, Light, Tier};
+use crate::Point;
+use core::fmt;
+use heapless::Vec;
+
+/// Up to `N` lights compiled for tier `T`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rig<T: Tier, const N: usize> {
+    lights: Vec<Light<T>, N>,
+}
+
+/// A scene light that does not compile: its index in the scene and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct RigError {
+    /// The light's index in [`Scene::lights`].
+    pub index: usize,
+    /// Why it does not compile.
+    pub error: CompileError,
+}
+
+impl<T: Tier, const N: usize> Rig<T, N> {
+    /// A rig without lights.
+    pub const fn new() -> Self {
+        Rig { lights: Vec::new() }
+    }
+
+    /// Compiles every light of `scene` under its ancestors.
+    pub fn compile(scene: &Scene<'_, N>) -> Result<Self, RigError> {
+        let mut rig = Self::new();
+        for (index, placed) in scene.lights().iter().enumerate() {
+            let light = Light::compile_placed(&placed.light, &placed.ancestors)
+                .map_err(|error| RigError { index, error })?;
+            // The scene holds at most N lights.
+            let _ = rig.lights.push(light);
+        }
+        Ok(rig)
+    }
+
+    /// Adds a compiled light; gives it back if the rig is full (as `heapless::Vec::push` does).
+    #[allow(clippy::result_large_err)]
+    pub fn push(&mut self, light: Light<T>) -> Result<(), Light<T>> {
+        self.lights.push(light)
+    }
+
+    /// The lights, in scene order.
+    pub fn lights(&self) -> &[Light<T>] {
+        &self.lights
+    }
+
+    /// One light, to re-aim or move it ([`Light::set_direction`], [`Light::set_location`]).
+    pub fn light_mut(&mut self, index: usize) -> Option<&mut Light<T>> {
+        self.lights.get_mut(index)
+    }
+
+    /// The light arriving at `point` in colour, summed over the lights, saturating at 1.
+    pub fn color(&self, point: Point) -> [T::Level; 3] {
+        let mut sum = [0u32; 3];
+        for light in &self.lights {
+            let c = light.color(point);
+            for (s, c) in sum.iter_mut().zip(c) {
+                *s += T::raw(c);
+            }
+        }
+        sum.map(|s| T::level(s.min(T::FULL_SCALE)))
+    }
+
+    /// Lights a batch of points (an LED map): `out[i]` = [`color`](Self::color)`(points[i])`,
+    /// for as many points as both slices hold.
+    pub fn render(&self, points: &[Point], out: &mut [[T::Level; 3]]) {
+        for (p, o) in points.iter().zip(out) {
+            *o = self.color(*p);
+        }
+    }
+}
+
+impl<T: Tier, const N: usize> Default for Rig<T, N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl fmt::Display for RigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "scene light {}: {}", self.index, self.error)
+    }
+}
+
+impl core::error::Error for RigError {}
