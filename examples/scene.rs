@@ -45,13 +45,12 @@ fn run(args: &[String]) -> Result<(), String> {
         _ => return Err(USAGE.into()),
     };
     let text = std::fs::read(file).map_err(|e| format!("{file}: {e}"))?;
-    let scene =
-        Scene::<CAPACITY>::load_bytes(&text).map_err(|e| format!("{file}:{e}"))?;
+    let scene = Scene::<CAPACITY>::load_bytes(&text).map_err(|e| format!("{file}:{e}"))?;
     match strip {
         None => print_lights(&scene),
         Some((start, step, count)) => {
-            let rig = Rig::<fast::Fast, CAPACITY>::compile(&scene)
-                .map_err(|e| format!("{file}: {e}"))?;
+            let rig =
+                Rig::<fast::Fast, CAPACITY>::compile(&scene).map_err(|e| format!("{file}: {e}"))?;
             println!("led,red,green,blue");
             for i in 0..count {
                 let p = [0, 1, 2].map(|k| start[k] + i as f64 * step[k]);

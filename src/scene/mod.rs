@@ -31,7 +31,7 @@ mod load;
 
 pub use error::{Excerpt, Expected, FieldType, Found, SceneError, SceneErrorKind};
 
-use crate::{math, Affine, SpotLight};
+use crate::{math, reference, Affine, SpotLight, TransformError};
 use heapless::Vec;
 
 /// The deepest nesting of nodes the loader follows (each USE counts as one more level).
@@ -130,6 +130,15 @@ impl PlacedLight<'_> {
         } else {
             [0.0; 3]
         }
+    }
+
+    /// The reference colour arriving at a world `point` (the light evaluated in its local frame,
+    /// [`reference::color`]); an error if the ancestor transform is singular or not finite.
+    pub fn reference_color(&self, point: [f64; 3]) -> Result<[f64; 3], TransformError> {
+        Ok(reference::color(
+            &self.light,
+            self.ancestors.to_local(point)?,
+        ))
     }
 }
 

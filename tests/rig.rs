@@ -1,0 +1,161 @@
+//! Rigs: a scene's lights summed per channel, saturating, each term within its tier's contract;
+//! batches, capacity and re-aiming.
+
+use proptest::prelude::*;
+use spotlight::rig::{Rig, RigError};
+use spotlight::scene::Scene;
+use spotlight::{fast, point_from_f64, point_to_f64, precise, CompileError, Tier};
+
+const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
+
+/// Checks the rig's colour at world `p` against the sum of its lights' brackets: each channel
+/// within N·q of [Σ lo·c, Σ hi·c], clipped to [0, 1].
+fn check<T: Tier, const N: usize>(scene: &Scene<'_, N>, rig: &Rig<T, N>, p: [f64; 3]) {
+    let q = T::CONTRACT.output_step;
+    let at = point_to_f64(point_from_f64(p));
+    let got = rig.color(point_from_f64(p)).map(T::level_to_f64);
+    let (mut lo, mut hi) = ([0.0; 3], [0.0; 3]);
+    for placed in scene.lights() {
+        let b = T::CONTRACT
+            .bracket_placed(&placed.light, &placed.ancestors, at)
+            .unwrap();
+        for k in 0..3 {
+            let c = placed.light.color[k] as f64;
+            lo[k] += b.light.lo * c;
+            hi[k] += b.light.hi * c;
+        }
+    }
+    let slack = scene.lights().len() as f64 * q;
+    for k in 0..3 {
+        let (lo, hi) = ((lo[k] - slack).clamp(0.0, 1.0), (hi[k] + slack).min(1.0));
+        assert!(
+            (lo..=hi).contains(&got[k]),
+            "{} channel {k} at {p:?}: {} not in [{lo}, {hi}]",
+            T::NAME,
+            got[k]
+        );
+    }
+}
+
+fn stage() -> Scene<'static, 8> {
+    Scene::load(STAGE).unwrap()
+}
+
+#[test]
+fn the_stage_floor_is_within_the_summed_contracts() {
+    let scene = stage();
+    let fast = Rig::<fast::Fast, 8>::compile(&scene).unwrap();
+    let precise = Rig::<precise::Precise, 8>::compile(&scene).unwrap();
+    for i in -100..=100 {
+        for j in -100..=100 {
+            let p = [i as f64 * 0.05, j as f64 * 0.05, 0.0];
+            check(&scene, &fast, p);
+            check(&scene, &precise, p);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 10_000,
+        failure_persistence: Some(Box::new(proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn any_point_near_the_stage_is_within_the_summed_contracts(
+        x in -12.0..12.0f64, y in -12.0..12.0f64, z in -2.0..8.0f64,
+    ) {
+        let scene = stage();
+        check(&scene, &Rig::<fast::Fast, 8>::compile(&scene).unwrap(), [x, y, z]);
+        check(&scene, &Rig::<precise::Precise, 8>::compile(&scene).unwrap(), [x, y, z]);
+    }
+}
+
+#[test]
+fn channels_saturate_at_full_scale() {
+    let text = "#VRML V2.0 utf8\nSpotLight { }\nSpotLight { }\nSpotLight { color 0 0.25 0 }";
+    let scene = Scene::<4>::load(text).unwrap();
+    let rig = Rig::<fast::Fast, 4>::compile(&scene).unwrap();
+    let below = point_from_f64([0.0, 0.0, -1.0]);
+    assert_eq!(rig.color(below), [fast::Level::ONE; 3]);
+    assert_eq!(rig.color(below).map(|c| c.to_bits()), [256; 3]);
+    let behind = point_from_f64([0.0, 0.0, 1.0]);
+    assert_eq!(rig.color(behind), [fast::Level::ZERO; 3]);
+    assert_eq!(
+        Rig::<precise::Precise, 4>::new().color(below),
+        [precise::Level::ZERO; 3]
+    );
+}
+
+#[test]
+fn render_is_color_per_point() {
+    let scene = stage();
+    let rig = Rig::<fast::Fast, 8>::compile(&scene).unwrap();
+    let points: Vec<_> = (0..40)
+        .map(|i| point_from_f64([-4.0 + 0.2 * i as f64, 1.0, 0.0]))
+        .collect();
+    let mut out = vec![[fast::Level::ZERO; 3]; 40];
+    rig.render(&points, &mut out);
+    for (p, o) in points.iter().zip(&out) {
+        assert_eq!(*o, rig.color(*p));
+    }
+    // A shorter buffer takes as many points as it holds.
+    let mut short = [[fast::Level::ONE; 3]; 3];
+    rig.render(&points, &mut short);
+    assert_eq!(short, [out[0], out[1], out[2]]);
+}
+
+#[test]
+fn re_aiming_one_light_is_compiling_the_re_aimed_scene() {
+    let scene = stage();
+    let mut rig = Rig::<fast::Fast, 8>::compile(&scene).unwrap();
+    let follow = scene
+        .lights()
+        .iter()
+        .position(|l| l.name == Some("Follow"))
+        .unwrap();
+    rig.light_mut(follow)
+        .unwrap()
+        .set_direction([0.2, 0.1, -1.0])
+        .unwrap();
+    rig.light_mut(follow)
+        .unwrap()
+        .set_location([0.0, 0.5, 0.0])
+        .unwrap();
+    let moved_text = STAGE.replace(
+        "beamWidth 0.08 cutOffAngle 0.16",
+        "beamWidth 0.08 cutOffAngle 0.16 direction 0.2 0.1 -1 location 0 0.5 0",
+    );
+    let moved = Rig::<fast::Fast, 8>::compile(&Scene::<8>::load(&moved_text).unwrap()).unwrap();
+    assert_eq!(rig, moved);
+    assert!(rig.light_mut(8).is_none());
+}
+
+#[test]
+fn a_light_that_does_not_compile_is_named_by_its_index() {
+    let text = "#VRML V2.0 utf8\nSpotLight { }\nTransform { scale 1 0 1 children SpotLight { } }";
+    let scene = Scene::<4>::load(text).unwrap();
+    let e = Rig::<fast::Fast, 4>::compile(&scene).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            RigError {
+                index: 1,
+                error: CompileError::Transform(_),
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    assert!(e.to_string().starts_with("scene light 1: "), "{e}");
+}
+
+#[test]
+fn push_refuses_beyond_the_capacity() {
+    let light = fast::Light::compile(&spotlight::SpotLight::VRML97).unwrap();
+    let mut rig = Rig::<fast::Fast, 1>::new();
+    assert!(rig.push(light).is_ok());
+    assert_eq!(rig.push(light), Err(light));
+    assert_eq!(rig.lights().len(), 1);
+}
