@@ -1,0 +1,84 @@
+//! Cortex-M4F firmware: lights a 32-pixel LED strip from the demo stage scene.
+//!
+//! The scene `examples/scenes/stage.wrl` is embedded at build time, loaded with
+//! [`Scene::load`], compiled into a `fast` [`Rig`] and rendered on the strip whose pixel `i`
+//! sits at (−4 + 0.25·i, 0, 0). The firmware logs, with defmt over semihosting, the line
+//! `led,red,green,blue` and then one line `i,r,g,b` per pixel in raw U8F8 levels (256 is full
+//! scale), then exits QEMU. On an error it logs `error: …` and exits with failure.
+//!
+//! ```text
+//! bash examples/firmware-strip/run.sh
+//! ```
+//!
+//! builds it for `thumbv7em-none-eabihf`, runs it under `qemu-system-arm -M mps2-an386`, decodes
+//! the log with `defmt-print` and diffs it against the host checker
+//! (`cargo run --example scene -- examples/scenes/stage.wrl --strip -4,0,0 0.25,0,0 32`).
+#![no_std]
+#![no_main]
+#![forbid(unsafe_code)]
+
+use core::panic::PanicInfo;
+use cortex_m_rt::entry;
+use cortex_m_semihosting::debug;
+use defmt_semihosting as _;
+use spotlight::fast::{Fast, Level};
+use spotlight::format::I16F16;
+use spotlight::rig::Rig;
+use spotlight::scene::Scene;
+use spotlight::Point;
+
+/// The scene, embedded.
+const TEXT: &str = include_str!("../../scenes/stage.wrl");
+
+/// The most lights the firmware holds.
+const CAPACITY: usize = 8;
+
+/// The strip's pixel count.
+const PIXELS: usize = 32;
+
+/// Pixel `i` at (−4 + 0.25·i, 0, 0), built from raw I16F16 bits (exact, no float rounding).
+fn pixel(i: usize) -> Point {
+    let x = (-4 << 16) + i as i32 * (1 << 14);
+    [I16F16::from_bits(x), I16F16::ZERO, I16F16::ZERO]
+}
+
+#[entry]
+fn main() -> ! {
+    let scene = match Scene::<CAPACITY>::load(TEXT) {
+        Ok(scene) => scene,
+        Err(e) => fail(e),
+    };
+    let rig = match Rig::<Fast, CAPACITY>::compile(&scene) {
+        Ok(rig) => rig,
+        Err(e) => fail(e),
+    };
+    let points: [Point; PIXELS] = core::array::from_fn(pixel);
+    let mut out = [[Level::ZERO; 3]; PIXELS];
+    rig.render(&points, &mut out);
+
+    defmt::println!("led,red,green,blue");
+    for (i, [r, g, b]) in out.iter().enumerate() {
+        let (r, g, b) = (r.to_bits(), g.to_bits(), b.to_bits());
+        defmt::println!("{=usize},{=u16},{=u16},{=u16}", i, r, g, b);
+    }
+    exit(debug::EXIT_SUCCESS)
+}
+
+/// Logs `error` and exits QEMU with failure.
+fn fail(error: impl defmt::Format) -> ! {
+    defmt::println!("error: {}", error);
+    exit(debug::EXIT_FAILURE)
+}
+
+/// Ends the QEMU run with `status`; spins if no debugger answers (on real hardware).
+fn exit(status: debug::ExitStatus) -> ! {
+    debug::exit(status);
+    loop {
+        core::hint::spin_loop();
+    }
+}
+
+#[panic_handler]
+fn panic(_: &PanicInfo) -> ! {
+    exit(debug::EXIT_FAILURE)
+}
