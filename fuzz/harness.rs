@@ -8,6 +8,7 @@
 #![allow(dead_code)]
 
 use arbitrary::{Arbitrary, Unstructured};
+use spotlight::scene::{PlacedLight, Scene, SceneError};
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, CompileError,
     Field, Light, Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
@@ -742,6 +743,69 @@ fn edge_lights() -> Vec<(&'static str, SpotLight)> {
     ]
 }
 
+// ---------------------------------------------------------------------------------------------
+// scene: any bytes into the loader; an error inside the input, or lights that evaluate
+// ---------------------------------------------------------------------------------------------
+
+/// The scene capacity the `scene` target loads with.
+pub const SCENE_LIGHTS: usize = 8;
+
+/// Any bytes: the loader never panics; it returns either an error whose line and column lie
+/// inside the input (its Display works), or lights that compile in every tier (unless their
+/// transform is singular or puts them beyond ±2^30) and evaluate within contract near them.
+pub fn scene(data: &[u8]) {
+    match Scene::<SCENE_LIGHTS>::load_bytes(data) {
+        Err(e) => error_inside(data, &e),
+        Ok(scene) => {
+            for placed in scene.lights() {
+                evaluates::<Fast>(placed);
+                evaluates::<Precise>(placed);
+            }
+        }
+    }
+}
+
+fn error_inside(data: &[u8], e: &SceneError) {
+    let text = match core::str::from_utf8(data) {
+        Ok(text) => text,
+        Err(u) => core::str::from_utf8(&data[..u.valid_up_to()]).unwrap(),
+    };
+    let line = text.split('\n').nth(e.line as usize - 1);
+    let Some(line) = line else {
+        panic!(
+            "{e}: line {} beyond the input's {}",
+            e.line,
+            text.split('\n').count()
+        );
+    };
+    let columns = line.chars().count() + 1;
+    assert!(
+        e.column >= 1 && e.column as usize <= columns,
+        "{e}: column beyond the line's {columns}"
+    );
+    assert!(!e.to_string().is_empty());
+}
+
+fn evaluates<T: Tier>(placed: &PlacedLight<'_>) {
+    let compiled = match Light::<T>::compile_placed(&placed.light, &placed.ancestors) {
+        Ok(compiled) => compiled,
+        Err(CompileError::Transform(_) | CompileError::LocationOutOfRange { .. }) => return,
+        Err(e) => panic!("{}: a loaded light does not compile: {e}", T::NAME),
+    };
+    let apex = placed.world_location();
+    let axis = placed.world_direction();
+    let reach = (placed.light.radius as f64).min(100.0);
+    for k in [0.0, 1.0, reach] {
+        let p = [0, 1, 2].map(|i| apex[i] + k * axis[i]);
+        if p.iter().any(|x| !x.is_finite() || x.abs() > 30_000.0) {
+            continue;
+        }
+        if let Err(why) = within_contract(&compiled, &placed.light, &placed.ancestors, p) {
+            panic!("{why} at {p:?} for {placed:?}");
+        }
+    }
+}
+
 /// The committed seeds of every target.
 pub fn seeds() -> Vec<Seed> {
     let mut out = Vec::new();
@@ -852,6 +916,58 @@ pub fn seeds() -> Vec<Seed> {
             bytes: bytes(&input),
         });
     }
+    let scenes: [(&str, &str); 12] = [
+        ("stage.wrl", include_str!("../examples/scenes/stage.wrl")),
+        ("default.wrl", "#VRML V2.0 utf8\nSpotLight { }\n"),
+        (
+            "fields.wrl",
+            "#VRML V2.0 utf8\nDEF K SpotLight { ambientIntensity 0.5 attenuation 0 1e6 0 beamWidth 1e-4 \
+             color 1 0 1 cutOffAngle 1e-3 direction 0 0 1e-30 intensity 1 location -1 2 -3 on TRUE \
+             radius 0 }\n",
+        ),
+        (
+            "transforms.wrl",
+            "#VRML V2.0 utf8\nTransform { translation 1 2 3 rotation 0 1 0 1.57 scale 2 0.5 1 \
+             scaleOrientation 1 0 0 0.3 center 0 0 1 children [ SpotLight { cutOffAngle 1.5707964 } \
+             Transform { scale 1e-3 1e-3 1e-3 children SpotLight { radius 1e4 } } ] }\n",
+        ),
+        (
+            "def-use.wrl",
+            "#VRML V2.0 utf8\nDEF A Transform { translation 0 0 1 children DEF L SpotLight { } }\n\
+             Transform { translation 0 5 0 children [ USE A USE L ] }\nGroup { children USE A }\n",
+        ),
+        (
+            "switch-lod.wrl",
+            "#VRML V2.0 utf8\nSwitch { whichChoice 1 choice [ SpotLight { } DEF S SpotLight { on FALSE } ] }\n\
+             LOD { range [ 10 ] level [ Billboard { children SpotLight { } } Group { } ] }\n\
+             Collision { proxy SpotLight { } children Anchor { url \"x\" children SpotLight { } } }\n",
+        ),
+        (
+            "skipped.wrl",
+            "#VRML V2.0 utf8\nPROTO P [ field SFFloat f 1 ] { SpotLight { intensity IS f } }\n\
+             EXTERNPROTO E [ ] \"e.wrl\"\nP { f 0.5 } Shape { geometry Box { } }\n\
+             Script { field SFNode n NULL url \"javascript: f() { }\" }\nROUTE a.b TO c.d\n",
+        ),
+        (
+            "x3d.wrl",
+            "#X3D V4.0 utf8\nPROFILE Immersive\nCOMPONENT Lighting:3\nMETA \"a\" \"b\"\n\
+             UNIT length m 1\nStaticGroup { children SpotLight { global FALSE } }\nIMPORT i.L AS L\n",
+        ),
+        ("x3d3.wrl", "#X3D V3.3 utf8\nSwitch { whichChoice 0 children SpotLight { } }\n"),
+        ("unbalanced.wrl", "#VRML V2.0 utf8\nGroup { children [ SpotLight { ] }\n"),
+        (
+            "numbers.wrl",
+            "#VRML V2.0 utf8\nSpotLight { location +1. -.5 1e-3 radius 0x10 }\nSwitch { whichChoice 0x7fffffff }\n",
+        ),
+        ("truncated.wrl", "#VRML V2.0 utf8\n# comment\nSpotLight { color 1, 0.5,"),
+    ];
+    for (name, text) in scenes {
+        out.push(Seed {
+            target: "scene",
+            name: name.into(),
+            bytes: text.as_bytes().to_vec(),
+        });
+    }
     out
 }
 
@@ -862,6 +978,7 @@ pub fn round_trips(seed: &Seed) -> bool {
         decode::<T>(data).map(|x| bytes(&x)).unwrap_or_default()
     }
     let back = match seed.target {
+        "scene" => seed.bytes.clone(),
         "light" => again::<Fields>(&seed.bytes),
         "eval" => again::<EvalInput>(&seed.bytes),
         _ => again::<ReaimInput>(&seed.bytes),

@@ -13,10 +13,11 @@ use std::path::Path;
 /// A fuzz target's harness function.
 type Target = fn(&[u8]);
 
-const TARGETS: [(&str, Target); 3] = [
+const TARGETS: [(&str, Target); 4] = [
     ("light", harness::light),
     ("eval", harness::eval),
     ("reaim", harness::reaim),
+    ("scene", harness::scene),
 ];
 
 fn replay(dir: &str, target: &str, run: Target) -> usize {
