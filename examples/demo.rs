@@ -13,7 +13,10 @@
 
 use spotlight::fast::Fast;
 use spotlight::precise::Precise;
-use spotlight::{point_from_f64, point_to_f64, reference, Kernel, Light, SpotLight, Tier};
+use spotlight::{
+    fast, float, point_from_f64, point_to_f64, precise, reference, Affine, Evaluate, Kernel, Light,
+    SpotLight, Tier,
+};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -65,8 +68,10 @@ fn main() {
         println!("\n{name}");
         draw(&light);
         println!("  tier       max |err|   in q excess  kernel                   ns/point");
-        report::<Fast>(&light, &dense);
-        report::<Precise>(&light, &dense);
+        report::<fast::Light>(&light, &dense, &kernel::<Fast>(&light));
+        report::<precise::Light>(&light, &dense, &kernel::<Precise>(&light));
+        report::<float::F32>(&light, &dense, "float: libm");
+        report::<float::MicromathLight>(&light, &dense, "float: micromath");
         let ns = ns_per_point(dense.len(), || {
             for &p in &dense {
                 black_box(reference::light_arriving(&light, black_box(p)));
@@ -112,17 +117,23 @@ fn draw(light: &SpotLight) {
     println!("{edge}");
 }
 
-/// One table row: tier `T` against the reference over `points`.
-fn report<T: Tier>(light: &SpotLight, points: &[[f64; 3]]) {
-    let compiled = Light::<T>::compile(light).expect("the demo's lights are valid");
-    let q = T::CONTRACT.output_step;
+/// The parts of the model tier `T` evaluates for `light`.
+fn kernel<T: Tier>(light: &SpotLight) -> String {
+    describe(Light::<T>::compile(light).expect("valid").kernel())
+}
+
+/// One table row: tier or backend `E` against the reference over `points`.
+fn report<E: Evaluate>(light: &SpotLight, points: &[[f64; 3]], kernel: &str) {
+    let compiled =
+        E::compile_placed(light, &Affine::IDENTITY).expect("the demo's lights are valid");
+    let q = E::CONTRACT.output_step;
     let quantised: Vec<_> = points.iter().map(|&p| point_from_f64(p)).collect();
     let (mut err, mut excess) = (0.0f64, 0.0f64);
     for (&p, &fixed) in points.iter().zip(&quantised) {
-        let value = T::level_to_f64(compiled.light(fixed));
+        let value = E::to_f64(compiled.light(fixed));
         let exact = reference::light_arriving(light, point_to_f64(fixed));
         err = err.max((value - exact).abs());
-        let bracket = T::CONTRACT.bracket(light, p);
+        let bracket = E::CONTRACT.bracket(light, p);
         excess = excess.max(bracket.light.excess(value, q));
     }
     let ns = ns_per_point(points.len(), || {
@@ -130,10 +141,9 @@ fn report<T: Tier>(light: &SpotLight, points: &[[f64; 3]]) {
             black_box(compiled.light(black_box(p)));
         }
     });
-    let kernel = describe(compiled.kernel());
     println!(
         "  {:<10} {err:>9.2e} {:>6.2} {excess:>6.2}  {kernel:<24} {ns:>8.1}",
-        T::NAME,
+        E::NAME,
         err / q
     );
 }

@@ -1,26 +1,25 @@
 //! Scripts and checks a lighting rig on the host: SpotLights and points as CSV on stdin, the
-//! reference's and every tier's spot factor and light arriving as CSV on stdout.
+//! reference's and every tier's and float backend's spot factor and light arriving as CSV on
+//! stdout.
 //!
 //! ```text
 //! cargo run --example eval < rig.csv       # evaluate
-//! cargo run --example eval -- --contract   # each tier's accuracy contract, as CSV
+//! cargo run --example eval -- --contract   # each tier's and backend's contract, as CSV
 //! cargo run --example eval -- --help       # usage
 //! ```
 //!
 //! The header names VRML fields (see [`COLUMNS`]), in any order; a missing light column takes
 //! the VRML97 default and a missing point column is 0. Each data row gives one light and one
 //! point. Output: `row,reference_spot,reference_light,` then `<tier>_spot,<tier>_light` for each
-//! tier, `row` being the 0-based data row, values printed so that they round-trip.
+//! tier and backend (`fast`, `precise`, `f32`, `micromath`), `row` being the 0-based data row, values printed so that they round-trip.
 //!
 //! A row that does not parse, fails `SpotLight::validate` or does not compile is reported on
 //! stderr as `row N: <column>: <value>: ...` and skipped; the exit status is then 1. A bad header
 //! or command line exits with 2 at once.
 
-use spotlight::fast::Fast;
-use spotlight::precise::Precise;
 use spotlight::{
-    point_from_f64, reference, Allowed, CompileError, Contract, Field, InvalidField, Light,
-    SpotLight, Tier,
+    fast, float, point_from_f64, precise, reference, Affine, Allowed, CompileError, Contract,
+    Evaluate, Field, InvalidField, SpotLight,
 };
 use std::io::{self, Read, Write};
 use std::process::ExitCode;
@@ -82,7 +81,8 @@ const COLUMNS: [(&str, Target); 17] = {
     ]
 };
 
-/// A tier's name, contract and values, so that the tiers are listed once, in [`TIERS`].
+/// A tier's or float backend's name, contract and values, so that they are listed once, in
+/// [`TIERS`].
 struct TierEntry {
     name: &'static str,
     contract: Contract,
@@ -90,20 +90,25 @@ struct TierEntry {
     values: fn(&SpotLight, [f64; 3]) -> Result<[f64; 2], CompileError>,
 }
 
-const TIERS: [TierEntry; 2] = [entry::<Fast>(), entry::<Precise>()];
+const TIERS: [TierEntry; 4] = [
+    entry::<fast::Light>(),
+    entry::<precise::Light>(),
+    entry::<float::F32>(),
+    entry::<float::MicromathLight>(),
+];
 
-const fn entry<T: Tier>() -> TierEntry {
+const fn entry<E: Evaluate>() -> TierEntry {
     TierEntry {
-        name: T::NAME,
-        contract: T::CONTRACT,
-        values: values::<T>,
+        name: E::NAME,
+        contract: E::CONTRACT,
+        values: values::<E>,
     }
 }
 
-fn values<T: Tier>(light: &SpotLight, point: [f64; 3]) -> Result<[f64; 2], CompileError> {
-    let compiled = Light::<T>::compile(light)?;
+fn values<E: Evaluate>(light: &SpotLight, point: [f64; 3]) -> Result<[f64; 2], CompileError> {
+    let compiled = E::compile_placed(light, &Affine::IDENTITY)?;
     let p = point_from_f64(point);
-    Ok([compiled.spot(p), compiled.light(p)].map(T::level_to_f64))
+    Ok([compiled.spot(p), compiled.light(p)].map(E::to_f64))
 }
 
 fn main() -> ExitCode {

@@ -8,10 +8,11 @@
 #![allow(dead_code)]
 
 use arbitrary::{Arbitrary, Unstructured};
+use spotlight::float::{MicromathLight, F32};
 use spotlight::scene::{PlacedLight, Scene, SceneError};
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, CompileError,
-    Field, Light, Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
+    Evaluate, Field, Light, Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
 };
 
 /// The ten SpotLight fields, any bit pattern.
@@ -235,8 +236,9 @@ impl Placement {
 // ---------------------------------------------------------------------------------------------
 
 /// Penumbras from which each tier's angle error moves the spot factor by less than half an
-/// output step, so that it is monotone in angle to within one step: `fast`, `precise`.
-pub const MONOTONE_PENUMBRA: [f64; 2] = [0.1, 2e-3];
+/// output step, so that it is monotone in angle to within one step: `fast`, `precise`, `f32`,
+/// `micromath`.
+pub const MONOTONE_PENUMBRA: [f64; 4] = [0.1, 2e-3, 2e-3, 0.1];
 
 /// A valid light, a point and (maybe) an ancestor transform: every tier evaluates without
 /// panic or overflow, within its contract, in [0, 1], and monotone.
@@ -249,8 +251,10 @@ pub fn eval(data: &[u8]) {
     let Some(world) = input.at.point(&light, &ancestors) else {
         return;
     };
-    eval_tier::<Fast>(&light, &ancestors, world, MONOTONE_PENUMBRA[0]);
-    eval_tier::<Precise>(&light, &ancestors, world, MONOTONE_PENUMBRA[1]);
+    eval_tier::<Light<Fast>>(&light, &ancestors, world, MONOTONE_PENUMBRA[0]);
+    eval_tier::<Light<Precise>>(&light, &ancestors, world, MONOTONE_PENUMBRA[1]);
+    eval_tier::<F32>(&light, &ancestors, world, MONOTONE_PENUMBRA[2]);
+    eval_tier::<MicromathLight>(&light, &ancestors, world, MONOTONE_PENUMBRA[3]);
 }
 
 impl Where {
@@ -299,14 +303,14 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn eval_tier<T: Tier>(
+fn eval_tier<E: Evaluate>(
     light: &SpotLight,
     ancestors: &Affine,
     world: [f64; 3],
     monotone_penumbra: f64,
 ) {
-    let compiled = Light::<T>::compile_placed(light, ancestors)
-        .unwrap_or_else(|e| panic!("{}: {light:?} under {ancestors:?}: {e}", T::NAME));
+    let compiled = E::compile_placed(light, ancestors)
+        .unwrap_or_else(|e| panic!("{}: {light:?} under {ancestors:?}: {e}", E::NAME));
     if let Err(finding) = within_contract(&compiled, light, ancestors, world) {
         panic!("{finding}\nlight: {light:?}\nancestors: {ancestors:?}\npoint: {world:?}");
     }
@@ -320,29 +324,26 @@ fn eval_tier<T: Tier>(
 
 /// Every output of `compiled` at the world point `world`, rounded to the point format, lies in
 /// [0, 1] and within the contract's bracket around `world`.
-pub fn within_contract<T: Tier>(
-    compiled: &Light<T>,
+pub fn within_contract<E: Evaluate>(
+    compiled: &E,
     light: &SpotLight,
     ancestors: &Affine,
     world: [f64; 3],
 ) -> Result<(), String> {
-    let q = T::CONTRACT.output_step;
+    let q = E::CONTRACT.output_step;
     let point = point_from_f64(world);
-    let b = T::CONTRACT
+    let b = E::CONTRACT
         .bracket_placed(light, ancestors, world)
         .map_err(|e| e.to_string())?;
-    let s = compiled.evaluate(point);
-    if compiled.light(point) != s.light {
-        return Err(format!(
-            "{}: light() differs from evaluate().light",
-            T::NAME
-        ));
-    }
     let color = compiled.color(point);
     let mut checks = vec![
-        ("spot", T::level_to_f64(s.spot), b.spot),
-        ("attenuation", T::level_to_f64(s.attenuation), b.attenuation),
-        ("light", T::level_to_f64(s.light), b.light),
+        ("spot", E::to_f64(compiled.spot(point)), b.spot),
+        (
+            "attenuation",
+            E::to_f64(compiled.attenuation(point)),
+            b.attenuation,
+        ),
+        ("light", E::to_f64(compiled.light(point)), b.light),
     ];
     for (i, c) in color.iter().enumerate() {
         let k = light.color[i] as f64;
@@ -350,13 +351,13 @@ pub fn within_contract<T: Tier>(
             lo: b.light.lo * k,
             hi: b.light.hi * k,
         };
-        checks.push(("color", T::level_to_f64(*c), interval));
+        checks.push(("color", E::to_f64(*c), interval));
     }
     for (what, value, interval) in checks {
         if !(0.0..=1.0).contains(&value) || !interval.admits(value, q) {
             return Err(format!(
                 "{}: {what} {value} outside [{} - q, {} + q], q = {q}",
-                T::NAME,
+                E::NAME,
                 interval.lo,
                 interval.hi
             ));
@@ -367,8 +368,8 @@ pub fn within_contract<T: Tier>(
 
 /// The point twice as far from the apex along the same ray (exact when the world location is
 /// on the point grid) has the same spot factor and no more attenuation or light.
-fn doubling_never_brightens<T: Tier>(
-    compiled: &Light<T>,
+fn doubling_never_brightens<E: Evaluate>(
+    compiled: &E,
     ancestors: &Affine,
     light: &SpotLight,
     point: Point,
@@ -388,29 +389,30 @@ fn doubling_never_brightens<T: Tier>(
         .collect();
     let Some(far) = far else { return };
     let far: Point = [far[0], far[1], far[2]];
-    let (near, farther) = (compiled.evaluate(point), compiled.evaluate(far));
+    let sample = |p: Point| (compiled.spot(p), compiled.attenuation(p), compiled.light(p));
+    let (near, farther) = (sample(point), sample(far));
     assert_eq!(
-        near.spot,
-        farther.spot,
+        near.0,
+        farther.0,
         "{}: spot changed along a ray: {point:?}",
-        T::NAME
+        E::NAME
     );
     assert!(
-        farther.attenuation <= near.attenuation,
+        farther.1 <= near.1,
         "{}: attenuation rose: {point:?}",
-        T::NAME
+        E::NAME
     );
     assert!(
-        farther.light <= near.light,
+        farther.2 <= near.2,
         "{}: light rose along a ray: {point:?}",
-        T::NAME
+        E::NAME
     );
 }
 
 /// A point 0.01 rad farther from the axis, at the same distance: whichever the reference puts
 /// at the larger angle is not brighter by more than one output step.
-fn monotone_in_angle<T: Tier>(
-    compiled: &Light<T>,
+fn monotone_in_angle<E: Evaluate>(
+    compiled: &E,
     light: &SpotLight,
     ancestors: &Affine,
     point: Point,
@@ -448,15 +450,12 @@ fn monotone_in_angle<T: Tier>(
     } else {
         (other, point)
     };
-    let q = T::CONTRACT.output_step;
-    let (spot_a, spot_b) = (
-        T::level_to_f64(compiled.spot(a)),
-        T::level_to_f64(compiled.spot(b)),
-    );
+    let q = E::CONTRACT.output_step;
+    let (spot_a, spot_b) = (E::to_f64(compiled.spot(a)), E::to_f64(compiled.spot(b)));
     assert!(
         spot_b <= spot_a + q,
         "{}: spot rose with the angle: {a:?} → {b:?}",
-        T::NAME
+        E::NAME
     );
 }
 
@@ -472,17 +471,19 @@ pub fn reaim(data: &[u8]) {
     };
     let light = input.fields.valid();
     let ancestors = input.placement.map_or(Affine::IDENTITY, |p| p.affine());
-    reaim_tier::<Fast>(&light, &ancestors, input.direction, input.location);
-    reaim_tier::<Precise>(&light, &ancestors, input.direction, input.location);
+    reaim_tier::<Light<Fast>>(&light, &ancestors, input.direction, input.location);
+    reaim_tier::<Light<Precise>>(&light, &ancestors, input.direction, input.location);
+    reaim_tier::<F32>(&light, &ancestors, input.direction, input.location);
+    reaim_tier::<MicromathLight>(&light, &ancestors, input.direction, input.location);
 }
 
-fn reaim_tier<T: Tier>(
+fn reaim_tier<E: Evaluate>(
     light: &SpotLight,
     ancestors: &Affine,
     direction: [f32; 3],
     location: [f32; 3],
 ) {
-    let original = Light::<T>::compile_placed(light, ancestors).unwrap();
+    let original = E::compile_placed(light, ancestors).unwrap();
     let mut moved = original;
     let aimed = SpotLight {
         direction,
@@ -490,38 +491,38 @@ fn reaim_tier<T: Tier>(
     };
     match (
         moved.set_direction(direction),
-        Light::<T>::compile_placed(&aimed, ancestors),
+        E::compile_placed(&aimed, ancestors),
     ) {
-        (Ok(()), Ok(expected)) => assert_eq!(moved, expected, "{}: set_direction", T::NAME),
+        (Ok(()), Ok(expected)) => assert_eq!(moved, expected, "{}: set_direction", E::NAME),
         (Err(e), Err(CompileError::Light(f))) => {
             same_error(&e, &f);
             assert_eq!(
                 moved,
                 original,
                 "{}: a refused direction changed the light",
-                T::NAME
+                E::NAME
             );
             return;
         }
-        (got, expected) => panic!("{}: set_direction {got:?}, compile {expected:?}", T::NAME),
+        (got, expected) => panic!("{}: set_direction {got:?}, compile {expected:?}", E::NAME),
     }
     let before = moved;
     let placed = SpotLight { location, ..aimed };
     match (
         moved.set_location(location),
-        Light::<T>::compile_placed(&placed, ancestors),
+        E::compile_placed(&placed, ancestors),
     ) {
-        (Ok(()), Ok(expected)) => assert_eq!(moved, expected, "{}: set_location", T::NAME),
+        (Ok(()), Ok(expected)) => assert_eq!(moved, expected, "{}: set_location", E::NAME),
         (Err(e), Err(f)) => {
             same_error(&e, &f);
             assert_eq!(
                 moved,
                 before,
                 "{}: a refused location changed the light",
-                T::NAME
+                E::NAME
             );
         }
-        (got, expected) => panic!("{}: set_location {got:?}, compile {expected:?}", T::NAME),
+        (got, expected) => panic!("{}: set_location {got:?}, compile {expected:?}", E::NAME),
     }
 }
 
@@ -758,8 +759,10 @@ pub fn scene(data: &[u8]) {
         Err(e) => error_inside(data, &e),
         Ok(scene) => {
             for placed in scene.lights() {
-                evaluates::<Fast>(placed);
-                evaluates::<Precise>(placed);
+                evaluates::<Light<Fast>>(placed);
+                evaluates::<Light<Precise>>(placed);
+                evaluates::<F32>(placed);
+                evaluates::<MicromathLight>(placed);
             }
         }
     }
@@ -786,11 +789,11 @@ fn error_inside(data: &[u8], e: &SceneError) {
     assert!(!e.to_string().is_empty());
 }
 
-fn evaluates<T: Tier>(placed: &PlacedLight<'_>) {
-    let compiled = match Light::<T>::compile_placed(&placed.light, &placed.ancestors) {
+fn evaluates<E: Evaluate>(placed: &PlacedLight<'_>) {
+    let compiled = match E::compile_placed(&placed.light, &placed.ancestors) {
         Ok(compiled) => compiled,
         Err(CompileError::Transform(_) | CompileError::LocationOutOfRange { .. }) => return,
-        Err(e) => panic!("{}: a loaded light does not compile: {e}", T::NAME),
+        Err(e) => panic!("{}: a loaded light does not compile: {e}", E::NAME),
     };
     let apex = placed.world_location();
     let axis = placed.world_direction();

@@ -9,10 +9,12 @@
 //! tiers' levels only, each level as an approximate decimal (4 digits, truncated) and its raw bits,
 //! computed with integer shifts and multiplies.
 //!
-//! A compiled [`Light`] prints its tier and its [`Kernel`], not its internals.
+//! A compiled [`Light`] prints its tier and its [`Kernel`], not its internals; a float
+//! backend's light prints its backend.
 
 use crate::contract::{Bracket, Contract, Interval};
 use crate::fast::Fast;
+use crate::float::{self, FloatMath, Libm, Micromath};
 use crate::format::{U16F16, U8F8};
 use crate::light::{Allowed, Field, InvalidField, SpotLight};
 use crate::precise::Precise;
@@ -224,6 +226,24 @@ impl Format for Fast {
 impl Format for Precise {
     fn format(&self, f: Formatter<'_>) {
         write!(f, "Precise")
+    }
+}
+
+impl Format for Libm {
+    fn format(&self, f: Formatter<'_>) {
+        write!(f, "Libm")
+    }
+}
+
+impl Format for Micromath {
+    fn format(&self, f: Formatter<'_>) {
+        write!(f, "Micromath")
+    }
+}
+
+impl<M: FloatMath> Format for float::Light<M> {
+    fn format(&self, f: Formatter<'_>) {
+        write!(f, "float::Light<{=str}>", M::NAME)
     }
 }
 

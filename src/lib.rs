@@ -5,7 +5,11 @@
 //! - [`reference`](mod@reference): the spec transcribed in f64, the oracle for every test.
 //! - [`fast`] and [`precise`]: fixed-point tiers. A light is compiled once (a `const fn`, so it
 //!   can be baked into flash), then evaluated per point with integer arithmetic only.
+//! - [`float`]: `f32` backends for parts with an FPU (libm and micromath), behind the same
+//!   [`Evaluate`] interface as the tiers.
 //! - [`Contract`]: what each tier promises, and the bracket that checks it.
+//! - [`scene`] and [`rig`]: the SpotLights of a VRML97 file, compiled into one tier to light
+//!   LED maps.
 //!
 //! ```
 //! use spotlight::{fast, point_from_f64, SpotLight};
@@ -29,8 +33,10 @@
 pub mod contract;
 #[cfg(feature = "defmt")]
 mod defmt;
+mod evaluate;
 pub mod fast;
 mod fixmath;
+pub mod float;
 pub mod format;
 mod light;
 mod math;
@@ -47,6 +53,7 @@ mod transform;
 pub struct ReadmeDoctests;
 
 pub use contract::{Bracket, Contract, Interval};
+pub use evaluate::Evaluate;
 pub use format::{point_from_f64, point_to_f64, try_point_from_f64, Point};
 pub use light::{Allowed, Field, InvalidField, SpotLight, HALF_PI_F32};
 pub use tier::{CompileError, Kernel, Light, Sample, Tier, LOCATION_LIMIT};

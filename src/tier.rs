@@ -671,7 +671,10 @@ const fn aim<T: Tier>(frame: &Frame, ancestors: &Affine, direction: [f32; 3]) ->
 }
 
 /// The light's world location in raw units (2⁻³²).
-const fn world_location(ancestors: &Affine, location: [f32; 3]) -> Result<[i64; 3], CompileError> {
+pub(crate) const fn world_location(
+    ancestors: &Affine,
+    location: [f32; 3],
+) -> Result<[i64; 3], CompileError> {
     let w = ancestors.apply(math::widen(location));
     let mut raw = [0i64; 3];
     let mut i = 0;

@@ -1,12 +1,14 @@
-//! Property tests: every tier against the f64 reference, within its contract's bracket.
+//! Property tests: every tier and float backend against the f64 reference, within its
+//! contract's bracket.
 //!
 //! 10 000 cases per property (more with `PROPTEST_CASES`). Failing inputs are kept in
 //! `tests/properties.proptest-regressions` and replayed first.
 
 use proptest::prelude::*;
+use spotlight::float::{MicromathLight, F32};
 use spotlight::{
-    fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Light,
-    SpotLight, Tier,
+    fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Evaluate, Light,
+    SpotLight,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -121,8 +123,8 @@ fn light_and_point(reach: f64) -> impl Strategy<Value = (SpotLight, [f64; 3])> {
     light().prop_flat_map(move |l| (Just(l), point_near(l, reach)))
 }
 
-fn world_contract<T: Tier>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
-    let compiled = Light::<T>::compile(light).expect("a valid light compiles");
+fn world_contract<E: Evaluate>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
+    let compiled = E::compile_placed(light, &Affine::IDENTITY).expect("a valid light compiles");
     harness::within_contract(&compiled, light, &Affine::IDENTITY, p).map_err(TestCaseError::fail)
 }
 
@@ -143,12 +145,12 @@ fn ancestors() -> impl Strategy<Value = Affine> {
         })
 }
 
-fn placed_contract<T: Tier>(
+fn placed_contract<E: Evaluate>(
     light: &SpotLight,
     ancestors: &Affine,
     local: [f64; 3],
 ) -> Result<(), TestCaseError> {
-    let compiled = Light::<T>::compile_placed(light, ancestors).expect("compiles");
+    let compiled = E::compile_placed(light, ancestors).expect("compiles");
     let world = ancestors.apply(local);
     prop_assume!(world.iter().all(|c| c.abs() < 32767.0));
     harness::within_contract(&compiled, light, ancestors, world).map_err(TestCaseError::fail)
@@ -173,18 +175,30 @@ proptest! {
 
     #[test]
     fn fast_within_contract((light, p) in light_and_point(1e4)) {
-        world_contract::<Fast>(&light, p)?;
+        world_contract::<Light<Fast>>(&light, p)?;
     }
 
     #[test]
     fn precise_within_contract((light, p) in light_and_point(1e4)) {
-        world_contract::<Precise>(&light, p)?;
+        world_contract::<Light<Precise>>(&light, p)?;
+    }
+
+    #[test]
+    fn f32_within_contract((light, p) in light_and_point(1e4)) {
+        world_contract::<F32>(&light, p)?;
+    }
+
+    #[test]
+    fn micromath_within_contract((light, p) in light_and_point(1e4)) {
+        world_contract::<MicromathLight>(&light, p)?;
     }
 
     #[test]
     fn placed_lights_within_contract((light, p) in light_and_point(3e3), a in ancestors()) {
-        placed_contract::<Fast>(&light, &a, p)?;
-        placed_contract::<Precise>(&light, &a, p)?;
+        placed_contract::<Light<Fast>>(&light, &a, p)?;
+        placed_contract::<Light<Precise>>(&light, &a, p)?;
+        placed_contract::<F32>(&light, &a, p)?;
+        placed_contract::<MicromathLight>(&light, &a, p)?;
     }
 
     #[test]
@@ -196,8 +210,10 @@ proptest! {
     ) {
         let direction = d.map(|c| c as f32);
         prop_assume!(spotlight::SpotLight { direction, ..light }.validate().is_ok());
-        reaim::<Fast>(&light, &a, direction, location)?;
-        reaim::<Precise>(&light, &a, direction, location)?;
+        reaim::<Light<Fast>>(&light, &a, direction, location)?;
+        reaim::<Light<Precise>>(&light, &a, direction, location)?;
+        reaim::<F32>(&light, &a, direction, location)?;
+        reaim::<MicromathLight>(&light, &a, direction, location)?;
     }
 
     /// The reference is monotone: non-increasing in angle at any distance, and in distance at
@@ -213,17 +229,19 @@ proptest! {
         );
     }
 
-    /// In angle, each tier is monotone to within one output step where its angle error moves
-    /// the spot factor by less than half a step.
+    /// In angle, each tier and backend is monotone to within one output step where its angle
+    /// error moves the spot factor by less than half a step.
     #[test]
     fn tiers_are_monotone_in_angle(
-        (fast, precise) in (wide_ramp(0.1), wide_ramp(2e-3)),
+        (coarse, fine) in (wide_ramp(0.1), wide_ramp(2e-3)),
         angles in (0.0..PI, 0.0..PI),
         phi in 0.0..2.0 * PI,
         distance in log_uniform(1e-2, 100.0),
     ) {
-        angle_monotone::<Fast>(&fast, angles, phi, distance)?;
-        angle_monotone::<Precise>(&precise, angles, phi, distance)?;
+        angle_monotone::<Light<Fast>>(&coarse, angles, phi, distance)?;
+        angle_monotone::<Light<Precise>>(&fine, angles, phi, distance)?;
+        angle_monotone::<F32>(&fine, angles, phi, distance)?;
+        angle_monotone::<MicromathLight>(&coarse, angles, phi, distance)?;
     }
 
     /// Along any ray from the apex whose points are exact in the point format, each tier's
@@ -239,8 +257,10 @@ proptest! {
             location: light.location.map(|c| (c * 256.0).round() / 256.0),
             ..light
         };
-        ray_monotone::<Fast>(&located, step, k)?;
-        ray_monotone::<Precise>(&located, step, k)?;
+        ray_monotone::<Light<Fast>>(&located, step, k)?;
+        ray_monotone::<Light<Precise>>(&located, step, k)?;
+        ray_monotone::<F32>(&located, step, k)?;
+        ray_monotone::<MicromathLight>(&located, step, k)?;
     }
 }
 
@@ -259,13 +279,13 @@ fn wide_ramp(min_penumbra: f64) -> impl Strategy<Value = SpotLight> {
 
 /// Spot factors at two points the same distance from the apex: the one the reference puts at
 /// the larger angle is never brighter by more than one output step.
-fn angle_monotone<T: Tier>(
+fn angle_monotone<E: Evaluate>(
     light: &SpotLight,
     angles: (f64, f64),
     phi: f64,
     distance: f64,
 ) -> Result<(), TestCaseError> {
-    let compiled = Light::<T>::compile(light).unwrap();
+    let compiled = E::compile_placed(light, &Affine::IDENTITY).unwrap();
     let p = |theta: f64| {
         let (e1, e2) = basis(unit(light.direction.map(f64::from)));
         let d = unit(light.direction.map(f64::from));
@@ -278,24 +298,24 @@ fn angle_monotone<T: Tier>(
     let (a, b) = (p(angles.0), p(angles.1));
     let angle = |q| reference::geometry(light, point_to_f64(q)).angle;
     let (near, far) = if angle(a) <= angle(b) { (a, b) } else { (b, a) };
-    let q = T::CONTRACT.output_step;
+    let q = E::CONTRACT.output_step;
     prop_assert!(
-        T::level_to_f64(compiled.spot(far)) <= T::level_to_f64(compiled.spot(near)) + q,
+        E::to_f64(compiled.spot(far)) <= E::to_f64(compiled.spot(near)) + q,
         "{} spot rose with the angle",
-        T::NAME
+        E::NAME
     );
     Ok(())
 }
 
-fn reaim<T: Tier>(
+fn reaim<E: Evaluate>(
     light: &SpotLight,
     a: &Affine,
     direction: [f32; 3],
     location: [f32; 3],
 ) -> Result<(), TestCaseError> {
-    let mut moved = Light::<T>::compile_placed(light, a).unwrap();
+    let mut moved = E::compile_placed(light, a).unwrap();
     moved.set_direction(direction).unwrap();
-    let expected = Light::<T>::compile_placed(
+    let expected = E::compile_placed(
         &SpotLight {
             direction,
             ..*light
@@ -305,7 +325,7 @@ fn reaim<T: Tier>(
     .unwrap();
     prop_assert_eq!(moved, expected);
     moved.set_location(location).unwrap();
-    let expected = Light::<T>::compile_placed(
+    let expected = E::compile_placed(
         &SpotLight {
             direction,
             location,
@@ -320,8 +340,12 @@ fn reaim<T: Tier>(
 
 /// Points location + j·step·2⁻⁸ for j = k, k + 1 (exact in the point format, collinear with the
 /// apex) never gain attenuation.
-fn ray_monotone<T: Tier>(light: &SpotLight, step: [i32; 3], k: i64) -> Result<(), TestCaseError> {
-    let compiled = Light::<T>::compile(light).unwrap();
+fn ray_monotone<E: Evaluate>(
+    light: &SpotLight,
+    step: [i32; 3],
+    k: i64,
+) -> Result<(), TestCaseError> {
+    let compiled = E::compile_placed(light, &Affine::IDENTITY).unwrap();
     let at = |j: i64| {
         let p: [f64; 3] =
             std::array::from_fn(|i| light.location[i] as f64 + (j * step[i] as i64) as f64 / 256.0);
@@ -332,7 +356,7 @@ fn ray_monotone<T: Tier>(light: &SpotLight, step: [i32; 3], k: i64) -> Result<()
     prop_assert!(
         compiled.attenuation(far) <= compiled.attenuation(near),
         "{} attenuation rose along a ray",
-        T::NAME
+        E::NAME
     );
     Ok(())
 }

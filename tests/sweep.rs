@@ -1,11 +1,13 @@
-//! A dense sweep over the spec's extremes: both tiers must stay inside their contracts.
+//! A dense sweep over the spec's extremes: every tier and float backend must stay inside its
+//! contract.
 //!
 //! `cargo test --release --test sweep -- --nocapture` prints the measured worst cases per tier
 //! (the table in the README).
 
+use spotlight::float::{MicromathLight, F32};
 use spotlight::{
-    fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Contract, Light,
-    SpotLight, Tier, HALF_PI_F32,
+    fast, point_from_f64, point_to_f64, precise, reference, Affine, Contract, Evaluate, SpotLight,
+    HALF_PI_F32,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -236,20 +238,20 @@ fn needed(max: f64, ok: impl Fn(f64) -> bool) -> f64 {
     hi
 }
 
-fn sweep<T: Tier>() -> Worst {
-    let c = T::CONTRACT;
+fn sweep<E: Evaluate>() -> Worst {
+    let c = E::CONTRACT;
     let q = c.output_step;
     let mut w = Worst::default();
     for case in cases() {
         let light = &case.light;
-        let compiled = Light::<T>::compile_placed(light, &case.ancestors).expect("compiles");
+        let compiled = E::compile_placed(light, &case.ancestors).expect("compiles");
         for local in points(light) {
             let world = case.ancestors.apply(local);
             if world.iter().any(|x| x.abs() > 32767.0) {
                 continue;
             }
             let point = point_from_f64(world);
-            let out = T::level_to_f64(compiled.light(point));
+            let out = E::to_f64(compiled.light(point));
             let admitted = |contract: Contract| {
                 contract
                     .bracket_placed(light, &case.ancestors, world)
@@ -260,7 +262,7 @@ fn sweep<T: Tier>() -> Worst {
             w.points += 1;
             if !admitted(c) {
                 w.violations += 1;
-                eprintln!("{} {}: {local:?} gives {out}", T::NAME, case.name);
+                eprintln!("{} {}: {local:?} gives {out}", E::NAME, case.name);
                 continue;
             }
             let here = || format!("{}, local point {local:.6?}", case.name);
@@ -287,11 +289,11 @@ fn sweep<T: Tier>() -> Worst {
     w
 }
 
-fn report<T: Tier>(w: &Worst) {
-    let c = T::CONTRACT;
+fn report<E: Evaluate>(w: Worst) -> Worst {
+    let c = E::CONTRACT;
     println!(
         "| {} | {} | 2^{} | {:.2e} rad | {:.2e} | {:.2} q ({}) | {:.0}% ({}) | {} |",
-        T::NAME,
+        E::NAME,
         w.points,
         c.output_step.log2(),
         c.angle,
@@ -302,32 +304,37 @@ fn report<T: Tier>(w: &Worst) {
         w.budget_where,
         w.violations,
     );
+    w
 }
 
 #[test]
 fn dense_sweep_within_contract() {
-    let (fast, precise) = (sweep::<Fast>(), sweep::<Precise>());
     println!("| tier | points | q | δθ | δd | max error away from edges | most of δθ, δd needed | violations |");
     println!("|---|---|---|---|---|---|---|---|");
-    report::<Fast>(&fast);
-    report::<Precise>(&precise);
-    assert_eq!(fast.violations, 0);
-    assert_eq!(precise.violations, 0);
-    assert!(fast.flat_error <= 1.0 && precise.flat_error <= 1.0);
+    let worst = [
+        report::<fast::Light>(sweep::<fast::Light>()),
+        report::<precise::Light>(sweep::<precise::Light>()),
+        report::<F32>(sweep::<F32>()),
+        report::<MicromathLight>(sweep::<MicromathLight>()),
+    ];
+    for w in worst {
+        assert_eq!(w.violations, 0);
+        assert!(w.flat_error <= 1.0);
+    }
 }
 
 /// Every one of 65 536 consecutive point-format values of x along a line across the soft
 /// spot's ramp and the default light's hard edge: exhaustive in one 16-bit coordinate step.
 #[test]
 fn every_raw_x_across_the_edges() {
-    fn line<T: Tier>(light: &SpotLight, y: f64, z: f64, x0: f64) -> usize {
-        let compiled = Light::<T>::compile(light).unwrap();
-        let q = T::CONTRACT.output_step;
+    fn line<E: Evaluate>(light: &SpotLight, y: f64, z: f64, x0: f64) -> usize {
+        let compiled = E::compile_placed(light, &Affine::IDENTITY).unwrap();
+        let q = E::CONTRACT.output_step;
         let mut violations = 0;
         for i in 0..65_536 {
             let p = [x0 + i as f64 / 65_536.0, y, z];
-            let out = T::level_to_f64(compiled.light(point_from_f64(p)));
-            if !T::CONTRACT.bracket(light, p).light.admits(out, q) {
+            let out = E::to_f64(compiled.light(point_from_f64(p)));
+            if !E::CONTRACT.bracket(light, p).light.admits(out, q) {
                 violations += 1;
             }
         }
@@ -342,7 +349,9 @@ fn every_raw_x_across_the_edges() {
         (s, 0.0, edge - 0.5),
         (SpotLight::VRML97, -3.0, 2.5),
     ] {
-        assert_eq!(line::<Fast>(&light, 0.1, z, x0), 0);
-        assert_eq!(line::<Precise>(&light, 0.1, z, x0), 0);
+        assert_eq!(line::<fast::Light>(&light, 0.1, z, x0), 0);
+        assert_eq!(line::<precise::Light>(&light, 0.1, z, x0), 0);
+        assert_eq!(line::<F32>(&light, 0.1, z, x0), 0);
+        assert_eq!(line::<MicromathLight>(&light, 0.1, z, x0), 0);
     }
 }

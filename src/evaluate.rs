@@ -1,0 +1,99 @@
+//! [`Evaluate`]: what every fixed-point tier and float backend offers, so that host tools, tests
+//! and benches can run them all through one generic function.
+
+use crate::contract::Contract;
+use crate::float::{self, FloatMath};
+use crate::tier::{self, CompileError, Tier};
+use crate::{Affine, InvalidField, Point, SpotLight};
+
+/// A compiled light of some tier or backend, evaluated per point.
+///
+/// Implemented by [`crate::Light<T>`] for the fixed tiers and by [`float::Light<M>`] for the
+/// float backends; each method is the type's inherent method of the same name.
+pub trait Evaluate: Sized + Copy + PartialEq + core::fmt::Debug {
+    /// The tier's or backend's name, as used in tables and CSV headers.
+    const NAME: &'static str;
+    /// Its accuracy contract.
+    const CONTRACT: Contract;
+    /// Its output: a level in [0, 1].
+    type Level: Copy + PartialOrd + core::fmt::Debug;
+
+    /// Compiles `light` placed by `ancestors`.
+    fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError>;
+    /// On × attenuation × spot × intensity at `point`.
+    fn light(&self, point: Point) -> Self::Level;
+    /// [`light`](Self::light) × color.
+    fn color(&self, point: Point) -> [Self::Level; 3];
+    /// The spot factor at `point`.
+    fn spot(&self, point: Point) -> Self::Level;
+    /// The attenuation factor at `point`.
+    fn attenuation(&self, point: Point) -> Self::Level;
+    /// Re-aims the light (a new local `direction`).
+    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField>;
+    /// Moves the light (a new local `location`).
+    fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError>;
+    /// A level as f64.
+    fn to_f64(level: Self::Level) -> f64;
+}
+
+impl<T: Tier> Evaluate for tier::Light<T> {
+    const NAME: &'static str = T::NAME;
+    const CONTRACT: Contract = T::CONTRACT;
+    type Level = T::Level;
+
+    fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError> {
+        tier::Light::compile_placed(light, ancestors)
+    }
+    fn light(&self, point: Point) -> T::Level {
+        self.light(point)
+    }
+    fn color(&self, point: Point) -> [T::Level; 3] {
+        self.color(point)
+    }
+    fn spot(&self, point: Point) -> T::Level {
+        self.spot(point)
+    }
+    fn attenuation(&self, point: Point) -> T::Level {
+        self.attenuation(point)
+    }
+    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+        self.set_direction(direction)
+    }
+    fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
+        self.set_location(location)
+    }
+    fn to_f64(level: T::Level) -> f64 {
+        T::level_to_f64(level)
+    }
+}
+
+impl<M: FloatMath> Evaluate for float::Light<M> {
+    const NAME: &'static str = M::NAME;
+    const CONTRACT: Contract = M::CONTRACT;
+    type Level = f32;
+
+    fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError> {
+        float::Light::compile_placed(light, ancestors)
+    }
+    fn light(&self, point: Point) -> f32 {
+        self.light(point)
+    }
+    fn color(&self, point: Point) -> [f32; 3] {
+        self.color(point)
+    }
+    fn spot(&self, point: Point) -> f32 {
+        self.spot(point)
+    }
+    fn attenuation(&self, point: Point) -> f32 {
+        self.attenuation(point)
+    }
+    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+        self.set_direction(direction)
+    }
+    fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
+        self.set_location(location)
+    }
+    fn to_f64(level: f32) -> f64 {
+        level as f64
+    }
+}

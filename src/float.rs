@@ -1,0 +1,316 @@
+//! Float backends for parts with an FPU (Cortex-M4F and up): the same lights, evaluated in `f32`.
+//!
+//! [`Light<M>`] compiles like the fixed tiers (validation, ancestor transforms, folding a uniform
+//! scale into the light) and evaluates each point in `f32` with the square root and arctangent of
+//! its [`FloatMath`] `M`:
+//!
+//! - [`Libm`] (`libm::sqrtf`, `libm::atan2f`, within an ulp or two): contract [`LIBM`];
+//! - [`Micromath`] (micromath's approximations: `atan2` off by up to 0.002 rad, `sqrt` by a few
+//!   per cent): contract [`MICROMATH`], whose distance tolerance is that square root's error.
+//!
+//! The point is the tiers' [`Point`]; its offset from the apex is taken exactly in integers and
+//! rounded once to `f32`, so points far from the origin lose nothing. The angle is
+//! atan2(|v × d|, v·d), accurate at small angles where acos(v·d / |v|) loses half its digits. A
+//! hard cone needs neither arctangent nor square root (|v × d|²·cos²α against (v·d)²·sin²α
+//! decides it), and a light whose attenuation cannot exceed 1 inside its radius needs no distance.
+
+use crate::contract::Contract;
+use crate::light::{check_direction, check_location, InvalidField};
+use crate::math::{self, HALF_PI};
+use crate::tier::{world_location, CompileError};
+use crate::transform::{Affine, Shape};
+use crate::{Point, SpotLight};
+use core::marker::PhantomData;
+
+/// The square root and four-quadrant arctangent a float backend uses.
+pub trait FloatMath: Copy + core::fmt::Debug + PartialEq + private::Sealed {
+    /// The backend's name, as used in tables and CSV headers.
+    const NAME: &'static str;
+    /// The backend's accuracy contract.
+    const CONTRACT: Contract;
+    /// √x for x ≥ 0.
+    fn sqrt(x: f32) -> f32;
+    /// atan2(y, x) for y ≥ 0, x > 0, in [0, π/2].
+    fn atan2(y: f32, x: f32) -> f32;
+}
+
+mod private {
+    pub trait Sealed {}
+    impl Sealed for super::Libm {}
+    impl Sealed for super::Micromath {}
+}
+
+/// `f32` with `libm`'s correctly rounded (or nearly) square root and arctangent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Libm;
+
+/// `f32` with micromath's fast approximations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Micromath;
+
+/// The `f32` + libm backend's contract: output within 2⁻²⁰ of the exact value at a point within
+/// 2⁻²⁰ rad in angle, 2⁻²⁰ relative in distance and 2⁻¹⁶ in position.
+pub const LIBM: Contract = Contract {
+    output_step: 1.0 / 1048576.0,
+    angle: 1.0 / 1048576.0,
+    distance: 1.0 / 1048576.0,
+    position: crate::format::POINT_RESOLUTION,
+};
+
+/// The micromath backend's contract: output within 2⁻²⁰ of the exact value at a point within
+/// 0.03 rad in angle (micromath's atan2, and its square root's error in |v × d|), 7 % relative
+/// in distance (its square root) and 2⁻¹⁶ in position.
+pub const MICROMATH: Contract = Contract {
+    output_step: 1.0 / 1048576.0,
+    angle: 0.03,
+    distance: 0.07,
+    position: crate::format::POINT_RESOLUTION,
+};
+
+impl FloatMath for Libm {
+    const NAME: &'static str = "f32";
+    const CONTRACT: Contract = LIBM;
+
+    fn sqrt(x: f32) -> f32 {
+        libm::sqrtf(x)
+    }
+
+    fn atan2(y: f32, x: f32) -> f32 {
+        libm::atan2f(y, x)
+    }
+}
+
+impl FloatMath for Micromath {
+    const NAME: &'static str = "micromath";
+    const CONTRACT: Contract = MICROMATH;
+
+    fn sqrt(x: f32) -> f32 {
+        micromath::F32Ext::sqrt(x)
+    }
+
+    fn atan2(y: f32, x: f32) -> f32 {
+        micromath::F32Ext::atan2(y, x)
+    }
+}
+
+/// A light compiled for a float backend: the `f32` + libm one is [`F32`], micromath's
+/// [`MicromathLight`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light<M: FloatMath> {
+    ancestors: Affine,
+    /// The inverse linear part when the light is evaluated in its local frame.
+    to_local: Option<[[f32; 3]; 3]>,
+    /// The apex in 2⁻³² world units.
+    location: [i64; 3],
+    /// The unit axis in the evaluation frame.
+    direction: [f32; 3],
+    /// radius², or infinity.
+    radius2: f32,
+    cut_off: Edge,
+    /// The ramp (beamWidth, 1 / (beamWidth − cutOffAngle)), if the cone has one.
+    ramp: Option<(Edge, f32)>,
+    attenuation: [f32; 3],
+    /// Whether the attenuation can be below 1 inside the radius.
+    attenuates: bool,
+    /// on × intensity (0 when off).
+    intensity: f32,
+    color: [f32; 3],
+    math: PhantomData<M>,
+}
+
+/// The `f32` + libm backend's light.
+pub type F32 = Light<Libm>;
+
+/// The micromath backend's light.
+pub type MicromathLight = Light<Micromath>;
+
+/// An angle of the cone with its squared cosine and sine.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Edge {
+    angle: f32,
+    cos2: f32,
+    sin2: f32,
+}
+
+impl Edge {
+    fn new(angle: f64) -> Edge {
+        let (s, c) = math::sin_cos(angle);
+        Edge {
+            angle: angle as f32,
+            cos2: (c * c) as f32,
+            sin2: (s * s) as f32,
+        }
+    }
+
+    /// θ against this angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0: the sign of
+    /// tan²θ − tan²α, without a square root or an arctangent.
+    fn compare(&self, w2: f32, s2: f32) -> core::cmp::Ordering {
+        (w2 * self.cos2).total_cmp(&(s2 * self.sin2))
+    }
+}
+
+impl<M: FloatMath> Light<M> {
+    /// Compiles `light` in world coordinates.
+    pub fn compile(light: &SpotLight) -> Result<Self, CompileError> {
+        Self::compile_placed(light, &Affine::IDENTITY)
+    }
+
+    /// Compiles `light` placed by `ancestors`, as [`crate::Light::compile_placed`] does.
+    pub fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError> {
+        light.validate()?;
+        let (to_local, s) = match ancestors.shape()? {
+            Shape::Uniform(s) => (None, s),
+            Shape::General(inverse) => (Some(inverse.map(|row| row.map(|x| x as f32))), 1.0),
+        };
+        let [c1, c2, c3] = math::widen(light.attenuation);
+        let (c2, c3, radius) = (c2 / s, c3 / (s * s), light.radius as f64 * s);
+        let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
+        let beam = (light.beam_width as f64).min(HALF_PI);
+        let ramp = (beam < cut_off).then(|| (Edge::new(beam), (1.0 / (beam - cut_off)) as f32));
+        let intensity = if light.on { light.intensity } else { 0.0 };
+        let mut compiled = Light {
+            ancestors: *ancestors,
+            to_local,
+            location: world_location(ancestors, light.location)?,
+            direction: [0.0; 3],
+            radius2: (radius * radius) as f32,
+            cut_off: Edge::new(cut_off),
+            ramp,
+            attenuation: [c1 as f32, c2 as f32, c3 as f32],
+            attenuates: c1 + c2 * radius + c3 * radius * radius > 1.0,
+            intensity,
+            color: light.color,
+            math: PhantomData,
+        };
+        compiled.aim(light.direction);
+        Ok(compiled)
+    }
+
+    /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
+    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+        check_direction(direction)?;
+        self.aim(direction);
+        Ok(())
+    }
+
+    /// Moves the light: a new `location` in its local frame; nothing else is recomputed.
+    pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
+        check_location(location)?;
+        self.location = world_location(&self.ancestors, location)?;
+        Ok(())
+    }
+
+    fn aim(&mut self, direction: [f32; 3]) {
+        let d = math::widen(direction);
+        let d = match self.to_local {
+            None => self.ancestors.apply_linear(d),
+            Some(_) => d,
+        };
+        self.direction = math::normalize(d).map(|x| x as f32);
+    }
+
+    /// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1].
+    pub fn light(&self, point: Point) -> f32 {
+        if self.intensity == 0.0 {
+            return 0.0;
+        }
+        let v = self.offset(point);
+        let d2 = dot(v, v);
+        if d2 > self.radius2 {
+            return 0.0;
+        }
+        let spot = self.spot_of(v, d2);
+        if spot == 0.0 {
+            return 0.0;
+        }
+        let attenuation = if self.attenuates {
+            self.attenuation_of(d2)
+        } else {
+            1.0
+        };
+        spot * attenuation * self.intensity
+    }
+
+    /// The light arriving at `point` in colour: [`light`](Self::light) × color.
+    pub fn color(&self, point: Point) -> [f32; 3] {
+        let arriving = self.light(point);
+        self.color.map(|c| arriving * c)
+    }
+
+    /// The spot factor at `point`, in [0, 1].
+    pub fn spot(&self, point: Point) -> f32 {
+        let v = self.offset(point);
+        self.spot_of(v, dot(v, v))
+    }
+
+    /// The attenuation factor 1 / max(c1 + c2·dL + c3·dL², 1) at `point` (ignoring the radius).
+    pub fn attenuation(&self, point: Point) -> f32 {
+        let v = self.offset(point);
+        self.attenuation_of(dot(v, v))
+    }
+
+    /// point − location in the light's frame: exact in integers, rounded once per component.
+    fn offset(&self, point: Point) -> [f32; 3] {
+        let mut v = [0.0f32; 3];
+        for (i, c) in v.iter_mut().enumerate() {
+            let raw = ((point[i].to_bits() as i64) << 16) - self.location[i];
+            // Whole units (|raw| < 2^63, so they fit an i32) and the top 24 fraction bits.
+            let whole = (raw >> 32) as i32;
+            let fraction = ((raw as u32) >> 8) as i32;
+            *c = whole as f32 + fraction as f32 * (1.0 / 16777216.0);
+        }
+        match self.to_local {
+            None => v,
+            Some(m) => m.map(|row| dot(row, v)),
+        }
+    }
+
+    fn spot_of(&self, v: [f32; 3], d2: f32) -> f32 {
+        if d2 == 0.0 {
+            // The apex: θ = 0.
+            return 1.0;
+        }
+        let s = dot(v, self.direction);
+        if s <= 0.0 {
+            return 0.0;
+        }
+        let (w2, s2) = (norm2(cross(v, self.direction)), s * s);
+        // Table 4.7's order: θ ≥ cutOffAngle, then θ ≤ beamWidth, then the ramp.
+        if self.cut_off.compare(w2, s2).is_ge() {
+            return 0.0;
+        }
+        match self.ramp {
+            Some((beam, inverse_penumbra)) if beam.compare(w2, s2).is_gt() => {
+                let theta = M::atan2(M::sqrt(w2), s);
+                ((theta - self.cut_off.angle) * inverse_penumbra).clamp(0.0, 1.0)
+            }
+            _ => 1.0,
+        }
+    }
+
+    fn attenuation_of(&self, d2: f32) -> f32 {
+        let [c1, c2, c3] = self.attenuation;
+        let sum = c1 + c2 * M::sqrt(d2) + c3 * d2;
+        if sum > 1.0 {
+            1.0 / sum
+        } else {
+            1.0
+        }
+    }
+}
+
+fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn norm2(a: [f32; 3]) -> f32 {
+    dot(a, a)
+}
+
+fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
