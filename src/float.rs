@@ -158,9 +158,16 @@ impl<M: FloatMath> Light<M> {
     /// Compiles `light` placed by `ancestors`, as [`crate::Light::compile_placed`] does.
     pub fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError> {
         light.validate()?;
+        // s: how much longer a length is in the evaluation frame than in the light's own. The
+        // world frame under a uniform scale; otherwise the local frame, through the inverse
+        // scaled by a power of two so that its entries fit f32 whatever the transform's scale.
         let (to_local, s) = match ancestors.shape()? {
             Shape::Uniform(s) => (None, s),
-            Shape::General(inverse) => (Some(inverse.map(|row| row.map(|x| x as f32))), 1.0),
+            Shape::General(inverse) => {
+                let largest = inverse.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+                let s = math::ldexp(1.0, -(math::exponent(largest) + 1));
+                (Some(inverse.map(|row| row.map(|x| (x * s) as f32))), s)
+            }
         };
         let [c1, c2, c3] = math::widen(light.attenuation);
         let (c2, c3, radius) = (c2 / s, c3 / (s * s), light.radius as f64 * s);
@@ -176,7 +183,7 @@ impl<M: FloatMath> Light<M> {
             radius2: (radius * radius) as f32,
             cut_off: Edge::new(cut_off),
             ramp,
-            attenuation: [c1 as f32, c2 as f32, c3 as f32],
+            attenuation: [c1, c2, c3].map(finite),
             attenuates: c1 + c2 * radius + c3 * radius * radius > 1.0,
             intensity,
             color: light.color,
@@ -297,6 +304,11 @@ impl<M: FloatMath> Light<M> {
             1.0
         }
     }
+}
+
+/// `x` as f32, saturated at ±f32::MAX (an infinite coefficient would make 0·∞ at the apex).
+fn finite(x: f64) -> f32 {
+    (x as f32).clamp(-f32::MAX, f32::MAX)
 }
 
 fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {

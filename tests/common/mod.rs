@@ -4,6 +4,8 @@
 // Each test crate uses a different subset.
 #![allow(dead_code)]
 
+pub mod sweep;
+
 use spotlight::format::I16F16;
 use spotlight::{point_from_f64, point_to_f64, Affine, Bracket, Light, SpotLight, Tier};
 
