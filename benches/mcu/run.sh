@@ -1,54 +1,143 @@
 #!/usr/bin/env bash
-# Instructions per evaluation on a Cortex-M0 (QEMU -M microbit), exact: the firmware separates
-# its regions with calls of `bench_marker`; QEMU's single-step execution trace logs every
-# executed instruction, and this script counts them between marker hits.
+# Cost per evaluation of every tier and backend on a Cortex-M0 (QEMU -M microbit) and a
+# Cortex-M4F (QEMU -M mps2-an386), and the flash each adds to a firmware:
 #
-#   bash benches/mcu/run.sh             # the table
-#   bash benches/mcu/run.sh --profile   # and, per region, instructions per eval by function
+#   bash benches/mcu/run.sh             # the table (markdown)
+#   bash benches/mcu/run.sh --profile   # and, per region and core, instructions per eval by function
+#   bash benches/mcu/run.sh --quick     # smoke test: fast over scene (b) on the M0 only
 #
-# Needs qemu-system-arm (Debian: apt-get install qemu-system-arm) and the rustup target
-# thumbv6m-none-eabi (added here). Prints a markdown table.
+# Instruction counts are exact: the firmware runs each region between calls of `bench_begin` and
+# `bench_end`, QEMU's single-step trace (-singlestep -d exec,nochain) logs every executed
+# instruction's address, and the trace is counted as it streams (never written to disk).
+# Cortex-M0 cycles are estimated from the ARMv6-M timing table (map.awk), each instruction's
+# mnemonic taken from llvm-objdump of the same ELF; a fixed calibration sequence in the firmware
+# checks the model on every run. .text (and .rodata) bytes come from minimal firmwares that
+# evaluate one backend over scene (b) (`--features only-*`), less an empty one (`--features empty`).
+#
+# Needs qemu-system-arm (Debian: apt-get install qemu-system-arm) and rustup; the targets
+# thumbv6m-none-eabi and thumbv7em-none-eabihf and the llvm-tools component are added here.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
-readonly TARGET=thumbv6m-none-eabi
-unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET
+profile=false
+quick=false
+for arg in "$@"; do
+    case $arg in
+    --profile) profile=true ;;
+    --quick) quick=true ;;
+    -h | --help)
+        sed -n '2,/^set -euo/{/^#/s/^# \{0,1\}//p}' "$0"
+        exit 0
+        ;;
+    *)
+        echo "run.sh: unknown argument $arg (--profile, --quick)" >&2
+        exit 2
+        ;;
+    esac
+done
+
+readonly M0=thumbv6m-none-eabi M4F=thumbv7em-none-eabihf NAME=spotlight-mcu-bench
+# Backends with a size probe: the table's name and the feature that builds its probe. A backend
+# without one gets no .text figure.
+readonly PROBES="fast=only-fast;precise=only-precise;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
+
+# RUSTFLAGS would replace the flags in .cargo/config.toml (the linker script among them).
+unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
 export CARGO_TARGET_DIR="$PWD/target"
-rustup target add "$TARGET" >/dev/null 2>&1 || true
-command -v qemu-system-arm >/dev/null || { echo "needs qemu-system-arm (apt-get install qemu-system-arm)" >&2; exit 1; }
 
-cargo build --quiet --release
-elf="$CARGO_TARGET_DIR/$TARGET/release/spotlight-mcu-bench"
+command -v qemu-system-arm >/dev/null || {
+    echo "run.sh: needs qemu-system-arm (apt-get install qemu-system-arm)" >&2
+    exit 1
+}
+targets=("$M0")
+$quick || targets+=("$M4F")
+for target in "${targets[@]}"; do
+    rustup target list --installed | grep -qx "$target" || rustup target add "$target" >&2
+done
 host=$(rustc -vV | sed -n 's/^host: //p')
-nm="$(rustc --print sysroot)/lib/rustlib/$host/bin/llvm-nm"
-[[ -x "$nm" ]] || { rustup component add llvm-tools >/dev/null; }
-marker=$("$nm" --demangle "$elf" | awk '/bench_marker/ { print $1; exit }')
-[[ -n "$marker" ]] || { echo "no bench_marker in $elf" >&2; exit 1; }
+tools="$(rustc --print sysroot)/lib/rustlib/$host/bin"
+[[ -x "$tools/llvm-objdump" ]] || rustup component add llvm-tools >&2
 
-trace=$(mktemp)
-trap 'rm -f "$trace"' EXIT
-timeout 600 qemu-system-arm -M microbit -nographic -semihosting-config enable=on,target=native \
-    -kernel "$elf" -singlestep -d exec,nochain -D "$trace"
+work=$(mktemp -d)
+qemu_pid=""
+cleanup() {
+    [[ -z "$qemu_pid" ]] || kill "$qemu_pid" 2>/dev/null || true
+    rm -rf "$work"
+}
+trap cleanup EXIT
 
-# Regions, in the firmware's order: the loop alone, then each tier over each scene.
-echo "| tier | scene | M0 instructions/eval (loop excluded) |"
-echo "|---|---|---|"
-awk -v m="$marker" '
-    { split($4, f, "/"); if (f[2] == m) region++; n[region]++ }
-    END {
-        split("fast,a fast,b precise,a precise,b", names, " ")
-        base = n[1] / 256
-        for (r = 2; r <= 5; r++) {
-            split(names[r - 1], t, ",")
-            printf "| %s | (%s) | %.0f |\n", t[1], t[2], n[r] / 256 - base
-        }
-    }' "$trace"
+# build TARGET FEATURES OUT: the firmware with those features, copied to OUT.
+build() {
+    cargo build --quiet --release --target "$1" ${2:+--features "$2"}
+    cp "$CARGO_TARGET_DIR/$1/release/$NAME" "$3"
+}
 
-if [[ "${1:-}" == --profile ]]; then
-    awk -v m="$marker" '
-        { split($4, f, "/"); if (f[2] == m) region++; if (region >= 2 && region <= 5) c[region, $5]++ }
-        END {
-            split("fast,a fast,b precise,a precise,b", names, " ")
-            for (k in c) { split(k, rk, SUBSEP); printf "%s (%s)\t%.0f\t%s\n", names[rk[1] - 1], rk[1], c[k] / 256, rk[2] }
-        }' "$trace" | sort -t$'\t' -k2,2nr | awk -F'\t' '{ print $1 "  " $2 "  " $3 }' | sed 's/,/ scene /' | sort -s -k1,1
+# measure CORE MACHINE ELF: runs ELF under QEMU, writes $work/CORE.map (per instruction: pc, M0
+# cycles, kind, fall-through, function), $work/CORE.counts (per region and pc: executions and
+# taken branches) and $work/CORE.regions (the firmware's region announcements).
+measure() {
+    local core=$1 machine=$2 elf=$3
+    "$tools/llvm-objdump" -d --demangle "$elf" | awk -f map.awk >"$work/$core.map"
+    awk -F'\t' '$3 == "c" { print $1 "\t" $4 }' "$work/$core.map" >"$work/$core.branches"
+    local begin end
+    begin=$(awk -F'\t' '$5 ~ /::bench_begin$/ { print $1; exit }' "$work/$core.map")
+    end=$(awk -F'\t' '$5 ~ /::bench_end$/ { print $1; exit }' "$work/$core.map")
+    [[ -n "$begin" && -n "$end" && "$begin" != "$end" ]] || {
+        echo "run.sh: no bench_begin/bench_end in $elf" >&2
+        exit 1
+    }
+    mkfifo "$work/$core.trace"
+    awk -v begin="$begin" -v end="$end" -v branches="$work/$core.branches" -f count.awk \
+        <"$work/$core.trace" >"$work/$core.counts" &
+    local counter=$!
+    local status=0
+    timeout 600 qemu-system-arm -M "$machine" -nographic \
+        -semihosting-config enable=on,target=native -kernel "$elf" \
+        -singlestep -d exec,nochain -D "$work/$core.trace" </dev/null >"$work/$core.out" &
+    qemu_pid=$!
+    wait "$qemu_pid" || status=$?
+    qemu_pid=""
+    wait "$counter"
+    tr -d '\r' <"$work/$core.out" | grep '^REGION|' >"$work/$core.regions" || true
+    if [[ $status -ne 0 ]]; then
+        cat "$work/$core.out" >&2
+        echo "run.sh: the $core firmware failed under QEMU (exit $status$([[ $status -eq 124 ]] && echo ', timed out'))" >&2
+        exit 1
+    fi
+}
+
+# sections ELF: the sizes of its .text and .rodata sections, tab-separated.
+sections() {
+    "$tools/llvm-size" -A "$1" | awk '$1 == ".text" { t = $2 } $1 == ".rodata" { r = $2 } END { print t "\t" r }'
+}
+
+if $quick; then
+    build "$M0" quick "$work/m0.elf"
+    measure m0 microbit "$work/m0.elf"
+    : >"$work/m4f.map"
+    : >"$work/m4f.counts"
+    : >"$work/m4f.regions"
+    : >"$work/sizes"
+else
+    build "$M0" "" "$work/m0.elf"
+    build "$M4F" "" "$work/m4f.elf"
+    # Size probes first (quick builds), so the long runs come last.
+    : >"$work/sizes"
+    for target in "$M0" "$M4F"; do
+        core=m0
+        [[ $target == "$M4F" ]] && core=m4f
+        build "$target" empty "$work/probe.elf"
+        printf '%s\t-\t%s\n' "$core" "$(sections "$work/probe.elf")" >>"$work/sizes"
+        IFS=';' read -ra probes <<<"$PROBES"
+        for probe in "${probes[@]}"; do
+            build "$target" "${probe#*=}" "$work/probe.elf"
+            printf '%s\t%s\t%s\n' "$core" "${probe%%=*}" "$(sections "$work/probe.elf")" >>"$work/sizes"
+        done
+    done
+    measure m0 microbit "$work/m0.elf"
+    measure m4f mps2-an386 "$work/m4f.elf"
 fi
+
+awk -v profile="$profile" -v quick="$quick" -f report.awk \
+    "$work/sizes" "$work/m0.map" "$work/m0.counts" "$work/m0.regions" \
+    "$work/m4f.map" "$work/m4f.counts" "$work/m4f.regions"

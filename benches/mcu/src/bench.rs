@@ -1,0 +1,210 @@
+//! The measured regions. Each is announced on the semihosting console, then run between a call
+//! of [`bench_begin`] and one of [`bench_end`]; run.sh counts the instructions QEMU's trace
+//! shows between the two and reads the announcements for the table:
+//!
+//! `REGION|<index>|<kind>|<backend>|<scene>|<evaluations>`
+//!
+//! with kind `calibrate` (a fixed instruction sequence that checks the cycle model), `empty` (the
+//! harness alone), `loop` (the per-point loop alone), `scene` (one light over 256 points) or
+//! `frame` (a rig rendering 256 points; evaluations = lights × points).
+
+use core::hint::black_box;
+use cortex_m_semihosting::hprintln;
+use spotlight::fast::Fast;
+use spotlight::precise::Precise;
+use spotlight::{Light, Point, Tier};
+
+use crate::backend::{Backend, Eval, Fixed, Frame};
+use crate::naive;
+use crate::scenes::{self, POINTS, RIG_LIGHTS};
+
+/// Every row of the table, in order: one line per backend. A float backend of the library
+/// would be one more line, e.g. `crate::float_row!(bench, FloatF32, "f32", spotlight::float::F32)?;`
+/// (its `.text` figure needs a size probe too: a feature here, in Cargo.toml and in run.sh).
+pub fn run() -> Result<(), &'static str> {
+    let mut bench = Bench { next: 0 };
+    bench.harness();
+    if cfg!(feature = "quick") {
+        let light = <Fixed<Fast>>::light(&scenes::SOFT).ok_or("fast: (b) does not compile")?;
+        bench.scene("fast", "(b)", &light, &scenes::GRID);
+        return Ok(());
+    }
+    check_ramp::<Fast>()?;
+    check_ramp::<Precise>()?;
+    bench.backend::<Fixed<Fast>>()?;
+    bench.backend::<Fixed<Precise>>()?;
+    crate::float_row!(bench, NaiveLibm, "naive f32 + libm", naive::Libm)?;
+    crate::float_row!(
+        bench,
+        NaiveMicromath,
+        "naive f32 + micromath",
+        naive::Micromath
+    )?;
+    Ok(())
+}
+
+/// Scene (c)'s promise, checked with tier `T` (outside any region): at every point the spot
+/// factor is strictly between 0 and 1 and the attenuation below 1.
+fn check_ramp<T: Tier>() -> Result<(), &'static str> {
+    let light = Light::<T>::compile(&scenes::SOFT).map_err(|_| "(c) does not compile")?;
+    for &p in &scenes::RAMP {
+        let spot = T::raw(light.spot(p));
+        if spot == 0 || spot >= T::FULL_SCALE || T::raw(light.attenuation(p)) >= T::FULL_SCALE {
+            return Err("scene (c) has a point outside the ramp or unattenuated");
+        }
+    }
+    Ok(())
+}
+
+/// The start of a measured region; run.sh finds its address in the trace.
+#[inline(never)]
+fn bench_begin(region: u32) {
+    black_box(region);
+}
+
+/// The end of a measured region.
+#[inline(never)]
+fn bench_end(region: u32) {
+    black_box(!region);
+}
+
+// SAFETY: a self-contained function in its own section, called only from `Bench::harness`.
+#[allow(unsafe_code)]
+mod calibrate {
+    core::arch::global_asm!(
+        // A fixed sequence for checking the cycle model (run.sh knows its expected count: 22
+        // instructions, 48 Cortex-M0 cycles): pushes and pops with and without PC, a loop whose
+        // branch is taken twice and falls through once, LDM/STM, LDR/STR from the stack and from a
+        // literal pool, MULS, an unconditional branch, BL and BX.
+        ".section .text.bench_calibrate,\"ax\",%progbits",
+        ".syntax unified",
+        ".thumb",
+        ".global bench_calibrate",
+        ".type bench_calibrate,%function",
+        ".thumb_func",
+        "bench_calibrate:",
+        "    push {{r4, r5, lr}}",     // 1 + 3
+        "    movs r0, #3",             // 1
+        "1:  subs r0, #1",             // 1 × 3
+        "    bne 1b",                  // 3 + 3 + 1
+        "    sub sp, #8",              // 1
+        "    mov r1, sp",              // 1
+        "    stm r1!, {{r4, r5}}",     // 1 + 2
+        "    subs r1, #8",             // 1
+        "    ldm r1!, {{r4, r5}}",     // 1 + 2
+        "    ldr r2, [sp]",            // 2
+        "    str r2, [sp, #4]",        // 2
+        "    ldr r3, 3f",              // 2
+        "    muls r2, r3, r2",         // 1
+        "    add sp, #8",              // 1
+        "    b 2f",                    // 3
+        "    nop",                     // skipped
+        "2:  bl bench_calibrate_leaf", // 4
+        "    pop {{r4, r5, pc}}",      // 4 + 2
+        "    .p2align 2",
+        "3:  .word 0x01234567",
+        ".size bench_calibrate, . - bench_calibrate",
+        ".global bench_calibrate_leaf",
+        ".type bench_calibrate_leaf,%function",
+        ".thumb_func",
+        "bench_calibrate_leaf:",
+        "    bx lr", // 3
+        ".size bench_calibrate_leaf, . - bench_calibrate_leaf",
+    );
+
+    extern "C" {
+        pub fn bench_calibrate();
+    }
+}
+use calibrate::bench_calibrate;
+
+/// The per-point loop with the evaluation replaced by passing the point through.
+#[inline(never)]
+fn baseline(points: &[Point; POINTS]) {
+    for p in points {
+        black_box(black_box(p)[0]);
+    }
+}
+
+/// One light over the points.
+#[inline(never)]
+fn scene<L: Eval>(light: &L, points: &[Point; POINTS]) {
+    for p in points {
+        black_box(light.eval(*black_box(p)));
+    }
+}
+
+/// One frame of a rig.
+#[inline(never)]
+fn frame<R: Frame>(rig: &R, points: &[Point; POINTS], out: &mut [R::Out; POINTS]) {
+    rig.render(points, out);
+}
+
+pub struct Bench {
+    next: u32,
+}
+
+impl Bench {
+    /// Announces a region and runs `f` between the markers.
+    fn region(
+        &mut self,
+        kind: &str,
+        backend: &str,
+        scene: &str,
+        evaluations: usize,
+        f: impl FnOnce(),
+    ) {
+        let index = self.next;
+        self.next += 1;
+        hprintln!(
+            "REGION|{}|{}|{}|{}|{}",
+            index,
+            kind,
+            backend,
+            scene,
+            evaluations
+        );
+        bench_begin(index);
+        f();
+        bench_end(index);
+    }
+
+    /// The calibration sequence, the harness alone and the loop alone.
+    fn harness(&mut self) {
+        // SAFETY: `bench_calibrate` (above) follows the AAPCS: it restores r4, r5 and sp and
+        // touches only its own stack space.
+        #[allow(unsafe_code)]
+        self.region("calibrate", "-", "-", 1, || unsafe { bench_calibrate() });
+        self.region("empty", "-", "-", 1, || {});
+        self.region("loop", "-", "-", POINTS, || {
+            baseline(black_box(&scenes::GRID))
+        });
+    }
+
+    fn scene<L: Eval>(&mut self, backend: &str, name: &str, light: &L, points: &[Point; POINTS]) {
+        self.region("scene", backend, name, POINTS, || {
+            scene(black_box(light), black_box(points))
+        });
+    }
+
+    /// Scenes (a), (b), (c) and (d) for backend `B`.
+    pub fn backend<B: Backend>(&mut self) -> Result<(), &'static str> {
+        let name = B::NAME;
+        let a = B::light(&scenes::DEFAULT).ok_or("(a) does not compile")?;
+        let b = B::light(&scenes::SOFT).ok_or("(b) does not compile")?;
+        self.scene(name, "(a)", &a, &scenes::GRID);
+        self.scene(name, "(b)", &b, &scenes::GRID);
+        self.scene(name, "(c)", &b, &scenes::RAMP);
+        let rig = B::rig(&scenes::rig()).ok_or("(d) does not compile")?;
+        let mut out = [<B::Rig as Frame>::zero(); POINTS];
+        self.region("frame", name, "(d)", RIG_LIGHTS * POINTS, || {
+            frame(
+                black_box(&rig),
+                black_box(&scenes::GRID),
+                black_box(&mut out),
+            )
+        });
+        black_box(&out);
+        Ok(())
+    }
+}

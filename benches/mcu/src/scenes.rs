@@ -1,0 +1,195 @@
+//! The measured scenes, each a set of lights over 256 points: the one home of every light and
+//! point set the firmware evaluates.
+//!
+//! - (a) [`DEFAULT`], the VRML97 default light 3 above the floor (a hard cone), over [`GRID`];
+//! - (b) [`SOFT`], the soft attenuated spot, over [`GRID`];
+//! - (c) [`SOFT`] over [`RAMP`]: every point strictly inside the ramp, with every attenuation
+//!   term active, inside the radius — the most work per point;
+//! - (d) [`rig`], 8 varied lights over [`GRID`], one of them under a rotation.
+
+use spotlight::format::I16F16;
+use spotlight::{Affine, Point, SpotLight};
+
+/// Points per scene.
+pub const POINTS: usize = 256;
+
+/// Lights in the rig of scene (d).
+pub const RIG_LIGHTS: usize = 8;
+
+/// The VRML97 default light of scene (a), 3 above the floor.
+pub const DEFAULT: SpotLight = SpotLight {
+    location: [0.0, 0.0, 3.0],
+    ..SpotLight::VRML97
+};
+
+/// The soft spot of scenes (b) and (c): beamWidth 0.3, cutOffAngle 0.6, attenuation
+/// (1, 0.1, 0.01), radius 10, at (0, 0, 3) pointing (0, 0, −1).
+pub const SOFT: SpotLight = SpotLight {
+    location: [0.0, 0.0, 3.0],
+    direction: [0.0, 0.0, -1.0],
+    beam_width: 0.3,
+    cut_off_angle: 0.6,
+    attenuation: [1.0, 0.1, 0.01],
+    radius: 10.0,
+    ..SpotLight::VRML97
+};
+
+/// The 16×16 floor grid x, y ∈ {−4, −3.5, …, 3.5}, z = 0 (scenes (a), (b), (d)).
+pub static GRID: [Point; POINTS] = grid();
+
+/// Scene (c): 256 points seen from [`SOFT`]'s apex at 16 angles θ ∈ [0.319, 0.591] off its axis
+/// (strictly inside the ramp (0.3, 0.6), by more than any tier's angle tolerance) and 16
+/// distances d ∈ [0.75, 9] (inside the radius 10; 1 + 0.1·d + 0.01·d² > 1 at every one), each
+/// turned about the axis by its own multiple of the golden angle.
+pub static RAMP: [Point; POINTS] = ramp();
+
+const fn grid() -> [Point; POINTS] {
+    let mut points = [[I16F16::ZERO; 3]; POINTS];
+    let mut i = 0;
+    while i < POINTS {
+        let x = -4 * 65536 + (i % 16) as i32 * 32768;
+        let y = -4 * 65536 + (i / 16) as i32 * 32768;
+        points[i] = [I16F16::from_bits(x), I16F16::from_bits(y), I16F16::ZERO];
+        i += 1;
+    }
+    points
+}
+
+const fn ramp() -> [Point; POINTS] {
+    const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653;
+    let mut points = [[I16F16::ZERO; 3]; POINTS];
+    let mut k = 0;
+    while k < POINTS {
+        let theta = 0.31 + 0.28 * ((k / 16) as f64 + 0.5) / 16.0;
+        let d = 0.75 + 0.55 * (k % 16) as f64;
+        let phi = GOLDEN_ANGLE * k as f64;
+        let r = d * sin(theta);
+        points[k] = [
+            fixed(r * cos(phi)),
+            fixed(r * sin(phi)),
+            fixed(SOFT.location[2] as f64 - d * cos(theta)),
+        ];
+        k += 1;
+    }
+    points
+}
+
+/// `x` rounded to the nearest I16F16.
+const fn fixed(x: f64) -> I16F16 {
+    let scaled = x * 65536.0;
+    I16F16::from_bits(
+        (if scaled < 0.0 {
+            scaled - 0.5
+        } else {
+            scaled + 0.5
+        }) as i32,
+    )
+}
+
+/// sin x by its Taylor series after reduction to [−π, π] (for building [`RAMP`] at compile time;
+/// far more accurate than the I16F16 rounding that follows).
+const fn sin(x: f64) -> f64 {
+    const TAU: f64 = core::f64::consts::TAU;
+    let mut x = x - TAU * ((x / TAU) as i64 as f64);
+    if x > core::f64::consts::PI {
+        x -= TAU;
+    } else if x < -core::f64::consts::PI {
+        x += TAU;
+    }
+    let (mut term, mut sum, mut n) = (x, x, 1.0);
+    while n < 40.0 {
+        term *= -x * x / ((n + 1.0) * (n + 2.0));
+        sum += term;
+        n += 2.0;
+    }
+    sum
+}
+
+const fn cos(x: f64) -> f64 {
+    sin(x + core::f64::consts::FRAC_PI_2)
+}
+
+/// Scene (d): 8 lights and their ancestor transforms — soft and hard cones, attenuated and not,
+/// coloured, one with a small radius, one placed by a rotation.
+pub fn rig() -> [(SpotLight, Affine); RIG_LIGHTS] {
+    let at = |light: SpotLight| (light, Affine::IDENTITY);
+    [
+        at(SOFT),
+        at(SpotLight {
+            location: [2.0, 2.0, 3.0],
+            ..DEFAULT
+        }),
+        at(SpotLight {
+            location: [-2.0, 1.0, 4.0],
+            direction: [0.3, -0.2, -1.0],
+            beam_width: 0.2,
+            cut_off_angle: 0.5,
+            attenuation: [1.0, 0.2, 0.05],
+            radius: 12.0,
+            color: [1.0, 0.5, 0.2],
+            ..SpotLight::VRML97
+        }),
+        at(SpotLight {
+            location: [3.0, -3.0, 2.0],
+            direction: [-1.0, 1.0, -1.0],
+            beam_width: 1.5,
+            cut_off_angle: 0.7,
+            attenuation: [0.5, 0.3, 0.0],
+            color: [0.2, 1.0, 0.4],
+            ..SpotLight::VRML97
+        }),
+        at(SpotLight {
+            location: [0.0, -4.0, 5.0],
+            direction: [0.0, 1.0, -1.0],
+            beam_width: 0.5,
+            cut_off_angle: 1.2,
+            intensity: 0.6,
+            ..SpotLight::VRML97
+        }),
+        (
+            SpotLight {
+                location: [0.0, 3.0, 3.0],
+                direction: [0.0, 0.0, -1.0],
+                beam_width: 0.35,
+                cut_off_angle: 0.8,
+                attenuation: [1.0, 0.05, 0.02],
+                radius: 15.0,
+                color: [0.9, 0.9, 1.0],
+                ..SpotLight::VRML97
+            },
+            Affine::rotation([1.0, 0.0, 0.0], -0.4),
+        ),
+        at(SpotLight {
+            location: [-3.0, -3.0, 3.0],
+            beam_width: 0.4,
+            cut_off_angle: 0.9,
+            attenuation: [1.0, 0.0, 0.1],
+            intensity: 0.8,
+            color: [0.3, 0.3, 1.0],
+            ..SpotLight::VRML97
+        }),
+        at(SpotLight {
+            location: [1.0, -1.0, 2.5],
+            direction: [0.2, 0.1, -1.0],
+            beam_width: 0.25,
+            cut_off_angle: 0.45,
+            attenuation: [1.0, 0.5, 0.0],
+            radius: 4.0,
+            color: [1.0, 0.2, 0.8],
+            ..SpotLight::VRML97
+        }),
+    ]
+}
+
+/// `light` with its ancestor transform applied to its location and direction, for backends
+/// without a transform of their own. Exact for rigid motions (rotations, translations), which
+/// leave the radius and attenuation as they are; [`rig`] uses no other.
+pub fn world(light: &SpotLight, ancestors: &Affine) -> SpotLight {
+    let widen = |v: [f32; 3]| v.map(|c| c as f64);
+    let narrow = |v: [f64; 3]| v.map(|c| c as f32);
+    SpotLight {
+        location: narrow(ancestors.apply(widen(light.location))),
+        direction: narrow(ancestors.apply_linear(widen(light.direction))),
+        ..*light
+    }
+}
