@@ -1,6 +1,7 @@
 # Reads `llvm-objdump -d --demangle` of a Thumb ELF; writes, for every instruction,
-# "pc<TAB>M0 cycles<TAB>kind<TAB>fall-through pc<TAB>function" (pc as 8 hex digits, as QEMU's
-# trace prints it). kind is "c" for a conditional branch (2 more cycles when taken), "-" else.
+# "pc<TAB>M0 cycles<TAB>kind<TAB>fall-through pc<TAB>function<TAB>entry" (pc as 8 hex digits, as
+# QEMU's trace prints it). kind is "c" for a conditional branch (2 more cycles when taken), "-"
+# else; entry is 1 for a function's first instruction (its executions are the calls), 0 else.
 #
 # Cortex-M0 timing (ARM DDI 0432C, table 3-1), zero wait states: loads and stores 2; LDM, STM,
 # PUSH, POP 1 + N (N registers); POP with PC 4 + N (N registers besides PC); B 3; B<cond> 1, or 3
@@ -43,6 +44,7 @@ BEGIN { FS = "\t" }
     sub(/^[0-9a-f]+ </, "", func_name)
     sub(/>:$/, "", func_name)
     func_name = clean(func_name)
+    entry = 1
     next
 }
 /^ *[0-9a-f]+: / {
@@ -72,5 +74,6 @@ BEGIN { FS = "\t" }
     else if ((m == "mov" || m == "add") && ops ~ /^pc,/) c = 3
     else if (m ~ /^(msr|mrs|dmb|dsb|isb)$/) c = 4
     else c = 1
-    printf "%s\t%d\t%s\t%s\t%s\n", pc, c, kind, next_pc, func_name
+    printf "%s\t%d\t%s\t%s\t%s\t%d\n", pc, c, kind, next_pc, func_name, entry
+    entry = 0
 }

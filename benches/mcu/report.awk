@@ -19,7 +19,7 @@ FNR == 1 {
     c = core_of[file]
 }
 file == 1 { size[$1, $2] = $3; rodata[$1, $2] = $4; next }
-file == 2 || file == 5 { cost[c, $1] = $2; fn[c, $1] = $5; next }
+file == 2 || file == 5 { cost[c, $1] = $2; fn[c, $1] = $5; entry[c, $1] = $6; next }
 file == 3 || file == 6 {
     r = $2
     if (!((c, $3) in cost)) unknown[c]++
@@ -29,6 +29,7 @@ file == 3 || file == 6 {
     if (!((c, r, f) in fins)) { nf[c, r]++; fname[c, r, nf[c, r]] = f }
     fins[c, r, f] += $4
     fcyc[c, r, f] += $4 * cost[c, $3] + 2 * $5
+    if (entry[c, $3]) fcalls[c, r, f] += $4
     next
 }
 file == 4 || file == 7 {
@@ -130,7 +131,7 @@ END {
         for (r = 0; r < nr[c]; r++) {
             if (kind[c, r] != "scene" && kind[c, r] != "frame") continue
             unit = kind[c, r] == "frame" ? "light-point" : "eval"
-            printf "\n%s %s %s — per %s, loop included (instructions%s, function):\n", label[c], \
+            printf "\n%s %s %s — per %s, loop included (instructions%s, calls, function):\n", label[c], \
                 backend[c, r], scene[c, r], unit, c == "m0" ? ", est. cycles" : ""
             # By instructions, most first (insertion sort: a few dozen functions).
             n = nf[c, r]
@@ -144,9 +145,10 @@ END {
                 f = idx[i]
                 if (fins[c, r, f] / evals[c, r] < 0.05) continue
                 if (c == "m0")
-                    printf "  %9.1f %9.1f  %s\n", fins[c, r, f] / evals[c, r], fcyc[c, r, f] / evals[c, r], f
+                    printf "  %9.1f %9.1f %6.2f  %s\n", fins[c, r, f] / evals[c, r], fcyc[c, r, f] / evals[c, r], \
+                        fcalls[c, r, f] / evals[c, r], f
                 else
-                    printf "  %9.1f  %s\n", fins[c, r, f] / evals[c, r], f
+                    printf "  %9.1f %6.2f  %s\n", fins[c, r, f] / evals[c, r], fcalls[c, r, f] / evals[c, r], f
             }
         }
     }
