@@ -104,7 +104,7 @@ pub struct Light<M: FloatMath> {
     location: [i64; 3],
     /// The unit axis in the evaluation frame.
     direction: [f32; 3],
-    /// radius², or infinity.
+    /// radius² (rounded up), or infinity.
     radius2: f32,
     cut_off: Edge,
     /// The ramp (beamWidth, 1 / (beamWidth − cutOffAngle)), if the cone has one.
@@ -180,7 +180,9 @@ impl<M: FloatMath> Light<M> {
             to_local,
             location: world_location(ancestors, light.location)?,
             direction: [0.0; 3],
-            radius2: (radius * radius) as f32,
+            // Rounded up past the error of |v|² in f32 (a few ulps), so that no point at or
+            // inside the radius is dropped: the spec's radius is inclusive.
+            radius2: (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32,
             cut_off: Edge::new(cut_off),
             ramp,
             attenuation: [c1, c2, c3].map(finite),
@@ -261,10 +263,11 @@ impl<M: FloatMath> Light<M> {
         let mut v = [0.0f32; 3];
         for (i, c) in v.iter_mut().enumerate() {
             let raw = ((point[i].to_bits() as i64) << 16) - self.location[i];
-            // Whole units (|raw| < 2^63, so they fit an i32) and the top 24 fraction bits.
-            let whole = (raw >> 32) as i32;
-            let fraction = ((raw as u32) >> 8) as i32;
-            *c = whole as f32 + fraction as f32 * (1.0 / 16777216.0);
+            // The magnitude in two u32 halves, each converted with one rounding: no
+            // cancellation, so a small offset keeps all 24 bits.
+            let m = raw.unsigned_abs();
+            let x = (m >> 32) as u32 as f32 + (m as u32) as f32 * (1.0 / 4294967296.0);
+            *c = if raw < 0 { -x } else { x };
         }
         match self.to_local {
             None => v,
@@ -277,11 +280,14 @@ impl<M: FloatMath> Light<M> {
             // The apex: θ = 0.
             return 1.0;
         }
-        let s = dot(v, self.direction);
+        // The angle does not depend on |v|: scaling v by a power of two first makes every
+        // product below the same for every point on a ray, underflow included.
+        let u = scaled(v);
+        let s = dot(u, self.direction);
         if s <= 0.0 {
             return 0.0;
         }
-        let (w2, s2) = (norm2(cross(v, self.direction)), s * s);
+        let (w2, s2) = (norm2(cross(u, self.direction)), s * s);
         // Table 4.7's order: θ ≥ cutOffAngle, then θ ≤ beamWidth, then the ramp.
         if self.cut_off.compare(w2, s2).is_ge() {
             return 0.0;
@@ -304,6 +310,15 @@ impl<M: FloatMath> Light<M> {
             1.0
         }
     }
+}
+
+/// `v` times the power of two that brings its largest component into [1, 2) (exact).
+fn scaled(v: [f32; 3]) -> [f32; 3] {
+    let largest = v[0].abs().max(v[1].abs()).max(v[2].abs());
+    // The biased exponent e of `largest`; 2^(127 − (e − 127)) has biased exponent 254 − e.
+    let e = largest.to_bits() >> 23;
+    let k = f32::from_bits(254u32.saturating_sub(e).max(1) << 23);
+    v.map(|x| x * k)
 }
 
 /// `x` as f32, saturated at ±f32::MAX (an infinite coefficient would make 0·∞ at the apex).

@@ -219,6 +219,24 @@ pub struct Worst {
     pub angle_where: String,
     /// Σ (tier − reference at the rounded point)² over every point, for the RMS.
     pub squares: f64,
+    /// max |tier − reference at the rounded point| over the points [`interior`] admits: the
+    /// error a user sees, the same yardstick for every tier and backend.
+    pub interior_error: f64,
+    pub interior_where: String,
+}
+
+/// Whether the local point `p` is away from the light's edges by more than the loosest
+/// contract's tolerances: 0.03 rad from beamWidth and cutOffAngle, 7 % from the radius, and far
+/// enough from the apex (5·10⁻⁴) that the point format's resolution moves its angle by less.
+pub fn interior(light: &SpotLight, p: [f64; 3]) -> bool {
+    let g = reference::geometry(light, p);
+    let cut = (light.cut_off_angle as f64).min(FRAC_PI_2);
+    let beam = (light.beam_width as f64).min(cut);
+    let radius = light.radius as f64;
+    (g.angle - cut).abs() > 0.03
+        && (g.angle - beam).abs() > 0.03
+        && (g.distance - radius).abs() > 0.07 * radius
+        && g.distance > 5e-4
 }
 
 impl Worst {
@@ -271,6 +289,10 @@ pub fn sweep<E: Evaluate>() -> Worst {
             let rounded = case.ancestors.to_local(point_to_f64(point)).unwrap();
             let error = out - reference::light_arriving(light, rounded);
             w.squares += error * error;
+            if interior(light, rounded) && error.abs() > w.interior_error {
+                w.interior_error = error.abs();
+                w.interior_where = format!("{}, local point {local:.6?}", case.name);
+            }
             if !admitted(c) {
                 w.violations += 1;
                 eprintln!("{} {}: {local:?} gives {out}", E::NAME, case.name);
