@@ -1,70 +1,114 @@
-//! Host wall time per evaluation, for every tier and the reference, over two scenes.
+//! Host wall time per evaluation for every tier, float backend and the reference over the
+//! measured scenes of `benches/mcu/src/scenes.rs` (their one home): (a) the VRML97 default
+//! light, (b) the soft spot, (c) the soft spot with every point in its ramp, each over 256
+//! points; and (d) a rig of 8 lights lighting 256 points per frame (throughput in points per
+//! second; the tiers through `Rig::render`).
 
-use criterion::{criterion_group, criterion_main, Criterion};
-use spotlight::{fast, point_from_f64, precise, reference, SpotLight};
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use spotlight::float::{MicromathLight, F32};
+use spotlight::rig::Rig;
+use spotlight::{
+    fast, point_to_f64, precise, reference, Affine, Evaluate, Point, SpotLight, Tier,
+};
 use std::hint::black_box;
 
-fn scenes() -> [(&'static str, SpotLight); 2] {
+#[allow(dead_code)]
+#[path = "mcu/src/scenes.rs"]
+mod scenes;
+use scenes::{DEFAULT, GRID, POINTS, RAMP, RIG_LIGHTS, SOFT};
+
+/// The single-light scenes: name, light, points.
+fn single() -> [(&'static str, SpotLight, &'static [Point; POINTS]); 3] {
     [
-        ("default", SpotLight::VRML97),
-        (
-            "soft",
-            SpotLight {
-                beam_width: 0.3,
-                cut_off_angle: 0.6,
-                attenuation: [1.0, 0.1, 0.01],
-                radius: 10.0,
-                location: [0.0, 0.0, 3.0],
-                ..SpotLight::VRML97
-            },
-        ),
+        ("a default", DEFAULT, &GRID),
+        ("b soft", SOFT, &GRID),
+        ("c ramp", SOFT, &RAMP),
     ]
 }
 
-/// The 16×16 floor grid x, y ∈ {−4, −3.5, …, 3.5}, z = 0.
-fn grid() -> Vec<[f64; 3]> {
-    (0..256)
-        .map(|i| {
-            [
-                -4.0 + 0.5 * (i % 16) as f64,
-                -4.0 + 0.5 * (i / 16) as f64,
-                0.0,
-            ]
-        })
-        .collect()
-}
-
-fn bench(c: &mut Criterion) {
-    let points = grid();
-    let fixed: Vec<_> = points.iter().map(|&p| point_from_f64(p)).collect();
-    for (name, light) in scenes() {
-        let f = fast::Light::compile(&light).unwrap();
-        let p = precise::Light::compile(&light).unwrap();
-        c.bench_function(&format!("{name}/fast/256 points"), |b| {
+/// Scenes (a)–(c) with `E`, 256 evaluations per iteration.
+fn one<E: Evaluate>(c: &mut Criterion) {
+    let mut group = c.benchmark_group(E::NAME);
+    group.throughput(Throughput::Elements(POINTS as u64));
+    for (name, light, points) in single() {
+        let compiled = E::compile_placed(&light, &Affine::IDENTITY).unwrap();
+        group.bench_function(name, |b| {
             b.iter(|| {
-                fixed
-                    .iter()
-                    .map(|&q| f.light(black_box(q)).to_bits() as u32)
-                    .sum::<u32>()
-            })
-        });
-        c.bench_function(&format!("{name}/precise/256 points"), |b| {
-            b.iter(|| {
-                fixed
-                    .iter()
-                    .map(|&q| p.light(black_box(q)).to_bits())
-                    .sum::<u32>()
-            })
-        });
-        c.bench_function(&format!("{name}/reference/256 points"), |b| {
-            b.iter(|| {
-                points
-                    .iter()
-                    .map(|&q| reference::light_arriving(&light, black_box(q)))
-                    .sum::<f64>()
+                for p in points {
+                    black_box(compiled.light(black_box(*p)));
+                }
             })
         });
     }
+    group.finish();
+}
+
+/// Scene (d) with `E`: every light's colour summed per point (what a rig does).
+fn rig_sum<E: Evaluate>(c: &mut Criterion) {
+    let lights: Vec<E> = scenes::rig()
+        .iter()
+        .map(|(l, a)| E::compile_placed(l, a).unwrap())
+        .collect();
+    let mut group = c.benchmark_group(E::NAME);
+    group.throughput(Throughput::Elements(POINTS as u64));
+    group.bench_function("d rig of 8, per point", |b| {
+        b.iter(|| {
+            for p in &GRID {
+                let mut sum = [0.0; 3];
+                for l in &lights {
+                    let c = l.color(black_box(*p));
+                    for k in 0..3 {
+                        sum[k] += E::to_f64(c[k]);
+                    }
+                }
+                black_box(sum);
+            }
+        })
+    });
+    group.finish();
+}
+
+/// Scene (d) through a tier's `Rig::render`.
+fn rig_render<T: Tier>(c: &mut Criterion) {
+    let mut rig = Rig::<T, RIG_LIGHTS>::new();
+    for (l, a) in scenes::rig() {
+        assert!(rig.push(spotlight::Light::compile_placed(&l, &a).unwrap()).is_ok());
+    }
+    let mut out = [[T::level(0); 3]; POINTS];
+    let mut group = c.benchmark_group(T::NAME);
+    group.throughput(Throughput::Elements(POINTS as u64));
+    group.bench_function("d rig of 8, Rig::render", |b| {
+        b.iter(|| rig.render(black_box(&GRID), &mut out))
+    });
+    group.finish();
+}
+
+fn reference_scenes(c: &mut Criterion) {
+    let mut group = c.benchmark_group("reference");
+    group.throughput(Throughput::Elements(POINTS as u64));
+    for (name, light, points) in single() {
+        let points: Vec<[f64; 3]> = points.iter().map(|&p| point_to_f64(p)).collect();
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                for p in &points {
+                    black_box(reference::light_arriving(&light, black_box(*p)));
+                }
+            })
+        });
+    }
+    group.finish();
+}
+
+fn bench(c: &mut Criterion) {
+    one::<fast::Light>(c);
+    one::<precise::Light>(c);
+    one::<F32>(c);
+    one::<MicromathLight>(c);
+    reference_scenes(c);
+    rig_render::<fast::Fast>(c);
+    rig_render::<precise::Precise>(c);
+    rig_sum::<F32>(c);
+    rig_sum::<MicromathLight>(c);
 }
 
 criterion_group!(benches, bench);

@@ -1,7 +1,8 @@
 # Prints run.sh's table from its measurements. Arguments, in order: sizes (core, backend, .text,
 # .rodata),
 # then per core (m0, m4f) its instruction map (map.awk), its counts (count.awk) and its region
-# announcements (the firmware's REGION lines). Variables: profile, quick ("true" or "false").
+# announcements (the firmware's REGION lines). Variables: profile, quick ("true" or "false"),
+# csv (a file to write the table to as CSV as well, or empty).
 #
 # Per region: instructions = the executions counted in it; M0 cycles = Σ executions × the
 # instruction's cycles + 2 per taken conditional branch. Scenes (a)–(c) are per evaluation, net
@@ -87,6 +88,14 @@ END {
         if (kind["m0", r] == "frame") name = s " rig, per light-point"
         printf "| %s | %s | %s | %s | %s | %s |\n", b, name, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
             cell("m4f", b, s, ins), bytes(b)
+        if (csv != "") {
+            if (!csv_header++) print "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f" > csv
+            letter = substr(s, 2, 1)
+            tm0 = (("m0", b) in size) ? size["m0", b] - size["m0", "-"] : ""
+            tm4 = (("m4f", b) in size) ? size["m4f", b] - size["m4f", "-"] : ""
+            printf "%s,%s,%s,%s,%s,%s,%s\n", b, letter, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
+                cell("m4f", b, s, ins), tm0, tm4 > csv
+        }
     }
     print ""
     line = ""

@@ -39,7 +39,7 @@ done
 readonly M0=thumbv6m-none-eabi M4F=thumbv7em-none-eabihf NAME=spotlight-mcu-bench
 # Backends with a size probe: the table's name and the feature that builds its probe. A backend
 # without one gets no .text figure.
-readonly PROBES="fast=only-fast;precise=only-precise;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
+readonly PROBES="fast=only-fast;precise=only-precise;f32=only-f32;micromath=only-float-micromath;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
 
 # RUSTFLAGS would replace the flags in .cargo/config.toml (the linker script among them).
 unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
@@ -138,6 +138,10 @@ else
     measure m4f mps2-an386 "$work/m4f.elf"
 fi
 
-awk -v profile="$profile" -v quick="$quick" -f report.awk \
+# The full table is also kept as CSV (results.csv), which `cargo run --example accuracy` reads
+# for its error-against-cost plot.
+csv=""
+$quick || csv="$PWD/results.csv"
+awk -v profile="$profile" -v quick="$quick" -v csv="$csv" -f report.awk \
     "$work/sizes" "$work/m0.map" "$work/m0.counts" "$work/m0.regions" \
     "$work/m4f.map" "$work/m4f.counts" "$work/m4f.regions"

@@ -18,9 +18,8 @@ use crate::backend::{Backend, Eval, Fixed, Frame};
 use crate::naive;
 use crate::scenes::{self, POINTS, RIG_LIGHTS};
 
-/// Every row of the table, in order: one line per backend. A float backend of the library
-/// would be one more line, e.g. `crate::float_row!(bench, FloatF32, "f32", spotlight::float::F32)?;`
-/// (its `.text` figure needs a size probe too: a feature here, in Cargo.toml and in run.sh).
+/// Every row of the table, in order: one line per backend (a new backend's `.text` figure needs
+/// a size probe too: a feature here, in Cargo.toml, build.rs and run.sh).
 pub fn run() -> Result<(), &'static str> {
     let mut bench = Bench { next: 0 };
     bench.harness();
@@ -33,6 +32,13 @@ pub fn run() -> Result<(), &'static str> {
     check_ramp::<Precise>()?;
     bench.backend::<Fixed<Fast>>()?;
     bench.backend::<Fixed<Precise>>()?;
+    crate::float_row!(bench, FloatF32, "f32", spotlight::float::F32)?;
+    crate::float_row!(
+        bench,
+        FloatMicromath,
+        "micromath",
+        spotlight::float::MicromathLight
+    )?;
     crate::float_row!(bench, NaiveLibm, "naive f32 + libm", naive::Libm)?;
     crate::float_row!(
         bench,
@@ -188,6 +194,9 @@ impl Bench {
     }
 
     /// Scenes (a), (b), (c) and (d) for backend `B`.
+    // Not inlined: each backend's lights and output buffer live in its own frame, popped before
+    // the next backend runs (inlined, they add up past the micro:bit's 16 KiB of RAM).
+    #[inline(never)]
     pub fn backend<B: Backend>(&mut self) -> Result<(), &'static str> {
         let name = B::NAME;
         let a = B::light(&scenes::DEFAULT).ok_or("(a) does not compile")?;

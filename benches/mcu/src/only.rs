@@ -31,14 +31,23 @@ pub fn run() -> Result<(), &'static str> {
     Ok(())
 }
 
+#[cfg(feature = "only-f32")]
+type Float = spotlight::float::F32;
+#[cfg(feature = "only-float-micromath")]
+type Float = spotlight::float::MicromathLight;
 #[cfg(feature = "only-libm")]
-type Naive = crate::naive::Libm;
+type Float = crate::naive::Libm;
 #[cfg(feature = "only-micromath")]
-type Naive = crate::naive::Micromath;
+type Float = crate::naive::Micromath;
 
-#[cfg(any(feature = "only-libm", feature = "only-micromath"))]
+#[cfg(any(
+    feature = "only-f32",
+    feature = "only-float-micromath",
+    feature = "only-libm",
+    feature = "only-micromath"
+))]
 pub fn run() -> Result<(), &'static str> {
-    let light = Naive::compile(black_box(&scenes::SOFT)).map_err(|_| "invalid light")?;
+    let light = Float::compile(black_box(&scenes::SOFT)).map_err(|_| "invalid light")?;
     for p in black_box(&scenes::GRID) {
         black_box(light.light(*p));
     }
