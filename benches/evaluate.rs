@@ -7,9 +7,7 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use spotlight::float::{MicromathLight, F32};
 use spotlight::rig::Rig;
-use spotlight::{
-    fast, point_to_f64, precise, reference, Affine, Evaluate, Point, SpotLight, Tier,
-};
+use spotlight::{fast, point_to_f64, precise, reference, Affine, Evaluate, Point, SpotLight, Tier};
 use std::hint::black_box;
 
 #[allow(dead_code)]
@@ -72,7 +70,9 @@ fn rig_sum<E: Evaluate>(c: &mut Criterion) {
 fn rig_render<T: Tier>(c: &mut Criterion) {
     let mut rig = Rig::<T, RIG_LIGHTS>::new();
     for (l, a) in scenes::rig() {
-        assert!(rig.push(spotlight::Light::compile_placed(&l, &a).unwrap()).is_ok());
+        assert!(rig
+            .push(spotlight::Light::compile_placed(&l, &a).unwrap())
+            .is_ok());
     }
     let mut out = [[T::level(0); 3]; POINTS];
     let mut group = c.benchmark_group(T::NAME);

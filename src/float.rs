@@ -133,7 +133,7 @@ struct Edge {
 }
 
 impl Edge {
-    fn new(angle: f64) -> Edge {
+    const fn new(angle: f64) -> Edge {
         let (s, c) = math::sin_cos(angle);
         Edge {
             angle: angle as f32,
@@ -151,54 +151,66 @@ impl Edge {
 
 impl<M: FloatMath> Light<M> {
     /// Compiles `light` in world coordinates.
-    pub fn compile(light: &SpotLight) -> Result<Self, CompileError> {
+    pub const fn compile(light: &SpotLight) -> Result<Self, CompileError> {
         Self::compile_placed(light, &Affine::IDENTITY)
     }
 
-    /// Compiles `light` placed by `ancestors`, as [`crate::Light::compile_placed`] does.
-    pub fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError> {
-        light.validate()?;
+    /// Compiles `light` placed by `ancestors`, as [`crate::Light::compile_placed`] does; a
+    /// `const fn` too, so a light known at build time can be baked into flash.
+    pub const fn compile_placed(
+        light: &SpotLight,
+        ancestors: &Affine,
+    ) -> Result<Self, CompileError> {
+        if let Err(e) = light.validate() {
+            return Err(CompileError::Light(e));
+        }
         // s: how much longer a length is in the evaluation frame than in the light's own. The
         // world frame under a uniform scale; otherwise the local frame, through the inverse
         // scaled by a power of two so that its entries fit f32 whatever the transform's scale.
-        let (to_local, s) = match ancestors.shape()? {
-            Shape::Uniform(s) => (None, s),
-            Shape::General(inverse) => {
-                let largest = inverse.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-                let s = math::ldexp(1.0, -(math::exponent(largest) + 1));
-                (Some(inverse.map(|row| row.map(|x| (x * s) as f32))), s)
+        let (to_local, s) = match ancestors.shape() {
+            Ok(Shape::Uniform(s)) => (None, s),
+            Ok(Shape::General(inverse)) => {
+                let (m, s) = scaled_inverse(inverse);
+                (Some(m), s)
             }
+            Err(e) => return Err(CompileError::Transform(e)),
+        };
+        let location = match world_location(ancestors, light.location) {
+            Ok(l) => l,
+            Err(e) => return Err(e),
         };
         let [c1, c2, c3] = math::widen(light.attenuation);
         let (c2, c3, radius) = (c2 / s, c3 / (s * s), light.radius as f64 * s);
         let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
         let beam = (light.beam_width as f64).min(HALF_PI);
-        let ramp = (beam < cut_off).then(|| (Edge::new(beam), (1.0 / (beam - cut_off)) as f32));
+        let ramp = if beam < cut_off {
+            Some((Edge::new(beam), (1.0 / (beam - cut_off)) as f32))
+        } else {
+            None
+        };
         let intensity = if light.on { light.intensity } else { 0.0 };
-        let mut compiled = Light {
+        Ok(Light {
             ancestors: *ancestors,
             to_local,
-            location: world_location(ancestors, light.location)?,
-            direction: [0.0; 3],
+            location,
+            direction: aim(&to_local, ancestors, light.direction),
             // Rounded up past the error of |v|² in f32 (a few ulps), so that no point at or
             // inside the radius is dropped: the spec's radius is inclusive.
             radius2: (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32,
             cut_off: Edge::new(cut_off),
             ramp,
-            attenuation: [c1, c2, c3].map(finite),
+            attenuation: [finite(c1), finite(c2), finite(c3)],
             attenuates: c1 + c2 * radius + c3 * radius * radius > 1.0,
             intensity,
             color: light.color,
             math: PhantomData,
-        };
-        compiled.aim(light.direction);
-        Ok(compiled)
+        })
     }
 
     /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
     pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
         check_direction(direction)?;
-        self.aim(direction);
+        self.direction = aim(&self.to_local, &self.ancestors, direction);
         Ok(())
     }
 
@@ -207,15 +219,6 @@ impl<M: FloatMath> Light<M> {
         check_location(location)?;
         self.location = world_location(&self.ancestors, location)?;
         Ok(())
-    }
-
-    fn aim(&mut self, direction: [f32; 3]) {
-        let d = math::widen(direction);
-        let d = match self.to_local {
-            None => self.ancestors.apply_linear(d),
-            Some(_) => d,
-        };
-        self.direction = math::normalize(d).map(|x| x as f32);
     }
 
     /// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1].
@@ -312,6 +315,40 @@ impl<M: FloatMath> Light<M> {
     }
 }
 
+/// The unit axis in the evaluation frame: `direction` through the linear part (world frame) or
+/// as it is (local frame).
+const fn aim(
+    to_local: &Option<[[f32; 3]; 3]>,
+    ancestors: &Affine,
+    direction: [f32; 3],
+) -> [f32; 3] {
+    let d = math::widen(direction);
+    let d = match to_local {
+        None => ancestors.apply_linear(d),
+        Some(_) => d,
+    };
+    let u = math::normalize(d);
+    [u[0] as f32, u[1] as f32, u[2] as f32]
+}
+
+/// The inverse scaled by the power of two s that brings its largest entry below 1, and s.
+const fn scaled_inverse(inverse: [[f64; 3]; 3]) -> ([[f32; 3]; 3], f64) {
+    let mut largest = 0.0f64;
+    let mut i = 0;
+    while i < 9 {
+        largest = largest.max(inverse[i / 3][i % 3].abs());
+        i += 1;
+    }
+    let s = math::ldexp(1.0, -(math::exponent(largest) + 1));
+    let mut m = [[0.0f32; 3]; 3];
+    let mut i = 0;
+    while i < 9 {
+        m[i / 3][i % 3] = (inverse[i / 3][i % 3] * s) as f32;
+        i += 1;
+    }
+    (m, s)
+}
+
 /// `v` times the power of two that brings its largest component into [1, 2) (exact).
 fn scaled(v: [f32; 3]) -> [f32; 3] {
     let largest = v[0].abs().max(v[1].abs()).max(v[2].abs());
@@ -322,7 +359,7 @@ fn scaled(v: [f32; 3]) -> [f32; 3] {
 }
 
 /// `x` as f32, saturated at ±f32::MAX (an infinite coefficient would make 0·∞ at the apex).
-fn finite(x: f64) -> f32 {
+const fn finite(x: f64) -> f32 {
     (x as f32).clamp(-f32::MAX, f32::MAX)
 }
 

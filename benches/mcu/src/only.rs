@@ -5,7 +5,12 @@
 use crate::scenes;
 use core::hint::black_box;
 
-#[cfg(any(feature = "only-fast", feature = "only-precise"))]
+#[cfg(any(
+    feature = "only-fast",
+    feature = "only-precise",
+    feature = "only-f32",
+    feature = "only-float-micromath"
+))]
 macro_rules! bake {
     ($compiled:expr) => {
         match $compiled {
@@ -15,13 +20,24 @@ macro_rules! bake {
     };
 }
 
-/// Baked into flash at build time (`compile` is a `const fn`), as a firmware would.
+/// Baked into flash at build time (`compile` is a `const fn` for the tiers and the float
+/// backends), as a firmware would.
 #[cfg(feature = "only-fast")]
 static LIGHT: spotlight::fast::Light = bake!(spotlight::fast::Light::compile(&scenes::SOFT));
 #[cfg(feature = "only-precise")]
 static LIGHT: spotlight::precise::Light = bake!(spotlight::precise::Light::compile(&scenes::SOFT));
+#[cfg(feature = "only-f32")]
+static LIGHT: spotlight::float::F32 = bake!(spotlight::float::F32::compile(&scenes::SOFT));
+#[cfg(feature = "only-float-micromath")]
+static LIGHT: spotlight::float::MicromathLight =
+    bake!(spotlight::float::MicromathLight::compile(&scenes::SOFT));
 
-#[cfg(any(feature = "only-fast", feature = "only-precise"))]
+#[cfg(any(
+    feature = "only-fast",
+    feature = "only-precise",
+    feature = "only-f32",
+    feature = "only-float-micromath"
+))]
 pub fn run() -> Result<(), &'static str> {
     // black_box: the evaluator must not be specialised for this one light.
     let light = black_box(&LIGHT);
@@ -31,21 +47,12 @@ pub fn run() -> Result<(), &'static str> {
     Ok(())
 }
 
-#[cfg(feature = "only-f32")]
-type Float = spotlight::float::F32;
-#[cfg(feature = "only-float-micromath")]
-type Float = spotlight::float::MicromathLight;
 #[cfg(feature = "only-libm")]
 type Float = crate::naive::Libm;
 #[cfg(feature = "only-micromath")]
 type Float = crate::naive::Micromath;
 
-#[cfg(any(
-    feature = "only-f32",
-    feature = "only-float-micromath",
-    feature = "only-libm",
-    feature = "only-micromath"
-))]
+#[cfg(any(feature = "only-libm", feature = "only-micromath"))]
 pub fn run() -> Result<(), &'static str> {
     let light = Float::compile(black_box(&scenes::SOFT)).map_err(|_| "invalid light")?;
     for p in black_box(&scenes::GRID) {
