@@ -58,11 +58,11 @@ pub const LIBM: Contract = Contract {
 };
 
 /// The micromath backend's contract: output within 2⁻²⁰ of the exact value at a point within
-/// 0.03 rad in angle (micromath's atan2, and its square root's error in |v × d|), 7 % relative
-/// in distance (its square root) and 2⁻¹⁶ in position.
+/// 0.035 rad in angle (micromath's atan2, 0.002, and its square root's 6 % in |v × d|, up to
+/// 0.03 at 45°), 7 % relative in distance (its square root) and 2⁻¹⁶ in position.
 pub const MICROMATH: Contract = Contract {
     output_step: 1.0 / 1048576.0,
-    angle: 0.03,
+    angle: 0.035,
     distance: 0.07,
     position: crate::format::POINT_RESOLUTION,
 };
@@ -98,8 +98,10 @@ impl FloatMath for Micromath {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light<M: FloatMath> {
     ancestors: Affine,
-    /// The inverse linear part when the light is evaluated in its local frame.
-    to_local: Option<[[f32; 3]; 3]>,
+    /// The inverse linear part in Q30 relative to its largest entry, when the light is evaluated
+    /// in its local frame (integer, as the tiers keep it: f32 entries and products would lose
+    /// the transform's condition number times 2⁻²⁴ in the angle).
+    to_local: Option<[[i32; 3]; 3]>,
     /// The apex in 2⁻³² world units.
     location: [i64; 3],
     /// The unit axis in the evaluation frame.
@@ -170,7 +172,7 @@ impl<M: FloatMath> Light<M> {
         let (to_local, s) = match ancestors.shape() {
             Ok(Shape::Uniform(s)) => (None, s),
             Ok(Shape::General(inverse)) => {
-                let (m, s) = scaled_inverse(inverse);
+                let (m, s) = q30_inverse(inverse);
                 (Some(m), s)
             }
             Err(e) => return Err(CompileError::Transform(e)),
@@ -261,21 +263,31 @@ impl<M: FloatMath> Light<M> {
         self.attenuation_of(dot(v, v))
     }
 
-    /// point − location in the light's frame: exact in integers, rounded once per component.
+    /// point − location in the light's frame: exact in integers, rounded once per component
+    /// (in the local frame, after a Q30 map with 64-bit products).
     fn offset(&self, point: Point) -> [f32; 3] {
-        let mut v = [0.0f32; 3];
-        for (i, c) in v.iter_mut().enumerate() {
-            let raw = ((point[i].to_bits() as i64) << 16) - self.location[i];
-            // The magnitude in two u32 halves, each converted with one rounding: no
-            // cancellation, so a small offset keeps all 24 bits.
-            let m = raw.unsigned_abs();
-            let x = (m >> 32) as u32 as f32 + (m as u32) as f32 * (1.0 / 4294967296.0);
-            *c = if raw < 0 { -x } else { x };
+        let mut raw = [0i64; 3];
+        for (i, r) in raw.iter_mut().enumerate() {
+            *r = ((point[i].to_bits() as i64) << 16) - self.location[i];
         }
-        match self.to_local {
-            None => v,
-            Some(m) => m.map(|row| dot(row, v)),
-        }
+        let Some(m) = self.to_local else {
+            return raw.map(|r| to_f32(r, -32));
+        };
+        // w = raw·2⁻ᵏ below 2³¹ in magnitude, so each product m·w stays below 2⁶¹.
+        let largest = raw.iter().fold(0u64, |a, r| a.max(r.unsigned_abs()));
+        let k = (64 - largest.leading_zeros()).saturating_sub(31);
+        let w = raw.map(|r| {
+            let magnitude = (r.unsigned_abs() >> k) as i64;
+            if r < 0 {
+                -magnitude
+            } else {
+                magnitude
+            }
+        });
+        m.map(|row| {
+            let l = row[0] as i64 * w[0] + row[1] as i64 * w[1] + row[2] as i64 * w[2];
+            to_f32(l, k as i32 - 62)
+        })
     }
 
     fn spot_of(&self, v: [f32; 3], d2: f32) -> f32 {
@@ -318,7 +330,7 @@ impl<M: FloatMath> Light<M> {
 /// The unit axis in the evaluation frame: `direction` through the linear part (world frame) or
 /// as it is (local frame).
 const fn aim(
-    to_local: &Option<[[f32; 3]; 3]>,
+    to_local: &Option<[[i32; 3]; 3]>,
     ancestors: &Affine,
     direction: [f32; 3],
 ) -> [f32; 3] {
@@ -331,22 +343,36 @@ const fn aim(
     [u[0] as f32, u[1] as f32, u[2] as f32]
 }
 
-/// The inverse scaled by the power of two s that brings its largest entry below 1, and s.
-const fn scaled_inverse(inverse: [[f64; 3]; 3]) -> ([[f32; 3]; 3], f64) {
+/// The inverse in Q30 relative to the power of two 2^e above its largest entry, and s = 2⁻ᵉ.
+const fn q30_inverse(inverse: [[f64; 3]; 3]) -> ([[i32; 3]; 3], f64) {
     let mut largest = 0.0f64;
     let mut i = 0;
     while i < 9 {
         largest = largest.max(inverse[i / 3][i % 3].abs());
         i += 1;
     }
-    let s = math::ldexp(1.0, -(math::exponent(largest) + 1));
-    let mut m = [[0.0f32; 3]; 3];
+    let e = math::exponent(largest) + 1;
+    let mut m = [[0i32; 3]; 3];
     let mut i = 0;
     while i < 9 {
-        m[i / 3][i % 3] = (inverse[i / 3][i % 3] * s) as f32;
+        m[i / 3][i % 3] = math::round(math::ldexp(inverse[i / 3][i % 3], 30 - e)) as i32;
         i += 1;
     }
-    (m, s)
+    (m, math::ldexp(1.0, -e))
+}
+
+/// x·2^e as f32 with one rounding (the magnitude in two u32 halves, so no cancellation), for
+/// −126 ≤ e ≤ −32.
+fn to_f32(x: i64, e: i32) -> f32 {
+    let m = x.unsigned_abs();
+    let hi = (m >> 32) as u32 as f32 * f32::from_bits(((127 + e + 32) as u32) << 23);
+    let lo = (m as u32) as f32 * f32::from_bits(((127 + e) as u32) << 23);
+    let magnitude = hi + lo;
+    if x < 0 {
+        -magnitude
+    } else {
+        magnitude
+    }
 }
 
 /// `v` times the power of two that brings its largest component into [1, 2) (exact).
