@@ -154,6 +154,239 @@ pub(crate) fn atan2_first_quadrant(y: u64, x: u64, coeffs: &[i64], frac: u32, ha
     }
 }
 
+/// A non-negative real as `mant · 2^exp` with `mant < 2^16` (0 for zero): the 16-bit form of
+/// [`Scaled`], so that its product with a 16-bit operand is one 32-bit multiply.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Scaled16 {
+    pub mant: u32,
+    pub exp: i32,
+}
+
+impl Scaled16 {
+    /// `x` rounded to 16 significant bits.
+    pub const fn from_scaled(x: Scaled) -> Scaled16 {
+        if x.mant == 0 {
+            return Scaled16 { mant: 0, exp: 0 };
+        }
+        let mant = ((x.mant + (1 << 15)) >> 16) as u32;
+        if mant >> 16 != 0 {
+            Scaled16 {
+                mant: 1 << 15,
+                exp: x.exp + 17,
+            }
+        } else {
+            Scaled16 {
+                mant,
+                exp: x.exp + 16,
+            }
+        }
+    }
+}
+
+/// The number of significant bits of `x` (0 for 0), by a binary search: ARMv6-M has no CLZ, and
+/// `leading_zeros` calls the library's `__clzsi2`.
+#[inline(always)]
+pub(crate) fn bit_length(x: u32) -> u32 {
+    let (mut x, mut n) = (x, 0);
+    if x >> 16 != 0 {
+        x >>= 16;
+        n += 16;
+    }
+    if x >> 8 != 0 {
+        x >>= 8;
+        n += 8;
+    }
+    if x >> 4 != 0 {
+        x >>= 4;
+        n += 4;
+    }
+    n + NIBBLE_BITS[(x & 15) as usize] as u32
+}
+
+/// The significant bits of each nibble.
+const NIBBLE_BITS: [u8; 16] = [0, 1, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4];
+
+/// The number of significant bits of `x` (0 for 0), on 32-bit halves.
+#[inline(always)]
+pub(crate) fn bit_length64(x: u64) -> u32 {
+    let hi = (x >> 32) as u32;
+    if hi != 0 {
+        32 + bit_length(hi)
+    } else {
+        bit_length(x as u32)
+    }
+}
+
+/// `m >> e` for `e < 64` when the result is below 2^32, on 32-bit halves (no 64-bit shift call).
+#[inline(always)]
+pub(crate) fn shr64(m: u64, e: u32) -> u32 {
+    let (hi, lo) = ((m >> 32) as u32, m as u32);
+    if e >= 32 {
+        hi >> (e - 32)
+    } else if e == 0 {
+        lo
+    } else {
+        (lo >> e) | (hi << (32 - e))
+    }
+}
+
+/// ⌊x·m / 2^16⌋ up to one unit (each partial product truncated), `m ≤ 2^16`: two 16×16 → 32-bit
+/// products. Never exceeds x·m / 2^16, so it cannot overflow.
+#[inline(always)]
+pub(crate) fn mul_hi16(x: u32, m: u32) -> u32 {
+    (x >> 16) * m + (((x & 0xffff) * m) >> 16)
+}
+
+/// `x · 2^shift`, truncated toward zero, saturating at `cap` (for any shift): the 32-bit
+/// [`shift_saturating`].
+#[inline(always)]
+pub(crate) fn shift_saturating32(x: u32, shift: i32, cap: u32) -> u32 {
+    if shift >= 0 {
+        if shift >= 32 || x > cap >> shift {
+            if x == 0 {
+                0
+            } else {
+                cap
+            }
+        } else {
+            x << shift
+        }
+    } else if shift <= -32 {
+        0
+    } else {
+        (x >> -shift).min(cap)
+    }
+}
+
+/// √x for x > 0 as `(y, k)`: √x ≈ y · 2^-k with y in [2^15, 2^16], within 1.6e-4 relative and
+/// never above √x. x is scaled by 4^k into [2^30, 2^32) and √ read from a 49-point table with
+/// linear interpolation (chords of a concave function: below it). Non-decreasing in x, as a real
+/// y · 2^-k.
+#[inline(always)]
+pub(crate) fn sqrt32(x: u32) -> (u32, u32) {
+    let k = (32 - bit_length(x)) / 2;
+    let xn = x << (2 * k);
+    let i = (xn >> 26) as usize;
+    let f = (xn >> 10) & 0xffff;
+    let (a, b) = (SQRT_TABLE[i] as u32, SQRT_TABLE[i + 1] as u32);
+    (SQRT_BASE + a + (((b - a) * f) >> 16), k)
+}
+
+const SQRT_BASE: u32 = 1 << 15;
+
+/// ⌊2^13·√i⌋ − 2^15 for i in [16, 64] (0 below 16, never read: the argument is scaled first).
+const SQRT_TABLE: [u16; 65] = {
+    let mut table = [0u16; 65];
+    let mut i = 16;
+    while i <= 64 {
+        // The exact integer floor of √(i·2^26), whatever the f64 square root's last bit.
+        let n = (i as u64) << 26;
+        let mut r = (math::sqrt(i as f64) * 8192.0) as u64;
+        while r * r > n {
+            r -= 1;
+        }
+        while (r + 1) * (r + 1) <= n {
+            r += 1;
+        }
+        table[i] = (r - (1 << 15)) as u16;
+        i += 1;
+    }
+    table
+};
+
+/// ⌊2^31 / d⌋ for d in [2^15, 2^16), exactly: a 128-entry seed (8 bits), one Newton step in
+/// 32-bit products, and a fixed number of corrections to the exact floor, as the exhaustive test
+/// shows. Non-increasing in d.
+#[inline(always)]
+pub(crate) fn recip16(d: u32) -> u32 {
+    const TWO31: u32 = 1 << 31;
+    let r = RECIP16_SEED[((d >> 8) & 127) as usize] as u32;
+    // |2^31 − d·r| ≤ 2^31 · 2^-8, so the correction term stays far below 2^32.
+    let p = d * r;
+    let mut r = if p <= TWO31 {
+        r + ((r * ((TWO31 - p) >> 15)) >> 16)
+    } else {
+        r - ((r * ((p - TWO31) >> 15)) >> 16)
+    };
+    for _ in 0..2 {
+        if d * r > TWO31 {
+            r -= 1;
+        }
+        if d * (r + 1) <= TWO31 {
+            r += 1;
+        }
+    }
+    r
+}
+
+/// 2^31 / d at the middle of each of the 128 intervals of d in [2^15, 2^16).
+const RECIP16_SEED: [u16; 128] = {
+    let mut table = [0u16; 128];
+    let mut i = 0;
+    while i < 128 {
+        let mid = (1u32 << 15) + ((i as u32) << 8) + (1 << 7);
+        table[i] = ((1u32 << 31) / mid) as u16;
+        i += 1;
+    }
+    table
+};
+
+/// ⌊2^31 / x⌋ truncated to 16 significant bits of x, for x in [2^15, 2^32): x / 2^16 in Q15 when
+/// x is a Q16 value above 1. Non-increasing in x.
+#[inline(always)]
+pub(crate) fn recip_q15(x: u32) -> u32 {
+    let j = bit_length(x) - 16;
+    recip16(x >> j) >> j
+}
+
+/// num · 2^15 / den in Q15 for 0 ≤ num ≤ den, 2^15 ≤ den < 2^32, within 2^-14 relative plus one
+/// unit: both scaled to 16 bits, then [`recip16`].
+#[inline(always)]
+pub(crate) fn ratio_q15(num: u32, den: u32) -> u32 {
+    let j = bit_length(den) - 16;
+    let (n, d) = (num >> j, den >> j);
+    ((n * recip16(d)) >> 16).min(1 << 15)
+}
+
+/// The Q15 coefficients of an atan polynomial given in Q30 (its first four terms).
+pub(crate) const fn atan_q15(coeffs: &[i64]) -> [i32; 4] {
+    let mut out = [0i32; 4];
+    let mut i = 0;
+    while i < 4 && i < coeffs.len() {
+        out[i] = ((coeffs[i] + (1 << 14)) >> 15) as i32;
+        i += 1;
+    }
+    out
+}
+
+/// atan(t) for t in [0, 2^15] (that is [0, 1]) in Q15, as t·P(t²) evaluated in 32-bit Q15.
+#[inline(always)]
+pub(crate) fn atan_unit15(t: u32, coeffs: &[i32; 4]) -> i32 {
+    let t = t as i32;
+    let t2 = (t * t) >> 15;
+    let mut acc = coeffs[3];
+    acc = ((acc * t2) >> 15) + coeffs[2];
+    acc = ((acc * t2) >> 15) + coeffs[1];
+    acc = ((acc * t2) >> 15) + coeffs[0];
+    (acc * t + (1 << 14)) >> 15
+}
+
+/// atan2(√w2, x) in Q15 radians for x ≥ 0, w2 < 2^32 and x below 2^16 (not both 0), folded through
+/// π/2 − atan(x/y) so the polynomial only sees [0, 1]. `half_pi` is π/2 in Q15.
+pub(crate) fn atan2_q15(w2: u32, x: u32, coeffs: &[i32; 4], half_pi: i32) -> i32 {
+    if w2 == 0 {
+        return 0;
+    }
+    // √w2 ≈ y·2^-k: compare y with x·2^k (below 2^31).
+    let (y, k) = sqrt32(w2);
+    let x = x << k;
+    if y <= x {
+        atan_unit15(ratio_q15(y, x), coeffs)
+    } else {
+        half_pi - atan_unit15(ratio_q15(x, y), coeffs)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -233,5 +466,96 @@ mod tests {
             assert!(s.mant < 1 << 32 && s.mant >= 1 << 31);
         }
         assert_eq!(Scaled::from_f64(0.0).mant, 0);
+    }
+
+    #[test]
+    fn bit_length_matches_leading_zeros() {
+        for x in (0..1u32 << 16)
+            .chain((0..32).flat_map(|e| [1u32 << e, (1u32 << e) - 1, (1u32 << e) + 1]))
+            .chain([u32::MAX])
+        {
+            assert_eq!(bit_length(x), 32 - x.leading_zeros(), "{x}");
+        }
+        for e in 0..64 {
+            for x in [1u64 << e, (1u64 << e) - 1, (1u64 << e) | 1, u64::MAX >> e] {
+                assert_eq!(bit_length64(x), 64 - x.leading_zeros(), "{x}");
+            }
+        }
+    }
+
+    #[test]
+    fn shr64_is_a_shift() {
+        for e in 0..64u32 {
+            for m in [
+                u64::MAX,
+                1 << 63,
+                0x1234_5678_9abc_def0,
+                12345,
+                (1u64 << 40) + 7,
+            ] {
+                let want = m >> e;
+                if want >> 32 == 0 {
+                    assert_eq!(shr64(m, e) as u64, want, "{m} >> {e}");
+                }
+            }
+        }
+    }
+
+    /// Every divisor: the 16-bit reciprocal is the exact floor.
+    #[test]
+    fn recip16_is_exact() {
+        for d in 1u32 << 15..1 << 16 {
+            assert_eq!(recip16(d), (1u32 << 31) / d, "{d}");
+        }
+    }
+
+    /// Every 16-bit argument and a sweep beyond: within the bound, never above, monotone.
+    #[test]
+    fn sqrt32_is_close_below_and_monotone() {
+        let mut previous = 0.0f64;
+        let mut x = 1u32;
+        loop {
+            let (y, k) = sqrt32(x);
+            assert!((1 << 15..=1 << 16).contains(&y), "{x}");
+            let got = y as f64 / (1u64 << k) as f64;
+            let exact = (x as f64).sqrt();
+            assert!(
+                got <= exact && got >= exact * (1.0 - 1.6e-4),
+                "{x}: {got} {exact}"
+            );
+            assert!(got >= previous, "{x}");
+            previous = got;
+            if x == u32::MAX {
+                break;
+            }
+            x = if x < 1 << 18 {
+                x + 1
+            } else {
+                x.saturating_add(x / 4099 + 1)
+            };
+        }
+    }
+
+    #[test]
+    fn q15_helpers() {
+        // The reciprocal of a Q16 sum, non-increasing.
+        let mut previous = u32::MAX;
+        for x in (1u32 << 16..1 << 26).step_by(61) {
+            let r = recip_q15(x);
+            let exact = (1u64 << 31) as f64 / x as f64;
+            assert!(
+                r as f64 <= exact * (1.0 + 1.6e-5) + 1.0 && r as f64 >= exact - 1.0,
+                "{x}"
+            );
+            assert!(r <= previous, "{x}");
+            previous = r;
+        }
+        for den in [1u32 << 15, 40000, 65535, 1 << 20, 123456789, u32::MAX] {
+            for num in [0, 1, den / 3, den / 2, den - 1, den] {
+                let exact = (num as f64) * 32768.0 / den as f64;
+                let got = ratio_q15(num, den) as f64;
+                assert!((got - exact).abs() <= 1.0 + exact * 6.2e-5, "{num}/{den}");
+            }
+        }
     }
 }

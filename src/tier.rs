@@ -19,7 +19,7 @@
 //! What a light does not need is not in its compiled form: [`Kernel`] reports which parts it has.
 
 use crate::contract::Contract;
-use crate::fixmath::{self, Scaled};
+use crate::fixmath::{self, Scaled, Scaled16};
 use crate::format::Point;
 use crate::light::{check_direction, check_location, InvalidField};
 use crate::math::{self, HALF_PI};
@@ -186,8 +186,15 @@ enum Frame {
 enum Reach {
     /// No point of the format is beyond the radius.
     Unbounded,
-    /// `bound`: ⌈radius⌉ in raw units (for the box test); r² ≤ `r2 · 2^r2_exp` raw units².
-    Bounded { bound: u64, r2: u64, r2_exp: i32 },
+    /// `bound`: ⌈radius⌉ in raw units (for the box test); r² ≤ `r2 · 2^r2_exp` raw units²;
+    /// r² ≤ `r2_32 · 2^r2_32_exp` with `r2_32 < 2^32` (the 32-bit kernel's form).
+    Bounded {
+        bound: u64,
+        r2: u64,
+        r2_exp: i32,
+        r2_32: u32,
+        r2_32_exp: i32,
+    },
 }
 
 /// An angle threshold for the squared comparison |v × d|²·cos²α against (v·d)²·sin²α.
@@ -196,6 +203,17 @@ struct Threshold {
     /// cos²α and sin²α in Q32.
     cos2: u64,
     sin2: u64,
+    /// The 32-bit kernel's form.
+    tan2: Tan2,
+}
+
+/// For the 32-bit kernel: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`, `mant ≤ 2^16`, with
+/// `cot` telling which (0 for α = 0 or π/2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Tan2 {
+    mant: u32,
+    shift: u32,
+    cot: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -209,6 +227,8 @@ enum Cone {
         /// cutOffAngle in Q`FRAC_BITS` radians.
         cut_off_angle: i64,
         inverse_penumbra: Scaled,
+        /// 1 / penumbra to 16 bits (the 32-bit kernel's form).
+        inverse_penumbra16: Scaled16,
     },
 }
 
@@ -218,6 +238,10 @@ struct Falloff {
     c1: u64,
     c2: Scaled,
     c3: Scaled,
+    /// The 32-bit kernel's form: c1 in Q16 (saturated at its cap), c2 and c3 to 16 bits.
+    c1_16: u32,
+    c2_16: Scaled16,
+    c3_16: Scaled16,
     /// Whether the attenuation can be below 1 inside the radius. When it cannot, the light's
     /// per-point path never evaluates it ([`Light::attenuation`] still can, beyond the radius).
     within_radius: bool,
@@ -382,11 +406,12 @@ impl<T: Tier> Light<T> {
         }
         let n = self.normalised(&v, largest);
         let s = dot::<T>(&n.u, &self.direction);
-        if s <= 0 || !self.reach.contains::<T>(&n) {
+        if s <= 0 {
             return 0;
         }
+        // The cone first: it rejects more points than the radius in most scenes.
         let spot = self.cone.spot::<T>(&n.u, &self.direction, s);
-        if spot == 0 {
+        if spot == 0 || !self.reach.contains::<T>(&n) {
             return 0;
         }
         let attenuated = if self.falloff.within_radius {
@@ -419,8 +444,8 @@ impl<T: Tier> Light<T> {
     fn normalised(&self, v: &[i64; 3], largest: u64) -> Normalised {
         match self.frame {
             Frame::World => {
-                let (u, exp) = normalise(v, largest, T::OPERAND_BITS);
-                Normalised { u: narrow(&u), exp }
+                let (u, exp) = normalise32(v, largest, T::OPERAND_BITS);
+                Normalised { u, exp }
             }
             Frame::Local { to_local, exp } => {
                 let (w, exp_world) = normalise(v, largest, 30);
@@ -445,6 +470,13 @@ impl Reach {
     fn contains<T: Tier>(&self, n: &Normalised) -> bool {
         match *self {
             Reach::Unbounded => true,
+            Reach::Bounded {
+                r2_32, r2_32_exp, ..
+            } if is_narrow::<T>() => {
+                // As below, in 32 bits: n2 < 3·2^28.
+                let limit = fixmath::shift_saturating32(r2_32, r2_32_exp - 2 * n.exp, u32::MAX);
+                norm2_32(&n.u) <= limit
+            }
             Reach::Bounded { r2, r2_exp, .. } => {
                 // n2 ≤ |v|² / 4^exp, so comparing against ⌊r² / 4^exp⌋ keeps every lit point.
                 let limit = fixmath::shift_saturating(r2, r2_exp - 2 * n.exp, u64::MAX);
@@ -460,6 +492,7 @@ impl Threshold {
         Threshold {
             cos2: math::round(math::ldexp(c * c, 32)) as u64,
             sin2: math::round(math::ldexp(s * s, 32)) as u64,
+            tan2: Tan2::new(s * s, c * c),
         }
     }
 
@@ -476,6 +509,59 @@ impl Threshold {
             compare_shifted(a, b, w_exp - s_exp)
         } else {
             compare_shifted(b, a, s_exp - w_exp).reverse()
+        }
+    }
+}
+
+impl Tan2 {
+    /// From sin²α and cos²α.
+    const fn new(sin2: f64, cos2: f64) -> Tan2 {
+        let (num, den, cot) = if sin2 <= cos2 {
+            (sin2, cos2, false)
+        } else {
+            (cos2, sin2, true)
+        };
+        let r = num / den;
+        if r <= 0.0 {
+            return Tan2 {
+                mant: 0,
+                shift: 0,
+                cot,
+            };
+        }
+        // r in [2^e, 2^(e+1)), e ≤ 0: mant = r·2^(15 − e) in [2^15, 2^16], shift = −e − 1.
+        let e = math::exponent(r);
+        let shift = -e - 1;
+        let mant = math::round(math::ldexp(r, 15 - e)) as u32;
+        if shift < 0 {
+            // r = 1 (α = π/4): mant = 2^16 with shift 0.
+            Tan2 {
+                mant: 1 << 16,
+                shift: 0,
+                cot,
+            }
+        } else if shift >= 32 {
+            Tan2 {
+                mant: 0,
+                shift: 0,
+                cot,
+            }
+        } else {
+            Tan2 {
+                mant,
+                shift: shift as u32,
+                cot,
+            }
+        }
+    }
+
+    /// θ < α, from w2 = |v × d|² and s2 = (v·d)² (scaled alike, each below 2^32), v·d > 0.
+    #[inline(always)]
+    fn below(&self, w2: u32, s2: u32) -> bool {
+        if self.cot {
+            fixmath::mul_hi16(w2, self.mant) >> self.shift < s2
+        } else {
+            w2 < fixmath::mul_hi16(s2, self.mant) >> self.shift
         }
     }
 }
@@ -508,6 +594,9 @@ fn compare_shifted(a: u64, b: u64, k: u32) -> Ordering {
 impl Cone {
     /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0.
     fn spot<T: Tier>(&self, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64 {
+        if is_narrow::<T>() {
+            return self.spot_narrow::<T>(u, d, s as i32);
+        }
         let x = (s >> T::PRODUCT_SHIFT) as u64;
         let s2 = x * x;
         let w2 = cross_norm2::<T>(u, d);
@@ -524,6 +613,7 @@ impl Cone {
                 beam_width,
                 cut_off_angle,
                 inverse_penumbra,
+                ..
             } => {
                 if cut_off.compare(w2, s2) != Ordering::Less {
                     return 0;
@@ -547,6 +637,54 @@ impl Cone {
     }
 }
 
+impl Cone {
+    /// [`Cone::spot`] in 32-bit arithmetic, for a narrow tier: |u_i|, |d_i| ≤ 2^14, s = u·d > 0.
+    #[inline(always)]
+    fn spot_narrow<T: Tier>(&self, u: &[i32; 3], d: &[i32; 3], s: i32) -> u64 {
+        let x = s as u32 >> NARROW_SHIFT;
+        let s2 = x * x;
+        let sq = |a: i32| {
+            let c = a.unsigned_abs() >> NARROW_SHIFT;
+            c * c
+        };
+        let w2 = sq(u[1] * d[2] - u[2] * d[1])
+            + sq(u[2] * d[0] - u[0] * d[2])
+            + sq(u[0] * d[1] - u[1] * d[0]);
+        match *self {
+            Cone::Hard { cut_off } => {
+                if cut_off.tan2.below(w2, s2) {
+                    one::<T>()
+                } else {
+                    0
+                }
+            }
+            Cone::Ramp {
+                cut_off,
+                beam_width,
+                cut_off_angle,
+                inverse_penumbra16,
+                ..
+            } => {
+                if !cut_off.tan2.below(w2, s2) {
+                    return 0;
+                }
+                if beam_width.tan2.below(w2, s2) {
+                    return one::<T>();
+                }
+                let angle = fixmath::atan2_q15(
+                    w2,
+                    x,
+                    const { &fixmath::atan_q15(T::ATAN) },
+                    const { half_pi::<T>() as i32 },
+                );
+                let below_cut_off = (cut_off_angle as i32 - angle).max(0) as u32;
+                let Scaled16 { mant, exp } = inverse_penumbra16;
+                fixmath::shift_saturating32(below_cut_off * mant, exp, one::<T>() as u32) as u64
+            }
+        }
+    }
+}
+
 /// Attenuation sums are held in Q32 and capped where 1/sum is below a quarter of a level.
 const SUM_BITS: u32 = 32;
 
@@ -554,9 +692,35 @@ const fn sum_cap<T: Tier>() -> u64 {
     1 << (SUM_BITS + T::LEVEL_BITS + 2)
 }
 
+/// The 32-bit kernel holds attenuation sums in Q16, capped alike.
+const SUM16_BITS: u32 = 16;
+
+const fn sum_cap16<T: Tier>() -> u32 {
+    // Only a narrow tier (8-bit levels) uses it; a wider one gets a cap it never reads.
+    let bits = SUM16_BITS + T::LEVEL_BITS + 2;
+    if bits >= 32 {
+        u32::MAX
+    } else {
+        1 << bits
+    }
+}
+
+/// Whether tier `T` runs the 32-bit kernel: operands and directions within 2^14 in magnitude, so
+/// every dot- and cross-product term is one 32-bit multiply and every sum of three fits an i32.
+const fn is_narrow<T: Tier>() -> bool {
+    T::OPERAND_BITS <= 14
+}
+
+/// The 32-bit kernel scales v·d and the components of v × d by 2^-13 before squaring them:
+/// |v|·|d| < √3·2^28, so the sum of the squares stays below 3·2^30.
+const NARROW_SHIFT: u32 = 13;
+
 impl Falloff {
     /// 1 / max(c1 + c2·dL + c3·dL², 1) in Q`FRAC_BITS`.
     fn attenuation<T: Tier>(&self, n: &Normalised) -> u64 {
+        if is_narrow::<T>() {
+            return self.attenuation_narrow::<T>(n);
+        }
         let Falloff { c1, c2, c3, .. } = *self;
         let cap = sum_cap::<T>();
         let n2 = norm2::<T>(&n.u);
@@ -583,6 +747,34 @@ impl Falloff {
     }
 }
 
+impl Falloff {
+    /// [`Falloff::attenuation`] in 32-bit arithmetic, for a narrow tier (|u_i| < 2^14).
+    #[inline(always)]
+    fn attenuation_narrow<T: Tier>(&self, n: &Normalised) -> u64 {
+        let cap = sum_cap16::<T>();
+        let n2 = norm2_32(&n.u);
+        let mut sum = self.c1_16;
+        if self.c2_16.mant != 0 {
+            // dL = √n2 · 2^(exp − RAW_BITS) world units, √n2 ≈ y·2^-k (n2 > 0: u ≠ 0).
+            let (y, k) = fixmath::sqrt32(n2);
+            let shift = self.c2_16.exp + n.exp - k as i32 - RAW_BITS + SUM16_BITS as i32;
+            sum = sum.saturating_add(fixmath::shift_saturating32(self.c2_16.mant * y, shift, cap));
+        }
+        if self.c3_16.mant != 0 {
+            // dL² = n2 · 2^(2·exp − 2·RAW_BITS); mul_hi16 takes 2^16 off.
+            let shift = self.c3_16.exp + 2 * (n.exp - RAW_BITS) + 16 + SUM16_BITS as i32;
+            let t = fixmath::mul_hi16(n2, self.c3_16.mant);
+            sum = sum.saturating_add(fixmath::shift_saturating32(t, shift, cap));
+        }
+        if sum <= 1 << SUM16_BITS {
+            one::<T>()
+        } else {
+            // 2^16 / sum in Q15, with sum > 2^16.
+            fixmath::recip_q15(sum.min(cap)) as u64
+        }
+    }
+}
+
 const fn one<T: Tier>() -> u64 {
     1 << T::FRAC_BITS
 }
@@ -597,8 +789,14 @@ const fn fraction<T: Tier>(x: f64) -> u64 {
 }
 
 /// a·b for a, b in Q`FRAC_BITS` ≤ 1.
+#[inline(always)]
 const fn mul_frac<T: Tier>(a: u64, b: u64) -> u64 {
-    (a * b) >> T::FRAC_BITS
+    if is_narrow::<T>() {
+        // Both ≤ 2^15: one 32-bit product.
+        ((a as u32 * b as u32) >> T::FRAC_BITS) as u64
+    } else {
+        (a * b) >> T::FRAC_BITS
+    }
 }
 
 /// A Q`FRAC_BITS` factor ≤ 1 rounded to the level's bits.
@@ -607,8 +805,25 @@ const fn level_bits<T: Tier>(x: u64) -> u32 {
     ((x + (1 << (sh - 1))) >> sh) as u32
 }
 
+#[inline(always)]
 fn dot<T: Tier>(u: &[i32; 3], d: &[i32; 3]) -> i64 {
-    T::mul(u[0], d[0]) + T::mul(u[1], d[1]) + T::mul(u[2], d[2])
+    if is_narrow::<T>() {
+        dot32(u, d) as i64
+    } else {
+        T::mul(u[0], d[0]) + T::mul(u[1], d[1]) + T::mul(u[2], d[2])
+    }
+}
+
+/// |u|² for |u_i| < 2^14 (below 3·2^28).
+#[inline(always)]
+fn norm2_32(u: &[i32; 3]) -> u32 {
+    (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) as u32
+}
+
+/// u·d for |u_i|, |d_i| ≤ 2^14 (each term below 2^28 in magnitude).
+#[inline(always)]
+fn dot32(u: &[i32; 3], d: &[i32; 3]) -> i32 {
+    u[0] * d[0] + u[1] * d[1] + u[2] * d[2]
 }
 
 fn norm2<T: Tier>(u: &[i32; 3]) -> u64 {
@@ -636,10 +851,31 @@ fn max_abs(v: &[i64; 3]) -> u64 {
 /// a left shift is exact, a right shift truncates magnitudes. Returns the scaled vector and the
 /// exponent e with v ≈ result · 2^e.
 fn normalise(v: &[i64; 3], largest: u64, bits: u32) -> ([i64; 3], i32) {
-    let exp = (64 - largest.leading_zeros()) as i32 - bits as i32;
+    let exp = fixmath::bit_length64(largest) as i32 - bits as i32;
     let scale = |c: i64| {
         let m = c.unsigned_abs();
         let m = if exp >= 0 { m >> exp } else { m << -exp } as i64;
+        if c < 0 {
+            -m
+        } else {
+            m
+        }
+    };
+    ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
+}
+
+/// [`normalise`] into i32 components, `bits` ≤ 30, on 32-bit halves: no 64-bit shift calls.
+#[inline(always)]
+fn normalise32(v: &[i64; 3], largest: u64, bits: u32) -> ([i32; 3], i32) {
+    let exp = fixmath::bit_length64(largest) as i32 - bits as i32;
+    let scale = |c: i64| {
+        let m = c.unsigned_abs();
+        // The result is below 2^bits; for exp < 0 so is m.
+        let m = if exp >= 0 {
+            fixmath::shr64(m, exp as u32)
+        } else {
+            (m as u32) << -exp
+        } as i32;
         if c < 0 {
             -m
         } else {
@@ -733,10 +969,24 @@ const fn reach(radius: f64) -> Reach {
     } else {
         0
     };
+    let r2 = math::ceil(math::ldexp(squared, -r2_exp)) as u64;
+    // The top 32 bits of r2, rounded up.
+    let j = (64 - r2.leading_zeros()).saturating_sub(32);
+    let mut r2_32 = r2 >> j;
+    let mut r2_32_exp = r2_exp + j as i32;
+    if r2_32 << j != r2 {
+        r2_32 += 1;
+    }
+    if r2_32 >> 32 != 0 {
+        r2_32 >>= 1;
+        r2_32_exp += 1;
+    }
     Reach::Bounded {
         bound: math::ceil(raw) as u64,
-        r2: math::ceil(math::ldexp(squared, -r2_exp)) as u64,
+        r2,
         r2_exp,
+        r2_32: r2_32 as u32,
+        r2_32_exp,
     }
 }
 
@@ -754,12 +1004,15 @@ const fn cone<T: Tier>(beam_width: f64, cut_off_angle: f64) -> Cone {
         beam_width: Threshold::new(beam),
         cut_off_angle: math::round(math::ldexp(cut_off, T::FRAC_BITS as i32)),
         inverse_penumbra: Scaled::from_f64(1.0 / (cut_off - beam)),
+        inverse_penumbra16: Scaled16::from_scaled(Scaled::from_f64(1.0 / (cut_off - beam))),
     }
 }
 
 const fn falloff<T: Tier>(c1: f64, c2: f64, c3: f64, radius: f64) -> Falloff {
     let cap = sum_cap::<T>();
     let c1_sum = math::ldexp(c1, SUM_BITS as i32);
+    let cap16 = sum_cap16::<T>();
+    let c1_16 = math::ldexp(c1, SUM16_BITS as i32);
     Falloff {
         c1: if c1_sum >= cap as f64 {
             cap
@@ -768,6 +1021,13 @@ const fn falloff<T: Tier>(c1: f64, c2: f64, c3: f64, radius: f64) -> Falloff {
         },
         c2: Scaled::from_f64(c2),
         c3: Scaled::from_f64(c3),
+        c1_16: if c1_16 >= cap16 as f64 {
+            cap16
+        } else {
+            math::round(c1_16) as u32
+        },
+        c2_16: Scaled16::from_scaled(Scaled::from_f64(c2)),
+        c3_16: Scaled16::from_scaled(Scaled::from_f64(c3)),
         // Monotone in dL, so the largest sum inside the radius is at the radius.
         within_radius: c1 + c2 * radius + c3 * radius * radius > 1.0,
     }
