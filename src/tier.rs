@@ -162,6 +162,8 @@ pub struct Light<T: Tier> {
     ancestors: Affine,
     frame: Frame,
     location: [i64; 3],
+    /// The location split for the 32-bit offset path.
+    near: Near,
     direction: [i32; 3],
     reach: Reach,
     cone: Cone,
@@ -299,6 +301,7 @@ impl<T: Tier> Light<T> {
             ancestors: *ancestors,
             frame,
             location,
+            near: Near::new(&location),
             direction: aim::<T>(&frame, ancestors, light.direction),
             reach: reach(radius),
             cone: cone::<T>(light.beam_width as f64, light.cut_off_angle as f64),
@@ -329,6 +332,7 @@ impl<T: Tier> Light<T> {
     pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
         check_location(location)?;
         self.location = world_location(&self.ancestors, location)?;
+        self.near = Near::new(&self.location);
         Ok(())
     }
 
@@ -366,16 +370,16 @@ impl<T: Tier> Light<T> {
 
     /// The spot factor at `point` (Table 4.7), whatever the radius and `on`.
     pub fn spot(&self, point: Point) -> T::Level {
-        let (v, largest) = self.offset(point);
-        let spot = if largest == 0 {
-            one::<T>()
-        } else {
-            let n = self.normalised(&v, largest);
-            let s = dot::<T>(&n.u, &self.direction);
-            if s <= 0 {
-                0
-            } else {
-                self.cone.spot::<T>(&n.u, &self.direction, s)
+        let spot = match self.locate(point, false) {
+            Located::Apex => one::<T>(),
+            Located::Outside => 0,
+            Located::At(n) => {
+                let s = dot::<T>(&n.u, &self.direction);
+                if s <= 0 {
+                    0
+                } else {
+                    self.cone.spot::<T>(&n.u, &self.direction, s)
+                }
             }
         };
         T::level(level_bits::<T>(spot))
@@ -383,11 +387,10 @@ impl<T: Tier> Light<T> {
 
     /// The attenuation factor at `point`, whatever the radius and `on`.
     pub fn attenuation(&self, point: Point) -> T::Level {
-        let (v, largest) = self.offset(point);
-        let a = if largest == 0 {
-            self.apex_attenuation
-        } else {
-            self.falloff.attenuation::<T>(&self.normalised(&v, largest))
+        let a = match self.locate(point, false) {
+            Located::Apex => self.apex_attenuation,
+            Located::Outside => 0,
+            Located::At(n) => self.falloff.attenuation::<T>(&n),
         };
         T::level(level_bits::<T>(a))
     }
@@ -397,14 +400,11 @@ impl<T: Tier> Light<T> {
         if self.intensity == 0 {
             return 0;
         }
-        let (v, largest) = self.offset(point);
-        if largest == 0 {
-            return mul_frac::<T>(self.apex_attenuation, self.intensity);
-        }
-        if self.outside_box(largest) {
-            return 0;
-        }
-        let n = self.normalised(&v, largest);
+        let n = match self.locate(point, true) {
+            Located::Apex => return mul_frac::<T>(self.apex_attenuation, self.intensity),
+            Located::Outside => return 0,
+            Located::At(n) => n,
+        };
         let s = dot::<T>(&n.u, &self.direction);
         if s <= 0 {
             return 0;
@@ -420,6 +420,25 @@ impl<T: Tier> Light<T> {
             spot
         };
         mul_frac::<T>(attenuated, self.intensity)
+    }
+
+    /// Where `point` is: the apex, outside the radius's box (only when `boxed`, for a world-frame
+    /// light), or elsewhere, normalised.
+    #[inline(always)]
+    fn locate(&self, point: Point, boxed: bool) -> Located {
+        if let Frame::World = self.frame {
+            if let Some(located) = self.near.locate(point, boxed, &self.reach, T::OPERAND_BITS) {
+                return located;
+            }
+        }
+        let (v, largest) = self.offset(point);
+        if largest == 0 {
+            Located::Apex
+        } else if boxed && self.outside_box(largest) {
+            Located::Outside
+        } else {
+            Located::At(self.normalised(&v, largest))
+        }
     }
 
     /// point − location in raw units (2⁻³²), exact, and its largest component's magnitude.
@@ -462,6 +481,100 @@ impl<T: Tier> Light<T> {
                 }
             }
         }
+    }
+}
+
+/// Where a point lies, for the per-point paths.
+enum Located {
+    Apex,
+    /// Beyond the radius by the box test.
+    Outside,
+    At(Normalised),
+}
+
+/// The location as `hi · 2^16 + lo` raw units (`lo` < 2^16), `hi` in the point format's units: then
+/// v = (p − hi)·2^16 − lo, and while p − hi fits an i32 the offset is exact in 32-bit pieces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Near {
+    hi: [i32; 3],
+    lo: [u32; 3],
+    /// Whether every `hi` fits an i32 (the location lies within 2^15 world units).
+    usable: bool,
+}
+
+impl Near {
+    const fn new(location: &[i64; 3]) -> Near {
+        let mut near = Near {
+            hi: [0; 3],
+            lo: [0; 3],
+            usable: true,
+        };
+        let mut i = 0;
+        while i < 3 {
+            let hi = location[i] >> 16;
+            near.lo[i] = (location[i] & 0xffff) as u32;
+            if hi < i32::MIN as i64 || hi > i32::MAX as i64 {
+                near.usable = false;
+            } else {
+                near.hi[i] = hi as i32;
+            }
+            i += 1;
+        }
+        near
+    }
+
+    /// The world-frame offset of `point` in 32-bit pieces, normalised to `bits` (≤ 30) as
+    /// [`normalise`] would, exactly; `None` where this path does not apply (a far location, an
+    /// offset beyond an i32 in point units, or one below 2^-16 world units).
+    #[inline(always)]
+    fn locate(&self, point: Point, boxed: bool, reach: &Reach, bits: u32) -> Option<Located> {
+        if !self.usable {
+            return None;
+        }
+        // |v_i| = e_i·2^16 + r_i with r_i < 2^16.
+        let mut e = [0u32; 3];
+        let mut r = [0u32; 3];
+        let mut neg = [false; 3];
+        for i in 0..3 {
+            let d = point[i].to_bits().checked_sub(self.hi[i])?;
+            let lo = self.lo[i];
+            (e[i], r[i], neg[i]) = if lo == 0 {
+                (d.unsigned_abs(), 0, d < 0)
+            } else if d > 0 {
+                (d as u32 - 1, (1 << 16) - lo, false)
+            } else {
+                (d.unsigned_abs(), lo, true)
+            };
+        }
+        let largest = e[0].max(e[1]).max(e[2]);
+        if largest == 0 {
+            if r == [0; 3] {
+                return Some(Located::Apex);
+            }
+            return None;
+        }
+        if boxed {
+            if let Reach::Bounded { bound, .. } = *reach {
+                // |v_i| ≥ e_i·2^16 > bound: beyond the radius (a conservative box).
+                if largest as u64 > bound >> 16 {
+                    return Some(Located::Outside);
+                }
+            }
+        }
+        // max|v_i| has 16 + bit_length(largest) bits.
+        let exp = 16 + fixmath::bit_length(largest) as i32 - bits as i32;
+        let mut u = [0i32; 3];
+        for i in 0..3 {
+            let m = if exp >= 16 {
+                e[i] >> (exp - 16)
+            } else if exp >= 0 {
+                (e[i] << (16 - exp)) | (r[i] >> exp)
+            } else {
+                ((e[i] << 16) | r[i]) << -exp
+            } as i32;
+            u[i] = if neg[i] { -m } else { m };
+        }
+        Some(Located::At(Normalised { u, exp }))
     }
 }
 
