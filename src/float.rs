@@ -361,13 +361,19 @@ const fn q30_inverse(inverse: [[f64; 3]; 3]) -> ([[i32; 3]; 3], f64) {
     (m, math::ldexp(1.0, -e))
 }
 
-/// x·2^e as f32 with one rounding (the magnitude in two u32 halves, so no cancellation), for
-/// −126 ≤ e ≤ −32.
+/// x·2^e as f32, correctly rounded (so that doubling x doubles the result exactly), for
+/// −62 ≤ e ≤ −29: the magnitude's top 32 bits with a sticky bit, converted once.
 fn to_f32(x: i64, e: i32) -> f32 {
     let m = x.unsigned_abs();
-    let hi = (m >> 32) as u32 as f32 * f32::from_bits(((127 + e + 32) as u32) << 23);
-    let lo = (m as u32) as f32 * f32::from_bits(((127 + e) as u32) << 23);
-    let magnitude = hi + lo;
+    if m == 0 {
+        return 0.0;
+    }
+    let lz = m.leading_zeros();
+    let n = m << lz;
+    let top = (n >> 32) as u32 | (n as u32 != 0) as u32;
+    // 2^(32 − lz + e), within f32's normal range for the e above.
+    let scale = f32::from_bits(((127 + 32 - lz as i32 + e) as u32) << 23);
+    let magnitude = top as f32 * scale;
     if x < 0 {
         -magnitude
     } else {
