@@ -235,15 +235,17 @@ impl Placement {
 // eval: every tier within its contract, in [0, 1], monotone along rays and in angle
 // ---------------------------------------------------------------------------------------------
 
-/// Penumbras from which each tier's angle error moves the spot factor by less than half an
-/// output step, so that it is monotone in angle to within one step: `fast`, `precise`, `f32`,
-/// `micromath`.
-pub const MONOTONE_PENUMBRA: [f64; 4] = [0.1, 2e-3, 2e-3, 0.1];
-
-/// How much the spot factor may rise between two points 0.01 rad apart: one output step for the
-/// tiers and `f32`; 2⁻⁸ for `micromath`, whose approximations wobble by more than its output
-/// step (a finding: 4.3·10⁻⁴ in `fuzz/regressions/eval/micromath-not-monotone`).
-pub const MONOTONE_SLACK: [f64; 4] = [1.0 / 256.0, 1.0 / 65536.0, 1.0 / 1048576.0, 1.0 / 256.0];
+/// Monotonicity in angle, per tier and backend (`fast`, `precise`, `f32`, `micromath`): the
+/// penumbra from which its angle error moves the spot factor by less than half an output step,
+/// and how much the spot factor may then rise between two points 0.01 rad apart — one output
+/// step, but 2⁻⁸ for `micromath`, whose approximations wobble by more than its output step (a
+/// finding: 4.3·10⁻⁴, kept in `fuzz/regressions/eval/micromath-not-monotone`).
+pub const MONOTONE: [(f64, f64); 4] = [
+    (0.1, 1.0 / 256.0),
+    (2e-3, 1.0 / 65536.0),
+    (2e-3, 1.0 / 1048576.0),
+    (0.1, 1.0 / 256.0),
+];
 
 /// A valid light, a point and (maybe) an ancestor transform: every tier evaluates without
 /// panic or overflow, within its contract, in [0, 1], and monotone.
@@ -256,10 +258,10 @@ pub fn eval(data: &[u8]) {
     let Some(world) = input.at.point(&light, &ancestors) else {
         return;
     };
-    eval_tier::<Light<Fast>>(&light, &ancestors, world, MONOTONE_PENUMBRA[0], MONOTONE_SLACK[0]);
-    eval_tier::<Light<Precise>>(&light, &ancestors, world, MONOTONE_PENUMBRA[1], MONOTONE_SLACK[1]);
-    eval_tier::<F32>(&light, &ancestors, world, MONOTONE_PENUMBRA[2], MONOTONE_SLACK[2]);
-    eval_tier::<MicromathLight>(&light, &ancestors, world, MONOTONE_PENUMBRA[3], MONOTONE_SLACK[3]);
+    eval_tier::<Light<Fast>>(&light, &ancestors, world, MONOTONE[0]);
+    eval_tier::<Light<Precise>>(&light, &ancestors, world, MONOTONE[1]);
+    eval_tier::<F32>(&light, &ancestors, world, MONOTONE[2]);
+    eval_tier::<MicromathLight>(&light, &ancestors, world, MONOTONE[3]);
 }
 
 impl Where {
@@ -312,8 +314,7 @@ fn eval_tier<E: Evaluate>(
     light: &SpotLight,
     ancestors: &Affine,
     world: [f64; 3],
-    monotone_penumbra: f64,
-    monotone_slack: f64,
+    (monotone_penumbra, monotone_slack): (f64, f64),
 ) {
     let compiled = E::compile_placed(light, ancestors)
         .unwrap_or_else(|e| panic!("{}: {light:?} under {ancestors:?}: {e}", E::NAME));
