@@ -661,14 +661,11 @@ pub struct Seed {
     pub bytes: Vec<u8>,
 }
 
-const SOFT: SpotLight = SpotLight {
-    beam_width: 0.3,
-    cut_off_angle: 0.6,
-    attenuation: [1.0, 0.1, 0.01],
-    radius: 10.0,
-    location: [0.0, 0.0, 3.0],
-    ..SpotLight::VRML97
-};
+/// The benchmark scenes, whose soft spot the seeds vary.
+#[allow(dead_code)]
+#[path = "../benches/mcu/src/scenes.rs"]
+mod scenes;
+use scenes::SOFT;
 
 /// The edge-case lights of the spec, by name.
 fn edge_lights() -> Vec<(&'static str, SpotLight)> {

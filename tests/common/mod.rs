@@ -4,6 +4,9 @@
 // Each test crate uses a different subset.
 #![allow(dead_code)]
 
+/// The benchmark scenes (their one home is the MCU bench).
+#[path = "../../benches/mcu/src/scenes.rs"]
+pub mod scenes;
 pub mod sweep;
 
 use spotlight::format::I16F16;

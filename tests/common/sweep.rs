@@ -23,15 +23,9 @@ fn case(name: &'static str, light: SpotLight) -> Case {
     }
 }
 
+/// The soft spot of the benchmark scenes.
 pub fn soft() -> SpotLight {
-    SpotLight {
-        beam_width: 0.3,
-        cut_off_angle: 0.6,
-        attenuation: [1.0, 0.1, 0.01],
-        radius: 10.0,
-        location: [0.0, 0.0, 3.0],
-        ..SpotLight::VRML97
-    }
+    super::scenes::SOFT
 }
 
 pub fn cases() -> Vec<Case> {
