@@ -15,6 +15,8 @@ use std::f64::consts::{FRAC_PI_2, PI};
 mod common;
 use common::{basis, unit};
 
+// The harness and the common helpers both load the benchmark scenes (`benches/mcu/src/scenes.rs`).
+#[allow(clippy::duplicate_mod)]
 #[path = "../fuzz/harness.rs"]
 mod harness;
 
