@@ -237,14 +237,15 @@ impl Placement {
 
 /// Monotonicity in angle, per tier and backend (`fast`, `precise`, `f32`, `micromath`): the
 /// penumbra from which its angle error moves the spot factor by less than half an output step,
-/// and how much the spot factor may then rise between two points 0.01 rad apart — one output
-/// step, but 2⁻⁸ for `micromath`, whose approximations wobble by more than its output step (a
-/// finding: 4.3·10⁻⁴, kept in `fuzz/regressions/eval/micromath-not-monotone`).
+/// and how much the spot factor may then rise between two points 0.01 rad apart (one output
+/// step). `micromath` makes no such promise: its square root's error depends on the magnitude,
+/// so two points at nearly the same angle can differ by up to δθ / penumbra (findings kept in
+/// `fuzz/regressions/eval/micromath-not-monotone*`).
 pub const MONOTONE: [(f64, f64); 4] = [
     (0.1, 1.0 / 256.0),
     (2e-3, 1.0 / 65536.0),
     (2e-3, 1.0 / 1048576.0),
-    (0.1, 1.0 / 256.0),
+    (f64::INFINITY, 0.0),
 ];
 
 /// A valid light, a point and (maybe) an ancestor transform: every tier evaluates without

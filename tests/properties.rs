@@ -231,8 +231,9 @@ proptest! {
         );
     }
 
-    /// In angle, each tier and backend is monotone to within one output step where its angle
-    /// error moves the spot factor by less than half a step.
+    /// In angle, each tier and the `f32` backend is monotone to within one output step where
+    /// its angle error moves the spot factor by less than half a step (micromath's is not: see
+    /// `harness::MONOTONE`).
     #[test]
     fn tiers_are_monotone_in_angle(
         (coarse, fine) in (wide_ramp(0.1), wide_ramp(2e-3)),
@@ -243,7 +244,6 @@ proptest! {
         angle_monotone::<Light<Fast>>(&coarse, angles, phi, distance)?;
         angle_monotone::<Light<Precise>>(&fine, angles, phi, distance)?;
         angle_monotone::<F32>(&fine, angles, phi, distance)?;
-        angle_monotone::<MicromathLight>(&coarse, angles, phi, distance)?;
     }
 
     /// Along any ray from the apex whose points are exact in the point format, each tier's
