@@ -235,6 +235,10 @@ impl Placement {
 // eval: every tier within its contract, in [0, 1], monotone along rays and in angle
 // ---------------------------------------------------------------------------------------------
 
+/// World distance from the apex below which the point format's resolution (2⁻¹⁶) moves the
+/// angle by more than the monotonicity check's resolution: 10⁴ · 2⁻¹⁶.
+const NEAR_APEX: f64 = 10_000.0 / 65536.0;
+
 /// Monotonicity in angle, per tier and backend (`fast`, `precise`, `f32`, `micromath`): the
 /// penumbra from which its angle error moves the spot factor by less than half an output step,
 /// and how much the spot factor may then rise between two points 0.01 rad apart (one output
@@ -430,7 +434,15 @@ fn monotone_in_angle<E: Evaluate>(
         return;
     };
     let g = reference::geometry(light, local);
-    if g.distance == 0.0 {
+    // Next to the apex the point format's resolution, not the tier, decides the angle (the
+    // contract's position tolerance covers any value there): no monotonicity to check.
+    let apex = ancestors.apply(light.location.map(f64::from));
+    let world = point_to_f64(point);
+    let from_apex = (0..3)
+        .map(|i| (world[i] - apex[i]).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    if g.distance == 0.0 || from_apex < NEAR_APEX {
         return;
     }
     let l = light.location.map(f64::from);
