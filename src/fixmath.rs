@@ -40,24 +40,42 @@ impl Scaled {
     }
 }
 
-/// `x · 2^shift`, truncated toward zero, saturating at `cap` (for any shift).
-pub(crate) fn shift_saturating(x: u64, shift: i32, cap: u64) -> u64 {
-    if shift >= 0 {
-        if shift >= 64 || x > cap >> shift {
-            if x == 0 {
+/// `x · 2^shift`, truncated toward zero, saturating at `cap` (for any shift), in one width:
+/// [`shift_saturating`] (u64) and, for the 32-bit kernel, [`shift_saturating32`] (u32).
+macro_rules! shift_saturating {
+    ($(#[$attr:meta])* $name:ident, $t:ty) => {
+        $(#[$attr])*
+        pub(crate) fn $name(x: $t, shift: i32, cap: $t) -> $t {
+            if shift >= 0 {
+                if shift >= <$t>::BITS as i32 || x > cap >> shift {
+                    if x == 0 {
+                        0
+                    } else {
+                        cap
+                    }
+                } else {
+                    x << shift
+                }
+            } else if shift <= -(<$t>::BITS as i32) {
                 0
             } else {
-                cap
+                (x >> -shift).min(cap)
             }
-        } else {
-            x << shift
         }
-    } else if shift <= -64 {
-        0
-    } else {
-        (x >> -shift).min(cap)
-    }
+    };
 }
+
+shift_saturating!(
+    /// `x · 2^shift`, truncated toward zero, saturating at `cap` (for any shift).
+    shift_saturating,
+    u64
+);
+shift_saturating!(
+    /// [`shift_saturating`] in 32 bits.
+    #[inline(always)]
+    shift_saturating32,
+    u32
+);
 
 /// ⌊√n⌋, by the digit-by-digit method (no division).
 pub(crate) fn isqrt(n: u64) -> u64 {
@@ -235,27 +253,6 @@ pub(crate) fn shr64(m: u64, e: u32) -> u32 {
 #[inline(always)]
 pub(crate) fn mul_hi16(x: u32, m: u32) -> u32 {
     (x >> 16) * m + (((x & 0xffff) * m) >> 16)
-}
-
-/// `x · 2^shift`, truncated toward zero, saturating at `cap` (for any shift): the 32-bit
-/// [`shift_saturating`].
-#[inline(always)]
-pub(crate) fn shift_saturating32(x: u32, shift: i32, cap: u32) -> u32 {
-    if shift >= 0 {
-        if shift >= 32 || x > cap >> shift {
-            if x == 0 {
-                0
-            } else {
-                cap
-            }
-        } else {
-            x << shift
-        }
-    } else if shift <= -32 {
-        0
-    } else {
-        (x >> -shift).min(cap)
-    }
 }
 
 /// √x for x > 0 as `(y, k)`: √x ≈ y · 2^-k with y in [2^15, 2^16], within 1.6e-4 relative and

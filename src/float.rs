@@ -17,7 +17,7 @@
 use crate::contract::Contract;
 use crate::light::{check_direction, check_location, InvalidField};
 use crate::math::{self, HALF_PI};
-use crate::tier::{world_location, CompileError};
+use crate::tier::{placement, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
 use core::marker::PhantomData;
@@ -163,23 +163,19 @@ impl<M: FloatMath> Light<M> {
         light: &SpotLight,
         ancestors: &Affine,
     ) -> Result<Self, CompileError> {
-        if let Err(e) = light.validate() {
-            return Err(CompileError::Light(e));
-        }
+        let (shape, location) = match placement(light, ancestors) {
+            Ok(placed) => placed,
+            Err(e) => return Err(e),
+        };
         // s: how much longer a length is in the evaluation frame than in the light's own. The
         // world frame under a uniform scale; otherwise the local frame, through the inverse
         // scaled by a power of two so that its entries fit f32 whatever the transform's scale.
-        let (to_local, s) = match ancestors.shape() {
-            Ok(Shape::Uniform(s)) => (None, s),
-            Ok(Shape::General(inverse)) => {
+        let (to_local, s) = match shape {
+            Shape::Uniform(s) => (None, s),
+            Shape::General(inverse) => {
                 let (m, s) = q30_inverse(inverse);
                 (Some(m), s)
             }
-            Err(e) => return Err(CompileError::Transform(e)),
-        };
-        let location = match world_location(ancestors, light.location) {
-            Ok(l) => l,
-            Err(e) => return Err(e),
         };
         let [c1, c2, c3] = math::widen(light.attenuation);
         let (c2, c3, radius) = (c2 / s, c3 / (s * s), light.radius as f64 * s);

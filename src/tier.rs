@@ -272,20 +272,13 @@ impl<T: Tier> Light<T> {
         light: &SpotLight,
         ancestors: &Affine,
     ) -> Result<Self, CompileError> {
-        if let Err(e) = light.validate() {
-            return Err(CompileError::Light(e));
-        }
-        let shape = match ancestors.shape() {
-            Ok(shape) => shape,
-            Err(e) => return Err(CompileError::Transform(e)),
+        let (shape, location) = match placement(light, ancestors) {
+            Ok(placed) => placed,
+            Err(e) => return Err(e),
         };
         let (frame, length_scale) = match shape {
             Shape::Uniform(s) => (Frame::World, s),
             Shape::General(inverse) => (local_frame(inverse), 1.0),
-        };
-        let location = match world_location(ancestors, light.location) {
-            Ok(l) => l,
-            Err(e) => return Err(e),
         };
         let [c1, c2, c3] = math::widen(light.attenuation);
         let (c2, c3) = (c2 / length_scale, c3 / (length_scale * length_scale));
@@ -1017,6 +1010,25 @@ const fn aim<T: Tier>(frame: &Frame, ancestors: &Affine, direction: [f32; 3]) ->
         math::round(math::ldexp(d[1], scale)) as i32,
         math::round(math::ldexp(d[2], scale)) as i32,
     ]
+}
+
+/// What every tier and backend checks and computes first when compiling: the light's fields, the
+/// shape of its ancestor transform and its world location in raw units (2⁻³²), in that order.
+pub(crate) const fn placement(
+    light: &SpotLight,
+    ancestors: &Affine,
+) -> Result<(Shape, [i64; 3]), CompileError> {
+    if let Err(e) = light.validate() {
+        return Err(CompileError::Light(e));
+    }
+    let shape = match ancestors.shape() {
+        Ok(shape) => shape,
+        Err(e) => return Err(CompileError::Transform(e)),
+    };
+    match world_location(ancestors, light.location) {
+        Ok(location) => Ok((shape, location)),
+        Err(e) => Err(e),
+    }
 }
 
 /// The light's world location in raw units (2⁻³²).
