@@ -63,9 +63,12 @@ fn run(args: &[String]) -> Result<(), String> {
 }
 
 fn vector(s: &str) -> Result<[f64; 3], String> {
-    let v: Vec<f64> = s.split(',').filter_map(|x| x.trim().parse().ok()).collect();
-    v.try_into()
-        .map_err(|_| format!("expected three numbers X,Y,Z, not {s:?}"))
+    let error = || format!("expected three numbers X,Y,Z, not {s:?}");
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse().map_err(|_| error()))
+        .collect::<Result<_, _>>()?;
+    v.try_into().map_err(|_| error())
 }
 
 fn print_lights(scene: &Scene<'_, CAPACITY>) {
