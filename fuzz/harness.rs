@@ -267,6 +267,30 @@ pub fn eval(data: &[u8]) {
     eval_tier::<Light<Precise>>(&light, &ancestors, world, MONOTONE[1]);
     eval_tier::<F32>(&light, &ancestors, world, MONOTONE[2]);
     eval_tier::<MicromathLight>(&light, &ancestors, world, MONOTONE[3]);
+    line_equals_points::<Fast>(&light, &ancestors, world);
+    line_equals_points::<Precise>(&light, &ancestors, world);
+}
+
+/// The line from `world` through the light's apex and beyond, in 32 steps to the apex: each
+/// fixed tier's `light_line` is its `light` at every point.
+fn line_equals_points<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [f64; 3]) {
+    let compiled = Light::<T>::compile_placed(light, ancestors).expect("compiles");
+    let apex = ancestors.apply(light.location.map(f64::from));
+    let start = point_from_f64(world);
+    let step = point_from_f64(std::array::from_fn(|i| (apex[i] - world[i]) / 32.0));
+    let mut out = [T::level(0); 48];
+    compiled.light_line(start, step, &mut out);
+    for (t, got) in out.iter().enumerate() {
+        let p: Point =
+            std::array::from_fn(|i| start[i].saturating_add(step[i].saturating_mul_int(t as i32)));
+        assert_eq!(
+            *got,
+            compiled.light(p),
+            "{}: light_line differs from light at t = {t} ({:?})\nlight: {light:?}\nancestors: {ancestors:?}\nstart: {world:?}",
+            T::NAME,
+            point_to_f64(p),
+        );
+    }
 }
 
 impl Where {

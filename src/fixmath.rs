@@ -36,7 +36,49 @@ impl Scaled {
 
     /// `self · x · 2^shift`, truncated, saturating at `cap`; `x < 2^32`.
     pub fn mul_shifted(self, x: u64, shift: i32, cap: u64) -> u64 {
-        shift_saturating(self.mant * x, self.exp + shift, cap)
+        shift_saturating(mul_wide(self.mant as u32, x as u32), self.exp + shift, cap)
+    }
+}
+
+/// Whether the target is ARMv6-M (Cortex-M0/M0+), told apart from other Arm targets by its lack
+/// of 32-bit atomics: it has no long multiply.
+const ARMV6M: bool = cfg!(all(target_arch = "arm", not(target_has_atomic = "32")));
+
+/// a·b, the full 64-bit product.
+///
+/// On ARMv6-M the compiler widens the operands and calls a 64 × 64-bit routine (`__aeabi_lmul`,
+/// about 40 instructions with the call); [`mul_by_halves`] is about half that, inline. Elsewhere
+/// the compiler's own (UMULL on ARMv7-M, MULHU on RV32M).
+#[inline(always)]
+pub(crate) const fn mul_wide(a: u32, b: u32) -> u64 {
+    if ARMV6M {
+        mul_by_halves(a, b)
+    } else {
+        a as u64 * b as u64
+    }
+}
+
+/// a·b from four 16 × 16 → 32-bit products.
+#[inline(always)]
+const fn mul_by_halves(a: u32, b: u32) -> u64 {
+    let (ah, al, bh, bl) = (a >> 16, a & 0xffff, b >> 16, b & 0xffff);
+    let (lo, hi) = (al * bl, ah * bh);
+    // The middle terms: the carry of their sum is worth 2^48.
+    let (mid, carry) = (al * bh).overflowing_add(ah * bl);
+    let (lo, carry_lo) = lo.overflowing_add(mid << 16);
+    let hi = hi + (mid >> 16) + ((carry as u32) << 16) + carry_lo as u32;
+    ((hi as u64) << 32) | lo as u64
+}
+
+/// a·b for signed operands, the full 64-bit product, by [`mul_wide`] on the magnitudes.
+#[inline(always)]
+pub(crate) const fn mul_wide_signed(a: i32, b: i32) -> i64 {
+    // |a·b| ≤ 2^62.
+    let p = mul_wide(a.unsigned_abs(), b.unsigned_abs()) as i64;
+    if (a ^ b) < 0 {
+        -p
+    } else {
+        p
     }
 }
 
@@ -98,17 +140,19 @@ pub(crate) fn isqrt(n: u64) -> u64 {
 pub(crate) const ATAN_BITS: u32 = 30;
 
 /// atan(t) for t in [0, 2^frac] (that is [0, 1]) in Q`frac`, `frac` ≤ 30, as t·P(t²) with
-/// coefficients `coeffs` in Q30 (lowest order first), evaluated in Q30 and rounded once, so the
-/// result never decreases as t grows.
+/// coefficients `coeffs` in Q30 (lowest order first, their magnitudes summing below 2^31 so that
+/// every partial sum fits an i32), evaluated in Q30 and rounded once, so the result never
+/// decreases as t grows.
 pub(crate) fn atan_unit(t: i64, coeffs: &[i64], frac: u32) -> i64 {
     let sh = ATAN_BITS - frac;
-    let t = t << sh;
-    let t2 = (t * t) >> ATAN_BITS;
+    // t ≤ 2^30.
+    let t = (t << sh) as i32;
+    let t2 = (mul_wide_signed(t, t) >> ATAN_BITS) as i32;
     let mut acc = 0i64;
     for &c in coeffs.iter().rev() {
-        acc = ((acc * t2) >> ATAN_BITS) + c;
+        acc = (mul_wide_signed(acc as i32, t2) >> ATAN_BITS) + c;
     }
-    let r = (acc * t) >> ATAN_BITS;
+    let r = mul_wide_signed(acc as i32, t) >> ATAN_BITS;
     if sh == 0 {
         r
     } else {
@@ -387,6 +431,53 @@ pub(crate) fn atan2_q15(w2: u32, x: u32, coeffs: &[i32; 4], half_pi: i32) -> i32
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each tier's atan coefficients meet [`atan_unit`]'s bound.
+    #[test]
+    fn atan_partial_sums_fit_an_i32() {
+        use crate::tier::private::Arithmetic;
+        for coeffs in [crate::fast::Fast::ATAN, crate::precise::Precise::ATAN] {
+            assert!(coeffs.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
+        }
+    }
+
+    /// The ARMv6-M product against the compiler's, over edges and a dense pseudo-random sample.
+    #[test]
+    fn mul_by_halves_is_exact() {
+        let edges = [
+            0,
+            1,
+            0xffff,
+            0x1_0000,
+            0x1_0001,
+            0x7fff_ffff,
+            0x8000_0000,
+            u32::MAX,
+        ];
+        for &a in &edges {
+            for &b in &edges {
+                assert_eq!(mul_by_halves(a, b), a as u64 * b as u64, "{a} {b}");
+            }
+        }
+        let mut x = 0x9e37_79b9u32;
+        for _ in 0..1 << 20 {
+            // xorshift32
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            let (a, b) = (x, x.rotate_left(11) ^ 0x5bd1_e995);
+            assert_eq!(mul_by_halves(a, b), a as u64 * b as u64, "{a} {b}");
+        }
+        for (a, b) in [
+            (i32::MIN, i32::MIN),
+            (i32::MIN, -1),
+            (-3, 5),
+            (7, -9),
+            (i32::MAX, i32::MIN),
+        ] {
+            assert_eq!(mul_wide_signed(a, b), a as i64 * b as i64);
+        }
+    }
 
     #[test]
     fn isqrt_is_floor_sqrt() {

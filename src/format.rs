@@ -46,3 +46,13 @@ pub fn point_from_f64(p: [f64; 3]) -> Point {
 pub fn point_to_f64(p: Point) -> [f64; 3] {
     p.map(|c| c.to_num::<f64>())
 }
+
+/// The point `start + t·step`, each coordinate saturating at the format's limits.
+pub(crate) fn point_on_line(start: Point, step: Point, t: usize) -> Point {
+    let t = i32::try_from(t).unwrap_or(i32::MAX);
+    let mut p = start;
+    for (c, s) in p.iter_mut().zip(step) {
+        *c = c.saturating_add(s.saturating_mul_int(t));
+    }
+    p
+}

@@ -44,6 +44,7 @@ pub mod precise;
 pub mod reference;
 pub mod rig;
 pub mod scene;
+mod screen;
 mod tier;
 mod transform;
 

@@ -62,8 +62,9 @@ impl Arithmetic for Precise {
         1073737649, -357742511, 212684758, -142091763, 85494953, -36081974, 7314010,
     ];
 
+    #[inline(always)]
     fn mul(a: i32, b: i32) -> i64 {
-        a as i64 * b as i64
+        crate::fixmath::mul_wide_signed(a, b)
     }
 }
 

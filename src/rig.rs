@@ -79,6 +79,25 @@ impl<T: Tier, const N: usize> Rig<T, N> {
             *o = self.color(*p);
         }
     }
+
+    /// Lights a line of points (an LED strip, a row of a pixel map): `out[t]` =
+    /// [`color`](Self::color)`(start + t·step)` for every `t < out.len()`, exactly, by
+    /// [`Light::light_line`]'s stepping, one light at a time.
+    pub fn render_line(&self, start: Point, step: Point, out: &mut [[T::Level; 3]]) {
+        out.fill([T::level(0); 3]);
+        for light in &self.lights {
+            light.line_frac(start, step, out.len(), |t, x| {
+                let Some(o) = out.get_mut(t).filter(|_| x != 0) else {
+                    return;
+                };
+                for (channel, sum) in o.iter_mut().enumerate() {
+                    // min(a + b, 1) term by term is min(Σ, 1): the sum `color` saturates once.
+                    let term = T::raw(light.channel(x, channel));
+                    *sum = T::level((T::raw(*sum) + term).min(T::FULL_SCALE));
+                }
+            });
+        }
+    }
 }
 
 impl<T: Tier, const N: usize> Default for Rig<T, N> {

@@ -20,9 +20,10 @@
 
 use crate::contract::Contract;
 use crate::fixmath::{self, Scaled, Scaled16};
-use crate::format::Point;
+use crate::format::{point_on_line, Point};
 use crate::light::{check_direction, check_location, InvalidField};
 use crate::math::{self, HALF_PI};
+use crate::screen::{self, Screen, Verdict};
 use crate::transform::{Affine, Shape, TransformError};
 use crate::SpotLight;
 use core::cmp::Ordering;
@@ -165,6 +166,8 @@ pub struct Light<T: Tier> {
     /// The location split for the 32-bit offset path.
     near: Near,
     direction: [i32; 3],
+    /// The coarse first look at each point (world-frame lights only).
+    screen: Option<Screen>,
     reach: Reach,
     cone: Cone,
     falloff: Falloff,
@@ -202,9 +205,9 @@ enum Reach {
 /// An angle threshold for the squared comparison |v × d|²·cos²α against (v·d)²·sin²α.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Threshold {
-    /// cos²α and sin²α in Q32.
-    cos2: u64,
-    sin2: u64,
+    /// cos²α and sin²α in Q32, saturated at 2^32 − 1.
+    cos2: u32,
+    sin2: u32,
     /// The 32-bit kernel's form.
     tan2: Tan2,
 }
@@ -212,7 +215,7 @@ struct Threshold {
 /// For the 32-bit kernel: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`, `mant ≤ 2^16`, with
 /// `cot` telling which (0 for α = 0 or π/2).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Tan2 {
+pub(crate) struct Tan2 {
     mant: u32,
     shift: u32,
     cot: bool,
@@ -290,14 +293,38 @@ impl<T: Tier> Light<T> {
         let dark = !light.on || level_bits::<T>(mul_frac::<T>(intensity, apex_attenuation)) == 0;
         let intensity = if dark { 0 } else { intensity };
         let c = math::widen(light.color);
+        let cone = cone::<T>(light.beam_width as f64, light.cut_off_angle as f64);
+        let reach = reach(radius);
+        let screen = match frame {
+            Frame::World => {
+                // The cone's outer edge and the edge of its fully lit core.
+                let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
+                let lit = match cone {
+                    Cone::Hard { .. } => cut_off,
+                    Cone::Ramp { .. } => (light.beam_width as f64).min(HALF_PI),
+                };
+                Some(Screen::new(
+                    aim_bits(&frame, ancestors, light.direction, screen::DIRECTION_BITS),
+                    cut_off,
+                    lit,
+                    match reach {
+                        Reach::Unbounded => None,
+                        Reach::Bounded { .. } => Some(radius),
+                    },
+                    falloff.within_radius,
+                ))
+            }
+            Frame::Local { .. } => None,
+        };
         Ok(Light {
             ancestors: *ancestors,
             frame,
             location,
             near: Near::new(&location),
             direction: aim::<T>(&frame, ancestors, light.direction),
-            reach: reach(radius),
-            cone: cone::<T>(light.beam_width as f64, light.cut_off_angle as f64),
+            screen,
+            reach,
+            cone,
             falloff,
             intensity,
             color: [
@@ -316,6 +343,14 @@ impl<T: Tier> Light<T> {
     pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
         check_direction(direction)?;
         self.direction = aim::<T>(&self.frame, &self.ancestors, direction);
+        if let Some(screen) = &mut self.screen {
+            screen.direction = aim_bits(
+                &self.frame,
+                &self.ancestors,
+                direction,
+                screen::DIRECTION_BITS,
+            );
+        }
         Ok(())
     }
 
@@ -345,11 +380,61 @@ impl<T: Tier> Light<T> {
         T::level(level_bits::<T>(self.light_frac(point)))
     }
 
+    /// The light arriving along a line: `out[t]` = [`light`](Self::light)`(start + t·step)` for
+    /// every `t < out.len()`, each coordinate saturating at the point format's limits (as
+    /// [`point_from_f64`](crate::point_from_f64) does). `step` is a displacement in the point
+    /// format.
+    ///
+    /// Exactly the values of `light` point by point, in less time: a line of at most 2^15 points
+    /// with steps below one world unit (an LED strip, a row of a pixel map) that stays inside the
+    /// format shares one scaling of its offsets and steps them with additions.
+    pub fn light_line(&self, start: Point, step: Point, out: &mut [T::Level]) {
+        self.line_frac(start, step, out.len(), |t, x| {
+            if let Some(o) = out.get_mut(t) {
+                *o = T::level(level_bits::<T>(x));
+            }
+        });
+    }
+
+    /// [`light_frac`](Self::light_frac) at `start + t·step` for each t < `n`, as `f(t, light)`.
+    #[inline(always)]
+    pub(crate) fn line_frac(
+        &self,
+        start: Point,
+        step: Point,
+        n: usize,
+        mut f: impl FnMut(usize, u64),
+    ) {
+        if self.intensity == 0 {
+            (0..n).for_each(|t| f(t, 0));
+            return;
+        }
+        match (&self.screen, self.near.usable) {
+            (Some(screen), true) => screen.line(&self.near.hi, start, step, n, |t, verdict, p| {
+                f(
+                    t,
+                    match verdict {
+                        Verdict::Dark => 0,
+                        Verdict::Lit => self.intensity,
+                        Verdict::Unknown => self.kernel_light_frac(p),
+                    },
+                )
+            }),
+            _ => (0..n).for_each(|t| f(t, self.kernel_light_frac(point_on_line(start, step, t)))),
+        }
+    }
+
+    /// The colour factor of channel `channel` (0, 1, 2) applied to a light arriving `x`, as a
+    /// level: what [`color`](Self::color) gives per channel.
+    #[inline(always)]
+    pub(crate) fn channel(&self, x: u64, channel: usize) -> T::Level {
+        T::level(level_bits::<T>(mul_frac::<T>(x, self.color[channel])))
+    }
+
     /// The light arriving at `point` in colour: [`light`](Self::light) × color.
     pub fn color(&self, point: Point) -> [T::Level; 3] {
         let arriving = self.light_frac(point);
-        self.color
-            .map(|c| T::level(level_bits::<T>(mul_frac::<T>(arriving, c))))
+        [0, 1, 2].map(|channel| self.channel(arriving, channel))
     }
 
     /// Spot factor, attenuation and light arriving at `point`.
@@ -393,6 +478,20 @@ impl<T: Tier> Light<T> {
         if self.intensity == 0 {
             return 0;
         }
+        if let (Some(screen), true) = (&self.screen, self.near.usable) {
+            match screen.classify(point, &self.near.hi) {
+                Verdict::Dark => return 0,
+                Verdict::Lit => return self.intensity,
+                Verdict::Unknown => {}
+            }
+        }
+        self.kernel_light_frac(point)
+    }
+
+    /// [`light_frac`](Self::light_frac) by the kernel alone (not inlined, so that a point the
+    /// screen settles pays nothing for the kernel's registers and stack).
+    #[inline(never)]
+    fn kernel_light_frac(&self, point: Point) -> u64 {
         let n = match self.locate(point, true) {
             Located::Apex => return mul_frac::<T>(self.apex_attenuation, self.intensity),
             Located::Outside => return 0,
@@ -596,9 +695,9 @@ impl Threshold {
     const fn new(angle: f64) -> Threshold {
         let (s, c) = math::sin_cos(angle);
         Threshold {
-            cos2: math::round(math::ldexp(c * c, 32)) as u64,
-            sin2: math::round(math::ldexp(s * s, 32)) as u64,
-            tan2: Tan2::new(s * s, c * c),
+            cos2: q32_saturated(c * c),
+            sin2: q32_saturated(s * s),
+            tan2: tan2(angle),
         }
     }
 
@@ -609,7 +708,10 @@ impl Threshold {
     fn compare(&self, w2: u64, s2: u64) -> Ordering {
         let (w, w_exp) = top_bits(w2);
         let (s, s_exp) = top_bits(s2);
-        let (a, b) = (w * self.cos2, s * self.sin2);
+        let (a, b) = (
+            fixmath::mul_wide(w as u32, self.cos2),
+            fixmath::mul_wide(s as u32, self.sin2),
+        );
         // Compare a·2^w_exp with b·2^s_exp.
         if w_exp >= s_exp {
             compare_shifted(a, b, w_exp - s_exp)
@@ -663,13 +765,29 @@ impl Tan2 {
 
     /// θ < α, from w2 = |v × d|² and s2 = (v·d)² (scaled alike, each below 2^32), v·d > 0.
     #[inline(always)]
-    fn below(&self, w2: u32, s2: u32) -> bool {
+    pub(crate) fn below(&self, w2: u32, s2: u32) -> bool {
         if self.cot {
             fixmath::mul_hi16(w2, self.mant) >> self.shift < s2
         } else {
             w2 < fixmath::mul_hi16(s2, self.mant) >> self.shift
         }
     }
+}
+
+/// x in [0, 1] in Q32, rounded, saturated at 2^32 − 1.
+const fn q32_saturated(x: f64) -> u32 {
+    let q = math::round(math::ldexp(x, 32));
+    if q > u32::MAX as i64 {
+        u32::MAX
+    } else {
+        q as u32
+    }
+}
+
+/// The 32-bit threshold for `angle` in [0, π/2].
+pub(crate) const fn tan2(angle: f64) -> Tan2 {
+    let (s, c) = math::sin_cos(angle);
+    Tan2::new(s * s, c * c)
 }
 
 /// `x` as `(m, e)` with `m < 2^32` and x ≈ m·2^e (truncated).
@@ -704,7 +822,7 @@ impl Cone {
             return self.spot_narrow::<T>(u, d, s as i32);
         }
         let x = (s >> T::PRODUCT_SHIFT) as u64;
-        let s2 = x * x;
+        let s2 = fixmath::mul_wide(x as u32, x as u32);
         let w2 = cross_norm2::<T>(u, d);
         match *self {
             Cone::Hard { cut_off } => {
@@ -747,15 +865,8 @@ impl Cone {
     /// [`Cone::spot`] in 32-bit arithmetic, for a narrow tier: |u_i|, |d_i| ≤ 2^14, s = u·d > 0.
     #[inline(always)]
     fn spot_narrow<T: Tier>(&self, u: &[i32; 3], d: &[i32; 3], s: i32) -> u64 {
+        let (w2, s2) = cone_squares(u, d, s, NARROW_SHIFT);
         let x = s as u32 >> NARROW_SHIFT;
-        let s2 = x * x;
-        let sq = |a: i32| {
-            let c = a.unsigned_abs() >> NARROW_SHIFT;
-            c * c
-        };
-        let w2 = sq(u[1] * d[2] - u[2] * d[1])
-            + sq(u[2] * d[0] - u[0] * d[2])
-            + sq(u[0] * d[1] - u[1] * d[0]);
         match *self {
             Cone::Hard { cut_off } => {
                 if cut_off.tan2.below(w2, s2) {
@@ -901,7 +1012,8 @@ const fn mul_frac<T: Tier>(a: u64, b: u64) -> u64 {
         // Both ≤ 2^15: one 32-bit product.
         ((a as u32 * b as u32) >> T::FRAC_BITS) as u64
     } else {
-        (a * b) >> T::FRAC_BITS
+        // Both ≤ 2^30.
+        fixmath::mul_wide(a as u32, b as u32) >> T::FRAC_BITS
     }
 }
 
@@ -920,15 +1032,31 @@ fn dot<T: Tier>(u: &[i32; 3], d: &[i32; 3]) -> i64 {
     }
 }
 
-/// |u|² for |u_i| < 2^14 (below 3·2^28).
+/// (|u × d|, u·d) with each product shifted right by `shift`, then squared: `(w2, s2)`, for
+/// s = u·d > 0 and |u|·|d|·2^-`shift` below √3·2^15 (so w2 + s2 < 3·2^30).
 #[inline(always)]
-fn norm2_32(u: &[i32; 3]) -> u32 {
-    (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) as u32
+pub(crate) fn cone_squares(u: &[i32; 3], d: &[i32; 3], s: i32, shift: u32) -> (u32, u32) {
+    let sq = |a: i32| {
+        let c = a.unsigned_abs() >> shift;
+        c * c
+    };
+    let w2 = sq(u[1] * d[2] - u[2] * d[1])
+        + sq(u[2] * d[0] - u[0] * d[2])
+        + sq(u[0] * d[1] - u[1] * d[0]);
+    (w2, sq(s))
 }
 
-/// u·d for |u_i|, |d_i| ≤ 2^14 (each term below 2^28 in magnitude).
+/// |u|² for |u_i| ≤ 2^15 (below 3·2^30 + 1).
 #[inline(always)]
-fn dot32(u: &[i32; 3], d: &[i32; 3]) -> i32 {
+pub(crate) fn norm2_32(u: &[i32; 3]) -> u32 {
+    // Each square is at most 2^30: exact in an i32, and the sum fits a u32.
+    let sq = |a: i32| (a * a) as u32;
+    sq(u[0]) + sq(u[1]) + sq(u[2])
+}
+
+/// u·d for |u_i| ≤ 2^15, |d_i| ≤ 2^14 and |u|·|d| < 2^31.
+#[inline(always)]
+pub(crate) fn dot32(u: &[i32; 3], d: &[i32; 3]) -> i32 {
     u[0] * d[0] + u[1] * d[1] + u[2] * d[2]
 }
 
@@ -939,8 +1067,9 @@ fn norm2<T: Tier>(u: &[i32; 3]) -> u64 {
 /// |u × d|², each component shifted right by `PRODUCT_SHIFT` first.
 fn cross_norm2<T: Tier>(u: &[i32; 3], d: &[i32; 3]) -> u64 {
     let sq = |a: i64| {
-        let c = (a >> T::PRODUCT_SHIFT).unsigned_abs();
-        c * c
+        // |a| < 3·2^(2·OPERAND_BITS): below 2^32 after the shift.
+        let c = (a >> T::PRODUCT_SHIFT).unsigned_abs() as u32;
+        fixmath::mul_wide(c, c)
     };
     sq(T::mul(u[1], d[2]) - T::mul(u[2], d[1]))
         + sq(T::mul(u[2], d[0]) - T::mul(u[0], d[2]))
@@ -998,13 +1127,18 @@ fn narrow(v: &[i64; 3]) -> [i32; 3] {
 
 /// The light's direction in its evaluation frame, unit length in Q`OPERAND_BITS`.
 const fn aim<T: Tier>(frame: &Frame, ancestors: &Affine, direction: [f32; 3]) -> [i32; 3] {
+    aim_bits(frame, ancestors, direction, T::OPERAND_BITS)
+}
+
+/// The light's direction in its evaluation frame, unit length in Q`bits`.
+const fn aim_bits(frame: &Frame, ancestors: &Affine, direction: [f32; 3], bits: u32) -> [i32; 3] {
     let d = math::widen(direction);
     let d = match frame {
         Frame::World => ancestors.apply_linear(d),
         Frame::Local { .. } => d,
     };
     let d = math::normalize(d);
-    let scale = T::OPERAND_BITS as i32;
+    let scale = bits as i32;
     [
         math::round(math::ldexp(d[0], scale)) as i32,
         math::round(math::ldexp(d[1], scale)) as i32,
@@ -1155,5 +1289,110 @@ const fn falloff<T: Tier>(c1: f64, c2: f64, c3: f64, radius: f64) -> Falloff {
         c3_16: Scaled16::from_scaled(Scaled::from_f64(c3)),
         // Monotone in dL, so the largest sum inside the radius is at the radius.
         within_radius: c1 + c2 * radius + c3 * radius * radius > 1.0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{fast::Fast, format, precise::Precise};
+    use core::f64::consts::PI;
+    use proptest::prelude::*;
+
+    /// A light whose cone, radius and attenuation put every threshold of the screen in play.
+    fn light() -> impl Strategy<Value = SpotLight> {
+        (
+            (1e-3f64.ln()..HALF_PI.ln()).prop_map(f64::exp),
+            0.0..1.2f64,
+            prop::array::uniform3(-200.0..200.0f32),
+            prop::array::uniform3(-1.0..1.0f32),
+            prop_oneof![
+                (0.1f64.ln()..1e4f64.ln()).prop_map(|r| r.exp() as f32),
+                Just(1e30)
+            ],
+            prop_oneof![
+                Just([1.0, 0.0, 0.0]),
+                Just([0.0, 0.0, 0.0]),
+                Just([1.0, 0.1, 0.01])
+            ],
+        )
+            .prop_map(
+                |(cut, beam, location, direction, radius, attenuation)| SpotLight {
+                    cut_off_angle: cut as f32,
+                    beam_width: (beam * cut) as f32,
+                    location,
+                    direction,
+                    radius,
+                    attenuation,
+                    ..SpotLight::VRML97
+                },
+            )
+            .prop_filter("a valid light", |l| l.validate().is_ok())
+    }
+
+    /// A point within twice the screen's margin of one of `light`'s thresholds (or anywhere).
+    fn point(light: SpotLight) -> impl Strategy<Value = Point> {
+        let (cut, beam) = (light.cut_off_angle as f64, light.beam_width as f64);
+        let radius = (light.radius as f64).min(3e4);
+        let m = 2.0 * screen::MARGIN;
+        (
+            prop_oneof![
+                0.0..PI,
+                (cut - m).max(0.0)..cut + m,
+                (beam - m).max(0.0)..beam + m,
+            ],
+            0.0..2.0 * PI,
+            prop_oneof![
+                (1e-3f64.ln()..(2.0 * radius).ln()).prop_map(f64::exp),
+                radius * (1.0 - m)..radius * (1.0 + m),
+            ],
+        )
+            .prop_map(move |(theta, phi, dist)| {
+                let d = math::normalize(math::widen(light.direction));
+                // Two unit vectors normal to d.
+                let a = if d[0].abs() < 0.9 {
+                    [1.0, 0.0, 0.0]
+                } else {
+                    [0.0, 1.0, 0.0]
+                };
+                let e1 = math::normalize([
+                    a[1] * d[2] - a[2] * d[1],
+                    a[2] * d[0] - a[0] * d[2],
+                    a[0] * d[1] - a[1] * d[0],
+                ]);
+                let e2 = [
+                    d[1] * e1[2] - d[2] * e1[1],
+                    d[2] * e1[0] - d[0] * e1[2],
+                    d[0] * e1[1] - d[1] * e1[0],
+                ];
+                let mut p = [0.0; 3];
+                for i in 0..3 {
+                    let across = phi.cos() * e1[i] + phi.sin() * e2[i];
+                    p[i] = light.location[i] as f64
+                        + dist * (theta.cos() * d[i] + theta.sin() * across);
+                }
+                format::point_from_f64(p)
+            })
+    }
+
+    /// The screen settles a point only where the kernel gives the same value.
+    fn screened_equals_kernel<T: Tier>(light: &SpotLight, p: Point) -> Result<(), TestCaseError> {
+        let compiled = Light::<T>::compile(light).expect("a valid light compiles");
+        prop_assert_eq!(compiled.light_frac(p), compiled.kernel_light_frac(p));
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        #[test]
+        fn fast_screen_equals_kernel((light, p) in light().prop_flat_map(|l| (Just(l), point(l)))) {
+            screened_equals_kernel::<Fast>(&light, p)?;
+        }
+
+        #[test]
+        fn precise_screen_equals_kernel((light, p) in light().prop_flat_map(|l| (Just(l), point(l)))) {
+            screened_equals_kernel::<Precise>(&light, p)?;
+        }
     }
 }

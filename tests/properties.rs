@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use spotlight::float::{MicromathLight, F32};
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Evaluate, Light,
-    SpotLight,
+    Point, SpotLight, Tier,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -263,6 +263,69 @@ proptest! {
         ray_monotone::<Light<Precise>>(&located, step, k)?;
         ray_monotone::<F32>(&located, step, k)?;
         ray_monotone::<MicromathLight>(&located, step, k)?;
+    }
+}
+
+/// A line near `light`: from a point around it, with a step from tiny to beyond one world unit
+/// (the stepped path's limit), of up to 300 points; some run through the apex, some leave the
+/// point format.
+fn line_near(light: SpotLight) -> impl Strategy<Value = (Point, Point, usize)> {
+    let step = prop_oneof![log_uniform(1e-4, 0.9), log_uniform(0.9, 3e4), Just(0.5),];
+    (
+        point_near(light, 1e3),
+        unit_vector(),
+        step,
+        prop::bool::weighted(0.2),
+        0usize..300,
+    )
+        .prop_map(move |(p, u, length, through_apex, n)| {
+            let step = point_from_f64(u.map(|c| c * length));
+            let start = if through_apex {
+                // Start before the apex, so that the line passes next to it.
+                let l = light.location.map(f64::from);
+                point_from_f64([0, 1, 2].map(|i| l[i] - u[i] * length * (n / 2) as f64))
+            } else {
+                point_from_f64(p)
+            };
+            (start, step, n)
+        })
+}
+
+/// `light_line` gives what `light` gives at each point of the line.
+fn line_equals_points<T: Tier>(
+    light: &SpotLight,
+    (start, step, n): (Point, Point, usize),
+) -> Result<(), TestCaseError> {
+    let compiled = Light::<T>::compile(light).expect("a valid light compiles");
+    let mut out = vec![T::level(0); n];
+    compiled.light_line(start, step, &mut out);
+    for (t, got) in out.iter().enumerate() {
+        let p = point_on_line(start, step, t);
+        prop_assert_eq!(
+            *got,
+            compiled.light(p),
+            "t = {} at {:?}",
+            t,
+            point_to_f64(p)
+        );
+    }
+    Ok(())
+}
+
+/// start + t·step, saturating per coordinate (the documented line).
+fn point_on_line(start: Point, step: Point, t: usize) -> Point {
+    [0, 1, 2].map(|i| start[i].saturating_add(step[i].saturating_mul_int(t as i32)))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: CASES / 10, ..config() })]
+
+    #[test]
+    fn lines_equal_points(
+        (light, line) in light().prop_flat_map(|l| (Just(l), line_near(l))),
+    ) {
+        line_equals_points::<Fast>(&light, line)?;
+        line_equals_points::<Precise>(&light, line)?;
     }
 }
 

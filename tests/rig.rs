@@ -106,6 +106,42 @@ fn render_is_color_per_point() {
     assert_eq!(short, [out[0], out[1], out[2]]);
 }
 
+/// Rows of the stage floor (the stepped path), a row through a light's apex, a row that leaves
+/// the point format and one with steps of a world unit (both point by point): `render_line` is
+/// `color` at each point, in both tiers.
+#[test]
+fn render_line_is_color_per_point() {
+    fn check<T: Tier>(rig: &Rig<T, 8>, start: [f64; 3], step: [f64; 3], n: usize) {
+        let (start, step) = (point_from_f64(start), point_from_f64(step));
+        let mut out = vec![[T::level(0); 3]; n];
+        rig.render_line(start, step, &mut out);
+        for (t, o) in out.iter().enumerate() {
+            let p =
+                [0, 1, 2].map(|i| start[i].saturating_add(step[i].saturating_mul_int(t as i32)));
+            assert_eq!(*o, rig.color(p), "t = {t}");
+        }
+    }
+    fn all<T: Tier>(scene: &Scene<'_, 8>) {
+        let rig = Rig::<T, 8>::compile(scene).unwrap();
+        let apex = scene.lights()[0].world_location();
+        for y in -20..20 {
+            check(&rig, [-6.0, 0.3 * y as f64, 0.0], [0.05, 0.0, 0.0], 240);
+        }
+        check(
+            &rig,
+            [apex[0] - 1.0, apex[1], apex[2]],
+            [0.01, 0.0, 0.0],
+            200,
+        );
+        check(&rig, [32000.0, 0.0, 0.0], [100.0, 0.0, 0.0], 20);
+        check(&rig, [-6.0, 0.0, 0.0], [1.0, 0.0, 0.0], 13);
+        check(&rig, [0.0; 3], [0.1; 3], 0);
+    }
+    let scene = stage();
+    all::<fast::Fast>(&scene);
+    all::<precise::Precise>(&scene);
+}
+
 #[test]
 fn re_aiming_one_light_is_compiling_the_re_aimed_scene() {
     let scene = stage();

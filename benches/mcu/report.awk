@@ -7,7 +7,8 @@
 # Per region: instructions = the executions counted in it; M0 cycles = Σ executions × the
 # instruction's cycles + 2 per taken conditional branch. Scenes (a)–(c) are per evaluation, net
 # of the loop region (the same loop without the evaluation); the rig (d) is per light-point, the
-# whole frame (render call, loop and output) less the empty region (the harness alone).
+# whole frame (render call, loop and output) less the empty region (the harness alone); so are
+# regions of kind `lines` (the grid lit a row at a time: the calls, their loops and output).
 BEGIN {
     FS = "\t"
     core_of[3] = core_of[4] = core_of[2] = "m0"
@@ -49,7 +50,7 @@ function fail(message) {
 }
 # Per evaluation, net of the loop (scenes) or of the harness (rig frames).
 function net(what, c, r) {
-    if (kind[c, r] == "frame")
+    if (kind[c, r] == "frame" || kind[c, r] == "lines")
         return (what[c, r] - what[c, special[c, "empty"]]) / evals[c, r]
     return what[c, r] / evals[c, r] - what[c, special[c, "loop"]] / evals[c, special[c, "loop"]]
 }
@@ -81,11 +82,12 @@ END {
     print "|---|---|---|---|---|---|"
     nb = 0
     for (r = 0; r < nr["m0"]; r++) {
-        if (kind["m0", r] != "scene" && kind["m0", r] != "frame") continue
+        if (kind["m0", r] != "scene" && kind["m0", r] != "frame" && kind["m0", r] != "lines") continue
         b = backend["m0", r]; s = scene["m0", r]
         if (!(b in seen)) { seen[b] = 1; order[++nb] = b }
         name = s
-        if (kind["m0", r] == "frame") name = s " rig, per light-point"
+        if (kind["m0", r] == "frame" || s == "(d)") name = s " rig, per light-point"
+        if (kind["m0", r] == "lines") name = name ", by rows"
         printf "| %s | %s | %s | %s | %s | %s |\n", b, name, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
             cell("m4f", b, s, ins), bytes(b)
         if (csv != "") {
@@ -138,8 +140,8 @@ END {
     for (ci = 1; ci <= 2; ci++) {
         c = ci == 1 ? "m0" : "m4f"
         for (r = 0; r < nr[c]; r++) {
-            if (kind[c, r] != "scene" && kind[c, r] != "frame") continue
-            unit = kind[c, r] == "frame" ? "light-point" : "eval"
+            if (kind[c, r] != "scene" && kind[c, r] != "frame" && kind[c, r] != "lines") continue
+            unit = scene[c, r] == "(d)" ? "light-point" : "eval"
             printf "\n%s %s %s — per %s, loop included (instructions%s, calls, function):\n", label[c], \
                 backend[c, r], scene[c, r], unit, c == "m0" ? ", est. cycles" : ""
             # By instructions, most first (insertion sort: a few dozen functions).

@@ -12,11 +12,12 @@ use core::hint::black_box;
 use cortex_m_semihosting::hprintln;
 use spotlight::fast::Fast;
 use spotlight::precise::Precise;
+use spotlight::rig::Rig;
 use spotlight::{Light, Point, Tier};
 
 use crate::backend::{Backend, Eval, Fixed, Frame};
 use crate::naive;
-use crate::scenes::{self, POINTS, RIG_LIGHTS};
+use crate::scenes::{self, GRID, POINTS, RIG_LIGHTS, ROW, ROW_STEP};
 
 /// Every row of the table, in order: one line per backend (a new backend's `.text` figure needs
 /// a size probe too: a feature here, in Cargo.toml, build.rs and run.sh).
@@ -31,7 +32,9 @@ pub fn run() -> Result<(), &'static str> {
     check_ramp::<Fast>()?;
     check_ramp::<Precise>()?;
     bench.backend::<Fixed<Fast>>()?;
+    bench.lines::<Fast>("fast lines")?;
     bench.backend::<Fixed<Precise>>()?;
+    bench.lines::<Precise>("precise lines")?;
     crate::float_row!(bench, FloatF32, "f32", spotlight::float::F32)?;
     crate::float_row!(
         bench,
@@ -140,6 +143,22 @@ fn scene<L: Eval>(light: &L, points: &[Point; POINTS]) {
     }
 }
 
+/// One light over the grid, a row at a time.
+#[inline(never)]
+fn rows<T: Tier>(light: &Light<T>, out: &mut [T::Level; POINTS]) {
+    for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
+        light.light_line(*start, ROW_STEP, row);
+    }
+}
+
+/// One frame of a rig over the grid, a row at a time.
+#[inline(never)]
+fn rig_rows<T: Tier>(rig: &Rig<T, RIG_LIGHTS>, out: &mut [[T::Level; 3]; POINTS]) {
+    for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
+        rig.render_line(*start, ROW_STEP, row);
+    }
+}
+
 /// One frame of a rig.
 #[inline(never)]
 fn frame<R: Frame>(rig: &R, points: &[Point; POINTS], out: &mut [R::Out; POINTS]) {
@@ -212,6 +231,28 @@ impl Bench {
                 black_box(&scenes::GRID),
                 black_box(&mut out),
             )
+        });
+        black_box(&out);
+        Ok(())
+    }
+
+    /// Scenes (a), (b) and (d) for tier `T`, the grid lit a row at a time (`light_line`,
+    /// `render_line`), as the table's `backend`.
+    #[inline(never)]
+    pub fn lines<T: Tier>(&mut self, backend: &str) -> Result<(), &'static str> {
+        let a = Light::<T>::compile(&scenes::DEFAULT).map_err(|_| "(a) does not compile")?;
+        let b = Light::<T>::compile(&scenes::SOFT).map_err(|_| "(b) does not compile")?;
+        let mut out = [T::level(0); POINTS];
+        for (scene, light) in [("(a)", &a), ("(b)", &b)] {
+            self.region("lines", backend, scene, POINTS, || {
+                rows(black_box(light), black_box(&mut out))
+            });
+        }
+        black_box(&out);
+        let rig = <Fixed<T>>::rig(&scenes::rig()).ok_or("(d) does not compile")?;
+        let mut out = [[T::level(0); 3]; POINTS];
+        self.region("lines", backend, "(d)", RIG_LIGHTS * POINTS, || {
+            rig_rows(black_box(&rig), black_box(&mut out))
         });
         black_box(&out);
         Ok(())

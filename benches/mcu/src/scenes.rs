@@ -34,8 +34,15 @@ pub const SOFT: SpotLight = SpotLight {
     ..SpotLight::VRML97
 };
 
-/// The 16×16 floor grid x, y ∈ {−4, −3.5, …, 3.5}, z = 0 (scenes (a), (b), (d)).
+/// The 16×16 floor grid x, y ∈ {−4, −3.5, …, 3.5}, z = 0 (scenes (a), (b), (d)): 16 rows of
+/// [`ROW`] points, row r starting at `GRID[ROW * r]`, stepping by [`ROW_STEP`].
 pub static GRID: [Point; POINTS] = grid();
+
+/// Points per row of [`GRID`].
+pub const ROW: usize = 16;
+
+/// The step along a row of [`GRID`]: 0.5 in x.
+pub const ROW_STEP: Point = [I16F16::from_bits(32768), I16F16::ZERO, I16F16::ZERO];
 
 /// Scene (c): 256 points seen from [`SOFT`]'s apex at 16 angles θ ∈ [0.319, 0.591] off its axis
 /// (strictly inside the ramp (0.3, 0.6), by more than any tier's angle tolerance) and 16

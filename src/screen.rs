@@ -1,0 +1,330 @@
+//! A coarse first look at each point that settles most of them in 32-bit arithmetic, before the
+//! tier's kernel: points clearly outside the cone or beyond the radius are dark, and, for a light
+//! whose attenuation is 1 throughout its radius, points clearly inside the beam are fully lit.
+//!
+//! "Clearly" means by a margin of [`MARGIN`] (2⁻⁸ rad in angle, 2⁻⁸ relative in distance), far
+//! wider than the errors of this look and of the kernel together, so a settled point gets exactly
+//! the value the kernel gives; every other point goes to the kernel.
+//!
+//! The look: d = point − ⌊location⌋ in the point format's units (exact, 32 bits), scaled by a power
+//! of four to below 2¹⁵ (c = d ≫ k, so c is within √3 of v / 2ᵏ, v the exact offset). Only points
+//! with max |dᵢ| ≥ 2¹³ (1/8 world unit from the apex) are looked at, so c's direction is within
+//! √3·2⁻¹³ rad of v's and its length within √3·2⁻¹³ relative. With the direction held to 14 bits
+//! and the products to 16 before they are squared, the look's angle is within 6·10⁻⁴ rad of the
+//! exact one. The kernels' own threshold errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶
+//! (`precise`), so 2⁻⁸ = 3.9·10⁻³ leaves more than a threefold reserve.
+
+use crate::fixmath;
+use crate::format::{point_on_line, Point, I16F16};
+use crate::math::{self, HALF_PI};
+use crate::tier::{self, Tan2};
+
+/// The margin in angle (radians) and in relative distance by which a settled point is clear of
+/// every threshold.
+pub(crate) const MARGIN: f64 = 1.0 / 256.0;
+
+/// Points closer to the location than 2^13 point units (1/8 world unit) on every axis are left
+/// to the kernel.
+const NEAR_BITS: u32 = 14;
+
+/// The look's operands are at most 2^15 in magnitude (2^15 only as the floor of a negative).
+const OPERAND_BITS: u32 = 15;
+
+/// Products of operands and direction (below √3·2^29 in magnitude) are shifted right by 14 before
+/// they are squared, so the sum of the squares stays below 3·2^30.
+const PRODUCT_SHIFT: u32 = 14;
+
+/// Bits of the unit direction the look uses.
+pub(crate) const DIRECTION_BITS: u32 = 14;
+
+/// What the look decided.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Verdict {
+    /// The kernel would give 0.
+    Dark,
+    /// Spot factor 1, inside the radius, no attenuation: the kernel would give on × intensity.
+    Lit,
+    /// Too close to a threshold or to the apex: ask the kernel.
+    Unknown,
+}
+
+/// A light's screen: its direction and the thresholds moved out by the margin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Screen {
+    /// The unit direction in Q`DIRECTION_BITS` (world frame).
+    pub direction: [i32; 3],
+    /// θ not below cutOffAngle + margin is dark (`None` when that reaches π/2).
+    dark: Option<Edge>,
+    /// θ below (beamWidth or the hard edge) − margin is fully lit (`None` for a light that
+    /// attenuates inside its radius, or when that angle is not positive).
+    lit: Option<Edge>,
+    /// The radius, for a bounded light.
+    reach: Option<Reach>,
+}
+
+/// An angle α to compare θ with, in the better conditioned of two forms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Edge {
+    /// cos²α in Q16 (`COSINE_FORM` angles): θ < α when (c·d)² > cos²α·|c|², squared products only.
+    Cosine(u32),
+    /// The kernel's form, |c × d|² against (c·d)²·tan²α: for angles near 0 or π/2.
+    Tangent(Tan2),
+}
+
+/// The angles for which [`Edge::Cosine`] is used: there, the look's angle stays within
+/// 2⁻¹³ / sin θ (the truncation of c·d) + 2⁻¹⁴·cot θ (|d|² taken as 1) of c's.
+const COSINE_FORM: (f64, f64) = (0.25, 1.3);
+
+impl Edge {
+    /// The edge at `angle`, or `None` outside (0, π/2).
+    const fn new(angle: f64) -> Option<Edge> {
+        if angle <= 0.0 || angle >= HALF_PI {
+            None
+        } else if angle >= COSINE_FORM.0 && angle <= COSINE_FORM.1 {
+            let (_, c) = math::sin_cos(angle);
+            Some(Edge::Cosine(math::round(math::ldexp(c * c, 16)) as u32))
+        } else {
+            Some(Edge::Tangent(tier::tan2(angle)))
+        }
+    }
+
+    /// θ < α, from s2 = (c·d)² and n2 = |c|² (scaled alike), c·d > 0, and the cross products'
+    /// squares `w2` (computed only for the tangent form).
+    #[inline(always)]
+    fn below(self, s2: u32, n2: u32, w2: impl FnOnce() -> u32) -> bool {
+        match self {
+            Edge::Cosine(cos2) => s2 > fixmath::mul_hi16(n2, cos2),
+            Edge::Tangent(tan2) => tan2.below(w2(), s2),
+        }
+    }
+}
+
+/// (r·(1 + margin))² and (r·(1 − margin))² in point units² as `outer · 2^exp` and
+/// `inner · 2^exp`, `outer` in [2^31, 2^32), rounded outwards and inwards.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Reach {
+    outer: u32,
+    inner: u32,
+    exp: i32,
+}
+
+impl Reach {
+    /// For a radius of `r` point units.
+    const fn new(r: f64) -> Reach {
+        let outer = r * (1.0 + MARGIN) * r * (1.0 + MARGIN);
+        let inner = r * (1.0 - MARGIN) * r * (1.0 - MARGIN);
+        if outer <= 0.0 {
+            // 0, or an underflow: nothing is inside (the look sees no offset below 2^13).
+            return Reach {
+                outer: 0,
+                inner: 0,
+                exp: 0,
+            };
+        }
+        let exp = math::exponent(outer) - 31;
+        let outer = math::ceil(math::ldexp(outer, -exp));
+        let inner = math::ldexp(inner, -exp) as u64 as u32;
+        if outer >= 4294967296.0 {
+            // Rounded up to 2^32.
+            Reach {
+                outer: 1 << 31,
+                inner: inner >> 1,
+                exp: exp + 1,
+            }
+        } else {
+            Reach {
+                outer: outer as u32,
+                inner,
+                exp,
+            }
+        }
+    }
+
+    /// The outer and inner squares scaled by 4^-k (saturating at u32::MAX, truncated: within
+    /// one unit, 2^-26 of any |c|² the look compares them with).
+    #[inline(always)]
+    fn at(self, k: u32) -> (u32, u32) {
+        let sh = 2 * k as i32 - self.exp;
+        if sh < 0 {
+            (u32::MAX, u32::MAX)
+        } else if sh >= 32 {
+            (0, 0)
+        } else {
+            (self.outer >> sh, self.inner >> sh)
+        }
+    }
+}
+
+impl Screen {
+    /// The screen of a world-frame light: `cut_off` and `lit` the angles of its cone's outer
+    /// edge and of its fully lit core (radians, ≤ π/2), `radius` in world units (`None` when
+    /// unbounded), `attenuates` whether its attenuation is below 1 anywhere inside the radius.
+    pub(crate) const fn new(
+        direction: [i32; 3],
+        cut_off: f64,
+        lit: f64,
+        radius: Option<f64>,
+        attenuates: bool,
+    ) -> Screen {
+        Screen {
+            direction,
+            dark: Edge::new(cut_off + MARGIN),
+            lit: if attenuates {
+                None
+            } else {
+                Edge::new(lit - MARGIN)
+            },
+            reach: match radius {
+                Some(r) => Some(Reach::new(r / crate::format::POINT_RESOLUTION)),
+                None => None,
+            },
+        }
+    }
+
+    /// Looks at `point`, `floor` being the light's location rounded down to the point format.
+    #[inline(never)]
+    pub(crate) fn classify(&self, point: Point, floor: &[i32; 3]) -> Verdict {
+        let mut d = [0i32; 3];
+        for i in 0..3 {
+            match point[i].to_bits().checked_sub(floor[i]) {
+                Some(x) => d[i] = x,
+                None => return Verdict::Unknown,
+            }
+        }
+        // The OR of the magnitudes is below 2^b exactly when the largest is.
+        let m = d[0].unsigned_abs() | d[1].unsigned_abs() | d[2].unsigned_abs();
+        if m < 1 << (NEAR_BITS - 1) {
+            return Verdict::Unknown;
+        }
+        let k = scale(m);
+        self.decide(&d.map(|x| x >> k), self.limits(k))
+    }
+
+    /// Looks at the points `start + t·step` for t < `n` in turn (each coordinate saturating at
+    /// the point format's limits), calling `f(t, verdict, point)`: the verdicts [`classify`]
+    /// gives, or [`Verdict::Unknown`] where the look at a whole line is too coarse. `point` is
+    /// the point itself where the verdict is unknown, and `start` otherwise.
+    ///
+    /// A line of at most 2^15 points with steps below one world unit that stays inside the point
+    /// format is scaled once, by its ends (where each |dᵢ| is largest), and stepped in 32-bit
+    /// adds; any other line is looked at point by point.
+    ///
+    /// [`classify`]: Self::classify
+    #[inline(never)]
+    pub(crate) fn line(
+        &self,
+        floor: &[i32; 3],
+        start: Point,
+        step: Point,
+        n: usize,
+        mut f: impl FnMut(usize, Verdict, Point),
+    ) {
+        let Some((mut d, m)) = line_offsets(floor, start, step, n) else {
+            for t in 0..n {
+                let p = point_on_line(start, step, t);
+                f(t, self.classify(p, floor), p);
+            }
+            return;
+        };
+        let k = scale(m);
+        let limits = self.limits(k);
+        let delta = step.map(|c| c.to_bits());
+        for t in 0..n {
+            if t > 0 {
+                // Between the line's ends, which are inside an i32.
+                for i in 0..3 {
+                    d[i] += delta[i];
+                }
+            }
+            match self.decide(&d.map(|x| x >> k), limits) {
+                Verdict::Unknown => {
+                    // t·|step_i| < 2^31, and the point is inside the format.
+                    let p = [0, 1, 2]
+                        .map(|i| I16F16::from_bits(start[i].to_bits() + t as i32 * delta[i]));
+                    f(t, Verdict::Unknown, p)
+                }
+                settled => f(t, settled, start),
+            }
+        }
+    }
+
+    /// The radius's outer and inner squares at scale 2^-k (`u32::MAX` for an unbounded light).
+    #[inline(always)]
+    fn limits(&self, k: u32) -> (u32, u32) {
+        match self.reach {
+            Some(reach) => reach.at(k),
+            None => (u32::MAX, u32::MAX),
+        }
+    }
+
+    /// The verdict for c = d ≫ k, the radius's squares at that scale being `(outer, inner)`.
+    #[inline(always)]
+    fn decide(&self, c: &[i32; 3], (outer, inner): (u32, u32)) -> Verdict {
+        // |c|² (scaled as s2 below, |d|² being 2^28 up to its rounding): below 3·2^30 + 1.
+        let n2 = tier::norm2_32(c);
+        if n2 < 1 << (2 * (NEAR_BITS - 1)) {
+            // |c| < 2^13: too coarse (only on a line through the apex's neighbourhood).
+            return Verdict::Unknown;
+        }
+        let s = tier::dot32(c, &self.direction);
+        if s <= 0 {
+            // θ ≥ π/2: dark unless the cone reaches π/2.
+            return match self.dark {
+                Some(_) => Verdict::Dark,
+                None => Verdict::Unknown,
+            };
+        }
+        let x = s as u32 >> PRODUCT_SHIFT;
+        let s2 = x * x;
+        let w2 = || tier::cone_squares(c, &self.direction, s, PRODUCT_SHIFT).0;
+        if let Some(dark) = self.dark {
+            if !dark.below(s2, n2, w2) {
+                return Verdict::Dark;
+            }
+        }
+        if n2 > outer {
+            return Verdict::Dark;
+        }
+        match self.lit {
+            Some(lit) if n2 <= inner && lit.below(s2, n2, w2) => Verdict::Lit,
+            _ => Verdict::Unknown,
+        }
+    }
+}
+
+/// The shift k (even) that brings an OR of magnitudes `m` < 2^32 below 2^15: then, for k > 0,
+/// the largest magnitude is at least 2^13 after it.
+#[inline(always)]
+fn scale(mut m: u32) -> u32 {
+    let mut k = 0;
+    while m >= 1 << OPERAND_BITS {
+        m >>= 2;
+        k += 2;
+    }
+    k
+}
+
+/// For a line the look can step: its first offset from `floor` and the OR of the magnitudes of
+/// the offsets at both ends. `None` for an empty line, one of more than 2^15 points, one with a
+/// step of a world unit or more, or one whose points or offsets leave an i32.
+#[inline(always)]
+fn line_offsets(floor: &[i32; 3], start: Point, step: Point, n: usize) -> Option<([i32; 3], u32)> {
+    if n == 0 || n > 1 << 15 {
+        return None;
+    }
+    // (n − 1)·|step_i| < 2^15·2^16: no overflow.
+    let last = n as i32 - 1;
+    let mut d = [0i32; 3];
+    let mut m = 0;
+    for i in 0..3 {
+        let (p, delta) = (start[i].to_bits(), step[i].to_bits());
+        if delta.unsigned_abs() >= 1 << 16 {
+            return None;
+        }
+        let run = last * delta;
+        p.checked_add(run)?;
+        d[i] = p.checked_sub(floor[i])?;
+        m |= d[i].unsigned_abs() | d[i].checked_add(run)?.unsigned_abs();
+    }
+    Some((d, m))
+}
