@@ -90,10 +90,9 @@ impl<T: Tier, const N: usize> Rig<T, N> {
                 let Some(o) = out.get_mut(t).filter(|_| x != 0) else {
                     return;
                 };
-                for (channel, sum) in o.iter_mut().enumerate() {
+                for (sum, term) in o.iter_mut().zip(light.colored(x)) {
                     // min(a + b, 1) term by term is min(Σ, 1): the sum `color` saturates once.
-                    let term = T::raw(light.channel(x, channel));
-                    *sum = T::level((T::raw(*sum) + term).min(T::FULL_SCALE));
+                    *sum = T::level((T::raw(*sum) + T::raw(term)).min(T::FULL_SCALE));
                 }
             });
         }

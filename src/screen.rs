@@ -239,8 +239,10 @@ impl Screen {
             match self.decide(&d.map(|x| x >> k), limits) {
                 Verdict::Unknown => {
                     // t·|step_i| < 2^31, and the point is inside the format.
-                    let p = [0, 1, 2]
-                        .map(|i| I16F16::from_bits(start[i].to_bits() + t as i32 * delta[i]));
+                    let mut p = start;
+                    for (c, delta) in p.iter_mut().zip(delta) {
+                        *c = I16F16::from_bits(c.to_bits() + t as i32 * delta);
+                    }
                     f(t, Verdict::Unknown, p)
                 }
                 settled => f(t, settled, start),

@@ -424,17 +424,17 @@ impl<T: Tier> Light<T> {
         }
     }
 
-    /// The colour factor of channel `channel` (0, 1, 2) applied to a light arriving `x`, as a
-    /// level: what [`color`](Self::color) gives per channel.
+    /// A light arriving `x` (Q`FRAC_BITS`) times the light's colour, as levels: what
+    /// [`color`](Self::color) gives.
     #[inline(always)]
-    pub(crate) fn channel(&self, x: u64, channel: usize) -> T::Level {
-        T::level(level_bits::<T>(mul_frac::<T>(x, self.color[channel])))
+    pub(crate) fn colored(&self, x: u64) -> [T::Level; 3] {
+        self.color
+            .map(|c| T::level(level_bits::<T>(mul_frac::<T>(x, c))))
     }
 
     /// The light arriving at `point` in colour: [`light`](Self::light) × color.
     pub fn color(&self, point: Point) -> [T::Level; 3] {
-        let arriving = self.light_frac(point);
-        [0, 1, 2].map(|channel| self.channel(arriving, channel))
+        self.colored(self.light_frac(point))
     }
 
     /// Spot factor, attenuation and light arriving at `point`.

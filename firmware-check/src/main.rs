@@ -60,14 +60,17 @@ static POINTS: [[i32; 3]; POINT_COUNT] = [
     [i32::MAX, i32::MIN, i32::MAX],
 ];
 
-/// Point `i` (< POINT_COUNT), opaque to the optimiser.
-fn point(i: usize) -> Point {
-    black_box(&POINTS)[i].map(I16F16::from_bits)
+/// A point's bits as a point.
+fn point(bits: &[i32; 3]) -> Point {
+    bits.map(I16F16::from_bits)
 }
 
-/// Every per-point entry of a light.
+/// Every per-point entry of a light, and a line from `p` in steps of `step`.
 #[inline(never)]
-fn shade<T: Tier>(light: &Light<T>, p: Point) {
+fn shade<T: Tier>(light: &Light<T>, p: Point, step: Point) {
+    let mut line = [T::level(0); 4];
+    light.light_line(p, step, &mut line);
+    black_box(&line);
     black_box(light.light(p));
     black_box(light.color(p));
     black_box(light.spot(p));
@@ -78,14 +81,16 @@ fn shade<T: Tier>(light: &Light<T>, p: Point) {
 #[entry]
 fn main() -> ! {
     loop {
-        for i in 0..POINT_COUNT {
-            let p = point(i);
-            shade(black_box(&FAST_HARD), p);
-            shade(black_box(&FAST_SOFT), p);
-            shade(black_box(&FAST_SQUASHED), p);
-            shade(black_box(&PRECISE_HARD), p);
-            shade(black_box(&PRECISE_SOFT), p);
-            shade(black_box(&PRECISE_SQUASHED), p);
+        // The points, opaque to the optimiser; each line steps by the next point.
+        let points = black_box(&POINTS);
+        for (i, bits) in points.iter().enumerate() {
+            let (p, step) = (point(bits), point(points.get(i + 1).unwrap_or(&points[0])));
+            shade(black_box(&FAST_HARD), p, step);
+            shade(black_box(&FAST_SOFT), p, step);
+            shade(black_box(&FAST_SQUASHED), p, step);
+            shade(black_box(&PRECISE_HARD), p, step);
+            shade(black_box(&PRECISE_SOFT), p, step);
+            shade(black_box(&PRECISE_SQUASHED), p, step);
         }
         #[cfg(feature = "canary")]
         canary();
