@@ -2,7 +2,8 @@
 //! measured scenes of `benches/mcu/src/scenes.rs` (their one home): (a) the VRML97 default
 //! light, (b) the soft spot, (c) the soft spot with every point in its ramp, each over 256
 //! points; and (d) a rig of 8 lights lighting 256 points per frame (throughput in points per
-//! second; the tiers through `Rig::render`).
+//! second; the tiers through `Rig::render`). The tiers also light (a), (b) and (d) a grid row at
+//! a time (`Light::light_line`, `Rig::render_line`).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use spotlight::float::{MicromathLight, F32};
@@ -13,7 +14,7 @@ use std::hint::black_box;
 #[allow(dead_code)]
 #[path = "mcu/src/scenes.rs"]
 mod scenes;
-use scenes::{DEFAULT, GRID, POINTS, RAMP, RIG_LIGHTS, SOFT};
+use scenes::{DEFAULT, GRID, POINTS, RAMP, RIG_LIGHTS, ROW, ROW_STEP, SOFT};
 
 /// The single-light scenes: name, light, points.
 fn single() -> [(&'static str, SpotLight, &'static [Point; POINTS]); 3] {
@@ -66,19 +67,52 @@ fn rig_sum<E: Evaluate>(c: &mut Criterion) {
     group.finish();
 }
 
-/// Scene (d) through a tier's `Rig::render`.
-fn rig_render<T: Tier>(c: &mut Criterion) {
+/// Scene (d)'s rig in tier `T`.
+fn rig<T: Tier>() -> Rig<T, RIG_LIGHTS> {
     let mut rig = Rig::<T, RIG_LIGHTS>::new();
     for (l, a) in scenes::rig() {
         assert!(rig
             .push(spotlight::Light::compile_placed(&l, &a).unwrap())
             .is_ok());
     }
+    rig
+}
+
+/// Scene (d) through a tier's `Rig::render`.
+fn rig_render<T: Tier>(c: &mut Criterion) {
+    let rig = rig::<T>();
     let mut out = [[T::level(0); 3]; POINTS];
     let mut group = c.benchmark_group(T::NAME);
     group.throughput(Throughput::Elements(POINTS as u64));
     group.bench_function("d rig of 8, Rig::render", |b| {
         b.iter(|| rig.render(black_box(&GRID), &mut out))
+    });
+    group.finish();
+}
+
+/// Scenes (a), (b) and (d) in tier `T`, the grid a row at a time.
+fn rows<T: Tier>(c: &mut Criterion) {
+    let mut group = c.benchmark_group(T::NAME);
+    group.throughput(Throughput::Elements(POINTS as u64));
+    for (name, light) in [("a default, by rows", DEFAULT), ("b soft, by rows", SOFT)] {
+        let compiled = spotlight::Light::<T>::compile(&light).unwrap();
+        let mut out = [T::level(0); POINTS];
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
+                    compiled.light_line(black_box(*start), ROW_STEP, row);
+                }
+            })
+        });
+    }
+    let rig = rig::<T>();
+    let mut out = [[T::level(0); 3]; POINTS];
+    group.bench_function("d rig of 8, Rig::render_line by rows", |b| {
+        b.iter(|| {
+            for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
+                rig.render_line(black_box(*start), ROW_STEP, row);
+            }
+        })
     });
     group.finish();
 }
@@ -107,6 +141,8 @@ fn bench(c: &mut Criterion) {
     reference_scenes(c);
     rig_render::<fast::Fast>(c);
     rig_render::<precise::Precise>(c);
+    rows::<fast::Fast>(c);
+    rows::<precise::Precise>(c);
     rig_sum::<F32>(c);
     rig_sum::<MicromathLight>(c);
 }

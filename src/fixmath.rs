@@ -70,11 +70,22 @@ const fn mul_by_halves(a: u32, b: u32) -> u64 {
     ((hi as u64) << 32) | lo as u64
 }
 
-/// a·b for signed operands, the full 64-bit product, by [`mul_wide`] on the magnitudes.
+/// a·b for signed operands, the full 64-bit product: on ARMv6-M by
+/// [`mul_signed_by_halves`], elsewhere the compiler's (SMULL, MULH).
 #[inline(always)]
 pub(crate) const fn mul_wide_signed(a: i32, b: i32) -> i64 {
+    if ARMV6M {
+        mul_signed_by_halves(a, b)
+    } else {
+        a as i64 * b as i64
+    }
+}
+
+/// a·b by [`mul_by_halves`] on the magnitudes.
+#[inline(always)]
+const fn mul_signed_by_halves(a: i32, b: i32) -> i64 {
     // |a·b| ≤ 2^62.
-    let p = mul_wide(a.unsigned_abs(), b.unsigned_abs()) as i64;
+    let p = mul_by_halves(a.unsigned_abs(), b.unsigned_abs()) as i64;
     if (a ^ b) < 0 {
         -p
     } else {
@@ -475,7 +486,7 @@ mod tests {
             (7, -9),
             (i32::MAX, i32::MIN),
         ] {
-            assert_eq!(mul_wide_signed(a, b), a as i64 * b as i64);
+            assert_eq!(mul_signed_by_halves(a, b), a as i64 * b as i64);
         }
     }
 
