@@ -11,8 +11,9 @@
 //! with max |dᵢ| ≥ 2¹³ (1/8 world unit from the apex) are looked at, so c's direction is within
 //! √3·2⁻¹³ rad of v's and its length within √3·2⁻¹³ relative. With the direction held to 14 bits
 //! and the products to 16 before they are squared, the look's angle is within 6·10⁻⁴ rad of the
-//! exact one. The kernels' own threshold errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶
-//! (`precise`), so 2⁻⁸ = 3.9·10⁻³ leaves more than a threefold reserve.
+//! exact one in the tangent form and 10⁻³ in the cosine form (see [`COSINE_FORM`]). The kernels'
+//! own threshold errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so 2⁻⁸ = 3.9·10⁻³
+//! is more than twice the two together.
 
 use crate::fixmath;
 use crate::format::{point_on_line, Point, I16F16};
