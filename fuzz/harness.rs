@@ -281,8 +281,7 @@ fn line_equals_points<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [f6
     let mut out = [T::level(0); 48];
     compiled.light_line(start, step, &mut out);
     for (t, got) in out.iter().enumerate() {
-        let p: Point =
-            std::array::from_fn(|i| start[i].saturating_add(step[i].saturating_mul_int(t as i32)));
+        let p = spotlight::format::point_on_line(start, step, t);
         assert_eq!(
             *got,
             compiled.light(p),

@@ -47,8 +47,11 @@ pub fn point_to_f64(p: Point) -> [f64; 3] {
     p.map(|c| c.to_num::<f64>())
 }
 
-/// The point `start + t·step`, each coordinate saturating at the format's limits.
-pub(crate) fn point_on_line(start: Point, step: Point, t: usize) -> Point {
+/// Point `t` of the line from `start` in steps of `step` (a displacement in the format), as
+/// [`Light::light_line`](crate::Light::light_line) and
+/// [`Rig::render_line`](crate::rig::Rig::render_line) light it: `start + t·step`, each coordinate
+/// saturating at the format's limits.
+pub fn point_on_line(start: Point, step: Point, t: usize) -> Point {
     let t = i32::try_from(t).unwrap_or(i32::MAX);
     let mut p = start;
     for (c, s) in p.iter_mut().zip(step) {

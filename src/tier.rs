@@ -293,15 +293,17 @@ impl<T: Tier> Light<T> {
         let dark = !light.on || level_bits::<T>(mul_frac::<T>(intensity, apex_attenuation)) == 0;
         let intensity = if dark { 0 } else { intensity };
         let c = math::widen(light.color);
-        let cone = cone::<T>(light.beam_width as f64, light.cut_off_angle as f64);
+        // The angles of the beam and the cone's outer edge, at most π/2.
+        let beam = (light.beam_width as f64).min(HALF_PI);
+        let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
+        let cone = cone::<T>(beam, cut_off);
         let reach = reach(radius);
         let screen = match frame {
             Frame::World => {
-                // The cone's outer edge and the edge of its fully lit core.
-                let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
+                // The edge of the cone's fully lit core.
                 let lit = match cone {
                     Cone::Hard { .. } => cut_off,
-                    Cone::Ramp { .. } => (light.beam_width as f64).min(HALF_PI),
+                    Cone::Ramp { .. } => beam,
                 };
                 Some(Screen::new(
                     aim_bits(&frame, ancestors, light.direction, screen::DIRECTION_BITS),
@@ -411,14 +413,7 @@ impl<T: Tier> Light<T> {
         }
         match (&self.screen, self.near.usable) {
             (Some(screen), true) => screen.line(&self.near.hi, start, step, n, |t, verdict, p| {
-                f(
-                    t,
-                    match verdict {
-                        Verdict::Dark => 0,
-                        Verdict::Lit => self.intensity,
-                        Verdict::Unknown => self.kernel_light_frac(p),
-                    },
-                )
+                f(t, self.settle(verdict, p))
             }),
             _ => (0..n).for_each(|t| f(t, self.kernel_light_frac(point_on_line(start, step, t)))),
         }
@@ -478,14 +473,21 @@ impl<T: Tier> Light<T> {
         if self.intensity == 0 {
             return 0;
         }
-        if let (Some(screen), true) = (&self.screen, self.near.usable) {
-            match screen.classify(point, &self.near.hi) {
-                Verdict::Dark => return 0,
-                Verdict::Lit => return self.intensity,
-                Verdict::Unknown => {}
-            }
+        match (&self.screen, self.near.usable) {
+            (Some(screen), true) => self.settle(screen.classify(point, &self.near.hi), point),
+            _ => self.kernel_light_frac(point),
         }
-        self.kernel_light_frac(point)
+    }
+
+    /// The light arriving at `point` given the screen's verdict on it: the kernel only where the
+    /// screen left it open.
+    #[inline(always)]
+    fn settle(&self, verdict: Verdict, point: Point) -> u64 {
+        match verdict {
+            Verdict::Dark => 0,
+            Verdict::Lit => self.intensity,
+            Verdict::Unknown => self.kernel_light_frac(point),
+        }
     }
 
     /// [`light_frac`](Self::light_frac) by the kernel alone (not inlined, so that a point the
@@ -1249,9 +1251,8 @@ const fn reach(radius: f64) -> Reach {
     }
 }
 
-const fn cone<T: Tier>(beam_width: f64, cut_off_angle: f64) -> Cone {
-    let cut_off = cut_off_angle.min(HALF_PI);
-    let beam = beam_width.min(HALF_PI);
+/// The cone for beamWidth `beam` and cutOffAngle `cut_off`, both already at most π/2.
+const fn cone<T: Tier>(beam: f64, cut_off: f64) -> Cone {
     // A penumbra narrower than half the angle tolerance is a hard edge within the contract.
     if cut_off - beam <= T::CONTRACT.angle / 2.0 {
         return Cone::Hard {

@@ -6,6 +6,7 @@
 
 use proptest::prelude::*;
 use spotlight::float::{MicromathLight, F32};
+use spotlight::format::point_on_line;
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Evaluate, Light,
     Point, SpotLight, Tier,
@@ -310,11 +311,6 @@ fn line_equals_points<T: Tier>(
         );
     }
     Ok(())
-}
-
-/// start + t·step, saturating per coordinate (the documented line).
-fn point_on_line(start: Point, step: Point, t: usize) -> Point {
-    [0, 1, 2].map(|i| start[i].saturating_add(step[i].saturating_mul_int(t as i32)))
 }
 
 proptest! {

@@ -2,6 +2,7 @@
 //! batches, capacity and re-aiming.
 
 use proptest::prelude::*;
+use spotlight::format::point_on_line;
 use spotlight::rig::{Rig, RigError};
 use spotlight::scene::Scene;
 use spotlight::{fast, point_from_f64, point_to_f64, precise, CompileError, Tier};
@@ -116,9 +117,7 @@ fn render_line_is_color_per_point() {
         let mut out = vec![[T::level(0); 3]; n];
         rig.render_line(start, step, &mut out);
         for (t, o) in out.iter().enumerate() {
-            let p =
-                [0, 1, 2].map(|i| start[i].saturating_add(step[i].saturating_mul_int(t as i32)));
-            assert_eq!(*o, rig.color(p), "t = {t}");
+            assert_eq!(*o, rig.color(point_on_line(start, step, t)), "t = {t}");
         }
     }
     fn all<T: Tier>(scene: &Scene<'_, 8>) {
