@@ -96,6 +96,15 @@ impl Affine {
         }
     }
 
+    /// Whether every entry is finite (a composition can overflow `f32`).
+    pub fn is_finite(&self) -> bool {
+        self.linear
+            .iter()
+            .flatten()
+            .chain(&self.translation)
+            .all(|x| x.is_finite())
+    }
+
     /// `linear · p + translation`, in f64.
     pub const fn apply(&self, p: [f64; 3]) -> [f64; 3] {
         let t = math::widen(self.translation);

@@ -2,7 +2,10 @@
 //! and the exact position of every error.
 #![allow(clippy::approx_constant)] // the spec's literal angles
 
-use spotlight::scene::{Expected, FieldType, Scene, SceneError, SceneErrorKind, Version};
+use spotlight::scene::{
+    Expected, FieldType, NoResolver, Options, Scene, SceneError, SceneErrorKind, Source, Version,
+    WarningKind, Workspace,
+};
 use spotlight::{Allowed, Field, SpotLight};
 
 const VRML: &str = "#VRML V2.0 utf8\n";
@@ -65,7 +68,6 @@ fn a_missing_or_unsupported_header_is_rejected_at_1_1() {
     for text in [
         "",
         "SpotLight {}",
-        "#VRML V1.0 ascii\n",
         "#VRML V2.0 utf16\n",
         "#X3D V2.0 utf8\n",
         "#X3D V3 utf8\n",
@@ -79,6 +81,8 @@ fn a_missing_or_unsupported_header_is_rejected_at_1_1() {
             "{text:?}"
         );
     }
+    let e = error("#VRML V1.0 ascii\n");
+    assert_eq!((e.line, e.column, e.kind), (1, 1, SceneErrorKind::Vrml1));
 }
 
 #[test]
@@ -174,10 +178,19 @@ fn everything_else_is_skipped_by_its_structure() {
         Group { children [ ] } Group { }
         ",
     );
+    // The Lamp instance and the Transform's SpotLight; the Inline and the EXTERNPROTOs did
+    // not resolve (no resolver), which the warnings say.
+    let lights = scene.lights();
+    assert_eq!(lights.len(), 2);
+    assert_eq!(lights[0].light.intensity, 0.5);
+    let unresolved: Vec<_> = scene.warnings().kept().iter().map(|w| w.kind).collect();
     assert_eq!(
-        scene.lights().len(),
-        1,
-        "only the Transform's SpotLight is placed"
+        unresolved,
+        [
+            WarningKind::Unresolved { url: "far.wrl#Far" },
+            WarningKind::Unresolved { url: "near.wrl" },
+            WarningKind::Unresolved { url: "stage.wrl" },
+        ]
     );
 }
 
@@ -350,7 +363,8 @@ fn doubling_uses_stay_linear_in_work() {
         );
     }
     assert_eq!(load(&text).lights().len(), 0);
-    // With a light at the bottom, the scene's capacity stops the doubling.
+    // With a light at the bottom, the scene's capacity stops the doubling (2^20 lights).
+    let text: String = text.lines().take(22).collect::<Vec<_>>().join("\n");
     let text = text.replace("Shape { }", "SpotLight { }");
     let e = error(&text);
     assert_eq!(e.kind, SceneErrorKind::TooManyLights { capacity: 16 });
@@ -389,9 +403,14 @@ fn truncated_input_names_what_is_missing() {
             "Transform { children [ SpotLight { } ",
             2,
             38,
-            Expected::CloseBracket,
+            Expected::NodeOrCloseBracket,
         ),
-        ("Shape { geometry Box { ", 2, 24, Expected::CloseBrace),
+        (
+            "Shape { geometry Box { ",
+            2,
+            24,
+            Expected::FieldOrCloseBrace,
+        ),
         ("DEF", 2, 4, Expected::Name),
         ("DEF X", 2, 6, Expected::Node),
         ("SpotLight", 2, 10, Expected::OpenBrace),
@@ -411,8 +430,11 @@ fn truncated_input_names_what_is_missing() {
 fn unbalanced_brackets_are_found_where_they_break() {
     let (expected, found) = unexpected(at(&format!("{VRML}Shape {{ a [ 1 2 }} }}"), 2, 17));
     assert_eq!((expected, found.as_str()), (Expected::CloseBracket, "`}`"));
-    let (expected, found) = unexpected(at(&format!("{VRML}Shape {{ a {{ ] }}"), 2, 13));
-    assert_eq!((expected, found.as_str()), (Expected::CloseBrace, "`]`"));
+    let (expected, found) = unexpected(at(&format!("{VRML}Shape {{ a {{ ] }}"), 2, 11));
+    assert_eq!(
+        (expected, found.as_str()),
+        (Expected::Value(FieldType::Any), "`{`")
+    );
     let (expected, found) = unexpected(at(&format!("{VRML}Group {{ }} }}"), 2, 11));
     assert_eq!((expected, found.as_str()), (Expected::Statement, "`}`"));
     let (expected, _) = unexpected(at(&format!("{VRML}Group {{ children [ ] ] }}"), 2, 22));
@@ -508,7 +530,12 @@ fn bad_numbers_and_wrong_types_are_rejected_at_the_value() {
             Expected::Value(FieldType::SFVec3f),
             "`[`",
         ),
-        ("Anchor { url }", 14, Expected::Value(FieldType::Any), "`}`"),
+        (
+            "Anchor { url }",
+            14,
+            Expected::Value(FieldType::MFString),
+            "`}`",
+        ),
     ];
     for (body, column, want, found_text) in cases {
         let text = format!("{VRML}{body}");
@@ -534,30 +561,64 @@ fn bad_numbers_and_wrong_types_are_rejected_at_the_value() {
 }
 
 #[test]
-fn unknown_fields_of_known_nodes_are_named() {
-    for (body, node, field, column) in [
+fn unknown_fields_of_known_nodes_are_warnings_or_strict_errors() {
+    fn strict(text: &str) -> Result<Scene<'_, 4>, SceneError> {
+        let source = Source::new("", text);
+        let mut ws = Workspace::<64, 64>::new();
+        Scene::load_with(
+            source,
+            Options::new().strict(true),
+            &mut NoResolver,
+            &mut ws,
+        )
+    }
+    for (body, node, field, column, near) in [
         (
             "SpotLight { cutoffAngle 0.5 }",
             "SpotLight",
             "cutoffAngle",
             13,
+            Some("cutOffAngle"),
         ),
         (
             "Transform { translate 1 2 3 }",
             "Transform",
             "translate",
             13,
+            None,
         ),
-        ("Switch { which 0 }", "Switch", "which", 10),
-        ("SpotLight { global TRUE }", "SpotLight", "global", 13),
-        ("Group { visible TRUE }", "Group", "visible", 9),
+        ("Switch { which 0 }", "Switch", "which", 10, None),
+        ("SpotLight { global TRUE }", "SpotLight", "global", 13, None),
+        ("Group { visible TRUE }", "Group", "visible", 9, None),
     ] {
-        let kind = at(&format!("{VRML}{body}"), 2, column);
-        match kind {
-            SceneErrorKind::UnknownField { node: n, field: f } => {
-                assert_eq!((n, f.to_string()), (node, format!("`{field}`")));
+        let text = format!("{VRML}{body}");
+        let e = strict(&text).unwrap_err();
+        assert_eq!((e.line, e.column), (2, column), "{body}");
+        match e.kind {
+            SceneErrorKind::UnknownField {
+                node: n,
+                field: f,
+                suggestion,
+            } => {
+                assert_eq!(n.to_string(), format!("`{node}`"));
+                assert_eq!(f.to_string(), format!("`{field}`"));
+                assert_eq!(
+                    suggestion.map(|s| s.to_string()),
+                    near.map(|s| format!("`{s}`"))
+                );
             }
             other => panic!("{body}: {other:?}"),
+        }
+        // Leniently, a near miss is still an error; anything else is a warning.
+        match near {
+            Some(_) => assert_eq!(at(&text, 2, column), e.kind),
+            None => {
+                let scene = load(&text);
+                let w = scene.warnings().kept();
+                assert_eq!(w.len(), 1, "{body}");
+                assert_eq!(w[0].at.line_column(), (2, column));
+                assert_eq!(w[0].kind, WarningKind::UnknownField { node, field });
+            }
         }
     }
 }
@@ -663,10 +724,17 @@ fn capacities_are_errors_never_silent_drops() {
     let e = Scene::<2>::load(&three).unwrap_err();
     assert_eq!((e.line, e.column), (4, 1));
     assert_eq!(e.kind, SceneErrorKind::TooManyLights { capacity: 2 });
-    let defs = format!("{VRML}DEF A SpotLight {{ }}\nDEF B SpotLight {{ }}");
-    let e = Scene::<4>::load_with::<1>(&defs).unwrap_err();
-    assert_eq!((e.line, e.column), (3, 5));
-    assert_eq!(e.kind, SceneErrorKind::TooManyDefinitions { capacity: 1 });
+    let defs = format!("{VRML}DEF A SpotLight {{ }}\nDEF B SpotLight {{ }}\nDEF C Group {{ }}");
+    let mut ws = Workspace::<2, 64>::new();
+    let source = Source::new("", &defs);
+    let e = Scene::<4>::load_with(source, Options::new(), &mut NoResolver, &mut ws).unwrap_err();
+    assert_eq!((e.line, e.column), (4, 5));
+    assert_eq!(e.kind, SceneErrorKind::TooManyNames { capacity: 2 });
+    let mut ws = Workspace::<64, 2>::new();
+    let source = Source::new("", &three);
+    let e = Scene::<4>::load_with(source, Options::new(), &mut NoResolver, &mut ws).unwrap_err();
+    assert_eq!((e.line, e.column), (4, 1));
+    assert_eq!(e.kind, SceneErrorKind::TooManyNodes { capacity: 2 });
 }
 
 #[test]
@@ -683,7 +751,12 @@ fn nesting_is_bounded() {
     let e = error(&nest(depth));
     assert_eq!(e.kind, SceneErrorKind::TooDeep { limit: depth });
     // Skipped structure is bounded too, by its bracket stack.
-    let deep = format!("{VRML}Shape {{ {} }}", "[".repeat(200));
+    // Nodes the loader does not place are read too (for their DEFs), and bounded alike.
+    let deep = format!(
+        "{VRML}{}{}",
+        "Shape { appearance ".repeat(200),
+        "}".repeat(200)
+    );
     assert!(matches!(error(&deep).kind, SceneErrorKind::TooDeep { .. }));
 }
 
@@ -715,8 +788,8 @@ fn errors_read_as_sentences() {
             "2:23: SpotLight beamWidth = 2 is out of range; allowed: (0, pi/2] radians",
         ),
         (
-            "Transform { translate 1 2 3 }",
-            "2:13: Transform has no field `translate`",
+            "Transform { translatio 1 2 3 }",
+            "2:13: Transform has no field `translatio`; did you mean `translation`?",
         ),
         (
             "USE Ghost",
@@ -732,6 +805,6 @@ fn errors_read_as_sentences() {
     }
     assert_eq!(
         error("#VRML V1.0 ascii").to_string(),
-        "1:1: expected the header `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`"
+        "1:1: this is VRML 1.0, which this crate does not read (VRML97 is V2.0)"
     );
 }

@@ -1,12 +1,17 @@
 //! What went wrong while loading a scene, and where.
 
+use super::source::Origin;
 use crate::InvalidField;
 use core::fmt;
 
-/// A loading error: where it is (1-based line and column, in characters) and what it is.
+/// A loading error: where it is (the file, 1-based line and column, in characters) and what it
+/// is. Its `Display` is one line: `file:line:column: message`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct SceneError {
+    /// The file's name as its [`Source`](super::Source) gave it (its end, if long); empty for
+    /// the text given to [`Scene::load`](super::Scene::load).
+    pub file: FileName,
     /// The line, from 1.
     pub line: u32,
     /// The column in characters, from 1.
@@ -19,8 +24,13 @@ pub struct SceneError {
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum SceneErrorKind {
-    /// The first line is not `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`.
+    /// The first line is not `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`, and the
+    /// text is not an X3D XML document.
     Header,
+    /// The header says VRML 1.0, a different language that this crate does not read.
+    Vrml1,
+    /// The bytes are gzip-compressed (`.wrz`, `.x3dz`, a compressed `.wrl`): decompress first.
+    Gzip,
     /// The bytes are not UTF-8 (the position is that of the first invalid byte).
     NotUtf8,
     /// The grammar allows something else here.
@@ -30,13 +40,21 @@ pub enum SceneErrorKind {
         /// What the input holds.
         found: Found,
     },
-    /// A field the node type does not have.
+    /// A field the node type does not have: always an error when it is one edit away from one
+    /// of the node's own fields (`suggestion`), otherwise only when loading strictly.
     UnknownField {
-        /// The node type, e.g. `"SpotLight"`.
-        node: &'static str,
+        /// The node type, e.g. `"SpotLight"`, or a PROTO's name.
+        node: Found,
         /// The field name as written.
         field: Found,
+        /// The node's field it nearly spells.
+        suggestion: Option<Found>,
     },
+    /// `IS` outside a PROTO body, or naming a field the PROTO does not declare.
+    BadIs(Found),
+    /// A Transform whose composition with its ancestors overflows `f32` (the position is the
+    /// Transform's).
+    TransformOverflow,
     /// `USE` of a name that no earlier `DEF` defines.
     UndefinedName(Found),
     /// A string without its closing quote (the position is the opening quote).
@@ -46,12 +64,22 @@ pub enum SceneErrorKind {
         /// The scene's capacity.
         capacity: usize,
     },
-    /// More DEF'd nodes that place lights than the loader keeps.
-    TooManyDefinitions {
-        /// The loader's capacity.
+    /// More DEF names in scope than the [`Workspace`](super::Workspace) holds.
+    TooManyNames {
+        /// The workspace's capacity.
         capacity: usize,
     },
-    /// Nodes or brackets nested deeper than the loader follows.
+    /// More nodes holding lights than the [`Workspace`](super::Workspace) holds.
+    TooManyNodes {
+        /// The workspace's capacity.
+        capacity: usize,
+    },
+    /// More PROTO declarations in scope, or more included files, than the loader holds.
+    TooManyProtos {
+        /// The capacity ([`MAX_PROTOS`](super::MAX_PROTOS) or [`MAX_FILES`](super::MAX_FILES)).
+        capacity: usize,
+    },
+    /// Nodes, brackets, PROTO instances or Inlines nested deeper than the loader follows.
     TooDeep {
         /// The deepest nesting allowed.
         limit: usize,
@@ -108,6 +136,8 @@ pub enum FieldType {
     SFRotation,
     /// Three numbers.
     SFVec3f,
+    /// A quoted string or a bracketed list of them.
+    MFString,
     /// Any field value (a field the loader skips).
     Any,
 }
@@ -171,24 +201,65 @@ impl Found {
 }
 
 impl SceneError {
-    /// The error `kind` at byte offset `at` of `text`.
-    pub(crate) fn at(text: &str, at: usize, kind: SceneErrorKind) -> Self {
-        let before = &text.as_bytes()[..at.min(text.len())];
-        let line_start = before
-            .iter()
-            .rposition(|&b| b == b'\n')
-            .map_or(0, |i| i + 1);
-        let line = 1 + before.iter().filter(|&&b| b == b'\n').count();
-        // Characters, not bytes: count the bytes that start one.
-        let column = 1 + before[line_start..]
-            .iter()
-            .filter(|&&b| b & 0xc0 != 0x80)
-            .count();
+    /// The error `kind` at `at`.
+    pub(crate) fn at_origin(at: Origin<'_>, kind: SceneErrorKind) -> Self {
+        let (line, column) = at.line_column();
         SceneError {
-            line: line as u32,
-            column: column as u32,
+            file: FileName::new(at.file),
+            line,
+            column,
             kind,
         }
+    }
+}
+
+/// The end of a file name, at most [`FileName::CAPACITY`] bytes, copied so that errors outlive
+/// it.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub struct FileName {
+    bytes: [u8; FileName::CAPACITY],
+    len: u8,
+    truncated: bool,
+}
+
+impl FileName {
+    /// The most bytes a file name keeps (its end: the file, not the folders).
+    pub const CAPACITY: usize = 64;
+
+    fn new(name: &str) -> Self {
+        let mut start = name.len().saturating_sub(Self::CAPACITY);
+        while !name.is_char_boundary(start) {
+            start += 1;
+        }
+        let kept = &name.as_bytes()[start..];
+        let mut bytes = [0; Self::CAPACITY];
+        bytes[..kept.len()].copy_from_slice(kept);
+        FileName {
+            bytes,
+            len: kept.len() as u8,
+            truncated: start > 0,
+        }
+    }
+
+    /// The name kept (empty for an unnamed text).
+    pub fn as_str(&self) -> &str {
+        // The bytes are a suffix of a `str` cut at a character boundary.
+        core::str::from_utf8(&self.bytes[..self.len as usize]).unwrap_or("")
+    }
+}
+
+impl fmt::Debug for FileName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(self.as_str(), f)
+    }
+}
+
+impl fmt::Display for FileName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.truncated {
+            f.write_str("…")?;
+        }
+        f.write_str(self.as_str())
     }
 }
 
@@ -199,8 +270,15 @@ impl fmt::Debug for Excerpt {
 }
 
 impl fmt::Display for Excerpt {
+    /// The text with control characters escaped (`\n`, `\u{7f}`), so a message stays one line.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())?;
+        for c in self.as_str().chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_default())?;
+            } else {
+                fmt::Write::write_char(f, c)?;
+            }
+        }
         if self.truncated {
             f.write_str("…")?;
         }
@@ -234,6 +312,7 @@ impl fmt::Display for FieldType {
             FieldType::SFInt32 => "an SFInt32 (an integer)",
             FieldType::SFRotation => "an SFRotation (four numbers: axis and angle)",
             FieldType::SFVec3f => "an SFVec3f (three numbers)",
+            FieldType::MFString => "an MFString (quoted strings)",
             FieldType::Any => "a field value",
         })
     }
@@ -265,13 +344,35 @@ impl fmt::Display for SceneErrorKind {
             SceneErrorKind::Header => f.write_str(
                 "expected the header `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`",
             ),
+            SceneErrorKind::Vrml1 => {
+                f.write_str("this is VRML 1.0, which this crate does not read (VRML97 is V2.0)")
+            }
+            SceneErrorKind::Gzip => f.write_str("gzip-compressed: decompress it first"),
             SceneErrorKind::NotUtf8 => f.write_str("the input is not UTF-8"),
             SceneErrorKind::Unexpected { expected, found } => {
                 write!(f, "expected {expected}, found {found}")
             }
-            SceneErrorKind::UnknownField { node, field } => {
-                write!(f, "{node} has no field {field}")
+            SceneErrorKind::UnknownField {
+                node,
+                field,
+                suggestion,
+            } => {
+                match node {
+                    Found::Text(node) => write!(f, "{node} has no field {field}")?,
+                    Found::EndOfInput => write!(f, "the node has no field {field}")?,
+                }
+                match suggestion {
+                    Some(s) => write!(f, "; did you mean {s}?"),
+                    None => Ok(()),
+                }
             }
+            SceneErrorKind::BadIs(name) => write!(
+                f,
+                "IS {name} names no field of an enclosing PROTO's interface"
+            ),
+            SceneErrorKind::TransformOverflow => f.write_str(
+                "this Transform, composed with its ancestors, overflows the range of f32",
+            ),
             SceneErrorKind::UndefinedName(name) => {
                 write!(f, "USE of {name}, which no earlier DEF defines")
             }
@@ -279,9 +380,17 @@ impl fmt::Display for SceneErrorKind {
             SceneErrorKind::TooManyLights { capacity } => {
                 write!(f, "more SpotLights than the scene's capacity of {capacity}")
             }
-            SceneErrorKind::TooManyDefinitions { capacity } => write!(
+            SceneErrorKind::TooManyNames { capacity } => write!(
                 f,
-                "more DEF'd nodes placing lights than the loader's capacity of {capacity}"
+                "more DEF names in scope than the workspace's capacity of {capacity}"
+            ),
+            SceneErrorKind::TooManyNodes { capacity } => write!(
+                f,
+                "more nodes holding lights than the workspace's capacity of {capacity}"
+            ),
+            SceneErrorKind::TooManyProtos { capacity } => write!(
+                f,
+                "more PROTO declarations or included files than the loader's capacity of {capacity}"
             ),
             SceneErrorKind::TooDeep { limit } => {
                 write!(f, "nested deeper than the loader's limit of {limit}")
@@ -296,6 +405,9 @@ impl fmt::Display for SceneErrorKind {
 
 impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if !self.file.as_str().is_empty() {
+            write!(f, "{}:", self.file)?;
+        }
         write!(f, "{}:{}: {}", self.line, self.column, self.kind)
     }
 }

@@ -2,6 +2,7 @@
 //! brackets; whitespace, commas and `#` comments separate them.
 
 use super::error::{Expected, Found, SceneError, SceneErrorKind};
+use super::source::Origin;
 
 /// What a token is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,9 +48,10 @@ impl Token<'_> {
     }
 }
 
-/// A cursor over the input.
+/// A cursor over one file's text.
 #[derive(Clone, Debug)]
 pub(crate) struct Lexer<'a> {
+    file: &'a str,
     text: &'a str,
     pos: usize,
 }
@@ -65,9 +67,14 @@ const fn ends_word(b: u8) -> bool {
 }
 
 impl<'a> Lexer<'a> {
-    /// A lexer over `text` starting at byte `pos` (a token boundary).
-    pub fn at(text: &'a str, pos: usize) -> Self {
-        Lexer { text, pos }
+    /// A lexer over `text`, the file named `file`, starting at byte `pos` (a token boundary).
+    pub fn at(file: &'a str, text: &'a str, pos: usize) -> Self {
+        Lexer { file, text, pos }
+    }
+
+    /// Byte offset `at` of this file as an [`Origin`].
+    pub fn origin(&self, at: usize) -> Origin<'a> {
+        Origin::new(self.file, self.text, at)
     }
 
     /// The byte offset of the next unread character.
@@ -77,7 +84,7 @@ impl<'a> Lexer<'a> {
 
     /// An error at byte offset `at`.
     pub fn error(&self, at: usize, kind: SceneErrorKind) -> SceneError {
-        SceneError::at(self.text, at, kind)
+        SceneError::at_origin(self.origin(at), kind)
     }
 
     /// An "expected …, found `token`" error at the token.

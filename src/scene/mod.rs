@@ -1,56 +1,107 @@
-//! Scenes: the SpotLights of a VRML97 (or X3D classic encoding) file, placed by their ancestors.
+//! Scenes: the SpotLights of a VRML97 or X3D file, placed by their ancestors.
 //!
-//! [`Scene::load`] reads a `.wrl` file without allocating: it keeps each SpotLight with its DEF
-//! name and its composed ancestor transform, up to the scene's capacity, and nothing else.
-//!
-//! - **Read:** the header `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8` (it decides the
-//!   SpotLight defaults, [`Version::spot_light_defaults`]); SpotLight with all its fields;
-//!   Transform (translation, rotation, scale, scaleOrientation and center, composed in the VRML97
-//!   order T·C·R·SR·S·−SR·−C); Group, Anchor, Collision, Switch (only the chosen child), Billboard,
-//!   LOD and, in X3D, StaticGroup; `DEF`/`USE` (a USEd node places its lights again under the
-//!   USE's ancestors).
-//! - **Documented choices:** a Billboard's rotation depends on the viewer, which a scene file does
-//!   not fix, so Billboard is read as a Group; an LOD places its first (most detailed) level;
-//!   a Collision's proxy is never rendered and places nothing; X3D's `global` field is read and
-//!   every light lights every point (the VRML97 rule).
-//! - **Skipped by their brackets:** every other node (geometry, appearance, interpolators,
-//!   sensors, Script, Inline, prototype instances and unknown types, with any lights inside them),
-//!   ROUTE, PROTO and EXTERNPROTO declarations, and X3D's PROFILE, COMPONENT, META, UNIT, IMPORT
-//!   and EXPORT statements. Comments, commas, strings with `\"` and `\\` escapes and every VRML
-//!   number form (`1`, `-.5`, `1.`, `2e-3`, `0x1F` for integers) are read.
-//! - **Rejected, with line and column:** a missing header, unbalanced brackets, truncated input,
-//!   malformed numbers, values of the wrong type, fields the known nodes do not have, `USE` of an
-//!   undefined name, more lights than the capacity ([`SceneErrorKind::TooManyLights`]), nesting
-//!   deeper than [`MAX_DEPTH`], and SpotLight values out of range (the light's
-//!   [`InvalidField`](crate::InvalidField), at the value). X3D 4's intensities above 1 are
-//!   out of range here: the tiers model the VRML97 range [0, 1].
+//! (The loader's rules are listed at the end of this page.)
 
+mod classic;
 mod error;
+mod graph;
 mod lex;
-mod load;
+mod nodes;
+mod source;
+mod values;
+mod warning;
 
 pub use error::{Excerpt, Expected, FieldType, Found, SceneError, SceneErrorKind};
+pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind, CHAIN};
+pub use warning::{Warning, WarningKind, Warnings};
 
 use crate::{math, reference, Affine, SpotLight, TransformError};
 use heapless::Vec;
 
-/// The deepest nesting of nodes the loader follows (each USE counts as one more level).
+/// The deepest nesting of nodes the loader follows (grouping nodes, PROTO instances and
+/// Inlines, a USE counting the depth of what it places).
 pub const MAX_DEPTH: usize = 32;
 
-/// How many DEF'd nodes that place lights [`Scene::load`] keeps for later `USE`s.
-pub const DEFINITIONS: usize = 32;
+/// How deep PROTO instances nest inside PROTO bodies, and Inlines inside inlined files.
+pub const MAX_NESTING: usize = 16;
 
-/// The file format version, from the header line.
+/// How many PROTO and EXTERNPROTO declarations are in scope at once.
+pub const MAX_PROTOS: usize = 32;
+
+/// How many distinct files Inline nodes and EXTERNPROTOs bring in.
+pub const MAX_FILES: usize = 32;
+
+/// How to load: leniently (the default: unknown fields are warnings) or strictly.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Options {
+    strict: bool,
+}
+
+impl Options {
+    /// The default: unknown fields of known nodes are skipped with a warning.
+    pub const fn new() -> Self {
+        Options { strict: false }
+    }
+
+    /// Whether unknown fields of known nodes are errors ([`SceneErrorKind::UnknownField`])
+    /// instead of warnings.
+    pub const fn strict(self, strict: bool) -> Self {
+        Options { strict }
+    }
+
+    /// Whether loading is strict.
+    pub const fn is_strict(&self) -> bool {
+        self.strict
+    }
+}
+
+/// The loader's working memory, which the caller may size and place (a `static`, a `Box`):
+/// up to `NAMES` DEF names in scope at once (a power of two) and `NODES` nodes of the light
+/// graph (each SpotLight, and each grouping node, PROTO instance or Inline that holds a light).
+///
+/// Exceeding either is an error ([`SceneErrorKind::TooManyNames`],
+/// [`SceneErrorKind::TooManyNodes`]), never a silent drop. About 40 bytes per name and 250 per
+/// node.
+pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 64> {
+    pub(crate) graph: graph::Graph<'a, NODES>,
+    pub(crate) names:
+        heapless::index_map::FnvIndexMap<(u32, &'a str), Option<graph::NodeId>, NAMES>,
+    pub(crate) protos: Vec<classic::Proto<'a>, MAX_PROTOS>,
+    pub(crate) files: Vec<classic::Included<'a>, MAX_FILES>,
+}
+
+impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
+    /// An empty workspace.
+    pub const fn new() -> Self {
+        Workspace {
+            graph: graph::Graph::new(),
+            names: heapless::index_map::FnvIndexMap::new(),
+            protos: Vec::new(),
+            files: Vec::new(),
+        }
+    }
+}
+
+impl<const NAMES: usize, const NODES: usize> Default for Workspace<'_, NAMES, NODES> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The file format version, from the header line (classic encoding) or the `X3D` element's
+/// `version` (XML encoding).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub enum Version {
     /// `#VRML V2.0 utf8`
     Vrml97,
-    /// `#X3D V3.x utf8`
+    /// X3D 3.x.
     X3d3 {
         /// The minor version.
         minor: u8,
     },
-    /// `#X3D V4.x utf8`
+    /// X3D 4.x.
     X3d4 {
         /// The minor version.
         minor: u8,
@@ -58,12 +109,13 @@ pub enum Version {
 }
 
 impl Version {
-    /// The SpotLight defaults of this version: VRML97's hard cone (beamWidth π/2, cutOffAngle
-    /// π/4); X3D 3's beamWidth π/4, cutOffAngle π/2; X3D 4's beamWidth 3π/16, cutOffAngle π/2.
+    /// The SpotLight defaults of this version, each by its own text: VRML97 and X3D 3.0–3.2 a
+    /// hard cone (beamWidth π/2, cutOffAngle π/4); X3D 3.3 swapped them (beamWidth π/4,
+    /// cutOffAngle π/2); X3D 4 beamWidth 3π/16, cutOffAngle π/2.
     #[allow(clippy::approx_constant)]
     pub const fn spot_light_defaults(self) -> SpotLight {
         match self {
-            Version::Vrml97 => SpotLight::VRML97,
+            Version::Vrml97 | Version::X3d3 { minor: 0..=2 } => SpotLight::VRML97,
             Version::X3d3 { .. } => SpotLight {
                 beam_width: 0.785398,
                 cut_off_angle: 1.570796,
@@ -77,33 +129,29 @@ impl Version {
         }
     }
 
-    /// The version a header line names, if it is one the loader reads.
-    fn from_header(text: &str) -> Option<Version> {
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let line = text.split(['\n', '\r']).next().unwrap_or("");
-        if !line.starts_with('#') {
+    /// Whether this is an X3D version (which reads X3D's statements and fields).
+    pub const fn is_x3d(self) -> bool {
+        !matches!(self, Version::Vrml97)
+    }
+
+    /// The X3D version `major.minor` names, if the loader reads it.
+    pub(crate) fn x3d(version: &str) -> Option<Version> {
+        let (major, minor) = version.split_once('.')?;
+        if minor.is_empty() || minor.len() > 2 || !minor.bytes().all(|b| b.is_ascii_digit()) {
             return None;
         }
-        let mut words = line.split([' ', '\t']).filter(|w| !w.is_empty());
-        let version = match (words.next()?, words.next()?, words.next()?) {
-            ("#VRML", "V2.0", "utf8") => Version::Vrml97,
-            ("#X3D", v, "utf8") => {
-                let (major, minor) = v.strip_prefix('V')?.split_once('.')?;
-                let minor = minor.parse().ok()?;
-                match major {
-                    "3" => Version::X3d3 { minor },
-                    "4" => Version::X3d4 { minor },
-                    _ => return None,
-                }
-            }
-            _ => return None,
-        };
-        Some(version)
+        let minor = minor.parse().ok()?;
+        match major {
+            "3" => Some(Version::X3d3 { minor }),
+            "4" => Some(Version::X3d4 { minor }),
+            _ => None,
+        }
     }
 }
 
 /// A SpotLight as the scene places it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct PlacedLight<'a> {
     /// The SpotLight's DEF name, if it has one.
     pub name: Option<&'a str>,
@@ -111,6 +159,10 @@ pub struct PlacedLight<'a> {
     pub light: SpotLight,
     /// Its ancestor transforms, composed (local → world).
     pub ancestors: Affine,
+    /// Where its SpotLight node is written.
+    pub origin: Origin<'a>,
+    /// The USEs, PROTO instances and Inlines that placed it here, outermost first.
+    pub chain: Chain<'a>,
 }
 
 impl PlacedLight<'_> {
@@ -142,54 +194,66 @@ impl PlacedLight<'_> {
     }
 }
 
-/// The SpotLights of a scene file, at most `N`, in file order (a USE adds its lights where it
-/// occurs).
+/// The SpotLights of a scene, at most `N`, in the order the scene graph places them (a USE adds
+/// its lights where it occurs), and up to `W` of the load's warnings.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Scene<'a, const N: usize> {
+pub struct Scene<'a, const N: usize, const W: usize = 8> {
     version: Version,
     lights: Vec<PlacedLight<'a>, N>,
+    warnings: Warnings<'a, W>,
 }
 
-impl<'a, const N: usize> Scene<'a, N> {
-    /// Loads a scene from the text of a `.wrl` file, keeping up to [`DEFINITIONS`] DEF'd nodes
-    /// that place lights.
+impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
+    /// Loads a scene from the text of a `.wrl` or `.x3d` file: leniently, without a resolver
+    /// (an Inline or EXTERNPROTO is a warning), in a default [`Workspace`] on the stack.
     ///
     /// Returns the first error, with its line and column.
     pub fn load(text: &'a str) -> Result<Self, SceneError> {
-        Self::load_with::<DEFINITIONS>(text)
-    }
-
-    /// [`load`](Self::load), keeping up to `D` DEF'd nodes that place lights.
-    pub fn load_with<const D: usize>(text: &'a str) -> Result<Self, SceneError> {
-        let Some(version) = Version::from_header(text) else {
-            return Err(SceneError::at(text, 0, SceneErrorKind::Header));
-        };
-        let mut loader = load::Loader::<N, D>::new(text, version);
-        loader.file()?;
-        Ok(Scene {
-            version,
-            lights: loader.lights,
-        })
+        Self::load_bytes(text.as_bytes())
     }
 
     /// [`load`](Self::load) from bytes, which must be UTF-8.
     pub fn load_bytes(bytes: &'a [u8]) -> Result<Self, SceneError> {
-        match core::str::from_utf8(bytes) {
-            Ok(text) => Self::load(text),
-            Err(e) => {
-                let valid = core::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or("");
-                Err(SceneError::at(valid, valid.len(), SceneErrorKind::NotUtf8))
-            }
-        }
+        let source = Source { name: "", bytes };
+        Self::load_with(
+            source,
+            Options::new(),
+            &mut NoResolver,
+            &mut Workspace::<64, 64>::new(),
+        )
     }
 
-    /// The file's version.
+    /// Loads the scene in `source` with `options`, resolving Inline and EXTERNPROTO urls with
+    /// `resolver`, in `workspace`.
+    pub fn load_with<R: Resolver<'a>, const NAMES: usize, const NODES: usize>(
+        source: Source<'a>,
+        options: Options,
+        resolver: &mut R,
+        workspace: &mut Workspace<'a, NAMES, NODES>,
+    ) -> Result<Self, SceneError> {
+        let mut loader = classic::Loader::new(options, resolver, workspace);
+        let version = loader.main(source)?;
+        let mut lights = Vec::new();
+        loader.place(&mut lights)?;
+        Ok(Scene {
+            version,
+            lights,
+            warnings: loader.into_warnings(),
+        })
+    }
+
+    /// The main file's version.
     pub fn version(&self) -> Version {
         self.version
     }
 
-    /// The lights, in the order the file places them.
+    /// The lights, in the order the scene places them.
     pub fn lights(&self) -> &[PlacedLight<'a>] {
         &self.lights
+    }
+
+    /// What the loader skipped or could not follow.
+    pub fn warnings(&self) -> &Warnings<'a, W> {
+        &self.warnings
     }
 }

@@ -1,0 +1,1070 @@
+//! The classic encoding (VRML97 §5, X3D ISO/IEC 19776-2): one walk over each file, building
+//! the light graph as it goes.
+//!
+//! Every node is read where it stands, skipped nodes included, so that every DEF is recorded
+//! in file order. PROTO bodies are read again for each instance, in a scope of their own, with
+//! `IS` taking the instance's value or the interface's default; EXTERNPROTO and Inline bring in
+//! other files through the caller's [`Resolver`].
+
+use super::error::{Expected, Found, SceneError, SceneErrorKind};
+use super::graph::{Link, NodeId, Open};
+use super::lex::{Kind, Lexer, Token};
+use super::nodes::{near_miss, Grouping, NodeType, Role, TransformField, TransformFields};
+use super::source::{Origin, Resolver, Source, Step, StepKind};
+use super::values::{
+    check, keyword, sf_bool, sf_float, sf_int32, sf_rotation, sf_vec3f, skip_value, starts_node,
+    strings,
+};
+use super::warning::{Warning, WarningKind, Warnings};
+use super::{
+    Options, PlacedLight, Version, Workspace, MAX_DEPTH, MAX_FILES, MAX_NESTING, MAX_PROTOS,
+};
+use crate::{Affine, Field};
+use heapless::Vec;
+
+/// One file's text, and the version its header gives.
+#[derive(Clone, Copy)]
+pub(crate) struct File<'a> {
+    pub name: &'a str,
+    pub text: &'a str,
+    pub version: Version,
+}
+
+impl<'a> File<'a> {
+    fn lexer(&self, at: usize) -> Lexer<'a> {
+        Lexer::at(self.name, self.text, at)
+    }
+}
+
+/// A PROTO in scope (an EXTERNPROTO that resolved is the PROTO it names).
+pub(crate) struct Proto<'a> {
+    name: &'a str,
+    /// Where its interface and body are written.
+    file: File<'a>,
+    /// After its interface's `[`.
+    interface: usize,
+    /// After its body's `{`; `None` for an EXTERNPROTO that did not resolve.
+    body: Option<usize>,
+    /// The PROTO declared before it where it is declared (the lookup chain).
+    prev: Option<u16>,
+    /// The latest PROTO its body sees.
+    sees: Option<u16>,
+}
+
+/// A file an Inline brought in, by its resolved name: its node, once read.
+pub(crate) struct Included<'a> {
+    name: &'a str,
+    /// `None` while it is being read (so that reading it again is a cycle).
+    node: Option<Option<NodeId>>,
+}
+
+/// Where the walk is.
+#[derive(Clone, Copy)]
+struct Ctx<'a> {
+    file: File<'a>,
+    /// The DEF-name scope: the file's, or a PROTO instance's body.
+    scope: u32,
+    /// The PROTO instance whose body this is (an index into the frames).
+    frame: Option<usize>,
+    /// The latest PROTO visible here.
+    protos: Option<u16>,
+    depth: usize,
+    /// The type of the skipped node this is inside, whose lights are not placed here.
+    inside: Option<&'a str>,
+}
+
+/// A PROTO instance being read: which PROTO, where its fields are written, and the context it
+/// is written in (where its field values are read).
+#[derive(Clone, Copy)]
+struct Frame<'a> {
+    proto: u16,
+    fields: usize,
+    outer: Ctx<'a>,
+}
+
+/// A field value to read: here, or (through `IS`) where the instance or the interface gives it.
+struct Value<'a> {
+    lex: Lexer<'a>,
+    ctx: Ctx<'a>,
+    /// Whether the value is written here (the caller's lexer moves past it).
+    here: bool,
+}
+
+pub(crate) struct Loader<'a, 'w, R, const NAMES: usize, const NODES: usize, const W: usize> {
+    options: Options,
+    resolver: &'w mut R,
+    ws: &'w mut Workspace<'a, NAMES, NODES>,
+    warnings: Warnings<'a, W>,
+    frames: Vec<Frame<'a>, MAX_NESTING>,
+    scopes: u32,
+    top: Open,
+}
+
+/// The text of `source`, or why it cannot be read.
+pub(crate) fn decode<'a>(source: Source<'a>) -> Result<&'a str, SceneError> {
+    let at = |text: &'a str, offset, kind| {
+        SceneError::at_origin(Origin::new(source.name, text, offset), kind)
+    };
+    if source.bytes.starts_with(&[0x1f, 0x8b]) {
+        return Err(at("", 0, SceneErrorKind::Gzip));
+    }
+    match core::str::from_utf8(source.bytes) {
+        Ok(text) => Ok(text),
+        Err(e) => {
+            let valid = core::str::from_utf8(&source.bytes[..e.valid_up_to()]).unwrap_or("");
+            Err(at(valid, valid.len(), SceneErrorKind::NotUtf8))
+        }
+    }
+}
+
+/// The version a classic header line names.
+fn header(name: &str, text: &str) -> Result<Version, SceneError> {
+    let line = text.split(['\n', '\r']).next().unwrap_or("");
+    let line = if line.starts_with('#') { line } else { "" };
+    let mut words = line.split([' ', '\t']).filter(|w| !w.is_empty());
+    let version = match (words.next(), words.next(), words.next()) {
+        (Some("#VRML"), Some("V2.0"), Some("utf8")) => Some(Version::Vrml97),
+        (Some("#VRML"), Some("V1.0"), _) => {
+            let e = SceneErrorKind::Vrml1;
+            return Err(SceneError::at_origin(Origin::new(name, text, 0), e));
+        }
+        (Some("#X3D"), Some(v), Some("utf8")) => v.strip_prefix('V').and_then(Version::x3d),
+        _ => None,
+    };
+    version.ok_or_else(|| SceneError::at_origin(Origin::new(name, text, 0), SceneErrorKind::Header))
+}
+
+impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
+    Loader<'a, 'w, R, NAMES, NODES, W>
+{
+    pub(crate) fn new(
+        options: Options,
+        resolver: &'w mut R,
+        ws: &'w mut Workspace<'a, NAMES, NODES>,
+    ) -> Self {
+        let top = ws.graph.open();
+        Loader {
+            options,
+            resolver,
+            ws,
+            warnings: Warnings::new(),
+            frames: Vec::new(),
+            scopes: 0,
+            top,
+        }
+    }
+
+    /// Reads the main file; its top-level nodes are the scene's roots.
+    pub(crate) fn main(&mut self, source: Source<'a>) -> Result<Version, SceneError> {
+        let file = self.open_file(source)?;
+        self.top = self.ws.graph.open();
+        let ctx = self.file_ctx(file, 0);
+        self.statements(file.lexer(0), ctx, Kind::End)?;
+        Ok(file.version)
+    }
+
+    /// The scene's lights, from the roots read by [`main`](Self::main).
+    pub(crate) fn place<const N: usize>(
+        &self,
+        lights: &mut Vec<PlacedLight<'a>, N>,
+    ) -> Result<(), SceneError> {
+        self.ws.graph.place(self.top, lights)
+    }
+
+    pub(crate) fn into_warnings(self) -> Warnings<'a, W> {
+        self.warnings
+    }
+
+    fn open_file(&mut self, source: Source<'a>) -> Result<File<'a>, SceneError> {
+        let text = decode(source)?;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let version = header(source.name, text)?;
+        Ok(File {
+            name: source.name,
+            text,
+            version,
+        })
+    }
+
+    fn file_ctx(&mut self, file: File<'a>, depth: usize) -> Ctx<'a> {
+        Ctx {
+            file,
+            scope: self.fresh_scope(),
+            frame: None,
+            protos: None,
+            depth,
+            inside: None,
+        }
+    }
+
+    fn fresh_scope(&mut self) -> u32 {
+        self.scopes = self.scopes.saturating_add(1);
+        self.scopes
+    }
+
+    fn warn(&mut self, at: Origin<'a>, kind: WarningKind<'a>) {
+        self.warnings.push(Warning { at, kind });
+    }
+
+    /// Statements up to `end` (the end of the file, or a PROTO body's `}`): each node's link is
+    /// added to the innermost open node.
+    fn statements(
+        &mut self,
+        mut lex: Lexer<'a>,
+        mut ctx: Ctx<'a>,
+        end: Kind,
+    ) -> Result<(), SceneError> {
+        loop {
+            let t = lex.next()?;
+            if t.kind == end {
+                return Ok(());
+            }
+            match t.kind {
+                Kind::Word if self.statement(&mut lex, &t, &mut ctx)? => {}
+                _ if starts_node(&t) => {
+                    let link = self.node_statement(&mut lex, t, ctx)?;
+                    self.ws.graph.child(link, lex.origin(t.start))?;
+                }
+                _ => return Err(lex.unexpected(Expected::Statement, &t)),
+            }
+        }
+    }
+
+    /// A ROUTE, PROTO or EXTERNPROTO statement, or X3D's header statements, IMPORT and EXPORT,
+    /// whose first word is `t`; returns whether `t` began one. A PROTO becomes visible in `ctx`.
+    fn statement(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        t: &Token<'a>,
+        ctx: &mut Ctx<'a>,
+    ) -> Result<bool, SceneError> {
+        let x3d = ctx.file.version.is_x3d();
+        match t.text {
+            "ROUTE" => {
+                lex.word(Expected::Name)?;
+                keyword(lex, "TO")?;
+                lex.word(Expected::Name)?;
+            }
+            "PROTO" => self.proto(lex, ctx)?,
+            "EXTERNPROTO" => self.extern_proto(lex, ctx)?,
+            "PROFILE" | "COMPONENT" if x3d => {
+                lex.word(Expected::Name)?;
+            }
+            "META" if x3d => {
+                lex.expect(Kind::Str, Expected::String)?;
+                lex.expect(Kind::Str, Expected::String)?;
+            }
+            "UNIT" if x3d => {
+                lex.word(Expected::Name)?;
+                lex.word(Expected::Name)?;
+                sf_float(lex)?;
+            }
+            // `AS name` is optional (X3D 4.4.6.2, 4.4.6.3).
+            "IMPORT" | "EXPORT" if x3d => {
+                lex.word(Expected::Name)?;
+                if lex.peek()?.is("AS") {
+                    lex.next()?;
+                    lex.word(Expected::Name)?;
+                }
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+
+    /// A node statement starting with `t`: `NULL`, `USE name`, `DEF name node` or a node.
+    fn node_statement(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        t: Token<'a>,
+        ctx: Ctx<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        if t.is("NULL") {
+            return Ok(None);
+        }
+        if t.is("USE") {
+            let name = lex.word(Expected::Name)?;
+            return match self.ws.names.get(&(ctx.scope, name.text)) {
+                Some(node) => Ok(node.map(|node| Link {
+                    node,
+                    via: Some(Step {
+                        kind: StepKind::Use,
+                        name: name.text,
+                        at: lex.origin(t.start),
+                    }),
+                })),
+                None => Err(lex.error(name.start, SceneErrorKind::UndefinedName(name.found()))),
+            };
+        }
+        let (def, ty) = if t.is("DEF") {
+            (Some(lex.word(Expected::Name)?), lex.word(Expected::Node)?)
+        } else {
+            (None, t)
+        };
+        let link = self.node(lex, ty, def.map(|d| d.text), ctx)?;
+        if let Some(name) = def {
+            let entry = self
+                .ws
+                .names
+                .insert((ctx.scope, name.text), link.map(|l| l.node));
+            if entry.is_err() {
+                return Err(lex.error(name.start, SceneErrorKind::TooManyNames { capacity: NAMES }));
+            }
+        }
+        Ok(link)
+    }
+
+    /// A node whose type word `ty` was just read; `def` is its DEF name.
+    fn node(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        ty: Token<'a>,
+        def: Option<&'a str>,
+        ctx: Ctx<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        if ctx.depth >= MAX_DEPTH {
+            return Err(lex.error(ty.start, SceneErrorKind::TooDeep { limit: MAX_DEPTH }));
+        }
+        lex.expect(Kind::OpenBrace, Expected::OpenBrace)?;
+        let inner = Ctx {
+            depth: ctx.depth + 1,
+            ..ctx
+        };
+        let at = lex.origin(ty.start);
+        if let Some(proto) = self.find_proto(ty.text, ctx.protos) {
+            return self.instance(lex, proto, ty, inner);
+        }
+        match NodeType::from_name(ty.text, ctx.file.version) {
+            Some(NodeType::SpotLight) => self.spot_light(lex, def, inner, at),
+            Some(NodeType::Inline) => self.inline(lex, inner, at),
+            Some(NodeType::Grouping(g)) => self.group(lex, g, inner, at),
+            None => {
+                self.other(lex, ty.text, inner)?;
+                Ok(None)
+            }
+        }
+    }
+
+    /// The fields of a node of type `ty` up to its `}`, each given with its role to `apply`.
+    /// Unknown fields are warnings (errors when strict, or when they nearly spell a field).
+    fn fields(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        ty: NodeType,
+        ctx: Ctx<'a>,
+        mut apply: impl FnMut(&mut Self, Role, &mut Value<'a>) -> Result<(), SceneError>,
+    ) -> Result<(), SceneError> {
+        let version = ctx.file.version;
+        let mut local = ctx;
+        loop {
+            let t = lex.next()?;
+            if t.kind == Kind::CloseBrace {
+                return Ok(());
+            }
+            if t.kind != Kind::Word {
+                return Err(lex.unexpected(Expected::FieldOrCloseBrace, &t));
+            }
+            if self.statement(lex, &t, &mut local)? {
+                continue;
+            }
+            let Some(role) = ty.role(t.text, version) else {
+                let suggestion = ty.suggestion(t.text, version).map(Found::text);
+                self.unknown_field(lex, ty.name(), &t, suggestion)?;
+                continue;
+            };
+            if let Some(mut value) = self.value(lex, local)? {
+                apply(self, role, &mut value)?;
+                if value.here {
+                    *lex = value.lex;
+                }
+            }
+        }
+    }
+
+    /// An unknown field `t` of a node of type `node`: an error if it nearly spells one of the
+    /// node's fields or loading is strict, otherwise a warning and its value skipped.
+    fn unknown_field(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        node: &'a str,
+        t: &Token<'a>,
+        suggestion: Option<Found>,
+    ) -> Result<(), SceneError> {
+        if suggestion.is_some() || self.options.is_strict() {
+            let kind = SceneErrorKind::UnknownField {
+                node: Found::text(node),
+                field: t.found(),
+                suggestion,
+            };
+            return Err(lex.error(t.start, kind));
+        }
+        self.warn(
+            lex.origin(t.start),
+            WarningKind::UnknownField {
+                node,
+                field: t.text,
+            },
+        );
+        skip_value(lex)
+    }
+
+    /// The value of the field just named: here, or through `IS` (`None` if the IS'd field has
+    /// no value).
+    fn value(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        ctx: Ctx<'a>,
+    ) -> Result<Option<Value<'a>>, SceneError> {
+        if !lex.peek()?.is("IS") {
+            return Ok(Some(Value {
+                lex: lex.clone(),
+                ctx,
+                here: true,
+            }));
+        }
+        lex.next()?;
+        let name = lex.word(Expected::Name)?;
+        self.resolve_is(lex, name, ctx)
+    }
+
+    /// Where `IS name` in `ctx` takes its value: the instance's field, or the interface's default.
+    fn resolve_is(
+        &mut self,
+        lex: &Lexer<'a>,
+        name: Token<'a>,
+        ctx: Ctx<'a>,
+    ) -> Result<Option<Value<'a>>, SceneError> {
+        let bad = || lex.error(name.start, SceneErrorKind::BadIs(name.found()));
+        let Some(frame) = ctx.frame.map(|f| self.frames[f]) else {
+            return Err(bad());
+        };
+        let proto = &self.ws.protos[frame.proto as usize];
+        let file = proto.file;
+        let Some(default) = interface_field(file.lexer(proto.interface), name.text)? else {
+            return Err(bad());
+        };
+        let instance = frame.outer.file;
+        if let Some(at) = instance_field(instance.lexer(frame.fields), name.text)? {
+            let mut there = instance.lexer(at);
+            if there.peek()?.is("IS") {
+                there.next()?;
+                let outer = there.word(Expected::Name)?;
+                return self.resolve_is(&there, outer, frame.outer);
+            }
+            return Ok(Some(Value {
+                lex: there,
+                ctx: frame.outer,
+                here: false,
+            }));
+        }
+        Ok(default.map(|at| Value {
+            lex: file.lexer(at),
+            ctx: Ctx {
+                file,
+                frame: None,
+                ..ctx
+            },
+            here: false,
+        }))
+    }
+
+    /// A SpotLight's body, after its `{`.
+    fn spot_light(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        def: Option<&'a str>,
+        ctx: Ctx<'a>,
+        at: Origin<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        let mut light = ctx.file.version.spot_light_defaults();
+        // Where each field's value was written, for validation errors.
+        let mut written: [Option<Origin<'a>>; 10] = [None; 10];
+        self.fields(lex, NodeType::SpotLight, ctx, |_, role, v| {
+            let field = match role {
+                Role::Light(field) => field,
+                Role::Ignored(ty) => return check(&mut v.lex, ty),
+                _ => return skip_value(&mut v.lex),
+            };
+            written[field as usize] = Some(v.lex.origin(v.lex.peek()?.start));
+            let lex = &mut v.lex;
+            match field {
+                Field::AmbientIntensity => light.ambient_intensity = sf_float(lex)?,
+                Field::Attenuation => light.attenuation = sf_vec3f(lex)?,
+                Field::BeamWidth => light.beam_width = sf_float(lex)?,
+                Field::Color => light.color = sf_vec3f(lex)?,
+                Field::CutOffAngle => light.cut_off_angle = sf_float(lex)?,
+                Field::Direction => light.direction = sf_vec3f(lex)?,
+                Field::Intensity => light.intensity = sf_float(lex)?,
+                Field::Location => light.location = sf_vec3f(lex)?,
+                Field::On => light.on = sf_bool(lex)?,
+                Field::Radius => light.radius = sf_float(lex)?,
+            }
+            Ok(())
+        })?;
+        if let Err(e) = light.validate() {
+            let at = written[e.field as usize].unwrap_or(lex.origin(lex.pos()));
+            return Err(SceneError::at_origin(at, SceneErrorKind::InvalidLight(e)));
+        }
+        if let Some(inside) = ctx.inside {
+            self.warn(at, WarningKind::LightNotPlaced { inside });
+        }
+        let node = self.ws.graph.light(def, light, at)?;
+        Ok(Some(Link { node, via: None }))
+    }
+
+    /// A grouping node's body, after its `{`: its children are collected as they come, its
+    /// transform and choice applied when it closes.
+    fn group(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        group: Grouping,
+        ctx: Ctx<'a>,
+        at: Origin<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        let mut transform = TransformFields::DEFAULT;
+        let mut choice = match group {
+            Grouping::Switch => Some(-1),
+            // The most detailed level; see the module docs.
+            Grouping::Lod => Some(0),
+            _ => None,
+        };
+        let open = self.ws.graph.open();
+        self.fields(lex, NodeType::Grouping(group), ctx, |this, role, v| {
+            let lex = &mut v.lex;
+            match role {
+                Role::Children => {
+                    // A field given twice keeps its last value.
+                    this.ws.graph.discard(open);
+                    this.children(lex, v.ctx)
+                }
+                Role::Proxy => {
+                    // Never rendered: walked for its DEFs only.
+                    let proxy = this.ws.graph.open();
+                    this.children(lex, v.ctx)?;
+                    this.ws.graph.discard(proxy);
+                    Ok(())
+                }
+                Role::WhichChoice => {
+                    choice = Some(sf_int32(lex)?);
+                    Ok(())
+                }
+                Role::Transform(field) => {
+                    match field {
+                        TransformField::Center => transform.center = sf_vec3f(lex)?,
+                        TransformField::Rotation => transform.rotation = sf_rotation(lex)?,
+                        TransformField::Scale => transform.scale = sf_vec3f(lex)?,
+                        TransformField::ScaleOrientation => {
+                            transform.scale_orientation = sf_rotation(lex)?
+                        }
+                        TransformField::Translation => transform.translation = sf_vec3f(lex)?,
+                    }
+                    Ok(())
+                }
+                Role::Ignored(ty) => check(lex, ty),
+                _ => skip_value(lex),
+            }
+        })?;
+        let affine = match group {
+            Grouping::Transform => transform.compose(),
+            _ => Affine::IDENTITY,
+        };
+        let keep = |i: usize| choice.is_none_or(|c| usize::try_from(c) == Ok(i));
+        let node = self.ws.graph.close(open, keep, affine, at)?;
+        Ok(node.map(|node| Link { node, via: None }))
+    }
+
+    /// An MFNode or SFNode value: `[ node… ]` or one node statement; each node's link is added
+    /// to the innermost open node.
+    fn children(&mut self, lex: &mut Lexer<'a>, ctx: Ctx<'a>) -> Result<(), SceneError> {
+        let first = lex.next()?;
+        let list = first.kind == Kind::OpenBracket;
+        loop {
+            let t = if list { lex.next()? } else { first };
+            match t.kind {
+                Kind::CloseBracket if list => return Ok(()),
+                _ if starts_node(&t) => {
+                    let link = self.node_statement(lex, t, ctx)?;
+                    self.ws.graph.child(link, lex.origin(t.start))?;
+                }
+                _ if list => return Err(lex.unexpected(Expected::NodeOrCloseBracket, &t)),
+                _ => return Err(lex.unexpected(Expected::Node, &t)),
+            }
+            if !list {
+                return Ok(());
+            }
+        }
+    }
+
+    /// A node the loader does not descend into for placement, after its `{`: its values are
+    /// walked so that the nodes inside are built and their DEFs recorded, but not placed here.
+    /// Script and PROTO-style interface declarations are read.
+    fn other(&mut self, lex: &mut Lexer<'a>, ty: &'a str, ctx: Ctx<'a>) -> Result<(), SceneError> {
+        let open = self.ws.graph.open();
+        let mut local = ctx;
+        loop {
+            let t = lex.next()?;
+            if t.kind == Kind::CloseBrace {
+                break;
+            }
+            if t.kind != Kind::Word {
+                return Err(lex.unexpected(Expected::FieldOrCloseBrace, &t));
+            }
+            if self.statement(lex, &t, &mut local)? {
+                continue;
+            }
+            match declaration(&t) {
+                Some(has_value) => {
+                    lex.word(Expected::Name)?;
+                    lex.word(Expected::Name)?;
+                    if !has_value {
+                        continue;
+                    }
+                }
+                None => {}
+            }
+            if lex.peek()?.is("IS") {
+                lex.next()?;
+                lex.word(Expected::Name)?;
+                continue;
+            }
+            let inner = Ctx {
+                inside: Some(ctx.inside.unwrap_or(ty)),
+                ..local
+            };
+            self.walk_value(lex, inner)?;
+        }
+        self.ws.graph.discard(open);
+        Ok(())
+    }
+
+    /// A value of a node the loader does not descend into: nodes inside are read (and added to
+    /// the innermost open node, which discards them), the rest skipped by its structure.
+    fn walk_value(&mut self, lex: &mut Lexer<'a>, ctx: Ctx<'a>) -> Result<(), SceneError> {
+        let t = lex.peek()?;
+        if t.kind == Kind::OpenBracket {
+            lex.next()?;
+            loop {
+                let t = lex.peek()?;
+                match t.kind {
+                    Kind::CloseBracket => {
+                        lex.next()?;
+                        return Ok(());
+                    }
+                    Kind::Str => {
+                        lex.next()?;
+                    }
+                    Kind::Word if !starts_node(&t) || t.is("NULL") => {
+                        lex.next()?;
+                    }
+                    _ if starts_node(&t) => self.children(lex, ctx)?,
+                    _ => return Err(lex.unexpected(Expected::CloseBracket, &t)),
+                }
+            }
+        }
+        if starts_node(&t) && !t.is("NULL") {
+            return self.children(lex, ctx);
+        }
+        skip_value(lex)
+    }
+
+    /// `PROTO name [ interface ] { body }`, after `PROTO`: recorded, its body read for each
+    /// instance.
+    fn proto(&mut self, lex: &mut Lexer<'a>, ctx: &mut Ctx<'a>) -> Result<(), SceneError> {
+        let name = lex.word(Expected::Name)?;
+        let open = lex.expect(Kind::OpenBracket, Expected::OpenBracket)?;
+        let interface = lex.pos();
+        lex.skip_balanced(open)?;
+        let open = lex.expect(Kind::OpenBrace, Expected::OpenBrace)?;
+        let body = lex.pos();
+        lex.skip_balanced(open)?;
+        let proto = Proto {
+            name: name.text,
+            file: ctx.file,
+            interface,
+            body: Some(body),
+            prev: ctx.protos,
+            sees: ctx.protos,
+        };
+        ctx.protos = Some(self.declare(lex, name.start, proto)?);
+        Ok(())
+    }
+
+    fn declare(&mut self, lex: &Lexer<'a>, at: usize, proto: Proto<'a>) -> Result<u16, SceneError> {
+        let index = self.ws.protos.len() as u16;
+        self.ws.protos.push(proto).map_err(|_| {
+            lex.error(
+                at,
+                SceneErrorKind::TooManyProtos {
+                    capacity: MAX_PROTOS,
+                },
+            )
+        })?;
+        Ok(index)
+    }
+
+    /// The PROTO `name` visible from `latest`.
+    fn find_proto(&self, name: &str, mut latest: Option<u16>) -> Option<u16> {
+        while let Some(i) = latest {
+            let p = &self.ws.protos[i as usize];
+            if p.name == name {
+                return Some(i);
+            }
+            latest = p.prev;
+        }
+        None
+    }
+
+    /// `EXTERNPROTO name [ interface ] urls`, after `EXTERNPROTO`: the first url that resolves
+    /// to a file declaring the PROTO (`file#Name`, or its first PROTO) stands for it.
+    fn extern_proto(&mut self, lex: &mut Lexer<'a>, ctx: &mut Ctx<'a>) -> Result<(), SceneError> {
+        let name = lex.word(Expected::Name)?;
+        let open = lex.expect(Kind::OpenBracket, Expected::OpenBracket)?;
+        let interface = lex.pos();
+        lex.skip_balanced(open)?;
+        let urls = lex.clone();
+        let mut list: Vec<&'a str, 8> = Vec::new();
+        strings(lex, |url| {
+            let _ = list.push(url);
+        })?;
+        let mut found = None;
+        let mut missing = None;
+        for &url in &list {
+            let (path, fragment) = url.split_once('#').unwrap_or((url, ""));
+            let Some(source) = self.resolver.resolve(ctx.file.name, path) else {
+                continue;
+            };
+            let file = self.open_file(source)?;
+            match self.declarations(file, ctx.depth + 1, fragment)? {
+                Some(target) => {
+                    found = Some(target);
+                    break;
+                }
+                None => missing = missing.or(Some(url)),
+            }
+        }
+        let at = urls.origin(urls.peek()?.start);
+        let proto = match found {
+            Some(target) => {
+                let t = &self.ws.protos[target as usize];
+                Proto {
+                    name: name.text,
+                    prev: ctx.protos,
+                    body: t.body,
+                    ..*t
+                }
+            }
+            None => {
+                let kind = match missing {
+                    Some(url) => WarningKind::MissingProto { url },
+                    None => WarningKind::Unresolved {
+                        url: list.first().copied().unwrap_or(""),
+                    },
+                };
+                self.warn(at, kind);
+                Proto {
+                    name: name.text,
+                    file: ctx.file,
+                    interface,
+                    body: None,
+                    prev: ctx.protos,
+                    sees: ctx.protos,
+                }
+            }
+        };
+        ctx.protos = Some(self.declare(lex, name.start, proto)?);
+        Ok(())
+    }
+
+    /// The PROTO and EXTERNPROTO declarations at the top of `file`; returns the one named
+    /// `name` (the first if `name` is empty).
+    fn declarations(
+        &mut self,
+        file: File<'a>,
+        depth: usize,
+        name: &str,
+    ) -> Result<Option<u16>, SceneError> {
+        let mut lex = file.lexer(0);
+        if depth >= MAX_DEPTH {
+            return Err(lex.error(0, SceneErrorKind::TooDeep { limit: MAX_DEPTH }));
+        }
+        let mut ctx = Ctx {
+            depth,
+            ..self.file_ctx(file, depth)
+        };
+        let mut first = None;
+        loop {
+            let t = lex.next()?;
+            match t.kind {
+                Kind::End => break,
+                Kind::Word if self.statement(&mut lex, &t, &mut ctx)? => {
+                    if t.is("PROTO") || t.is("EXTERNPROTO") {
+                        first = first.or(ctx.protos);
+                    }
+                }
+                _ if starts_node(&t) => skip_node(&mut lex, &t)?,
+                _ => return Err(lex.unexpected(Expected::Statement, &t)),
+            }
+        }
+        if name.is_empty() {
+            return Ok(first);
+        }
+        Ok(self.find_proto(name, ctx.protos))
+    }
+
+    /// An instance of the PROTO `proto`, after its `{`: its fields checked against the interface,
+    /// then the body read in a scope of its own. The body's first node is the instance.
+    fn instance(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        proto: u16,
+        ty: Token<'a>,
+        ctx: Ctx<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        let fields = lex.pos();
+        let p = &self.ws.protos[proto as usize];
+        let (file, interface, body) = (p.file, p.interface, p.body);
+        let sees = p.sees;
+        loop {
+            let t = lex.next()?;
+            if t.kind == Kind::CloseBrace {
+                break;
+            }
+            if t.kind != Kind::Word {
+                return Err(lex.unexpected(Expected::FieldOrCloseBrace, &t));
+            }
+            if interface_field(file.lexer(interface), t.text)?.is_some() {
+                skip_value(lex)?;
+                continue;
+            }
+            let suggestion = interface_suggestion(file.lexer(interface), t.text)?;
+            self.unknown_field(lex, ty.text, &t, suggestion)?;
+        }
+        let Some(body) = body else {
+            return Ok(None);
+        };
+        let frame = Frame {
+            proto,
+            fields,
+            outer: ctx,
+        };
+        if self.frames.push(frame).is_err() {
+            return Err(lex.error(ty.start, SceneErrorKind::TooDeep { limit: MAX_NESTING }));
+        }
+        let inner = Ctx {
+            file,
+            scope: self.fresh_scope(),
+            frame: Some(self.frames.len() - 1),
+            protos: sees,
+            ..ctx
+        };
+        let (names, protos) = (self.ws.names.len(), self.ws.protos.len());
+        let open = self.ws.graph.open();
+        self.statements(file.lexer(body), inner, Kind::CloseBrace)?;
+        let first = self.ws.graph.first(open);
+        self.ws.graph.discard(open);
+        self.leave_scope(inner.scope, names);
+        self.ws.protos.truncate(protos);
+        self.frames.pop();
+        let step = Step {
+            kind: StepKind::Proto,
+            name: ty.text,
+            at: lex.origin(ty.start),
+        };
+        self.ws.graph.via(first, step, lex.origin(ty.start))
+    }
+
+    /// Forgets the DEF names of `scope`, all recorded since the names table held `mark`.
+    fn leave_scope(&mut self, scope: u32, mark: usize) {
+        for i in (mark..self.ws.names.len()).rev() {
+            let key = self.ws.names.get_index(i).map(|(k, _)| *k);
+            if let Some(key) = key.filter(|k| k.0 == scope) {
+                self.ws.names.swap_remove(&key);
+            }
+        }
+    }
+
+    /// An Inline's body, after its `{`: the first of its urls that resolves, read as a file of
+    /// its own (once, however often it is inlined).
+    fn inline(
+        &mut self,
+        lex: &mut Lexer<'a>,
+        ctx: Ctx<'a>,
+        at: Origin<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        let mut urls = None;
+        let mut load = true;
+        self.fields(lex, NodeType::Inline, ctx, |_, role, v| {
+            match role {
+                Role::Url => urls = Some(v.lex.clone()),
+                Role::Load => {
+                    load = sf_bool(&mut v.lex.clone())?;
+                }
+                Role::Ignored(ty) => return check(&mut v.lex, ty),
+                _ => {}
+            }
+            skip_value(&mut v.lex)
+        })?;
+        let (Some(mut urls), true) = (urls, load) else {
+            return Ok(None);
+        };
+        let mut list: Vec<&'a str, 8> = Vec::new();
+        strings(&mut urls, |url| {
+            let _ = list.push(url);
+        })?;
+        for &url in &list {
+            let Some(source) = self.resolver.resolve(ctx.file.name, url) else {
+                continue;
+            };
+            let node = self.include(source, ctx, at, url)?;
+            let step = Step {
+                kind: StepKind::Inline,
+                name: url,
+                at,
+            };
+            return self
+                .ws
+                .graph
+                .via(node.map(|node| Link { node, via: None }), step, at);
+        }
+        let url = list.first().copied().unwrap_or("");
+        self.warn(at, WarningKind::Unresolved { url });
+        Ok(None)
+    }
+
+    /// The node of the inlined file `source`, read now unless it was read before.
+    fn include(
+        &mut self,
+        source: Source<'a>,
+        ctx: Ctx<'a>,
+        at: Origin<'a>,
+        url: &'a str,
+    ) -> Result<Option<NodeId>, SceneError> {
+        let known = self.ws.files.iter().position(|f| f.name == source.name);
+        match known.map(|i| self.ws.files[i].node) {
+            Some(Some(node)) => return Ok(node),
+            Some(None) => {
+                self.warn(at, WarningKind::InlineCycle { url });
+                return Ok(None);
+            }
+            None => {}
+        }
+        let index = self.ws.files.len();
+        let included = Included {
+            name: source.name,
+            node: None,
+        };
+        if self.ws.files.push(included).is_err() {
+            let kind = SceneErrorKind::TooManyProtos {
+                capacity: MAX_FILES,
+            };
+            return Err(SceneError::at_origin(at, kind));
+        }
+        let file = self.open_file(source)?;
+        let inner = Ctx {
+            inside: ctx.inside,
+            ..self.file_ctx(file, ctx.depth)
+        };
+        let (names, protos) = (self.ws.names.len(), self.ws.protos.len());
+        let open = self.ws.graph.open();
+        self.statements(file.lexer(0), inner, Kind::End)?;
+        let node = self.ws.graph.close(open, |_| true, Affine::IDENTITY, at)?;
+        self.leave_scope(inner.scope, names);
+        self.ws.protos.truncate(protos);
+        self.ws.files[index].node = Some(node);
+        Ok(node)
+    }
+}
+
+/// Whether `t` begins an interface declaration, and whether that declaration has a value:
+/// `field`, `exposedField`, `initializeOnly` and `inputOutput` do; `eventIn`, `eventOut`,
+/// `inputOnly` and `outputOnly` do not.
+fn declaration(t: &Token<'_>) -> Option<bool> {
+    match t.text {
+        "field" | "exposedField" | "initializeOnly" | "inputOutput" => Some(true),
+        "eventIn" | "eventOut" | "inputOnly" | "outputOnly" => Some(false),
+        _ => None,
+    }
+}
+
+/// Skips a node statement whose first word `t` was just read.
+fn skip_node(lex: &mut Lexer<'_>, t: &Token<'_>) -> Result<(), SceneError> {
+    if t.is("NULL") {
+        return Ok(());
+    }
+    if t.is("USE") {
+        return lex.word(Expected::Name).map(drop);
+    }
+    if t.is("DEF") {
+        lex.word(Expected::Name)?;
+        lex.word(Expected::Node)?;
+    }
+    let open = lex.expect(Kind::OpenBrace, Expected::OpenBrace)?;
+    lex.skip_balanced(open)
+}
+
+/// Looks up `name` in the interface that `lex` is at (after its `[`): `None` if it declares no
+/// such field, `Some(None)` if the field has no value (an event), or where its default is.
+fn interface_field(mut lex: Lexer<'_>, name: &str) -> Result<Option<Option<usize>>, SceneError> {
+    loop {
+        let t = lex.next()?;
+        if t.kind == Kind::CloseBracket {
+            return Ok(None);
+        }
+        let Some(has_value) = declaration(&t) else {
+            return Err(lex.unexpected(Expected::Keyword("field"), &t));
+        };
+        lex.word(Expected::Name)?;
+        let field = lex.word(Expected::Name)?;
+        let at = lex.peek()?.start;
+        let value = match (has_value, lex.peek()?.kind) {
+            // An EXTERNPROTO's interface gives no values.
+            (true, Kind::Word | Kind::Str | Kind::OpenBracket) if !is_declaration(&lex)? => {
+                skip_value(&mut lex)?;
+                Some(at)
+            }
+            _ => None,
+        };
+        if field.text == name {
+            return Ok(Some(value));
+        }
+    }
+}
+
+/// Whether the next token begins another interface declaration.
+fn is_declaration(lex: &Lexer<'_>) -> Result<bool, SceneError> {
+    Ok(declaration(&lex.peek()?).is_some())
+}
+
+/// The field of the interface that `lex` is at (after its `[`) that `written` nearly spells.
+fn interface_suggestion(mut lex: Lexer<'_>, written: &str) -> Result<Option<Found>, SceneError> {
+    loop {
+        let t = lex.next()?;
+        if t.kind == Kind::CloseBracket {
+            return Ok(None);
+        }
+        let has_value = declaration(&t) == Some(true);
+        lex.word(Expected::Name)?;
+        let field = lex.word(Expected::Name)?;
+        if near_miss(written, field.text) {
+            return Ok(Some(field.found()));
+        }
+        if has_value && !matches!(lex.peek()?.kind, Kind::CloseBracket) && !is_declaration(&lex)? {
+            skip_value(&mut lex)?;
+        }
+    }
+}
+
+/// Where the instance's value of field `name` starts, in the instance that `lex` is at (after
+/// its `{`).
+fn instance_field(mut lex: Lexer<'_>, name: &str) -> Result<Option<usize>, SceneError> {
+    loop {
+        let t = lex.next()?;
+        if t.kind != Kind::Word {
+            return Ok(None);
+        }
+        if t.text == name {
+            return Ok(Some(lex.peek()?.start));
+        }
+        skip_value(&mut lex)?;
+    }
+}

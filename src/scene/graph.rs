@@ -1,0 +1,244 @@
+//! The light graph: what the encodings read, reduced to what places lights.
+//!
+//! Each encoding walks its file once and builds, bottom up, the SpotLights and the grouping nodes
+//! that hold lights, each with its local transform. A grouping node's children are collected as
+//! links while it is open and stored when it closes, so its fields may follow its children. A
+//! node that places no light is never stored. `USE` links to an already built node, so any number
+//! of USEs costs one link each; the scene's lights come from one walk of the finished graph,
+//! composing transforms on the way down ([`Graph::place`]).
+
+use super::error::{SceneError, SceneErrorKind};
+use super::source::{Chain, Origin, Step};
+use super::{PlacedLight, MAX_DEPTH};
+use crate::{Affine, SpotLight};
+use heapless::Vec;
+
+/// A built node's index.
+pub(crate) type NodeId = u32;
+
+enum Node<'a> {
+    Light {
+        name: Option<&'a str>,
+        light: SpotLight,
+        at: Origin<'a>,
+    },
+    Group {
+        transform: Affine,
+        at: Origin<'a>,
+        /// `links[first..first + len]`.
+        first: u32,
+        len: u32,
+        /// The depth of the deepest light below, counting this node.
+        depth: u8,
+    },
+}
+
+/// An edge of the graph: a child, and the USE, PROTO instance or Inline that put it there.
+#[derive(Clone, Copy)]
+pub(crate) struct Link<'a> {
+    pub node: NodeId,
+    pub via: Option<Step<'a>>,
+}
+
+/// Where an open grouping node's children start among the pending links.
+#[derive(Clone, Copy)]
+pub(crate) struct Open(usize);
+
+/// The graph under construction, holding at most `G` nodes and `G` links.
+pub(crate) struct Graph<'a, const G: usize> {
+    nodes: Vec<Node<'a>, G>,
+    links: Vec<Link<'a>, G>,
+    /// The children of the open grouping nodes, innermost last; `None` for a child that places
+    /// nothing (kept so that a Switch's indices count every child).
+    pending: Vec<Option<Link<'a>>, G>,
+}
+
+fn full<const G: usize>(at: Origin<'_>) -> SceneError {
+    SceneError::at_origin(at, SceneErrorKind::TooManyNodes { capacity: G })
+}
+
+impl<'a, const G: usize> Graph<'a, G> {
+    pub(crate) const fn new() -> Self {
+        Graph {
+            nodes: Vec::new(),
+            links: Vec::new(),
+            pending: Vec::new(),
+        }
+    }
+
+    fn depth(&self, id: NodeId) -> u8 {
+        match self.nodes[id as usize] {
+            Node::Light { .. } => 1,
+            Node::Group { depth, .. } => depth,
+        }
+    }
+
+    /// Builds a SpotLight node.
+    pub(crate) fn light(
+        &mut self,
+        name: Option<&'a str>,
+        light: SpotLight,
+        at: Origin<'a>,
+    ) -> Result<NodeId, SceneError> {
+        let id = self.nodes.len() as NodeId;
+        self.nodes
+            .push(Node::Light { name, light, at })
+            .map_err(|_| full::<G>(at))?;
+        Ok(id)
+    }
+
+    /// Opens a grouping node: the links added until [`close`](Self::close) are its children.
+    pub(crate) fn open(&self) -> Open {
+        Open(self.pending.len())
+    }
+
+    /// Adds a child to the innermost open node: a link, or `None` for a child placing nothing.
+    pub(crate) fn child(
+        &mut self,
+        link: Option<Link<'a>>,
+        at: Origin<'a>,
+    ) -> Result<(), SceneError> {
+        self.pending.push(link).map_err(|_| full::<G>(at))
+    }
+
+    /// Closes the node opened at `open`, keeping the children `keep` selects by index, under
+    /// `transform`. Returns the node, or `None` if it places no light.
+    pub(crate) fn close(
+        &mut self,
+        open: Open,
+        keep: impl Fn(usize) -> bool,
+        transform: Affine,
+        at: Origin<'a>,
+    ) -> Result<Option<NodeId>, SceneError> {
+        let first = self.links.len();
+        let mut depth = 0u8;
+        for (index, link) in self.pending[open.0..].iter().enumerate() {
+            if let (Some(link), true) = (link, keep(index)) {
+                depth = depth.max(self.depth(link.node));
+                self.links.push(*link).map_err(|_| full::<G>(at))?;
+            }
+        }
+        self.pending.truncate(open.0);
+        let len = self.links.len() - first;
+        if len == 0 {
+            return Ok(None);
+        }
+        if depth as usize >= MAX_DEPTH {
+            return Err(SceneError::at_origin(
+                at,
+                SceneErrorKind::TooDeep { limit: MAX_DEPTH },
+            ));
+        }
+        let id = self.nodes.len() as NodeId;
+        let node = Node::Group {
+            transform,
+            at,
+            first: first as u32,
+            len: len as u32,
+            depth: depth + 1,
+        };
+        self.nodes.push(node).map_err(|_| full::<G>(at))?;
+        Ok(Some(id))
+    }
+
+    /// The first child collected since `open` (a PROTO body's first node is its instance).
+    pub(crate) fn first(&self, open: Open) -> Option<Link<'a>> {
+        self.pending.get(open.0).copied().flatten()
+    }
+
+    /// `link` as placed through `step` (a PROTO instance, an Inline): a node placed by one
+    /// step is wrapped, so that each link records one step.
+    pub(crate) fn via(
+        &mut self,
+        link: Option<Link<'a>>,
+        step: Step<'a>,
+        at: Origin<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        let Some(link) = link else {
+            return Ok(None);
+        };
+        let node = match link.via {
+            None => Some(link.node),
+            Some(_) => {
+                let open = self.open();
+                self.child(Some(link), at)?;
+                self.close(open, |_| true, Affine::IDENTITY, at)?
+            }
+        };
+        Ok(node.map(|node| Link {
+            node,
+            via: Some(step),
+        }))
+    }
+
+    /// Drops the children of the node opened at `open` (a Switch's, a proxy's): their nodes stay
+    /// built for later USEs, but this node does not place them.
+    pub(crate) fn discard(&mut self, open: Open) {
+        self.pending.truncate(open.0);
+    }
+
+    /// The children collected since `open`, placed at the top of the scene, into `lights`.
+    pub(crate) fn place<const N: usize>(
+        &self,
+        open: Open,
+        lights: &mut Vec<PlacedLight<'a>, N>,
+    ) -> Result<(), SceneError> {
+        let mut chain = Chain::default();
+        for link in self.pending[open.0..].iter().flatten() {
+            self.walk(link, Affine::IDENTITY, &mut chain, lights)?;
+        }
+        Ok(())
+    }
+
+    fn walk<const N: usize>(
+        &self,
+        link: &Link<'a>,
+        ancestors: Affine,
+        chain: &mut Chain<'a>,
+        lights: &mut Vec<PlacedLight<'a>, N>,
+    ) -> Result<(), SceneError> {
+        let outer = chain.mark();
+        if let Some(step) = link.via {
+            chain.push(step);
+        }
+        match &self.nodes[link.node as usize] {
+            Node::Light { name, light, at } => {
+                let placed = PlacedLight {
+                    name: *name,
+                    light: *light,
+                    ancestors,
+                    origin: *at,
+                    chain: chain.clone(),
+                };
+                if lights.push(placed).is_err() {
+                    let at = chain.steps().first().map_or(*at, |s| s.at);
+                    return Err(SceneError::at_origin(
+                        at,
+                        SceneErrorKind::TooManyLights { capacity: N },
+                    ));
+                }
+            }
+            Node::Group {
+                transform,
+                at,
+                first,
+                len,
+                ..
+            } => {
+                let inner = ancestors.then_apply(transform);
+                if !inner.is_finite() {
+                    return Err(SceneError::at_origin(
+                        *at,
+                        SceneErrorKind::TransformOverflow,
+                    ));
+                }
+                let children = &self.links[*first as usize..(*first + *len) as usize];
+                for child in children {
+                    self.walk(child, inner, chain, lights)?;
+                }
+            }
+        }
+        chain.reset(outer);
+        Ok(())
+    }
+}

@@ -1,0 +1,213 @@
+//! Where text comes from: the files of a scene, the resolver that serves Inline and EXTERNPROTO
+//! urls, and the positions and placement chains that say where each light came from.
+
+use core::fmt;
+
+/// One file of a scene: a name (shown in errors and provenance, and the base the resolver
+/// resolves relative urls against) and its bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Source<'a> {
+    /// The file's name, e.g. its path; may be empty.
+    pub name: &'a str,
+    /// The file's bytes: UTF-8 text in the classic or the XML encoding.
+    pub bytes: &'a [u8],
+}
+
+impl<'a> Source<'a> {
+    /// A source named `name` holding `text`.
+    pub const fn new(name: &'a str, text: &'a str) -> Self {
+        Source {
+            name,
+            bytes: text.as_bytes(),
+        }
+    }
+}
+
+/// Serves the files that Inline nodes and EXTERNPROTO declarations name.
+///
+/// The loader calls [`resolve`](Resolver::resolve) once per url it needs, in file order, trying a
+/// url list's entries in order until one resolves. A url that no entry resolves is a
+/// [`WarningKind::Unresolved`](super::WarningKind::Unresolved), never an error.
+pub trait Resolver<'a> {
+    /// The file `url` names (without any `#fragment`), relative to the file named `base`.
+    fn resolve(&mut self, base: &str, url: &str) -> Option<Source<'a>>;
+}
+
+/// A resolver that resolves nothing: Inline and EXTERNPROTO are then warnings.
+#[derive(Clone, Copy, Debug, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct NoResolver;
+
+impl<'a> Resolver<'a> for NoResolver {
+    fn resolve(&mut self, _base: &str, _url: &str) -> Option<Source<'a>> {
+        None
+    }
+}
+
+/// A position in one of a scene's files.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub struct Origin<'a> {
+    /// The file's name, as its [`Source`] gave it.
+    pub file: &'a str,
+    text: &'a str,
+    offset: u32,
+}
+
+impl<'a> Origin<'a> {
+    pub(crate) fn new(file: &'a str, text: &'a str, offset: usize) -> Self {
+        Origin {
+            file,
+            text,
+            offset: offset.min(text.len()) as u32,
+        }
+    }
+
+    /// The byte offset into the file.
+    pub fn offset(&self) -> usize {
+        self.offset as usize
+    }
+
+    /// The 1-based line and column (in characters), counted from the start of the file.
+    pub fn line_column(&self) -> (u32, u32) {
+        line_column(self.text, self.offset as usize)
+    }
+}
+
+/// The 1-based line and column (in characters) of byte offset `at` of `text`.
+pub(crate) fn line_column(text: &str, at: usize) -> (u32, u32) {
+    let before = &text.as_bytes()[..at.min(text.len())];
+    let line_start = before
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |i| i + 1);
+    let line = 1 + before.iter().filter(|&&b| b == b'\n').count();
+    // Characters, not bytes: count the bytes that start one.
+    let column = 1 + before[line_start..]
+        .iter()
+        .filter(|&&b| b & 0xc0 != 0x80)
+        .count();
+    (line as u32, column as u32)
+}
+
+impl fmt::Debug for Origin<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+impl fmt::Display for Origin<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (line, column) = self.line_column();
+        if self.file.is_empty() {
+            write!(f, "{line}:{column}")
+        } else {
+            write!(f, "{}:{line}:{column}", self.file)
+        }
+    }
+}
+
+#[cfg(feature = "defmt")]
+impl defmt::Format for Origin<'_> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        let (line, column) = self.line_column();
+        defmt::write!(f, "{=str}:{=u32}:{=u32}", self.file, line, column)
+    }
+}
+
+/// How a light came to be placed where it is: one step of its placement chain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum StepKind {
+    /// `USE name` placed a DEF'd node again.
+    Use,
+    /// An instance of the PROTO `name` (declared in the file, or through an EXTERNPROTO).
+    Proto,
+    /// An Inline node of the url `name`.
+    Inline,
+}
+
+/// One step of a light's placement chain: what it was, its name (the DEF name, the PROTO's
+/// name or the Inline's url) and where it is written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Step<'a> {
+    /// A USE, a PROTO instance or an Inline.
+    pub kind: StepKind,
+    /// The name USEd, the PROTO's name, or the url inlined.
+    pub name: &'a str,
+    /// Where the USE, the instance or the Inline is written.
+    pub at: Origin<'a>,
+}
+
+impl fmt::Display for Step<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let kind = match self.kind {
+            StepKind::Use => "USE",
+            StepKind::Proto => "PROTO",
+            StepKind::Inline => "Inline",
+        };
+        write!(f, "{kind} {} at {}", self.name, self.at)
+    }
+}
+
+/// The most steps a light's [`Chain`] keeps.
+pub const CHAIN: usize = 8;
+
+/// The USEs, PROTO instances and Inlines that placed a light, outermost first.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Chain<'a> {
+    steps: heapless::Vec<Step<'a>, CHAIN>,
+    dropped: u16,
+}
+
+impl<'a> Chain<'a> {
+    pub(crate) fn push(&mut self, step: Step<'a>) {
+        if self.steps.push(step).is_err() {
+            self.dropped = self.dropped.saturating_add(1);
+        }
+    }
+
+    /// How long the chain is now, to [`reset`](Self::reset) it to later.
+    pub(crate) fn mark(&self) -> (usize, u16) {
+        (self.steps.len(), self.dropped)
+    }
+
+    pub(crate) fn reset(&mut self, (len, dropped): (usize, u16)) {
+        self.steps.truncate(len);
+        self.dropped = dropped;
+    }
+
+    /// The steps kept, outermost first.
+    pub fn steps(&self) -> &[Step<'a>] {
+        &self.steps
+    }
+
+    /// How many inner steps beyond [`CHAIN`] were not kept.
+    pub fn dropped(&self) -> usize {
+        self.dropped as usize
+    }
+}
+
+impl fmt::Display for Chain<'_> {
+    /// The steps joined by ` > `, outermost first (empty for a light written where it is placed).
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, step) in self.steps.iter().enumerate() {
+            if i > 0 {
+                f.write_str(" > ")?;
+            }
+            write!(f, "{step}")?;
+        }
+        if self.dropped > 0 {
+            write!(f, " > … ({} more)", self.dropped)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(feature = "defmt")]
+impl defmt::Format for Chain<'_> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "{} (+{=u16})", self.steps.as_slice(), self.dropped)
+    }
+}

@@ -1,0 +1,155 @@
+//! Field values of the classic encoding (ISO/IEC 14772-1 §5.3): numbers, vectors, rotations,
+//! booleans, integers and strings, read or skipped by their structure.
+
+use super::error::{Expected, FieldType, SceneError, SceneErrorKind};
+use super::lex::{Kind, Lexer, Token};
+
+pub(crate) fn keyword(lex: &mut Lexer<'_>, k: &'static str) -> Result<(), SceneError> {
+    let t = lex.next()?;
+    if t.is(k) {
+        Ok(())
+    } else {
+        Err(lex.unexpected(Expected::Keyword(k), &t))
+    }
+}
+
+/// Skips one field value of any type by its structure: a run of numbers, a boolean, a string, a
+/// bracketed list, `NULL`, `USE name` or a node.
+pub(crate) fn skip_value(lex: &mut Lexer<'_>) -> Result<(), SceneError> {
+    let t = lex.next()?;
+    match t.kind {
+        Kind::OpenBracket => lex.skip_balanced(t),
+        Kind::Str => Ok(()),
+        Kind::Word if t.is_numeric() => {
+            while lex.peek()?.is_numeric() {
+                lex.next()?;
+            }
+            Ok(())
+        }
+        Kind::Word if t.is("TRUE") || t.is("FALSE") || t.is("NULL") => Ok(()),
+        Kind::Word if t.is("USE") => lex.word(Expected::Name).map(drop),
+        Kind::Word => {
+            if t.is("DEF") {
+                lex.word(Expected::Name)?;
+                lex.word(Expected::Node)?;
+            }
+            let open = lex.expect(Kind::OpenBrace, Expected::OpenBrace)?;
+            lex.skip_balanced(open)
+        }
+        _ => Err(lex.unexpected(Expected::Value(FieldType::Any), &t)),
+    }
+}
+
+/// Whether `t` can start a node statement (a word that is not a number or a boolean).
+pub(crate) fn starts_node(t: &Token<'_>) -> bool {
+    t.kind == Kind::Word && !t.is_numeric() && !t.is("TRUE") && !t.is("FALSE")
+}
+
+/// A number in the VRML97 grammar (`[+-]`, digits, one `.`, an exponent), as f32.
+pub(crate) fn number(lex: &mut Lexer<'_>, ty: FieldType) -> Result<f32, SceneError> {
+    let t = lex.next()?;
+    let valid = t.is_numeric()
+        && t.text.bytes().any(|b| b.is_ascii_digit())
+        && t.text
+            .bytes()
+            .all(|b| matches!(b, b'0'..=b'9' | b'+' | b'-' | b'.' | b'e' | b'E'));
+    match t.text.parse::<f32>() {
+        Ok(x) if valid && x.is_finite() => Ok(x),
+        Ok(_) if valid => Err(lex.error(t.start, SceneErrorKind::NumberOutOfRange(t.found()))),
+        _ => Err(lex.unexpected(Expected::Value(ty), &t)),
+    }
+}
+
+pub(crate) fn sf_float(lex: &mut Lexer<'_>) -> Result<f32, SceneError> {
+    number(lex, FieldType::SFFloat)
+}
+
+pub(crate) fn sf_vec3f(lex: &mut Lexer<'_>) -> Result<[f32; 3], SceneError> {
+    Ok([
+        number(lex, FieldType::SFVec3f)?,
+        number(lex, FieldType::SFVec3f)?,
+        number(lex, FieldType::SFVec3f)?,
+    ])
+}
+
+pub(crate) fn sf_rotation(lex: &mut Lexer<'_>) -> Result<([f32; 3], f32), SceneError> {
+    let axis = [
+        number(lex, FieldType::SFRotation)?,
+        number(lex, FieldType::SFRotation)?,
+        number(lex, FieldType::SFRotation)?,
+    ];
+    Ok((axis, number(lex, FieldType::SFRotation)?))
+}
+
+pub(crate) fn sf_bool(lex: &mut Lexer<'_>) -> Result<bool, SceneError> {
+    let t = lex.next()?;
+    match t.text {
+        "TRUE" if t.kind == Kind::Word => Ok(true),
+        "FALSE" if t.kind == Kind::Word => Ok(false),
+        _ => Err(lex.unexpected(Expected::Value(FieldType::SFBool), &t)),
+    }
+}
+
+/// An SFInt32: decimal, or `0x` hexadecimal taken as the 32 bits of the value.
+pub(crate) fn sf_int32(lex: &mut Lexer<'_>) -> Result<i32, SceneError> {
+    let t = lex.next()?;
+    let (negative, digits) = match t.text.as_bytes().first() {
+        Some(b'-') => (true, &t.text[1..]),
+        Some(b'+') => (false, &t.text[1..]),
+        _ => (false, t.text),
+    };
+    let hex = digits
+        .strip_prefix("0x")
+        .or_else(|| digits.strip_prefix("0X"));
+    let magnitude = match hex {
+        Some(h) if !h.is_empty() && !h.starts_with('+') => u32::from_str_radix(h, 16)
+            .ok()
+            .map(|bits| i64::from(bits as i32)),
+        None if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) => {
+            digits.parse::<i64>().ok()
+        }
+        _ => None,
+    };
+    let value = magnitude.map(|m| if negative { -m } else { m });
+    match value {
+        Some(v) if t.kind == Kind::Word => i32::try_from(v)
+            .map_err(|_| lex.error(t.start, SceneErrorKind::NumberOutOfRange(t.found()))),
+        _ => Err(lex.unexpected(Expected::Value(FieldType::SFInt32), &t)),
+    }
+}
+
+/// Reads an MFString value, giving each string's contents (between its quotes, escapes as
+/// written) to `each`.
+pub(crate) fn strings<'a>(
+    lex: &mut Lexer<'a>,
+    mut each: impl FnMut(&'a str),
+) -> Result<(), SceneError> {
+    let t = lex.next()?;
+    let contents = |t: &Token<'a>| &t.text[1..t.text.len() - 1];
+    match t.kind {
+        Kind::Str => each(contents(&t)),
+        Kind::OpenBracket => loop {
+            let s = lex.next()?;
+            match s.kind {
+                Kind::CloseBracket => break,
+                Kind::Str => each(contents(&s)),
+                _ => return Err(lex.unexpected(Expected::String, &s)),
+            }
+        },
+        _ => return Err(lex.unexpected(Expected::Value(FieldType::MFString), &t)),
+    }
+    Ok(())
+}
+
+/// Reads a value of type `ty` and drops it.
+pub(crate) fn check(lex: &mut Lexer<'_>, ty: FieldType) -> Result<(), SceneError> {
+    match ty {
+        FieldType::SFBool => sf_bool(lex).map(drop),
+        FieldType::SFFloat => sf_float(lex).map(drop),
+        FieldType::SFInt32 => sf_int32(lex).map(drop),
+        FieldType::SFRotation => sf_rotation(lex).map(drop),
+        FieldType::SFVec3f => sf_vec3f(lex).map(drop),
+        FieldType::MFString => strings(lex, |_| {}),
+        FieldType::Any => skip_value(lex),
+    }
+}

@@ -1,0 +1,121 @@
+//! What the loader skipped or could not follow, kept for the caller to read.
+
+use super::source::Origin;
+use core::fmt;
+use heapless::Vec;
+
+/// Something a browser would accept or work around, which the loader skipped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Warning<'a> {
+    /// Where it is.
+    pub at: Origin<'a>,
+    /// What it is.
+    pub kind: WarningKind<'a>,
+}
+
+/// What a warning is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum WarningKind<'a> {
+    /// A field the node type does not have (e.g. a shadow-map extension of a SpotLight); its
+    /// value was skipped. An error under [`Options::strict`](super::Options::strict).
+    UnknownField {
+        /// The node type, e.g. `"SpotLight"`, or a PROTO's name.
+        node: &'a str,
+        /// The field as written.
+        field: &'a str,
+    },
+    /// An Inline or EXTERNPROTO whose urls the resolver did not resolve: what it holds is not
+    /// placed.
+    Unresolved {
+        /// The first url of its list.
+        url: &'a str,
+    },
+    /// An EXTERNPROTO's file resolved but declares no PROTO of the name it asks for.
+    MissingProto {
+        /// The url, with its `#Name`.
+        url: &'a str,
+    },
+    /// An Inline that includes itself, directly or through others: not expanded again.
+    InlineCycle {
+        /// The url.
+        url: &'a str,
+    },
+    /// A SpotLight inside a node the loader does not descend into (its type is given): not placed
+    /// there, though a USE of its DEF elsewhere places it.
+    LightNotPlaced {
+        /// The enclosing node's type.
+        inside: &'a str,
+    },
+}
+
+impl fmt::Display for WarningKind<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            WarningKind::UnknownField { node, field } => {
+                write!(f, "{node} has no field `{field}`; skipped")
+            }
+            WarningKind::Unresolved { url } => {
+                write!(f, "`{url}` was not resolved; what it holds is not placed")
+            }
+            WarningKind::MissingProto { url } => {
+                write!(
+                    f,
+                    "`{url}` declares no such PROTO; its instances are not placed"
+                )
+            }
+            WarningKind::InlineCycle { url } => {
+                write!(f, "`{url}` includes itself; not expanded again")
+            }
+            WarningKind::LightNotPlaced { inside } => write!(
+                f,
+                "a SpotLight inside {inside}, which places no lights, is not placed here"
+            ),
+        }
+    }
+}
+
+impl fmt::Display for Warning<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: warning: {}", self.at, self.kind)
+    }
+}
+
+/// The warnings of a load: the first `W`, and a count of those not kept.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct Warnings<'a, const W: usize> {
+    kept: Vec<Warning<'a>, W>,
+    dropped: usize,
+}
+
+impl<'a, const W: usize> Warnings<'a, W> {
+    pub(crate) const fn new() -> Self {
+        Warnings {
+            kept: Vec::new(),
+            dropped: 0,
+        }
+    }
+
+    pub(crate) fn push(&mut self, warning: Warning<'a>) {
+        if self.kept.push(warning).is_err() {
+            self.dropped = self.dropped.saturating_add(1);
+        }
+    }
+
+    /// The warnings kept, in the order they were found.
+    pub fn kept(&self) -> &[Warning<'a>] {
+        &self.kept
+    }
+
+    /// How many more warnings there were than the `W` kept.
+    pub fn dropped(&self) -> usize {
+        self.dropped
+    }
+
+    /// Every warning, kept or not.
+    pub fn total(&self) -> usize {
+        self.kept.len().saturating_add(self.dropped)
+    }
+}
