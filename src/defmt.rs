@@ -20,9 +20,7 @@ use crate::light::{Allowed, Field, InvalidField, SpotLight};
 use crate::precise::Precise;
 use crate::reference::Geometry;
 use crate::rig::{Rig, RigError};
-use crate::scene::{
-    Excerpt, Expected, FieldType, Found, PlacedLight, Scene, SceneError, SceneErrorKind, Version,
-};
+use crate::scene::{Excerpt, FileName, Found, Scene, Warnings};
 use crate::tier::{CompileError, Kernel, Light, Sample, Tier};
 use crate::transform::{Affine, TransformError};
 use defmt::{write, Format, Formatter};
@@ -247,33 +245,14 @@ impl<M: FloatMath> Format for float::Light<M> {
     }
 }
 
-impl Format for Version {
-    fn format(&self, f: Formatter<'_>) {
-        match self {
-            Version::Vrml97 => write!(f, "VRML 2.0"),
-            Version::X3d3 { minor } => write!(f, "X3D 3.{=u8}", minor),
-            Version::X3d4 { minor } => write!(f, "X3D 4.{=u8}", minor),
-        }
-    }
-}
-
-impl Format for PlacedLight<'_> {
+impl<const N: usize, const W: usize> Format for Scene<'_, N, W> {
     fn format(&self, f: Formatter<'_>) {
         write!(
             f,
-            "PlacedLight {{ name: {}, light: {}, ancestors: {} }}",
-            self.name, self.light, self.ancestors
-        )
-    }
-}
-
-impl<const N: usize> Format for Scene<'_, N> {
-    fn format(&self, f: Formatter<'_>) {
-        write!(
-            f,
-            "Scene {{ version: {}, lights: {} }}",
+            "Scene {{ version: {}, lights: {}, warnings: {} }}",
             self.version(),
-            self.lights()
+            self.lights(),
+            self.warnings()
         )
     }
 }
@@ -287,79 +266,24 @@ impl Format for Excerpt {
     }
 }
 
+impl Format for FileName {
+    fn format(&self, f: Formatter<'_>) {
+        write!(f, "{=str}", self.as_str());
+    }
+}
+
+impl<const W: usize> Format for Warnings<'_, W> {
+    fn format(&self, f: Formatter<'_>) {
+        write!(f, "{} (+{=usize})", self.kept(), self.dropped());
+    }
+}
+
 impl Format for Found {
     fn format(&self, f: Formatter<'_>) {
         match self {
             Found::EndOfInput => write!(f, "the end of the input"),
             Found::Text(e) => write!(f, "`{}`", e),
         }
-    }
-}
-
-impl Format for FieldType {
-    fn format(&self, f: Formatter<'_>) {
-        let name = match self {
-            FieldType::SFBool => "SFBool",
-            FieldType::SFFloat => "SFFloat",
-            FieldType::SFInt32 => "SFInt32",
-            FieldType::SFRotation => "SFRotation",
-            FieldType::SFVec3f => "SFVec3f",
-            FieldType::Any => "a field value",
-        };
-        write!(f, "{=str}", name)
-    }
-}
-
-impl Format for Expected {
-    fn format(&self, f: Formatter<'_>) {
-        let text = match self {
-            Expected::Token => "a token",
-            Expected::Statement => "a statement",
-            Expected::Node => "a node, DEF, USE or NULL",
-            Expected::NodeOrCloseBracket => "a node or `]`",
-            Expected::Name => "a name",
-            Expected::FieldOrCloseBrace => "a field name or `}`",
-            Expected::OpenBrace => "`{`",
-            Expected::CloseBrace => "`}`",
-            Expected::OpenBracket => "`[`",
-            Expected::CloseBracket => "`]`",
-            Expected::String => "a quoted string",
-            Expected::Keyword(k) => return write!(f, "`{=str}`", k),
-            Expected::Value(t) => return write!(f, "{}", t),
-        };
-        write!(f, "{=str}", text)
-    }
-}
-
-impl Format for SceneErrorKind {
-    fn format(&self, f: Formatter<'_>) {
-        match self {
-            SceneErrorKind::Header => write!(f, "expected a VRML97 or X3D classic header"),
-            SceneErrorKind::NotUtf8 => write!(f, "the input is not UTF-8"),
-            SceneErrorKind::Unexpected { expected, found } => {
-                write!(f, "expected {}, found {}", expected, found)
-            }
-            SceneErrorKind::UnknownField { node, field } => {
-                write!(f, "{=str} has no field {}", node, field)
-            }
-            SceneErrorKind::UndefinedName(n) => write!(f, "USE of undefined {}", n),
-            SceneErrorKind::UnterminatedString => write!(f, "unterminated string"),
-            SceneErrorKind::TooManyLights { capacity } => {
-                write!(f, "more SpotLights than the capacity {=usize}", capacity)
-            }
-            SceneErrorKind::TooManyDefinitions { capacity } => {
-                write!(f, "more light DEFs than the capacity {=usize}", capacity)
-            }
-            SceneErrorKind::TooDeep { limit } => write!(f, "nested deeper than {=usize}", limit),
-            SceneErrorKind::NumberOutOfRange(n) => write!(f, "{} is out of range", n),
-            SceneErrorKind::InvalidLight(e) => write!(f, "SpotLight {}", e),
-        }
-    }
-}
-
-impl Format for SceneError {
-    fn format(&self, f: Formatter<'_>) {
-        write!(f, "{=u32}:{=u32}: {}", self.line, self.column, self.kind)
     }
 }
 

@@ -7,208 +7,26 @@
 //! other files through the caller's [`Resolver`].
 
 use super::error::{Expected, Found, SceneError, SceneErrorKind};
-use super::graph::{Link, NodeId, Open};
+use super::graph::Link;
 use super::lex::{Kind, Lexer, Token};
+use super::loader::{Ctx, File, Frame, Loader, Proto, Value};
 use super::nodes::{near_miss, Grouping, NodeType, Role, TransformField, TransformFields};
-use super::source::{Origin, Resolver, Source, Step, StepKind};
+use super::source::{Origin, Resolver, Step, StepKind};
 use super::values::{
     check, keyword, sf_bool, sf_float, sf_int32, sf_rotation, sf_vec3f, skip_value, starts_node,
     strings,
 };
-use super::warning::{Warning, WarningKind, Warnings};
-use super::{
-    Options, PlacedLight, Version, Workspace, MAX_DEPTH, MAX_FILES, MAX_NESTING, MAX_PROTOS,
-};
+use super::warning::WarningKind;
+use super::{MAX_DEPTH, MAX_NESTING};
 use crate::{Affine, Field};
 use heapless::Vec;
-
-/// One file's text, and the version its header gives.
-#[derive(Clone, Copy)]
-pub(crate) struct File<'a> {
-    pub name: &'a str,
-    pub text: &'a str,
-    pub version: Version,
-}
-
-impl<'a> File<'a> {
-    fn lexer(&self, at: usize) -> Lexer<'a> {
-        Lexer::at(self.name, self.text, at)
-    }
-}
-
-/// A PROTO in scope (an EXTERNPROTO that resolved is the PROTO it names).
-pub(crate) struct Proto<'a> {
-    name: &'a str,
-    /// Where its interface and body are written.
-    file: File<'a>,
-    /// After its interface's `[`.
-    interface: usize,
-    /// After its body's `{`; `None` for an EXTERNPROTO that did not resolve.
-    body: Option<usize>,
-    /// The PROTO declared before it where it is declared (the lookup chain).
-    prev: Option<u16>,
-    /// The latest PROTO its body sees.
-    sees: Option<u16>,
-}
-
-/// A file an Inline brought in, by its resolved name: its node, once read.
-pub(crate) struct Included<'a> {
-    name: &'a str,
-    /// `None` while it is being read (so that reading it again is a cycle).
-    node: Option<Option<NodeId>>,
-}
-
-/// Where the walk is.
-#[derive(Clone, Copy)]
-struct Ctx<'a> {
-    file: File<'a>,
-    /// The DEF-name scope: the file's, or a PROTO instance's body.
-    scope: u32,
-    /// The PROTO instance whose body this is (an index into the frames).
-    frame: Option<usize>,
-    /// The latest PROTO visible here.
-    protos: Option<u16>,
-    depth: usize,
-    /// The type of the skipped node this is inside, whose lights are not placed here.
-    inside: Option<&'a str>,
-}
-
-/// A PROTO instance being read: which PROTO, where its fields are written, and the context it
-/// is written in (where its field values are read).
-#[derive(Clone, Copy)]
-struct Frame<'a> {
-    proto: u16,
-    fields: usize,
-    outer: Ctx<'a>,
-}
-
-/// A field value to read: here, or (through `IS`) where the instance or the interface gives it.
-struct Value<'a> {
-    lex: Lexer<'a>,
-    ctx: Ctx<'a>,
-    /// Whether the value is written here (the caller's lexer moves past it).
-    here: bool,
-}
-
-pub(crate) struct Loader<'a, 'w, R, const NAMES: usize, const NODES: usize, const W: usize> {
-    options: Options,
-    resolver: &'w mut R,
-    ws: &'w mut Workspace<'a, NAMES, NODES>,
-    warnings: Warnings<'a, W>,
-    frames: Vec<Frame<'a>, MAX_NESTING>,
-    scopes: u32,
-    top: Open,
-}
-
-/// The text of `source`, or why it cannot be read.
-pub(crate) fn decode<'a>(source: Source<'a>) -> Result<&'a str, SceneError> {
-    let at = |text: &'a str, offset, kind| {
-        SceneError::at_origin(Origin::new(source.name, text, offset), kind)
-    };
-    if source.bytes.starts_with(&[0x1f, 0x8b]) {
-        return Err(at("", 0, SceneErrorKind::Gzip));
-    }
-    match core::str::from_utf8(source.bytes) {
-        Ok(text) => Ok(text),
-        Err(e) => {
-            let valid = core::str::from_utf8(&source.bytes[..e.valid_up_to()]).unwrap_or("");
-            Err(at(valid, valid.len(), SceneErrorKind::NotUtf8))
-        }
-    }
-}
-
-/// The version a classic header line names.
-fn header(name: &str, text: &str) -> Result<Version, SceneError> {
-    let line = text.split(['\n', '\r']).next().unwrap_or("");
-    let line = if line.starts_with('#') { line } else { "" };
-    let mut words = line.split([' ', '\t']).filter(|w| !w.is_empty());
-    let version = match (words.next(), words.next(), words.next()) {
-        (Some("#VRML"), Some("V2.0"), Some("utf8")) => Some(Version::Vrml97),
-        (Some("#VRML"), Some("V1.0"), _) => {
-            let e = SceneErrorKind::Vrml1;
-            return Err(SceneError::at_origin(Origin::new(name, text, 0), e));
-        }
-        (Some("#X3D"), Some(v), Some("utf8")) => v.strip_prefix('V').and_then(Version::x3d),
-        _ => None,
-    };
-    version.ok_or_else(|| SceneError::at_origin(Origin::new(name, text, 0), SceneErrorKind::Header))
-}
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
     Loader<'a, 'w, R, NAMES, NODES, W>
 {
-    pub(crate) fn new(
-        options: Options,
-        resolver: &'w mut R,
-        ws: &'w mut Workspace<'a, NAMES, NODES>,
-    ) -> Self {
-        let top = ws.graph.open();
-        Loader {
-            options,
-            resolver,
-            ws,
-            warnings: Warnings::new(),
-            frames: Vec::new(),
-            scopes: 0,
-            top,
-        }
-    }
-
-    /// Reads the main file; its top-level nodes are the scene's roots.
-    pub(crate) fn main(&mut self, source: Source<'a>) -> Result<Version, SceneError> {
-        let file = self.open_file(source)?;
-        self.top = self.ws.graph.open();
-        let ctx = self.file_ctx(file, 0);
-        self.statements(file.lexer(0), ctx, Kind::End)?;
-        Ok(file.version)
-    }
-
-    /// The scene's lights, from the roots read by [`main`](Self::main).
-    pub(crate) fn place<const N: usize>(
-        &self,
-        lights: &mut Vec<PlacedLight<'a>, N>,
-    ) -> Result<(), SceneError> {
-        self.ws.graph.place(self.top, lights)
-    }
-
-    pub(crate) fn into_warnings(self) -> Warnings<'a, W> {
-        self.warnings
-    }
-
-    fn open_file(&mut self, source: Source<'a>) -> Result<File<'a>, SceneError> {
-        let text = decode(source)?;
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        let version = header(source.name, text)?;
-        Ok(File {
-            name: source.name,
-            text,
-            version,
-        })
-    }
-
-    fn file_ctx(&mut self, file: File<'a>, depth: usize) -> Ctx<'a> {
-        Ctx {
-            file,
-            scope: self.fresh_scope(),
-            frame: None,
-            protos: None,
-            depth,
-            inside: None,
-        }
-    }
-
-    fn fresh_scope(&mut self) -> u32 {
-        self.scopes = self.scopes.saturating_add(1);
-        self.scopes
-    }
-
-    fn warn(&mut self, at: Origin<'a>, kind: WarningKind<'a>) {
-        self.warnings.push(Warning { at, kind });
-    }
-
     /// Statements up to `end` (the end of the file, or a PROTO body's `}`): each node's link is
     /// added to the innermost open node.
-    fn statements(
+    pub(super) fn statements(
         &mut self,
         mut lex: Lexer<'a>,
         mut ctx: Ctx<'a>,
@@ -612,15 +430,12 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             if self.statement(lex, &t, &mut local)? {
                 continue;
             }
-            match declaration(&t) {
-                Some(has_value) => {
-                    lex.word(Expected::Name)?;
-                    lex.word(Expected::Name)?;
-                    if !has_value {
-                        continue;
-                    }
+            if let Some(has_value) = declaration(&t) {
+                lex.word(Expected::Name)?;
+                lex.word(Expected::Name)?;
+                if !has_value {
+                    continue;
                 }
-                None => {}
             }
             if lex.peek()?.is("IS") {
                 lex.next()?;
@@ -687,31 +502,6 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         };
         ctx.protos = Some(self.declare(lex, name.start, proto)?);
         Ok(())
-    }
-
-    fn declare(&mut self, lex: &Lexer<'a>, at: usize, proto: Proto<'a>) -> Result<u16, SceneError> {
-        let index = self.ws.protos.len() as u16;
-        self.ws.protos.push(proto).map_err(|_| {
-            lex.error(
-                at,
-                SceneErrorKind::TooManyProtos {
-                    capacity: MAX_PROTOS,
-                },
-            )
-        })?;
-        Ok(index)
-    }
-
-    /// The PROTO `name` visible from `latest`.
-    fn find_proto(&self, name: &str, mut latest: Option<u16>) -> Option<u16> {
-        while let Some(i) = latest {
-            let p = &self.ws.protos[i as usize];
-            if p.name == name {
-                return Some(i);
-            }
-            latest = p.prev;
-        }
-        None
     }
 
     /// `EXTERNPROTO name [ interface ] urls`, after `EXTERNPROTO`: the first url that resolves
@@ -873,16 +663,6 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         self.ws.graph.via(first, step, lex.origin(ty.start))
     }
 
-    /// Forgets the DEF names of `scope`, all recorded since the names table held `mark`.
-    fn leave_scope(&mut self, scope: u32, mark: usize) {
-        for i in (mark..self.ws.names.len()).rev() {
-            let key = self.ws.names.get_index(i).map(|(k, _)| *k);
-            if let Some(key) = key.filter(|k| k.0 == scope) {
-                self.ws.names.swap_remove(&key);
-            }
-        }
-    }
-
     /// An Inline's body, after its `{`: the first of its urls that resolves, read as a file of
     /// its own (once, however often it is inlined).
     fn inline(
@@ -929,49 +709,6 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let url = list.first().copied().unwrap_or("");
         self.warn(at, WarningKind::Unresolved { url });
         Ok(None)
-    }
-
-    /// The node of the inlined file `source`, read now unless it was read before.
-    fn include(
-        &mut self,
-        source: Source<'a>,
-        ctx: Ctx<'a>,
-        at: Origin<'a>,
-        url: &'a str,
-    ) -> Result<Option<NodeId>, SceneError> {
-        let known = self.ws.files.iter().position(|f| f.name == source.name);
-        match known.map(|i| self.ws.files[i].node) {
-            Some(Some(node)) => return Ok(node),
-            Some(None) => {
-                self.warn(at, WarningKind::InlineCycle { url });
-                return Ok(None);
-            }
-            None => {}
-        }
-        let index = self.ws.files.len();
-        let included = Included {
-            name: source.name,
-            node: None,
-        };
-        if self.ws.files.push(included).is_err() {
-            let kind = SceneErrorKind::TooManyProtos {
-                capacity: MAX_FILES,
-            };
-            return Err(SceneError::at_origin(at, kind));
-        }
-        let file = self.open_file(source)?;
-        let inner = Ctx {
-            inside: ctx.inside,
-            ..self.file_ctx(file, ctx.depth)
-        };
-        let (names, protos) = (self.ws.names.len(), self.ws.protos.len());
-        let open = self.ws.graph.open();
-        self.statements(file.lexer(0), inner, Kind::End)?;
-        let node = self.ws.graph.close(open, |_| true, Affine::IDENTITY, at)?;
-        self.leave_scope(inner.scope, names);
-        self.ws.protos.truncate(protos);
-        self.ws.files[index].node = Some(node);
-        Ok(node)
     }
 }
 

@@ -7,6 +7,7 @@ use core::fmt;
 /// A loading error: where it is (the file, 1-based line and column, in characters) and what it
 /// is. Its `Display` is one line: `file:line:column: message`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub struct SceneError {
     /// The file's name as its [`Source`](super::Source) gave it (its end, if long); empty for
@@ -22,6 +23,7 @@ pub struct SceneError {
 
 /// What is wrong.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum SceneErrorKind {
     /// The first line is not `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`, and the
@@ -92,6 +94,7 @@ pub enum SceneErrorKind {
 
 /// What the grammar allows where an error occurred.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Expected {
     /// Any token (a character that starts none was found).
@@ -124,6 +127,7 @@ pub enum Expected {
 
 /// The VRML field types the loader reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum FieldType {
     /// `TRUE` or `FALSE`.

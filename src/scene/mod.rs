@@ -2,16 +2,22 @@
 //!
 //! (The loader's rules are listed at the end of this page.)
 
+// A `SceneError` carries its file name and the excerpts it names (about 160 bytes, no
+// allocation); it is returned once per load, never per point.
+#![allow(clippy::result_large_err)]
+
 mod classic;
 mod error;
 mod graph;
 mod lex;
+mod loader;
 mod nodes;
 mod source;
 mod values;
 mod warning;
+mod xml;
 
-pub use error::{Excerpt, Expected, FieldType, Found, SceneError, SceneErrorKind};
+pub use error::{Excerpt, Expected, FieldType, FileName, Found, SceneError, SceneErrorKind};
 pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind, CHAIN};
 pub use warning::{Warning, WarningKind, Warnings};
 
@@ -67,8 +73,8 @@ pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 64> {
     pub(crate) graph: graph::Graph<'a, NODES>,
     pub(crate) names:
         heapless::index_map::FnvIndexMap<(u32, &'a str), Option<graph::NodeId>, NAMES>,
-    pub(crate) protos: Vec<classic::Proto<'a>, MAX_PROTOS>,
-    pub(crate) files: Vec<classic::Included<'a>, MAX_FILES>,
+    pub(crate) protos: Vec<loader::Proto<'a>, MAX_PROTOS>,
+    pub(crate) files: Vec<loader::Included<'a>, MAX_FILES>,
 }
 
 impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
@@ -231,7 +237,7 @@ impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
         resolver: &mut R,
         workspace: &mut Workspace<'a, NAMES, NODES>,
     ) -> Result<Self, SceneError> {
-        let mut loader = classic::Loader::new(options, resolver, workspace);
+        let mut loader = loader::Loader::new(options, resolver, workspace);
         let version = loader.main(source)?;
         let mut lights = Vec::new();
         loader.place(&mut lights)?;

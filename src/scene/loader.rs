@@ -1,0 +1,302 @@
+//! The loader's state, shared by both encodings: the workspace it builds in, the files it has
+//! read, the DEF-name scopes, the PROTOs in scope and the PROTO instances being read.
+
+use super::error::{SceneError, SceneErrorKind};
+use super::graph::{NodeId, Open};
+use super::lex::{Kind, Lexer};
+use super::source::{Origin, Resolver, Source};
+use super::warning::{Warning, WarningKind, Warnings};
+use super::{Options, PlacedLight, Version, Workspace, MAX_FILES, MAX_NESTING, MAX_PROTOS};
+use crate::Affine;
+use heapless::Vec;
+
+/// How a file is written.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum Encoding {
+    /// VRML97 and X3D's classic encoding (`.wrl`, `.x3dv`).
+    Classic,
+    /// X3D's XML encoding (`.x3d`).
+    Xml,
+}
+
+/// One file's text, how it is written, and the version its header gives.
+#[derive(Clone, Copy)]
+pub(crate) struct File<'a> {
+    pub(super) name: &'a str,
+    pub(super) text: &'a str,
+    pub(super) version: Version,
+    pub(super) encoding: Encoding,
+}
+
+impl<'a> File<'a> {
+    pub(super) fn lexer(&self, at: usize) -> Lexer<'a> {
+        Lexer::at(self.name, self.text, at)
+    }
+}
+
+/// A PROTO in scope (an EXTERNPROTO that resolved is the PROTO it names).
+pub(crate) struct Proto<'a> {
+    pub(super) name: &'a str,
+    /// Where its interface and body are written.
+    pub(super) file: File<'a>,
+    /// After its interface's `[`.
+    pub(super) interface: usize,
+    /// After its body's `{`; `None` for an EXTERNPROTO that did not resolve.
+    pub(super) body: Option<usize>,
+    /// The PROTO declared before it where it is declared (the lookup chain).
+    pub(super) prev: Option<u16>,
+    /// The latest PROTO its body sees.
+    pub(super) sees: Option<u16>,
+}
+
+/// A file an Inline brought in, by its resolved name: its node, once read.
+pub(crate) struct Included<'a> {
+    pub(super) name: &'a str,
+    /// `None` while it is being read (so that reading it again is a cycle).
+    pub(super) node: Option<Option<NodeId>>,
+}
+
+/// Where the walk is.
+#[derive(Clone, Copy)]
+pub(super) struct Ctx<'a> {
+    pub(super) file: File<'a>,
+    /// The DEF-name scope: the file's, or a PROTO instance's body.
+    pub(super) scope: u32,
+    /// The PROTO instance whose body this is (an index into the frames).
+    pub(super) frame: Option<usize>,
+    /// The latest PROTO visible here.
+    pub(super) protos: Option<u16>,
+    pub(super) depth: usize,
+    /// The type of the skipped node this is inside, whose lights are not placed here.
+    pub(super) inside: Option<&'a str>,
+}
+
+/// A PROTO instance being read: which PROTO, where its fields are written, and the context it
+/// is written in (where its field values are read).
+#[derive(Clone, Copy)]
+pub(super) struct Frame<'a> {
+    pub(super) proto: u16,
+    pub(super) fields: usize,
+    pub(super) outer: Ctx<'a>,
+}
+
+/// A field value to read: here, or (through `IS`) where the instance or the interface gives it.
+pub(super) struct Value<'a> {
+    pub(super) lex: Lexer<'a>,
+    pub(super) ctx: Ctx<'a>,
+    /// Whether the value is written here (the caller's lexer moves past it).
+    pub(super) here: bool,
+}
+
+pub(crate) struct Loader<'a, 'w, R, const NAMES: usize, const NODES: usize, const W: usize> {
+    pub(super) options: Options,
+    pub(super) resolver: &'w mut R,
+    pub(super) ws: &'w mut Workspace<'a, NAMES, NODES>,
+    pub(super) warnings: Warnings<'a, W>,
+    pub(super) frames: Vec<Frame<'a>, MAX_NESTING>,
+    pub(super) scopes: u32,
+    pub(super) top: Open,
+}
+
+/// The text of `source`, or why it cannot be read.
+pub(crate) fn decode<'a>(source: Source<'a>) -> Result<&'a str, SceneError> {
+    let at = |text: &'a str, offset, kind| {
+        SceneError::at_origin(Origin::new(source.name, text, offset), kind)
+    };
+    if source.bytes.starts_with(&[0x1f, 0x8b]) {
+        return Err(at("", 0, SceneErrorKind::Gzip));
+    }
+    match core::str::from_utf8(source.bytes) {
+        Ok(text) => Ok(text),
+        Err(e) => {
+            let valid = core::str::from_utf8(&source.bytes[..e.valid_up_to()]).unwrap_or("");
+            Err(at(valid, valid.len(), SceneErrorKind::NotUtf8))
+        }
+    }
+}
+
+/// The version a classic header line names.
+pub(super) fn header(name: &str, text: &str) -> Result<Version, SceneError> {
+    let line = text.split(['\n', '\r']).next().unwrap_or("");
+    let line = if line.starts_with('#') { line } else { "" };
+    let mut words = line.split([' ', '\t']).filter(|w| !w.is_empty());
+    let version = match (words.next(), words.next(), words.next()) {
+        (Some("#VRML"), Some("V2.0"), Some("utf8")) => Some(Version::Vrml97),
+        (Some("#VRML"), Some("V1.0"), _) => {
+            let e = SceneErrorKind::Vrml1;
+            return Err(SceneError::at_origin(Origin::new(name, text, 0), e));
+        }
+        (Some("#X3D"), Some(v), Some("utf8")) => v.strip_prefix('V').and_then(Version::x3d),
+        _ => None,
+    };
+    version.ok_or_else(|| SceneError::at_origin(Origin::new(name, text, 0), SceneErrorKind::Header))
+}
+
+impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
+    Loader<'a, 'w, R, NAMES, NODES, W>
+{
+    pub(crate) fn new(
+        options: Options,
+        resolver: &'w mut R,
+        ws: &'w mut Workspace<'a, NAMES, NODES>,
+    ) -> Self {
+        let top = ws.graph.open();
+        Loader {
+            options,
+            resolver,
+            ws,
+            warnings: Warnings::new(),
+            frames: Vec::new(),
+            scopes: 0,
+            top,
+        }
+    }
+
+    /// Reads the main file; its top-level nodes are the scene's roots.
+    pub(crate) fn main(&mut self, source: Source<'a>) -> Result<Version, SceneError> {
+        let file = self.open_file(source)?;
+        self.top = self.ws.graph.open();
+        let ctx = self.file_ctx(file, 0);
+        self.read(file, ctx)?;
+        Ok(file.version)
+    }
+
+    /// The scene's lights, from the roots read by [`main`](Self::main).
+    pub(crate) fn place<const N: usize>(
+        &self,
+        lights: &mut Vec<PlacedLight<'a>, N>,
+    ) -> Result<(), SceneError> {
+        self.ws.graph.place(self.top, lights)
+    }
+
+    pub(crate) fn into_warnings(self) -> Warnings<'a, W> {
+        self.warnings
+    }
+
+    /// The text of `source`, its encoding and its version.
+    pub(super) fn open_file(&mut self, source: Source<'a>) -> Result<File<'a>, SceneError> {
+        let text = decode(source)?;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        if text.trim_start().starts_with('<') {
+            return super::xml::open(source.name, text);
+        }
+        let version = header(source.name, text)?;
+        Ok(File {
+            name: source.name,
+            text,
+            version,
+            encoding: Encoding::Classic,
+        })
+    }
+
+    pub(super) fn file_ctx(&mut self, file: File<'a>, depth: usize) -> Ctx<'a> {
+        Ctx {
+            file,
+            scope: self.fresh_scope(),
+            frame: None,
+            protos: None,
+            depth,
+            inside: None,
+        }
+    }
+
+    pub(super) fn fresh_scope(&mut self) -> u32 {
+        self.scopes = self.scopes.saturating_add(1);
+        self.scopes
+    }
+
+    pub(super) fn warn(&mut self, at: Origin<'a>, kind: WarningKind<'a>) {
+        self.warnings.push(Warning { at, kind });
+    }
+
+    pub(super) fn declare(
+        &mut self,
+        lex: &Lexer<'a>,
+        at: usize,
+        proto: Proto<'a>,
+    ) -> Result<u16, SceneError> {
+        let index = self.ws.protos.len() as u16;
+        self.ws.protos.push(proto).map_err(|_| {
+            lex.error(
+                at,
+                SceneErrorKind::TooManyProtos {
+                    capacity: MAX_PROTOS,
+                },
+            )
+        })?;
+        Ok(index)
+    }
+
+    /// The PROTO `name` visible from `latest`.
+    pub(super) fn find_proto(&self, name: &str, mut latest: Option<u16>) -> Option<u16> {
+        while let Some(i) = latest {
+            let p = &self.ws.protos[i as usize];
+            if p.name == name {
+                return Some(i);
+            }
+            latest = p.prev;
+        }
+        None
+    }
+
+    /// Forgets the DEF names of `scope`, all recorded since the names table held `mark`.
+    pub(super) fn leave_scope(&mut self, scope: u32, mark: usize) {
+        for i in (mark..self.ws.names.len()).rev() {
+            let key = self.ws.names.get_index(i).map(|(k, _)| *k);
+            if let Some(key) = key.filter(|k| k.0 == scope) {
+                self.ws.names.swap_remove(&key);
+            }
+        }
+    }
+
+    /// The node of the inlined file `source`, read now unless it was read before.
+    pub(super) fn include(
+        &mut self,
+        source: Source<'a>,
+        ctx: Ctx<'a>,
+        at: Origin<'a>,
+        url: &'a str,
+    ) -> Result<Option<NodeId>, SceneError> {
+        let known = self.ws.files.iter().position(|f| f.name == source.name);
+        match known.map(|i| self.ws.files[i].node) {
+            Some(Some(node)) => return Ok(node),
+            Some(None) => {
+                self.warn(at, WarningKind::InlineCycle { url });
+                return Ok(None);
+            }
+            None => {}
+        }
+        let index = self.ws.files.len();
+        let included = Included {
+            name: source.name,
+            node: None,
+        };
+        if self.ws.files.push(included).is_err() {
+            let kind = SceneErrorKind::TooManyProtos {
+                capacity: MAX_FILES,
+            };
+            return Err(SceneError::at_origin(at, kind));
+        }
+        let file = self.open_file(source)?;
+        let inner = Ctx {
+            inside: ctx.inside,
+            ..self.file_ctx(file, ctx.depth)
+        };
+        let (names, protos) = (self.ws.names.len(), self.ws.protos.len());
+        let open = self.ws.graph.open();
+        self.read(file, inner)?;
+        let node = self.ws.graph.close(open, |_| true, Affine::IDENTITY, at)?;
+        self.leave_scope(inner.scope, names);
+        self.ws.protos.truncate(protos);
+        self.ws.files[index].node = Some(node);
+        Ok(node)
+    }
+
+    /// Reads the statements of `file`, in its encoding, into the innermost open node.
+    pub(super) fn read(&mut self, file: File<'a>, ctx: Ctx<'a>) -> Result<(), SceneError> {
+        match file.encoding {
+            Encoding::Classic => self.statements(file.lexer(0), ctx, Kind::End),
+            Encoding::Xml => self.xml_document(file, ctx),
+        }
+    }
+}
