@@ -9,7 +9,7 @@
 
 use arbitrary::{Arbitrary, Unstructured};
 use spotlight::float::{MicromathLight, F32};
-use spotlight::scene::{PlacedLight, Scene, SceneError};
+use spotlight::scene::{Options, PlacedLight, Resolver, Scene, SceneError, Source, Workspace};
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, CompileError,
     Evaluate, Field, Light, Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
@@ -795,7 +795,24 @@ pub const SCENE_LIGHTS: usize = 8;
 /// inside the input (its Display works), or lights that compile in every tier (unless their
 /// transform is singular or puts them beyond ±2^30) and evaluate within contract near them.
 pub fn scene(data: &[u8]) {
-    match Scene::<SCENE_LIGHTS>::load_bytes(data) {
+    // Every url resolves to the input itself, so that Inline, EXTERNPROTO and their cycles run.
+    struct Itself<'a>(&'a [u8]);
+    impl<'a> Resolver<'a> for Itself<'a> {
+        fn resolve(&mut self, _base: &str, url: &str) -> Option<Source<'a>> {
+            (!url.is_empty()).then_some(Source {
+                name: "input",
+                bytes: self.0,
+            })
+        }
+    }
+    let mut workspace = Workspace::<32, 64>::new();
+    let source = Source {
+        name: "input",
+        bytes: data,
+    };
+    let loaded =
+        Scene::<SCENE_LIGHTS>::load_with(source, Options::new(), &mut Itself(data), &mut workspace);
+    match loaded {
         Err(e) => error_inside(data, &e),
         Ok(scene) => {
             for placed in scene.lights() {
@@ -959,7 +976,7 @@ pub fn seeds() -> Vec<Seed> {
             bytes: bytes(&input),
         });
     }
-    let scenes: [(&str, &str); 12] = [
+    let scenes: [(&str, &str); 16] = [
         ("stage.wrl", include_str!("../examples/scenes/stage.wrl")),
         ("default.wrl", "#VRML V2.0 utf8\nSpotLight { }\n"),
         (
@@ -1003,6 +1020,31 @@ pub fn seeds() -> Vec<Seed> {
             "#VRML V2.0 utf8\nSpotLight { location +1. -.5 1e-3 radius 0x10 }\nSwitch { whichChoice 0x7fffffff }\n",
         ),
         ("truncated.wrl", "#VRML V2.0 utf8\n# comment\nSpotLight { color 1, 0.5,"),
+        (
+            "proto.wrl",
+            "#VRML V2.0 utf8\nPROTO Lamp [ field SFVec3f at 0 0 0 field SFFloat cut 0.5 field MFNode kids [ ] ] \
+             { Transform { translation IS at children [ SpotLight { cutOffAngle IS cut } Group { children IS kids } ] } }\n\
+             PROTO Outer [ field SFVec3f p 1 2 3 ] { Lamp { at IS p kids [ DEF X SpotLight { } ] } }\n\
+             DEF O Outer { } Lamp { at 4 5 6 cut 0.25 } Transform { scale 2 2 2 children USE O }\n",
+        ),
+        (
+            "inline.wrl",
+            "#VRML V2.0 utf8\nEXTERNPROTO Lamp [ field SFVec3f at ] [ \"input#Lamp\" ]\n\
+             PROTO Lamp [ field SFVec3f at 0 0 0 ] { Transform { translation IS at children SpotLight { } } }\n\
+             DEF R Transform { translation 1 0 0 children Inline { url [ \"\" \"input\" ] } }\n\
+             Lamp { at 0 1 0 } USE R\n",
+        ),
+        (
+            "unknown.wrl",
+            "#VRML V2.0 utf8\nSpotLight { defaultShadowMap NULL projectionNear 0.1 projectionFar 10 \
+             projectionAngle 0.5 up 0 1 0 effects [ ] shadows TRUE }\n\
+             Shape { appearance Appearance { material DEF L SpotLight { radius 3 } } }\n\
+             Transform { translation 1 0 0 children USE L }\n",
+        ),
+        (
+            "x3d32.x3dv",
+            "#X3D V3.2 utf8\nIMPORT inline.Lamp\nEXPORT Lamp\nDEF Lamp SpotLight { }\nEXPORT Lamp AS Other\n",
+        ),
     ];
     for (name, text) in scenes {
         out.push(Seed {

@@ -33,7 +33,7 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     }
 
     /// Compiles every light of `scene` under its ancestors.
-    pub fn compile(scene: &Scene<'_, N>) -> Result<Self, RigError> {
+    pub fn compile<const W: usize>(scene: &Scene<'_, N, W>) -> Result<Self, RigError> {
         let mut rig = Self::new();
         for (index, placed) in scene.lights().iter().enumerate() {
             let light = Light::compile_placed(&placed.light, &placed.ancestors)

@@ -352,7 +352,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             match role {
                 Role::Children => {
                     // A field given twice keeps its last value.
-                    this.ws.graph.discard(open);
+                    this.ws.graph.clear(open);
                     this.children(lex, v.ctx)
                 }
                 Role::Proxy => {
@@ -518,13 +518,25 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         })?;
         let mut found = None;
         let mut missing = None;
+        let mut cycle = false;
         for &url in &list {
             let (path, fragment) = url.split_once('#').unwrap_or((url, ""));
             let Some(source) = self.resolver.resolve(ctx.file.name, path) else {
                 continue;
             };
+            if self.is_being_read(source.name) {
+                self.warn(urls.origin(urls.peek()?.start), WarningKind::Cycle { url });
+                cycle = true;
+                continue;
+            }
             let file = self.open_file(source)?;
-            match self.declarations(file, ctx.depth + 1, fragment)? {
+            if self.scanning.push(source.name).is_err() {
+                let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
+                return Err(lex.error(name.start, kind));
+            }
+            let target = self.declarations(file, ctx.depth + 1, fragment);
+            self.scanning.pop();
+            match target? {
                 Some(target) => {
                     found = Some(target);
                     break;
@@ -545,12 +557,15 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             }
             None => {
                 let kind = match missing {
-                    Some(url) => WarningKind::MissingProto { url },
-                    None => WarningKind::Unresolved {
+                    Some(url) => Some(WarningKind::MissingProto { url }),
+                    None if cycle => None,
+                    None => Some(WarningKind::Unresolved {
                         url: list.first().copied().unwrap_or(""),
-                    },
+                    }),
                 };
-                self.warn(at, kind);
+                if let Some(kind) = kind {
+                    self.warn(at, kind);
+                }
                 Proto {
                     name: name.text,
                     file: ctx.file,

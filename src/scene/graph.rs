@@ -33,6 +33,14 @@ enum Node<'a> {
     },
 }
 
+/// How deep the lights below `node` are, counting it.
+fn node_depth(node: &Node<'_>) -> u8 {
+    match node {
+        Node::Light { .. } => 1,
+        Node::Group { depth, .. } => *depth,
+    }
+}
+
 /// An edge of the graph: a child, and the USE, PROTO instance or Inline that put it there.
 #[derive(Clone, Copy)]
 pub(crate) struct Link<'a> {
@@ -40,17 +48,41 @@ pub(crate) struct Link<'a> {
     pub via: Option<Step<'a>>,
 }
 
-/// Where an open grouping node's children start among the pending links.
+/// Where an open grouping node's children start among the pending links, and where its
+/// parent's started.
 #[derive(Clone, Copy)]
-pub(crate) struct Open(usize);
+pub(crate) struct Open {
+    start: usize,
+    outer: usize,
+}
+
+/// A child of an open grouping node: a link, or a run of children that place nothing (kept
+/// as a count, so that a Switch's indices count every child and a million USEs of a light-less
+/// node take one entry).
+#[derive(Clone, Copy)]
+enum Pending<'a> {
+    Link(Link<'a>),
+    Nothing(u32),
+}
+
+impl Pending<'_> {
+    /// How many children this stands for.
+    fn count(&self) -> usize {
+        match self {
+            Pending::Link(_) => 1,
+            Pending::Nothing(n) => *n as usize,
+        }
+    }
+}
 
 /// The graph under construction, holding at most `G` nodes and `G` links.
 pub(crate) struct Graph<'a, const G: usize> {
     nodes: Vec<Node<'a>, G>,
     links: Vec<Link<'a>, G>,
-    /// The children of the open grouping nodes, innermost last; `None` for a child that places
-    /// nothing (kept so that a Switch's indices count every child).
-    pending: Vec<Option<Link<'a>>, G>,
+    /// The children of the open grouping nodes, innermost last.
+    pending: Vec<Pending<'a>, G>,
+    /// Where the innermost open node's children start.
+    floor: usize,
 }
 
 fn full<const G: usize>(at: Origin<'_>) -> SceneError {
@@ -63,13 +95,7 @@ impl<'a, const G: usize> Graph<'a, G> {
             nodes: Vec::new(),
             links: Vec::new(),
             pending: Vec::new(),
-        }
-    }
-
-    fn depth(&self, id: NodeId) -> u8 {
-        match self.nodes[id as usize] {
-            Node::Light { .. } => 1,
-            Node::Group { depth, .. } => depth,
+            floor: 0,
         }
     }
 
@@ -88,8 +114,13 @@ impl<'a, const G: usize> Graph<'a, G> {
     }
 
     /// Opens a grouping node: the links added until [`close`](Self::close) are its children.
-    pub(crate) fn open(&self) -> Open {
-        Open(self.pending.len())
+    pub(crate) fn open(&mut self) -> Open {
+        let open = Open {
+            start: self.pending.len(),
+            outer: self.floor,
+        };
+        self.floor = open.start;
+        open
     }
 
     /// Adds a child to the innermost open node: a link, or `None` for a child placing nothing.
@@ -98,7 +129,26 @@ impl<'a, const G: usize> Graph<'a, G> {
         link: Option<Link<'a>>,
         at: Origin<'a>,
     ) -> Result<(), SceneError> {
-        self.pending.push(link).map_err(|_| full::<G>(at))
+        let inner = self.pending.len() > self.floor;
+        let entry = match (link, self.pending.last_mut()) {
+            (Some(link), _) => Pending::Link(link),
+            (None, Some(Pending::Nothing(n))) if inner && *n < u32::MAX => {
+                *n += 1;
+                return Ok(());
+            }
+            (None, _) => Pending::Nothing(1),
+        };
+        self.pending.push(entry).map_err(|_| full::<G>(at))
+    }
+
+    /// The links collected since `open`, with each child's index among its siblings.
+    fn collected(&self, open: Open) -> impl Iterator<Item = (usize, &Link<'a>)> {
+        collected(&self.pending[open.start..])
+    }
+
+    /// Forgets the children collected since `open`, which stays open (a field given again).
+    pub(crate) fn clear(&mut self, open: Open) {
+        self.pending.truncate(open.start);
     }
 
     /// Closes the node opened at `open`, keeping the children `keep` selects by index, under
@@ -112,13 +162,13 @@ impl<'a, const G: usize> Graph<'a, G> {
     ) -> Result<Option<NodeId>, SceneError> {
         let first = self.links.len();
         let mut depth = 0u8;
-        for (index, link) in self.pending[open.0..].iter().enumerate() {
-            if let (Some(link), true) = (link, keep(index)) {
-                depth = depth.max(self.depth(link.node));
+        for (index, link) in collected(&self.pending[open.start..]) {
+            if keep(index) {
+                depth = depth.max(node_depth(&self.nodes[link.node as usize]));
                 self.links.push(*link).map_err(|_| full::<G>(at))?;
             }
         }
-        self.pending.truncate(open.0);
+        self.discard(open);
         let len = self.links.len() - first;
         if len == 0 {
             return Ok(None);
@@ -143,7 +193,10 @@ impl<'a, const G: usize> Graph<'a, G> {
 
     /// The first child collected since `open` (a PROTO body's first node is its instance).
     pub(crate) fn first(&self, open: Open) -> Option<Link<'a>> {
-        self.pending.get(open.0).copied().flatten()
+        self.collected(open)
+            .next()
+            .filter(|(index, _)| *index == 0)
+            .map(|(_, link)| *link)
     }
 
     /// `link` as placed through `step` (a PROTO instance, an Inline): a node placed by one
@@ -174,7 +227,8 @@ impl<'a, const G: usize> Graph<'a, G> {
     /// Drops the children of the node opened at `open` (a Switch's, a proxy's): their nodes stay
     /// built for later USEs, but this node does not place them.
     pub(crate) fn discard(&mut self, open: Open) {
-        self.pending.truncate(open.0);
+        self.pending.truncate(open.start);
+        self.floor = open.outer;
     }
 
     /// The children collected since `open`, placed at the top of the scene, into `lights`.
@@ -184,7 +238,7 @@ impl<'a, const G: usize> Graph<'a, G> {
         lights: &mut Vec<PlacedLight<'a>, N>,
     ) -> Result<(), SceneError> {
         let mut chain = Chain::default();
-        for link in self.pending[open.0..].iter().flatten() {
+        for (_, link) in self.collected(open) {
             self.walk(link, Affine::IDENTITY, &mut chain, lights)?;
         }
         Ok(())
@@ -241,4 +295,17 @@ impl<'a, const G: usize> Graph<'a, G> {
         chain.reset(outer);
         Ok(())
     }
+}
+
+/// The links among `pending`, with each child's index among its siblings.
+fn collected<'p, 'a>(pending: &'p [Pending<'a>]) -> impl Iterator<Item = (usize, &'p Link<'a>)> {
+    let mut index = 0;
+    pending.iter().filter_map(move |p| {
+        let at = index;
+        index += p.count();
+        match p {
+            Pending::Link(link) => Some((at, link)),
+            Pending::Nothing(_) => None,
+        }
+    })
 }

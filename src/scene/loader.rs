@@ -94,6 +94,8 @@ pub(crate) struct Loader<'a, 'w, R, const NAMES: usize, const NODES: usize, cons
     pub(super) ws: &'w mut Workspace<'a, NAMES, NODES>,
     pub(super) warnings: Warnings<'a, W>,
     pub(super) frames: Vec<Frame<'a>, MAX_NESTING>,
+    /// The files whose declarations an EXTERNPROTO is reading, innermost last.
+    pub(super) scanning: Vec<&'a str, MAX_NESTING>,
     pub(super) scopes: u32,
     pub(super) top: Open,
 }
@@ -147,6 +149,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             ws,
             warnings: Warnings::new(),
             frames: Vec::new(),
+            scanning: Vec::new(),
             scopes: 0,
             top,
         }
@@ -155,6 +158,19 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     /// Reads the main file; its top-level nodes are the scene's roots.
     pub(crate) fn main(&mut self, source: Source<'a>) -> Result<Version, SceneError> {
         let file = self.open_file(source)?;
+        // Being read: an Inline of the main file is a cycle.
+        let main = Included {
+            name: source.name,
+            node: None,
+        };
+        if self.ws.files.push(main).is_err() {
+            return Err(SceneError::at_origin(
+                Origin::new(source.name, file.text, 0),
+                SceneErrorKind::TooManyProtos {
+                    capacity: MAX_FILES,
+                },
+            ));
+        }
         self.top = self.ws.graph.open();
         let ctx = self.file_ctx(file, 0);
         self.read(file, ctx)?;
@@ -171,6 +187,16 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
 
     pub(crate) fn into_warnings(self) -> Warnings<'a, W> {
         self.warnings
+    }
+
+    /// Whether the file named `name` is being read (an Inline or EXTERNPROTO of it now would be
+    /// a cycle).
+    pub(super) fn is_being_read(&self, name: &str) -> bool {
+        self.ws
+            .files
+            .iter()
+            .any(|f| f.name == name && f.node.is_none())
+            || self.scanning.contains(&name)
     }
 
     /// The text of `source`, its encoding and its version.
@@ -260,8 +286,8 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let known = self.ws.files.iter().position(|f| f.name == source.name);
         match known.map(|i| self.ws.files[i].node) {
             Some(Some(node)) => return Ok(node),
-            Some(None) => {
-                self.warn(at, WarningKind::InlineCycle { url });
+            Some(_) => {
+                self.warn(at, WarningKind::Cycle { url });
                 return Ok(None);
             }
             None => {}

@@ -1,6 +1,77 @@
 //! Scenes: the SpotLights of a VRML97 or X3D file, placed by their ancestors.
 //!
-//! (The loader's rules are listed at the end of this page.)
+//! [`Scene::load`] reads a scene without allocating: it keeps each SpotLight with its DEF name,
+//! its composed ancestor transform and where it came from ([`PlacedLight::origin`] and
+//! [`PlacedLight::chain`]), up to the scene's capacity, and nothing else.
+//! [`Scene::load_with`] adds strict loading ([`Options`]), a [`Resolver`] for Inline and
+//! EXTERNPROTO urls, and a caller-sized [`Workspace`].
+//!
+//! # How a file is read
+//!
+//! The loader walks each file once and builds a graph of the nodes that hold lights: each
+//! SpotLight, and each grouping node, PROTO instance and Inline with a light below it. A `USE`
+//! links to a node already built, so any number of USEs costs one link each, and a node that holds
+//! no light is never stored. The lights are then placed by one walk of the graph, composing
+//! transforms on the way down, in the order a browser meets them.
+//!
+//! # What is read
+//!
+//! - **Headers:** `#VRML V2.0 utf8` (VRML97), `#X3D V3.x utf8` and `#X3D V4.x utf8`, which
+//!   decide the SpotLight defaults by each version's own text
+//!   ([`Version::spot_light_defaults`]): VRML97 and X3D 3.0–3.2 a hard cone (beamWidth π/2,
+//!   cutOffAngle π/4), X3D 3.3 beamWidth π/4 and cutOffAngle π/2, X3D 4 beamWidth 3π/16 and
+//!   cutOffAngle π/2. An inlined file's own header decides its lights' defaults.
+//! - **SpotLight** with all its fields; **Transform** (translation, rotation, scale,
+//!   scaleOrientation and center, composed in the VRML97 order T·C·R·SR·S·−SR·−C); **Group**,
+//!   **Anchor**, **Collision**, **Switch** (only the chosen child), **Billboard**, **LOD** and,
+//!   in X3D, **StaticGroup**.
+//! - **DEF and USE:** every DEF is recorded where it stands, inside nodes that place nothing
+//!   (a Shape's Appearance, a Script's field, an unchosen Switch child) too; a USE refers to the
+//!   most recent DEF of its name before it and places that node again under the USE's ancestors.
+//! - **PROTO** (VRML97 §4.8): an instance is its body's first node; `IS` takes the instance's
+//!   value or the interface's default (for SpotLight and Transform fields and for children);
+//!   PROTOs nest, a body sees the PROTOs declared before its own, and DEF names in a body are
+//!   local to each instance. The other nodes of a body are read for their DEFs, not placed.
+//! - **EXTERNPROTO and Inline**, through the [`Resolver`]: a url list is tried in order; an
+//!   EXTERNPROTO url names its PROTO with `#Name` (or means the file's first PROTO); an Inline's
+//!   file is read once, however often it is placed, with DEF names of its own. X3D's `load FALSE`
+//!   is honoured.
+//! - **X3D statements:** PROFILE, COMPONENT, META, UNIT, and IMPORT and EXPORT with or without
+//!   `AS`; X3D's fields `global`, `shadows`, `shadowIntensity`, `metadata`, `visible` and
+//!   `bboxDisplay`. Every light lights every point (the VRML97 rule), whatever `global` says.
+//! - **Syntax:** comments, commas, strings with `\"` and `\\` escapes, every VRML number form
+//!   (`1`, `-.5`, `1.`, `2e-3`, `0x1F` for integers), a UTF-8 byte-order mark.
+//!
+//! # What is skipped, with a [`Warning`]
+//!
+//! - **Unknown fields of known nodes** (a SpotLight's shadow-map extensions `defaultShadowMap`,
+//!   `projectionNear`, …, or `shadows` in a VRML97 file): the value is skipped. Under
+//!   [`Options::strict`] they are errors.
+//! - **Urls that do not resolve**, EXTERNPROTO files without the PROTO they name, and Inlines
+//!   that include themselves: what they hold is not placed.
+//! - **A SpotLight inside a node that places nothing** (a Script's field, a geometry node): not
+//!   placed there, though a USE of its DEF elsewhere places it.
+//!
+//! # Documented choices
+//!
+//! A Billboard's rotation depends on the viewer, which a scene file does not fix, so Billboard
+//! is read as a Group; an LOD places its first (most detailed) level; a Collision's proxy is
+//! never rendered and places nothing; ROUTEs and Scripts do not run, so lights are placed as the
+//! file is written.
+//!
+//! # What is refused, with file, line and column
+//!
+//! A missing header, a VRML 1.0 file ([`SceneErrorKind::Vrml1`]), gzip-compressed bytes
+//! ([`SceneErrorKind::Gzip`]: decompress them first), bytes that are not UTF-8, unbalanced
+//! brackets, truncated input, malformed numbers, values of the wrong type, a field name one edit
+//! away from a field of its node (`cutoffAngle`: "did you mean `cutOffAngle`?", in both modes),
+//! `USE` of an undefined name, `IS` outside a PROTO body, SpotLight values out of range (the
+//! light's [`InvalidField`](crate::InvalidField), at the value; X3D 4's intensities above 1 are
+//! out of range here: the tiers model the VRML97 range [0, 1]), a Transform whose composition
+//! overflows `f32` ([`SceneErrorKind::TransformOverflow`]), and capacities exceeded: lights
+//! ([`SceneErrorKind::TooManyLights`]), DEF names and graph nodes ([`Workspace`]), PROTOs in
+//! scope ([`MAX_PROTOS`]), included files ([`MAX_FILES`]) and nesting ([`MAX_DEPTH`],
+//! [`MAX_NESTING`]).
 
 // A `SceneError` carries its file name and the excerpts it names (about 160 bytes, no
 // allocation); it is returned once per load, never per point.
@@ -69,13 +140,16 @@ impl Options {
 /// Exceeding either is an error ([`SceneErrorKind::TooManyNames`],
 /// [`SceneErrorKind::TooManyNodes`]), never a silent drop. About 40 bytes per name and 250 per
 /// node.
-pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 64> {
+pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
     pub(crate) graph: graph::Graph<'a, NODES>,
     pub(crate) names:
         heapless::index_map::FnvIndexMap<(u32, &'a str), Option<graph::NodeId>, NAMES>,
     pub(crate) protos: Vec<loader::Proto<'a>, MAX_PROTOS>,
     pub(crate) files: Vec<loader::Included<'a>, MAX_FILES>,
 }
+
+/// The workspace [`Scene::load`] uses: 64 DEF names and 128 graph nodes.
+pub type DefaultWorkspace<'a> = Workspace<'a, 64, 128>;
 
 impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
     /// An empty workspace.
@@ -211,7 +285,8 @@ pub struct Scene<'a, const N: usize, const W: usize = 8> {
 
 impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
     /// Loads a scene from the text of a `.wrl` or `.x3d` file: leniently, without a resolver
-    /// (an Inline or EXTERNPROTO is a warning), in a default [`Workspace`] on the stack.
+    /// (an Inline or EXTERNPROTO is a warning), in a [`DefaultWorkspace`] on the stack (for
+    /// larger scenes or smaller stacks, [`load_with`](Self::load_with) takes one of any size).
     ///
     /// Returns the first error, with its line and column.
     pub fn load(text: &'a str) -> Result<Self, SceneError> {

@@ -26,8 +26,10 @@ impl<'a> Source<'a> {
 
 /// Serves the files that Inline nodes and EXTERNPROTO declarations name.
 ///
-/// The loader calls [`resolve`](Resolver::resolve) once per url it needs, in file order, trying a
-/// url list's entries in order until one resolves. A url that no entry resolves is a
+/// The loader calls [`resolve`](Resolver::resolve) for each Inline and EXTERNPROTO it reads, in
+/// file order, trying a url list's entries in order until one resolves; a file that resolves to
+/// a name already read is not read again, but the resolver is asked each time (keep what it
+/// read if reading is costly). A url that no entry resolves is a
 /// [`WarningKind::Unresolved`](super::WarningKind::Unresolved), never an error.
 pub trait Resolver<'a> {
     /// The file `url` names (without any `#fragment`), relative to the file named `base`.

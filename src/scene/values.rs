@@ -14,7 +14,7 @@ pub(crate) fn keyword(lex: &mut Lexer<'_>, k: &'static str) -> Result<(), SceneE
 }
 
 /// Skips one field value of any type by its structure: a run of numbers, a boolean, a string, a
-/// bracketed list, `NULL`, `USE name` or a node.
+/// bracketed list, `NULL`, `USE name`, `IS name` (in a PROTO body) or a node.
 pub(crate) fn skip_value(lex: &mut Lexer<'_>) -> Result<(), SceneError> {
     let t = lex.next()?;
     match t.kind {
@@ -27,7 +27,7 @@ pub(crate) fn skip_value(lex: &mut Lexer<'_>) -> Result<(), SceneError> {
             Ok(())
         }
         Kind::Word if t.is("TRUE") || t.is("FALSE") || t.is("NULL") => Ok(()),
-        Kind::Word if t.is("USE") => lex.word(Expected::Name).map(drop),
+        Kind::Word if t.is("USE") || t.is("IS") => lex.word(Expected::Name).map(drop),
         Kind::Word => {
             if t.is("DEF") {
                 lex.word(Expected::Name)?;

@@ -38,8 +38,9 @@ pub enum WarningKind<'a> {
         /// The url, with its `#Name`.
         url: &'a str,
     },
-    /// An Inline that includes itself, directly or through others: not expanded again.
-    InlineCycle {
+    /// An Inline or EXTERNPROTO url naming a file that is already being read (it includes
+    /// itself, directly or through others): not read again.
+    Cycle {
         /// The url.
         url: &'a str,
     },
@@ -66,9 +67,10 @@ impl fmt::Display for WarningKind<'_> {
                     "`{url}` declares no such PROTO; its instances are not placed"
                 )
             }
-            WarningKind::InlineCycle { url } => {
-                write!(f, "`{url}` includes itself; not expanded again")
-            }
+            WarningKind::Cycle { url } => write!(
+                f,
+                "`{url}` is already being read (it includes itself); not read again"
+            ),
             WarningKind::LightNotPlaced { inside } => write!(
                 f,
                 "a SpotLight inside {inside}, which places no lights, is not placed here"

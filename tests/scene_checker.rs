@@ -1,0 +1,396 @@
+//! The scene checker (`examples/scene.rs`) end to end, on files written into a temporary
+//! directory: gzip-compressed Inlines, EXTERNPROTOs, unresolvable urls, `--strict`, near-miss
+//! fields, `--strip` validation and the size limit.
+
+use flate2::write::GzEncoder;
+use flate2::Compression;
+use std::fs::{self, File};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// The checker's size limit (`SIZE_LIMIT` in the example).
+const SIZE_LIMIT: u64 = 64 << 20;
+
+/// What a run of the checker did.
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+/// Runs the checker with `args`.
+fn checker(args: &[&str]) -> Run {
+    let output = Command::new(binary())
+        .args(args)
+        .output()
+        .expect("the checker runs");
+    Run {
+        code: output.status.code(),
+        stdout: String::from_utf8(output.stdout).expect("UTF-8 stdout"),
+        stderr: String::from_utf8(output.stderr).expect("UTF-8 stderr"),
+    }
+}
+
+/// The checker's executable, built once for all the tests by `cargo build`, which names it.
+///
+/// Cargo has no `CARGO_BIN_EXE_` for examples, and a path guessed under `target/` may be stale or
+/// missing (`cargo test --test scene_checker` does not build examples; `--release` tests would
+/// find the debug build) or elsewhere (`CARGO_TARGET_DIR`). `cargo build` brings the example up
+/// to date and reports where it is; Cargo releases its build lock while tests run. Not `cargo
+/// run` for each case: it replays the library's compiler warnings onto the checker's stderr.
+fn binary() -> &'static Path {
+    static BINARY: OnceLock<PathBuf> = OnceLock::new();
+    BINARY.get_or_init(|| {
+        let manifest = concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml");
+        let output = Command::new(env!("CARGO"))
+            .args(["build", "--quiet", "--manifest-path", manifest])
+            .args(["--example", "scene", "--message-format=json"])
+            .output()
+            .expect("cargo runs");
+        let messages = String::from_utf8_lossy(&output.stdout);
+        assert!(
+            output.status.success(),
+            "cargo build --example scene failed:\n{}{messages}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        messages
+            .lines()
+            .filter(|m| m.contains(r#""reason":"compiler-artifact""#))
+            .filter(|m| m.contains(r#""kind":["example"]"#))
+            .find_map(|m| json_string(m, "executable"))
+            .map(PathBuf::from)
+            .expect("cargo names the example's executable")
+    })
+}
+
+/// The string value of `key` in a one-line JSON object (a Cargo message), unescaped; `None` if
+/// it is absent or holds an escaped control character.
+fn json_string(object: &str, key: &str) -> Option<String> {
+    let opening = format!("\"{key}\":\"");
+    let start = object.find(&opening)? + opening.len();
+    let mut value = String::new();
+    let mut chars = object[start..].chars();
+    loop {
+        match chars.next()? {
+            '"' => return Some(value),
+            '\\' => match chars.next()? {
+                c @ ('"' | '\\' | '/') => value.push(c),
+                _ => return None,
+            },
+            c => value.push(c),
+        }
+    }
+}
+
+/// A fresh directory under the system's temporary directory, removed when dropped.
+struct Dir(PathBuf);
+
+impl Dir {
+    fn new(test: &str) -> Self {
+        let name = format!("spotlight-scene-checker-{}-{test}", std::process::id());
+        let path = std::env::temp_dir().join(name);
+        let _ = fs::remove_dir_all(&path);
+        fs::create_dir_all(&path).expect("temporary directory");
+        Dir(path)
+    }
+
+    /// The path of `name` in the directory, as a string.
+    fn path(&self, name: &str) -> String {
+        self.0.join(name).to_str().expect("UTF-8 path").to_string()
+    }
+
+    /// Writes `bytes` to `name` (creating its directories) and returns its path.
+    fn write(&self, name: &str, bytes: impl AsRef<[u8]>) -> String {
+        let path = self.path(name);
+        fs::create_dir_all(self.0.join(name).parent().expect("a parent")).expect("directories");
+        fs::write(&path, bytes).expect("written");
+        path
+    }
+}
+
+impl Drop for Dir {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
+
+fn gzip(bytes: &[u8]) -> Vec<u8> {
+    let mut encoder = GzEncoder::new(Vec::new(), Compression::default());
+    encoder.write_all(bytes).expect("compressed");
+    encoder.finish().expect("compressed")
+}
+
+/// The checker's CSV: a header and rows, fields unquoted as RFC 4180 quotes them.
+struct Table {
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    fn parse(text: &str) -> Self {
+        let (mut rows, mut row, mut field) = (Vec::new(), Vec::new(), String::new());
+        let mut quoted = false;
+        let mut chars = text.chars().peekable();
+        while let Some(c) = chars.next() {
+            match (quoted, c) {
+                (true, '"') if chars.peek() == Some(&'"') => {
+                    chars.next();
+                    field.push('"');
+                }
+                (true, '"') => quoted = false,
+                (false, '"') => quoted = true,
+                (false, ',') => row.push(std::mem::take(&mut field)),
+                (false, '\n') => {
+                    row.push(std::mem::take(&mut field));
+                    rows.push(std::mem::take(&mut row));
+                }
+                (_, c) => field.push(c),
+            }
+        }
+        assert!(
+            !quoted && field.is_empty(),
+            "CSV ends in a line break:\n{text}"
+        );
+        let header = rows.remove(0);
+        for r in &rows {
+            assert_eq!(
+                r.len(),
+                header.len(),
+                "every row has the header's fields:\n{text}"
+            );
+        }
+        Table { header, rows }
+    }
+
+    fn get(&self, row: usize, column: &str) -> &str {
+        let i = self.header.iter().position(|h| h == column);
+        &self.rows[row][i.unwrap_or_else(|| panic!("no column {column}"))]
+    }
+
+    fn world(&self, row: usize) -> [f64; 3] {
+        ["world_x", "world_y", "world_z"].map(|c| self.get(row, c).parse().expect("a number"))
+    }
+}
+
+const HEAD: &str = "#VRML V2.0 utf8\n";
+
+#[test]
+fn a_gzip_inline_under_a_used_transform_is_placed_twice() {
+    let dir = Dir::new("gzip");
+    let fixture = format!("{HEAD}DEF Head SpotLight {{ location 0 0 1 direction 0 0 -1 }}\n");
+    let fixture_path = dir.write("fixture.wrl.gz", gzip(fixture.as_bytes()));
+    let stage = dir.write(
+        "stage.wrl",
+        format!(
+            "{HEAD}DEF Rig Transform {{\n  translation 1 0 0\n  children [\n    \
+             Inline {{ url \"fixture.wrl.gz\" }}\n  ]\n}}\n\
+             Transform {{ translation 0 2 0 children USE Rig }}\n"
+        ),
+    );
+    let run = checker(&[&stage]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    let table = Table::parse(&run.stdout);
+    let tail = &table.header[table.header.len() - 4..];
+    assert_eq!(tail, ["file", "line", "column", "placed_by"]);
+    assert_eq!(table.header[0], "name");
+    assert_eq!(table.rows.len(), 2, "{}", run.stdout);
+    assert_eq!(table.world(0), [1.0, 0.0, 1.0]);
+    assert_eq!(table.world(1), [1.0, 2.0, 1.0]);
+    for row in 0..2 {
+        assert_eq!(table.get(row, "name"), "Head");
+        assert_eq!(table.get(row, "file"), fixture_path);
+        assert_eq!(table.get(row, "line"), "2");
+        assert_eq!(table.get(row, "column"), "10");
+    }
+    let inline = format!("Inline fixture.wrl.gz at {stage}:5:5");
+    assert_eq!(table.get(0, "placed_by"), inline);
+    let used = format!("USE Rig at {stage}:8:40 > {inline}");
+    assert_eq!(table.get(1, "placed_by"), used);
+}
+
+#[test]
+fn an_externproto_resolves_relative_to_its_scene_and_csv_quotes_commas() {
+    // A comma in the directory's name: the file column is quoted.
+    let dir = Dir::new("proto");
+    let lib = dir.write(
+        "show, act 1/lamp lib.wrl",
+        format!("{HEAD}PROTO Lamp [ ] {{ SpotLight {{ location 0 0 3 }} }}\n"),
+    );
+    let scene = dir.write(
+        "show, act 1/scene.wrl",
+        format!(
+            "{HEAD}EXTERNPROTO Lamp [ ] \"lamp%20lib.wrl#Lamp\"\n\
+             Transform {{ translation 5 0 0 children Lamp {{ }} }}\n"
+        ),
+    );
+    let run = checker(&[&scene]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(run.stdout.contains(&format!("\"{lib}\"")), "{}", run.stdout);
+    let table = Table::parse(&run.stdout);
+    assert_eq!(table.rows.len(), 1, "{}", run.stdout);
+    assert_eq!(table.world(0), [5.0, 0.0, 3.0]);
+    assert_eq!(table.get(0, "file"), lib);
+    let placed_by = table.get(0, "placed_by");
+    assert!(placed_by.starts_with("PROTO Lamp at "), "{placed_by}");
+}
+
+#[test]
+fn a_file_url_resolves_with_its_dot_segments_folded() {
+    let dir = Dir::new("file-url");
+    let fixture = dir.write("shared/fixture.wrl", format!("{HEAD}SpotLight {{ }}\n"));
+    let stage = dir.write(
+        "scenes/stage.wrl",
+        format!("{HEAD}Inline {{ url \"file:./../shared/./fixture.wrl\" }}\n"),
+    );
+    let run = checker(&[&stage]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    let table = Table::parse(&run.stdout);
+    assert_eq!(table.rows.len(), 1, "{}", run.stdout);
+    assert_eq!(table.get(0, "file"), fixture, "one file, one name");
+}
+
+#[test]
+fn a_network_url_is_a_warning_not_an_error() {
+    let dir = Dir::new("http");
+    let stage = dir.write(
+        "stage.wrl",
+        format!("{HEAD}Inline {{ url \"http://example.com/truss.wrl\" }}\nSpotLight {{ }}\n"),
+    );
+    let run = checker(&[&stage]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(
+        run.stderr
+            .contains("note: http://example.com/truss.wrl is not a local file"),
+        "{}",
+        run.stderr
+    );
+    let warning = format!("{stage}:2:1: warning: ");
+    assert!(run.stderr.contains(&warning), "{}", run.stderr);
+    assert_eq!(Table::parse(&run.stdout).rows.len(), 1);
+}
+
+#[test]
+fn strict_makes_an_unknown_field_an_error() {
+    let dir = Dir::new("strict");
+    let stage = dir.write("stage.wrl", format!("{HEAD}SpotLight {{ shadows TRUE }}\n"));
+    let lenient = checker(&[&stage]);
+    assert_eq!(lenient.code, Some(0), "{}", lenient.stderr);
+    assert!(lenient.stderr.contains("shadows"), "{}", lenient.stderr);
+    let strict = checker(&[&stage, "--strict"]);
+    assert_eq!(strict.code, Some(1), "{}", strict.stdout);
+    assert!(
+        // The error's file name is its end if the temporary directory's path is long.
+        strict.stderr.contains("stage.wrl:2:") && strict.stderr.contains("shadows"),
+        "{}",
+        strict.stderr
+    );
+    assert_eq!(strict.stderr.lines().count(), 1, "{}", strict.stderr);
+}
+
+#[test]
+fn a_near_miss_field_is_an_error_with_a_suggestion() {
+    let dir = Dir::new("near-miss");
+    let stage = dir.write(
+        "stage.wrl",
+        format!("{HEAD}SpotLight {{ cutoffAngle 0.5 }}\n"),
+    );
+    let run = checker(&[&stage]);
+    assert_eq!(run.code, Some(1), "{}", run.stdout);
+    assert!(run.stderr.contains("did you mean"), "{}", run.stderr);
+    assert!(run.stderr.contains("cutOffAngle"), "{}", run.stderr);
+}
+
+#[test]
+fn strip_lights_pixels_and_refuses_bad_numbers() {
+    let dir = Dir::new("strip");
+    let stage = dir.write(
+        "stage.wrl",
+        format!("{HEAD}SpotLight {{ location 0 0 2 direction 0 0 -1 }}\n"),
+    );
+    let run = checker(&[&stage, "--strip", "-2,0,0", "1,0,0", "5", "--strict"]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    let table = Table::parse(&run.stdout);
+    assert_eq!(table.header, ["led", "red", "green", "blue"]);
+    assert_eq!(table.rows.len(), 5);
+    assert_ne!(table.get(2, "red"), "0", "the pixel under the light is lit");
+    assert_eq!(table.get(0, "red"), "0", "a pixel outside the cone is dark");
+    let refused = [
+        (["nan,0,0", "0,0,1", "4"], "not a finite number"),
+        (["0,0,0", "inf,0,0", "4"], "not a finite number"),
+        (["0,0,0", "0,0,1", "2.5"], "whole number"),
+        (["0,0", "0,0,1", "4"], "three numbers"),
+        (
+            ["40000,0,0", "0,0,1", "4"],
+            "outside the point format's range",
+        ),
+        (["0,0,0", "0,0,10000", "5"], "LED 4"),
+    ];
+    for (strip, message) in refused {
+        let run = checker(&[&stage, "--strip", strip[0], strip[1], strip[2]]);
+        assert_eq!(run.code, Some(1), "{strip:?}: {}", run.stdout);
+        assert!(run.stderr.contains(message), "{strip:?}: {}", run.stderr);
+        assert!(run.stdout.is_empty(), "{strip:?}: {}", run.stdout);
+    }
+    // A light the `fast` tier cannot place is named by where it is written.
+    let far = dir.write(
+        "far.wrl",
+        format!("{HEAD}Transform {{ translation 2e9 0 0 children DEF Far SpotLight {{ }} }}\n"),
+    );
+    let run = checker(&[&far, "--strip", "0,0,0", "1,0,0", "2"]);
+    assert_eq!(run.code, Some(1), "{}", run.stdout);
+    let message = format!("{far}:2:50: SpotLight Far: world location[0]");
+    assert!(run.stderr.starts_with(&message), "{}", run.stderr);
+}
+
+#[test]
+fn files_above_the_size_limit_are_refused() {
+    let dir = Dir::new("limit");
+    // Sparse: one byte over the limit costs no disk.
+    let big = dir.path("big.wrl");
+    File::create(&big)
+        .and_then(|f| f.set_len(SIZE_LIMIT + 1))
+        .expect("a sparse file");
+    let run = checker(&[&big]);
+    assert_eq!(run.code, Some(1));
+    assert!(
+        run.stderr.starts_with(&big) && run.stderr.contains("limit of 64 MiB"),
+        "{}",
+        run.stderr
+    );
+
+    // Compressed, small; decompressed, over the limit.
+    let zeros = vec![b' '; SIZE_LIMIT as usize + 1];
+    let bomb = dir.write("bomb.wrl.gz", gzip(&zeros));
+    let run = checker(&[&bomb]);
+    assert_eq!(run.code, Some(1));
+    assert!(
+        run.stderr.contains("decompresses to more than"),
+        "{}",
+        run.stderr
+    );
+
+    // Included, it is a note and the loader's warning, and the rest of the scene loads.
+    let stage = dir.write(
+        "stage.wrl",
+        format!("{HEAD}Inline {{ url \"big.wrl\" }}\nSpotLight {{ }}\n"),
+    );
+    let run = checker(&[&stage]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(
+        run.stderr.contains(&format!("note: {big}: larger than")),
+        "{}",
+        run.stderr
+    );
+    assert!(run.stderr.contains("warning:"), "{}", run.stderr);
+    assert_eq!(Table::parse(&run.stdout).rows.len(), 1);
+}
+
+#[cfg(unix)]
+#[test]
+fn an_endless_file_is_refused_at_the_limit() {
+    let run = checker(&["/dev/zero"]);
+    assert_eq!(run.code, Some(1));
+    assert!(run.stderr.contains("limit of 64 MiB"), "{}", run.stderr);
+}
