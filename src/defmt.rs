@@ -282,6 +282,7 @@ impl Format for Found {
     fn format(&self, f: Formatter<'_>) {
         match self {
             Found::EndOfInput => write!(f, "the end of the input"),
+            Found::EndOfValue => write!(f, "the end of the attribute value"),
             Found::Text(e) => write!(f, "`{}`", e),
         }
     }

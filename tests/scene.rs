@@ -24,6 +24,18 @@ fn error(text: &str) -> SceneError {
     }
 }
 
+/// Loads `text` strictly.
+fn strict(text: &str) -> Result<Scene<'_, 4>, SceneError> {
+    let source = Source::new("", text);
+    let mut ws = Workspace::<64, 64>::new();
+    Scene::load_with(
+        source,
+        Options::new().strict(true),
+        &mut NoResolver,
+        &mut ws,
+    )
+}
+
 fn close(a: [f64; 3], b: [f64; 3]) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5)
 }
@@ -562,16 +574,6 @@ fn bad_numbers_and_wrong_types_are_rejected_at_the_value() {
 
 #[test]
 fn unknown_fields_of_known_nodes_are_warnings_or_strict_errors() {
-    fn strict(text: &str) -> Result<Scene<'_, 4>, SceneError> {
-        let source = Source::new("", text);
-        let mut ws = Workspace::<64, 64>::new();
-        Scene::load_with(
-            source,
-            Options::new().strict(true),
-            &mut NoResolver,
-            &mut ws,
-        )
-    }
     for (body, node, field, column, near) in [
         (
             "SpotLight { cutoffAngle 0.5 }",
@@ -696,7 +698,10 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
     for (body, column, field, component, allowed) in cases {
         let text = format!("{VRML}{body}");
         let line = 2 + body.matches('\n').count() as u32;
-        match at(&text, line, column) {
+        // Strictly, every value out of range is an error at the value.
+        let e = strict(&text).unwrap_err();
+        assert_eq!((e.line, e.column), (line, column), "{body}");
+        match e.kind {
             SceneErrorKind::InvalidLight(e) => {
                 assert_eq!(
                     (e.field, e.component, e.allowed),
@@ -706,10 +711,40 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
             }
             other => panic!("{body}: {other:?}"),
         }
+        // Leniently, values above a range browsers clamp are clamped, with a warning there.
+        let above = [
+            "cutOffAngle 1.6",
+            "intensity 1.5",
+            "color 1 2",
+            "ambientIntensity 2",
+        ];
+        let clamps = above.iter().any(|a| body.contains(a));
+        if clamps {
+            let scene = load(&text);
+            let w = &scene.warnings().kept()[0];
+            assert_eq!(w.at.line_column(), (line, column), "{body}");
+            assert!(matches!(w.kind, WarningKind::Clamped { field: f, .. } if f == field));
+            let l = &scene.lights()[0].light;
+            assert!(l.validate().is_ok());
+            let read = match field {
+                Field::BeamWidth => l.beam_width,
+                Field::CutOffAngle => l.cut_off_angle,
+                Field::Intensity => l.intensity,
+                Field::AmbientIntensity => l.ambient_intensity,
+                _ => l.color[1],
+            };
+            let limit = match allowed {
+                Allowed::Angle => spotlight::HALF_PI_F32,
+                _ => 1.0,
+            };
+            assert_eq!(read, limit, "{body}");
+        } else {
+            assert_eq!(at(&text, line, column), e.kind, "{body}");
+        }
     }
-    // X3D 4 allows intensities above 1; the tiers model [0, 1].
-    let e = error("#X3D V4.0 utf8\nSpotLight { intensity 2 }");
-    assert!(matches!(e.kind, SceneErrorKind::InvalidLight(f) if f.field == Field::Intensity));
+    // X3D 4 allows intensities above 1; the tiers model [0, 1], so they are read as 1.
+    let scene = load("#X3D V4.0 utf8\nSpotLight { intensity 2 }");
+    assert_eq!(scene.lights()[0].light.intensity, 1.0);
     // Unchosen children are validated too.
     let e = error(&format!(
         "{VRML}Switch {{ choice SpotLight {{ radius -1 }} }}"
@@ -784,8 +819,8 @@ fn errors_read_as_sentences() {
             "2:20: expected an SFFloat (a number), found `x`",
         ),
         (
-            "SpotLight { beamWidth 2 }",
-            "2:23: SpotLight beamWidth = 2 is out of range; allowed: (0, pi/2] radians",
+            "SpotLight { beamWidth -2 }",
+            "2:23: SpotLight beamWidth = -2 is out of range; allowed: (0, pi/2] radians",
         ),
         (
             "Transform { translatio 1 2 3 }",

@@ -269,9 +269,13 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 let outer = there.word(Expected::Name)?;
                 return self.resolve_is(&there, outer, frame.outer);
             }
+            // Nodes in the value are read as deep as they are placed, so nesting stays bounded.
             return Ok(Some(Value {
                 lex: there,
-                ctx: frame.outer,
+                ctx: Ctx {
+                    depth: ctx.depth,
+                    ..frame.outer
+                },
                 here: false,
             }));
         }
@@ -319,15 +323,8 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             }
             Ok(())
         })?;
-        if let Err(e) = light.validate() {
-            let at = written[e.field as usize].unwrap_or(lex.origin(lex.pos()));
-            return Err(SceneError::at_origin(at, SceneErrorKind::InvalidLight(e)));
-        }
-        if let Some(inside) = ctx.inside {
-            self.warn(at, WarningKind::LightNotPlaced { inside });
-        }
-        let node = self.ws.graph.light(def, light, at)?;
-        Ok(Some(Link { node, via: None }))
+        let link = self.spot_light_node(light, &written, def, at, ctx.inside)?;
+        Ok(Some(link))
     }
 
     /// A grouping node's body, after its `{`: its children are collected as they come, its
@@ -647,6 +644,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let Some(body) = body else {
             return Ok(None);
         };
+        self.expand(lex.origin(ty.start))?;
         let frame = Frame {
             proto,
             fields,

@@ -27,7 +27,8 @@ pub struct SceneError {
 #[non_exhaustive]
 pub enum SceneErrorKind {
     /// The first line is not `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`, and the
-    /// text is not an X3D XML document.
+    /// text is not an X3D XML document: its root element is not `X3D` (the position is the
+    /// root's), or its `version` is missing or not 3.x or 4.x (the position is the value's).
     Header,
     /// The header says VRML 1.0, a different language that this crate does not read.
     Vrml1,
@@ -81,6 +82,11 @@ pub enum SceneErrorKind {
         /// The capacity ([`MAX_PROTOS`](super::MAX_PROTOS) or [`MAX_FILES`](super::MAX_FILES)).
         capacity: usize,
     },
+    /// More PROTO instances in one load than [`MAX_INSTANCES`](super::MAX_INSTANCES).
+    TooManyInstances {
+        /// The limit.
+        limit: usize,
+    },
     /// Nodes, brackets, PROTO instances or Inlines nested deeper than the loader follows.
     TooDeep {
         /// The deepest nesting allowed.
@@ -90,6 +96,98 @@ pub enum SceneErrorKind {
     NumberOutOfRange(Found),
     /// A SpotLight field out of its range (the position is the field's value).
     InvalidLight(InvalidField),
+    /// An XML document (`.x3d`) that is not well-formed XML.
+    Xml(XmlError),
+}
+
+/// What makes an XML document malformed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum XmlError {
+    /// Not well-formed: in `construct`, `problem`, at the character `found`.
+    Malformed {
+        /// What was being read.
+        construct: XmlConstruct,
+        /// What is wrong with it.
+        problem: XmlProblem,
+        /// The character there, or the end of the input.
+        found: Found,
+    },
+    /// A close tag naming another element than the one open (the position is the close tag's).
+    Mismatched {
+        /// The open element's name.
+        open: Found,
+        /// The name the close tag gives.
+        close: Found,
+    },
+    /// The input ends inside an element.
+    Unclosed {
+        /// The open element's name.
+        open: Found,
+    },
+}
+
+/// The XML construct a malformed document breaks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum XmlConstruct {
+    /// `<?xml version="1.0"?>`.
+    Declaration,
+    /// `<!-- … -->`.
+    Comment,
+    /// `<?target …?>`.
+    ProcessingInstruction,
+    /// `<!DOCTYPE …>`.
+    Doctype,
+    /// `<!ENTITY …>` in a DOCTYPE.
+    EntityDeclaration,
+    /// A start or close tag.
+    Element,
+    /// An attribute, `name="value"`.
+    Attribute,
+    /// `<![CDATA[ … ]]>`.
+    Cdata,
+    /// Text between elements.
+    Text,
+    /// Markup that starts no XML construct (`<!` alone, a second root element, text after it).
+    Markup,
+}
+
+/// What is wrong in a malformed XML construct.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum XmlProblem {
+    /// The input ends inside it.
+    End,
+    /// A name (of an element, an attribute, a target) is not an XML name.
+    Name,
+    /// A character that XML does not allow.
+    Character,
+    /// Another character was expected: this one.
+    Expected(u8),
+    /// Another character was expected: one of these.
+    ExpectedOneOf(&'static [u8]),
+    /// A quote (`"` or `'`) was expected.
+    Quote,
+    /// Whitespace was expected.
+    Space,
+    /// This text was expected.
+    Text(&'static str),
+    /// A malformed entity or character reference.
+    Reference,
+    /// A malformed external id (`SYSTEM` or `PUBLIC` and their literals).
+    ExternalId,
+    /// `--` inside a comment.
+    DoubleHyphen,
+    /// A comment ending in `-`.
+    CommentEnd,
+    /// `]]>` in text.
+    CdataEnd,
+    /// Nothing that can stand here.
+    Unknown,
 }
 
 /// What the grammar allows where an error occurred.
@@ -123,6 +221,10 @@ pub enum Expected {
     Keyword(&'static str),
     /// A value of the given VRML field type.
     Value(FieldType),
+    /// The end of an XML attribute value (nothing more after the field's value).
+    EndOfValue,
+    /// An XML attribute the element needs, e.g. a `ProtoInstance`'s `name`.
+    Attribute(&'static str),
 }
 
 /// The VRML field types the loader reads.
@@ -140,6 +242,8 @@ pub enum FieldType {
     SFRotation,
     /// Three numbers.
     SFVec3f,
+    /// A quoted string (in an XML attribute, the value as written).
+    SFString,
     /// A quoted string or a bracketed list of them.
     MFString,
     /// Any field value (a field the loader skips).
@@ -151,6 +255,8 @@ pub enum FieldType {
 pub enum Found {
     /// The input ended.
     EndOfInput,
+    /// An XML attribute value ended.
+    EndOfValue,
     /// The text found.
     Text(Excerpt),
 }
@@ -294,6 +400,7 @@ impl fmt::Debug for Found {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Found::EndOfInput => f.write_str("EndOfInput"),
+            Found::EndOfValue => f.write_str("EndOfValue"),
             Found::Text(e) => fmt::Debug::fmt(e, f),
         }
     }
@@ -303,6 +410,7 @@ impl fmt::Display for Found {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Found::EndOfInput => f.write_str("the end of the input"),
+            Found::EndOfValue => f.write_str("the end of the attribute value"),
             Found::Text(e) => write!(f, "`{e}`"),
         }
     }
@@ -316,6 +424,7 @@ impl fmt::Display for FieldType {
             FieldType::SFInt32 => "an SFInt32 (an integer)",
             FieldType::SFRotation => "an SFRotation (four numbers: axis and angle)",
             FieldType::SFVec3f => "an SFVec3f (three numbers)",
+            FieldType::SFString => "an SFString (a quoted string)",
             FieldType::MFString => "an MFString (quoted strings)",
             FieldType::Any => "a field value",
         })
@@ -338,6 +447,8 @@ impl fmt::Display for Expected {
             Expected::String => f.write_str("a quoted string"),
             Expected::Keyword(k) => write!(f, "`{k}`"),
             Expected::Value(t) => fmt::Display::fmt(t, f),
+            Expected::EndOfValue => f.write_str("the end of the attribute value"),
+            Expected::Attribute(name) => write!(f, "the attribute `{name}`"),
         }
     }
 }
@@ -346,7 +457,8 @@ impl fmt::Display for SceneErrorKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SceneErrorKind::Header => f.write_str(
-                "expected the header `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`",
+                "expected the header `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`, \
+                 or an XML root element `<X3D version=\"3.x\">` or `\"4.x\"`",
             ),
             SceneErrorKind::Vrml1 => {
                 f.write_str("this is VRML 1.0, which this crate does not read (VRML97 is V2.0)")
@@ -363,7 +475,7 @@ impl fmt::Display for SceneErrorKind {
             } => {
                 match node {
                     Found::Text(node) => write!(f, "{node} has no field {field}")?,
-                    Found::EndOfInput => write!(f, "the node has no field {field}")?,
+                    _ => write!(f, "the node has no field {field}")?,
                 }
                 match suggestion {
                     Some(s) => write!(f, "; did you mean {s}?"),
@@ -396,6 +508,9 @@ impl fmt::Display for SceneErrorKind {
                 f,
                 "more PROTO declarations or included files than the loader's capacity of {capacity}"
             ),
+            SceneErrorKind::TooManyInstances { limit } => {
+                write!(f, "more PROTO instances than the loader's limit of {limit}")
+            }
             SceneErrorKind::TooDeep { limit } => {
                 write!(f, "nested deeper than the loader's limit of {limit}")
             }
@@ -403,6 +518,83 @@ impl fmt::Display for SceneErrorKind {
                 write!(f, "{n} is beyond the range of the field's number type")
             }
             SceneErrorKind::InvalidLight(e) => write!(f, "SpotLight {e}"),
+            SceneErrorKind::Xml(e) => fmt::Display::fmt(e, f),
+        }
+    }
+}
+
+impl fmt::Display for XmlConstruct {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            XmlConstruct::Declaration => "the XML declaration",
+            XmlConstruct::Comment => "a comment",
+            XmlConstruct::ProcessingInstruction => "a processing instruction",
+            XmlConstruct::Doctype => "the DOCTYPE",
+            XmlConstruct::EntityDeclaration => "an entity declaration",
+            XmlConstruct::Element => "a tag",
+            XmlConstruct::Attribute => "an attribute",
+            XmlConstruct::Cdata => "a CDATA section",
+            XmlConstruct::Text => "text",
+            XmlConstruct::Markup => "markup",
+        })
+    }
+}
+
+/// Writes `bytes`, ASCII as the tokenizer names them, as `` `a` ``, `` `b` `` or `` `c` ``.
+fn write_chars(f: &mut fmt::Formatter<'_>, bytes: &[u8]) -> fmt::Result {
+    for (i, &b) in bytes.iter().enumerate() {
+        match i {
+            0 => {}
+            _ if i + 1 == bytes.len() => f.write_str(" or ")?,
+            _ => f.write_str(", ")?,
+        }
+        write!(f, "`{}`", char::from(b).escape_default())?;
+    }
+    Ok(())
+}
+
+impl fmt::Display for XmlProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            XmlProblem::End => f.write_str("it is not finished"),
+            XmlProblem::Name => f.write_str("expected an XML name"),
+            XmlProblem::Character => f.write_str("a character XML does not allow"),
+            XmlProblem::Expected(b) => {
+                f.write_str("expected ")?;
+                write_chars(f, &[*b])
+            }
+            XmlProblem::ExpectedOneOf(bytes) => {
+                f.write_str("expected ")?;
+                write_chars(f, bytes)
+            }
+            XmlProblem::Quote => f.write_str("expected a quote (`\"` or `'`)"),
+            XmlProblem::Space => f.write_str("expected whitespace"),
+            XmlProblem::Text(t) => write!(f, "expected `{t}`"),
+            XmlProblem::Reference => f.write_str("a malformed entity or character reference"),
+            XmlProblem::ExternalId => f.write_str("a malformed SYSTEM or PUBLIC id"),
+            XmlProblem::DoubleHyphen => f.write_str("`--` inside it"),
+            XmlProblem::CommentEnd => f.write_str("it ends in `-`"),
+            XmlProblem::CdataEnd => f.write_str("`]]>` inside it"),
+            XmlProblem::Unknown => f.write_str("nothing can start here"),
+        }
+    }
+}
+
+impl fmt::Display for XmlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            XmlError::Malformed {
+                construct,
+                problem,
+                found,
+            } => write!(f, "malformed XML in {construct}: {problem}, found {found}"),
+            XmlError::Mismatched { open, close } => write!(
+                f,
+                "malformed XML: the close tag {close} does not close the element {open}"
+            ),
+            XmlError::Unclosed { open } => {
+                write!(f, "malformed XML: the input ends inside the element {open}")
+            }
         }
     }
 }

@@ -1,5 +1,9 @@
 //! Tokens of the VRML97 classic encoding (ISO/IEC 14772-1 §5.1): words, strings and the four
 //! brackets; whitespace, commas and `#` comments separate them.
+//!
+//! The same lexer reads the XML encoding's attribute values ([`Lexer::xml`]): bounded to the
+//! value, without `#` comments, with a string quoted by `"` or by an entity for it (`&quot;`,
+//! `&#34;`, `&#x22;`), so that one implementation of each field type reads both encodings.
 
 use super::error::{Expected, Found, SceneError, SceneErrorKind};
 use super::source::Origin;
@@ -36,7 +40,10 @@ impl Token<'_> {
     /// Whether this word can start a number (`+`, `-`, `.` or a digit).
     pub fn is_numeric(&self) -> bool {
         self.kind == Kind::Word
-            && matches!(self.text.as_bytes()[0], b'0'..=b'9' | b'+' | b'-' | b'.')
+            && matches!(
+                self.text.as_bytes().first(),
+                Some(b'0'..=b'9' | b'+' | b'-' | b'.')
+            )
     }
 
     /// The token as an error's "found".
@@ -48,12 +55,39 @@ impl Token<'_> {
     }
 }
 
-/// A cursor over one file's text.
+/// A cursor over one file's text, or over one XML attribute value in it.
 #[derive(Clone, Debug)]
 pub(crate) struct Lexer<'a> {
     file: &'a str,
     text: &'a str,
     pos: usize,
+    /// Where the input ends for this lexer (the text's end, or an attribute value's).
+    end: usize,
+    /// Whether this is an XML attribute value.
+    xml: bool,
+}
+
+/// How an XML attribute value may write a string's quote: as itself, or as an entity.
+const XML_QUOTES: [&str; 5] = ["\"", "&quot;", "&#34;", "&#x22;", "&#X22;"];
+
+/// The length of the XML quote written at the start of `bytes`, if one is.
+fn xml_quote(bytes: &[u8]) -> Option<usize> {
+    XML_QUOTES
+        .iter()
+        .find(|q| bytes.starts_with(q.as_bytes()))
+        .map(|q| q.len())
+}
+
+/// A string token's contents, between its quotes (escapes and entities as written).
+pub(crate) fn string_contents(text: &str) -> &str {
+    let inner = XML_QUOTES
+        .iter()
+        .find_map(|q| text.strip_prefix(q))
+        .unwrap_or(text);
+    XML_QUOTES
+        .iter()
+        .find_map(|q| inner.strip_suffix(q))
+        .unwrap_or(inner)
 }
 
 /// Whitespace in the classic encoding: space, tab, CR, LF and the comma.
@@ -69,7 +103,32 @@ const fn ends_word(b: u8) -> bool {
 impl<'a> Lexer<'a> {
     /// A lexer over `text`, the file named `file`, starting at byte `pos` (a token boundary).
     pub fn at(file: &'a str, text: &'a str, pos: usize) -> Self {
-        Lexer { file, text, pos }
+        Lexer {
+            file,
+            text,
+            pos,
+            end: text.len(),
+            xml: false,
+        }
+    }
+
+    /// A lexer over the XML attribute value at `range` of `text`, the file named `file`: its
+    /// end is the value's end, and strings may be quoted by `&quot;`.
+    pub fn xml(file: &'a str, text: &'a str, range: core::ops::Range<usize>) -> Self {
+        let end = range.end.min(text.len());
+        Lexer {
+            file,
+            text,
+            pos: range.start.min(end),
+            end,
+            xml: true,
+        }
+    }
+
+    /// Whether this lexer reads an XML attribute value (whose booleans are `true` and `false`,
+    /// and whose lists have no brackets).
+    pub fn is_xml(&self) -> bool {
+        self.xml
     }
 
     /// Byte offset `at` of this file as an [`Origin`].
@@ -89,13 +148,12 @@ impl<'a> Lexer<'a> {
 
     /// An "expected …, found `token`" error at the token.
     pub fn unexpected(&self, expected: Expected, found: &Token<'_>) -> SceneError {
-        self.error(
-            found.start,
-            SceneErrorKind::Unexpected {
-                expected,
-                found: found.found(),
-            },
-        )
+        let at = found.start;
+        let found = match found.kind {
+            Kind::End if self.xml => Found::EndOfValue,
+            _ => found.found(),
+        };
+        self.error(at, SceneErrorKind::Unexpected { expected, found })
     }
 
     /// The next token without consuming it.
@@ -125,11 +183,12 @@ impl<'a> Lexer<'a> {
 
     /// The next token.
     pub fn next(&mut self) -> Result<Token<'a>, SceneError> {
-        let bytes = self.text.as_bytes();
+        let all = self.text.as_bytes();
+        let bytes = all.get(..self.end).unwrap_or(all);
         loop {
             match bytes.get(self.pos) {
                 Some(&b) if is_separator(b) => self.pos += 1,
-                Some(b'#') => {
+                Some(b'#') if !self.xml => {
                     while !matches!(bytes.get(self.pos), None | Some(b'\n' | b'\r')) {
                         self.pos += 1;
                     }
@@ -145,26 +204,38 @@ impl<'a> Lexer<'a> {
                 start,
             });
         };
+        // The length of a string quote at `i`, if one is there.
+        let quote = |i: usize| {
+            let rest = bytes.get(i..).unwrap_or(&[]);
+            match rest.first() {
+                _ if self.xml => xml_quote(rest),
+                Some(b'"') => Some(1),
+                _ => None,
+            }
+        };
+        if let Some(open) = quote(start) {
+            let mut i = start + open;
+            loop {
+                match bytes.get(i) {
+                    None => {
+                        return Err(self.error(start, SceneErrorKind::UnterminatedString));
+                    }
+                    Some(b'\\') => i += 1 + quote(i + 1).unwrap_or(1),
+                    Some(_) => match quote(i) {
+                        Some(close) => {
+                            self.pos = i + close;
+                            return Ok(self.token(Kind::Str, start));
+                        }
+                        None => i += 1,
+                    },
+                }
+            }
+        }
         let kind = match b {
             b'{' => Kind::OpenBrace,
             b'}' => Kind::CloseBrace,
             b'[' => Kind::OpenBracket,
             b']' => Kind::CloseBracket,
-            b'"' => {
-                let mut i = start + 1;
-                loop {
-                    match bytes.get(i) {
-                        None => {
-                            return Err(self.error(start, SceneErrorKind::UnterminatedString));
-                        }
-                        Some(b'\\') => i += 2,
-                        Some(b'"') => break,
-                        Some(_) => i += 1,
-                    }
-                }
-                self.pos = i + 1;
-                return Ok(self.token(Kind::Str, start));
-            }
             b if b < 0x20 || b == 0x7f => {
                 let found = Found::character(b as char);
                 return Err(self.error(
@@ -177,7 +248,11 @@ impl<'a> Lexer<'a> {
             }
             _ => {
                 let mut i = start;
-                while bytes.get(i).is_some_and(|&b| !ends_word(b)) {
+                while bytes
+                    .get(i)
+                    .is_some_and(|&b| !ends_word(b) || (self.xml && b == b'#'))
+                    && (i == start || quote(i).is_none())
+                {
                     i += 1;
                 }
                 self.pos = i;
@@ -191,7 +266,7 @@ impl<'a> Lexer<'a> {
     fn token(&self, kind: Kind, start: usize) -> Token<'a> {
         Token {
             kind,
-            text: &self.text[start..self.pos],
+            text: self.text.get(start..self.pos).unwrap_or(""),
             start,
         }
     }

@@ -2,12 +2,14 @@
 //! read, the DEF-name scopes, the PROTOs in scope and the PROTO instances being read.
 
 use super::error::{SceneError, SceneErrorKind};
-use super::graph::{NodeId, Open};
+use super::graph::{Link, NodeId, Open};
 use super::lex::{Kind, Lexer};
 use super::source::{Origin, Resolver, Source};
 use super::warning::{Warning, WarningKind, Warnings};
-use super::{Options, PlacedLight, Version, Workspace, MAX_FILES, MAX_NESTING, MAX_PROTOS};
-use crate::Affine;
+use super::{
+    Options, PlacedLight, Version, Workspace, MAX_FILES, MAX_INSTANCES, MAX_NESTING, MAX_PROTOS,
+};
+use crate::{Affine, Field, SpotLight, HALF_PI_F32};
 use heapless::Vec;
 
 /// How a file is written.
@@ -96,6 +98,8 @@ pub(crate) struct Loader<'a, 'w, R, const NAMES: usize, const NODES: usize, cons
     pub(super) frames: Vec<Frame<'a>, MAX_NESTING>,
     /// The files whose declarations an EXTERNPROTO is reading, innermost last.
     pub(super) scanning: Vec<&'a str, MAX_NESTING>,
+    /// The PROTO instances read so far.
+    pub(super) instances: usize,
     pub(super) scopes: u32,
     pub(super) top: Open,
 }
@@ -150,6 +154,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             warnings: Warnings::new(),
             frames: Vec::new(),
             scanning: Vec::new(),
+            instances: 0,
             scopes: 0,
             top,
         }
@@ -187,6 +192,67 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
 
     pub(crate) fn into_warnings(self) -> Warnings<'a, W> {
         self.warnings
+    }
+
+    /// A SpotLight read at `at` (DEF'd as `def`), its fields' values written at `written`
+    /// (indexed by [`Field`]), built into the graph.
+    ///
+    /// Above-range values that browsers clamp (beamWidth and cutOffAngle above π/2, intensity,
+    /// ambientIntensity and colour components above 1) are clamped with a warning, or are
+    /// errors when loading strictly; any other value out of range is an error at the value.
+    pub(super) fn spot_light_node(
+        &mut self,
+        mut light: SpotLight,
+        written: &[Option<Origin<'a>>; 10],
+        def: Option<&'a str>,
+        at: Origin<'a>,
+        inside: Option<&'a str>,
+    ) -> Result<Link<'a>, SceneError> {
+        let value_at = |field: Field| written[field as usize].unwrap_or(at);
+        if !self.options.is_strict() {
+            let [r, g, b] = &mut light.color;
+            for (field, value, limit) in [
+                (Field::BeamWidth, &mut light.beam_width, HALF_PI_F32),
+                (Field::CutOffAngle, &mut light.cut_off_angle, HALF_PI_F32),
+                (Field::Intensity, &mut light.intensity, 1.0),
+                (Field::AmbientIntensity, &mut light.ambient_intensity, 1.0),
+                (Field::Color, r, 1.0),
+                (Field::Color, g, 1.0),
+                (Field::Color, b, 1.0),
+            ] {
+                if *value > limit {
+                    let kind = WarningKind::Clamped {
+                        field,
+                        value: *value,
+                        to: limit,
+                    };
+                    self.warn(value_at(field), kind);
+                    *value = limit;
+                }
+            }
+        }
+        if let Err(e) = light.validate() {
+            let kind = SceneErrorKind::InvalidLight(e);
+            return Err(SceneError::at_origin(value_at(e.field), kind));
+        }
+        if let Some(inside) = inside {
+            self.warn(at, WarningKind::LightNotPlaced { inside });
+        }
+        let node = self.ws.graph.light(def, light, at)?;
+        Ok(Link { node, via: None })
+    }
+
+    /// Counts one more PROTO instance read, at `at`: at most [`MAX_INSTANCES`] per load, so
+    /// that PROTOs instancing each other cannot multiply the work without bound.
+    pub(super) fn expand(&mut self, at: Origin<'a>) -> Result<(), SceneError> {
+        self.instances += 1;
+        if self.instances > MAX_INSTANCES {
+            let kind = SceneErrorKind::TooManyInstances {
+                limit: MAX_INSTANCES,
+            };
+            return Err(SceneError::at_origin(at, kind));
+        }
+        Ok(())
     }
 
     /// Whether the file named `name` is being read (an Inline or EXTERNPROTO of it now would be

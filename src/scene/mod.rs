@@ -49,6 +49,9 @@
 //!   [`Options::strict`] they are errors.
 //! - **Urls that do not resolve**, EXTERNPROTO files without the PROTO they name, and Inlines
 //!   that include themselves: what they hold is not placed.
+//! - **SpotLight values above a range that browsers clamp** (beamWidth or cutOffAngle above π/2,
+//!   as in a rounded `1.5708`; intensity, ambientIntensity or a colour component above 1, as X3D 4
+//!   allows): read as the range's end. Under [`Options::strict`] they are errors.
 //! - **A SpotLight inside a node that places nothing** (a Script's field, a geometry node): not
 //!   placed there, though a USE of its DEF elsewhere places it.
 //!
@@ -65,13 +68,13 @@
 //! ([`SceneErrorKind::Gzip`]: decompress them first), bytes that are not UTF-8, unbalanced
 //! brackets, truncated input, malformed numbers, values of the wrong type, a field name one edit
 //! away from a field of its node (`cutoffAngle`: "did you mean `cutOffAngle`?", in both modes),
-//! `USE` of an undefined name, `IS` outside a PROTO body, SpotLight values out of range (the
-//! light's [`InvalidField`](crate::InvalidField), at the value; X3D 4's intensities above 1 are
-//! out of range here: the tiers model the VRML97 range [0, 1]), a Transform whose composition
+//! `USE` of an undefined name, `IS` outside a PROTO body, SpotLight values out of range and not
+//! clamped (the light's [`InvalidField`](crate::InvalidField), at the value: negative or zero
+//! angles, negative intensities, colours, attenuations or radii, a zero direction), a Transform whose composition
 //! overflows `f32` ([`SceneErrorKind::TransformOverflow`]), and capacities exceeded: lights
 //! ([`SceneErrorKind::TooManyLights`]), DEF names and graph nodes ([`Workspace`]), PROTOs in
-//! scope ([`MAX_PROTOS`]), included files ([`MAX_FILES`]) and nesting ([`MAX_DEPTH`],
-//! [`MAX_NESTING`]).
+//! scope ([`MAX_PROTOS`]), PROTO instances ([`MAX_INSTANCES`]), included files
+//! ([`MAX_FILES`]) and nesting ([`MAX_DEPTH`], [`MAX_NESTING`]).
 
 // A `SceneError` carries its file name and the excerpts it names (about 160 bytes, no
 // allocation); it is returned once per load, never per point.
@@ -88,7 +91,10 @@ mod values;
 mod warning;
 mod xml;
 
-pub use error::{Excerpt, Expected, FieldType, FileName, Found, SceneError, SceneErrorKind};
+pub use error::{
+    Excerpt, Expected, FieldType, FileName, Found, SceneError, SceneErrorKind, XmlConstruct,
+    XmlError, XmlProblem,
+};
 pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind, CHAIN};
 pub use warning::{Warning, WarningKind, Warnings};
 
@@ -104,6 +110,10 @@ pub const MAX_NESTING: usize = 16;
 
 /// How many PROTO and EXTERNPROTO declarations are in scope at once.
 pub const MAX_PROTOS: usize = 32;
+
+/// How many PROTO instances one load reads (PROTOs that instance each other twice per level
+/// would otherwise double the work with each level).
+pub const MAX_INSTANCES: usize = 65_536;
 
 /// How many distinct files Inline nodes and EXTERNPROTOs bring in.
 pub const MAX_FILES: usize = 32;

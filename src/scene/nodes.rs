@@ -117,7 +117,7 @@ const TRANSFORM: &[FieldDef] = &[
 ];
 
 const ANCHOR: &[FieldDef] = &[
-    f("description", Role::Ignored(FieldType::MFString)),
+    f("description", Role::Ignored(FieldType::SFString)),
     f("parameter", Role::Ignored(FieldType::MFString)),
     f("url", Role::Ignored(FieldType::MFString)),
     x3d("load", Role::Ignored(FieldType::SFBool)),

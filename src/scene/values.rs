@@ -2,7 +2,7 @@
 //! booleans, integers and strings, read or skipped by their structure.
 
 use super::error::{Expected, FieldType, SceneError, SceneErrorKind};
-use super::lex::{Kind, Lexer, Token};
+use super::lex::{string_contents, Kind, Lexer, Token};
 
 pub(crate) fn keyword(lex: &mut Lexer<'_>, k: &'static str) -> Result<(), SceneError> {
     let t = lex.next()?;
@@ -81,11 +81,15 @@ pub(crate) fn sf_rotation(lex: &mut Lexer<'_>) -> Result<([f32; 3], f32), SceneE
     Ok((axis, number(lex, FieldType::SFRotation)?))
 }
 
+/// An SFBool: `TRUE` or `FALSE`, and in an XML attribute also `true` or `false`.
 pub(crate) fn sf_bool(lex: &mut Lexer<'_>) -> Result<bool, SceneError> {
     let t = lex.next()?;
+    let xml = lex.is_xml();
     match t.text {
         "TRUE" if t.kind == Kind::Word => Ok(true),
         "FALSE" if t.kind == Kind::Word => Ok(false),
+        "true" if t.kind == Kind::Word && xml => Ok(true),
+        "false" if t.kind == Kind::Word && xml => Ok(false),
         _ => Err(lex.unexpected(Expected::Value(FieldType::SFBool), &t)),
     }
 }
@@ -118,14 +122,25 @@ pub(crate) fn sf_int32(lex: &mut Lexer<'_>) -> Result<i32, SceneError> {
     }
 }
 
-/// Reads an MFString value, giving each string's contents (between its quotes, escapes as
-/// written) to `each`.
+/// Reads an MFString value, giving each string's contents (between its quotes, escapes and
+/// XML entities as written) to `each`: one string or a bracketed list, or in an XML attribute
+/// the strings up to its end.
 pub(crate) fn strings<'a>(
     lex: &mut Lexer<'a>,
     mut each: impl FnMut(&'a str),
 ) -> Result<(), SceneError> {
+    let contents = |t: &Token<'a>| string_contents(t.text);
+    if lex.is_xml() {
+        loop {
+            let s = lex.next()?;
+            match s.kind {
+                Kind::End => return Ok(()),
+                Kind::Str => each(contents(&s)),
+                _ => return Err(lex.unexpected(Expected::String, &s)),
+            }
+        }
+    }
     let t = lex.next()?;
-    let contents = |t: &Token<'a>| &t.text[1..t.text.len() - 1];
     match t.kind {
         Kind::Str => each(contents(&t)),
         Kind::OpenBracket => loop {
@@ -141,6 +156,16 @@ pub(crate) fn strings<'a>(
     Ok(())
 }
 
+/// An SFString: a quoted string, or in an XML attribute the whole value as written.
+pub(crate) fn sf_string(lex: &mut Lexer<'_>) -> Result<(), SceneError> {
+    if lex.is_xml() {
+        while lex.next()?.kind != Kind::End {}
+        return Ok(());
+    }
+    lex.expect(Kind::Str, Expected::Value(FieldType::SFString))
+        .map(drop)
+}
+
 /// Reads a value of type `ty` and drops it.
 pub(crate) fn check(lex: &mut Lexer<'_>, ty: FieldType) -> Result<(), SceneError> {
     match ty {
@@ -150,6 +175,7 @@ pub(crate) fn check(lex: &mut Lexer<'_>, ty: FieldType) -> Result<(), SceneError
         FieldType::SFRotation => sf_rotation(lex).map(drop),
         FieldType::SFVec3f => sf_vec3f(lex).map(drop),
         FieldType::MFString => strings(lex, |_| {}),
+        FieldType::SFString => sf_string(lex),
         FieldType::Any => skip_value(lex),
     }
 }

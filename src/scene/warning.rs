@@ -1,11 +1,12 @@
 //! What the loader skipped or could not follow, kept for the caller to read.
 
 use super::source::Origin;
+use crate::Field;
 use core::fmt;
 use heapless::Vec;
 
 /// Something a browser would accept or work around, which the loader skipped.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Warning<'a> {
     /// Where it is.
@@ -15,7 +16,7 @@ pub struct Warning<'a> {
 }
 
 /// What a warning is about.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum WarningKind<'a> {
@@ -44,6 +45,17 @@ pub enum WarningKind<'a> {
         /// The url.
         url: &'a str,
     },
+    /// A SpotLight value above its range that browsers clamp (beamWidth or cutOffAngle above
+    /// π/2, an intensity or colour component above 1): read as the range's end. An error under
+    /// [`Options::strict`](super::Options::strict).
+    Clamped {
+        /// The field.
+        field: Field,
+        /// The value as written.
+        value: f32,
+        /// The value read.
+        to: f32,
+    },
     /// A SpotLight inside a node the loader does not descend into (its type is given): not placed
     /// there, though a USE of its DEF elsewhere places it.
     LightNotPlaced {
@@ -71,6 +83,10 @@ impl fmt::Display for WarningKind<'_> {
                 f,
                 "`{url}` is already being read (it includes itself); not read again"
             ),
+            WarningKind::Clamped { field, value, to } => write!(
+                f,
+                "SpotLight {field} = {value} is above its range; read as {to}"
+            ),
             WarningKind::LightNotPlaced { inside } => write!(
                 f,
                 "a SpotLight inside {inside}, which places no lights, is not placed here"
@@ -86,7 +102,7 @@ impl fmt::Display for Warning<'_> {
 }
 
 /// The warnings of a load: the first `W`, and a count of those not kept.
-#[derive(Clone, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct Warnings<'a, const W: usize> {
     kept: Vec<Warning<'a>, W>,
     dropped: usize,
