@@ -4,7 +4,7 @@
 //! (throughput in bytes per second).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use spotlight::scene::Scene;
+use spotlight::scene::{NoResolver, Options, Scene, Source, Workspace};
 use std::hint::black_box;
 
 /// `#VRML V2.0 utf8`, `DEF A <def>`, then a Group whose children are `uses` × `USE A`.
@@ -27,12 +27,21 @@ fn bench(c: &mut Criterion) {
         })
     });
 
-    // The DEF itself places one light, and each USE one more.
+    // The DEF itself places one light, and each USE one more. Each USE of a light-bearing node
+    // is a link of the light graph, and links count against the workspace's NODES as nodes do,
+    // so `Scene::load`'s default workspace (64) is too small: load into a larger one.
     let lit = uses("SpotLight { }", 1_000);
     group.throughput(Throughput::Bytes(lit.len() as u64));
     group.bench_function("1 000 USEs of a SpotLight DEF", |b| {
         b.iter(|| {
-            let scene = Scene::<1024>::load(black_box(&lit)).unwrap();
+            let mut workspace = Box::new(Workspace::<64, 2048>::new());
+            let scene = Scene::<1024>::load_with(
+                Source::new("", black_box(&lit)),
+                Options::new(),
+                &mut NoResolver,
+                &mut workspace,
+            )
+            .unwrap();
             assert_eq!(scene.lights().len(), 1_001);
         })
     });

@@ -72,7 +72,8 @@ pub enum SceneErrorKind {
         /// The workspace's capacity.
         capacity: usize,
     },
-    /// More nodes holding lights than the [`Workspace`](super::Workspace) holds.
+    /// More light-graph entries (lights, the nodes holding them and their placements) than the
+    /// [`Workspace`](super::Workspace) holds.
     TooManyNodes {
         /// The workspace's capacity.
         capacity: usize,
@@ -502,7 +503,7 @@ impl fmt::Display for SceneErrorKind {
             ),
             SceneErrorKind::TooManyNodes { capacity } => write!(
                 f,
-                "more nodes holding lights than the workspace's capacity of {capacity}"
+                "more lights, nodes holding them and their USEs than the workspace's capacity of {capacity}"
             ),
             SceneErrorKind::TooManyProtos { capacity } => write!(
                 f,

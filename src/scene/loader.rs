@@ -1,7 +1,7 @@
 //! The loader's state, shared by both encodings: the workspace it builds in, the files it has
 //! read, the DEF-name scopes, the PROTOs in scope and the PROTO instances being read.
 
-use super::error::{SceneError, SceneErrorKind};
+use super::error::{Found, SceneError, SceneErrorKind};
 use super::graph::{Link, NodeId, Open};
 use super::lex::{Kind, Lexer};
 use super::source::{Origin, Resolver, Source};
@@ -41,9 +41,10 @@ pub(crate) struct Proto<'a> {
     pub(super) name: &'a str,
     /// Where its interface and body are written.
     pub(super) file: File<'a>,
-    /// After its interface's `[`.
+    /// After its interface's `[` (XML: the `<` of its `ProtoDeclare` or `ExternProtoDeclare`).
     pub(super) interface: usize,
-    /// After its body's `{`; `None` for an EXTERNPROTO that did not resolve.
+    /// After its body's `{` (XML: the `<` of its `ProtoBody`); `None` for an EXTERNPROTO that
+    /// did not resolve.
     pub(super) body: Option<usize>,
     /// The PROTO declared before it where it is declared (the lookup chain).
     pub(super) prev: Option<u16>,
@@ -78,6 +79,7 @@ pub(super) struct Ctx<'a> {
 #[derive(Clone, Copy)]
 pub(super) struct Frame<'a> {
     pub(super) proto: u16,
+    /// After the instance's `{` (XML: the `<` of its `ProtoInstance`).
     pub(super) fields: usize,
     pub(super) outer: Ctx<'a>,
 }
@@ -299,6 +301,28 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
 
     pub(super) fn warn(&mut self, at: Origin<'a>, kind: WarningKind<'a>) {
         self.warnings.push(Warning { at, kind });
+    }
+
+    /// A field `field` that a node of type `node` does not have, written at `at`: an error if
+    /// it nearly spells one of the node's fields (`suggestion`) or loading is strict, otherwise
+    /// a warning (the caller skips its value). Both encodings' rule.
+    pub(super) fn unknown_field_at(
+        &mut self,
+        at: Origin<'a>,
+        node: &'a str,
+        field: &'a str,
+        suggestion: Option<Found>,
+    ) -> Result<(), SceneError> {
+        if suggestion.is_some() || self.options.is_strict() {
+            let kind = SceneErrorKind::UnknownField {
+                node: Found::text(node),
+                field: Found::text(field),
+                suggestion,
+            };
+            return Err(SceneError::at_origin(at, kind));
+        }
+        self.warn(at, WarningKind::UnknownField { node, field });
+        Ok(())
     }
 
     pub(super) fn declare(

@@ -144,12 +144,15 @@ impl Options {
 }
 
 /// The loader's working memory, which the caller may size and place (a `static`, a `Box`):
-/// up to `NAMES` DEF names in scope at once (a power of two) and `NODES` nodes of the light
-/// graph (each SpotLight, and each grouping node, PROTO instance or Inline that holds a light).
+/// up to `NAMES` DEF names in scope at once (a power of two) and `NODES` entries of the light
+/// graph. The graph holds one entry per SpotLight, one per grouping node, PROTO instance or
+/// Inline that holds a light, and one per placement of such a node (each child that holds a
+/// light, each USE of one); a flat file of `N` lights needs about `N`, each under its own
+/// Transform and USEd once about `4·N`.
 ///
 /// Exceeding either is an error ([`SceneErrorKind::TooManyNames`],
-/// [`SceneErrorKind::TooManyNodes`]), never a silent drop. About 40 bytes per name and 250 per
-/// node.
+/// [`SceneErrorKind::TooManyNodes`]), never a silent drop. About 44 bytes per name and 272 per
+/// graph entry.
 pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
     pub(crate) graph: graph::Graph<'a, NODES>,
     pub(crate) names:

@@ -3,6 +3,8 @@
 
 use super::error::{Expected, FieldType, SceneError, SceneErrorKind};
 use super::lex::{string_contents, Kind, Lexer, Token};
+use super::nodes::{TransformField, TransformFields};
+use crate::{Field, SpotLight};
 
 pub(crate) fn keyword(lex: &mut Lexer<'_>, k: &'static str) -> Result<(), SceneError> {
     let t = lex.next()?;
@@ -178,4 +180,41 @@ pub(crate) fn check(lex: &mut Lexer<'_>, ty: FieldType) -> Result<(), SceneError
         FieldType::SFString => sf_string(lex),
         FieldType::Any => skip_value(lex),
     }
+}
+
+/// Reads the value of the SpotLight field `field` into `light`.
+pub(crate) fn light_field(
+    light: &mut SpotLight,
+    field: Field,
+    lex: &mut Lexer<'_>,
+) -> Result<(), SceneError> {
+    match field {
+        Field::AmbientIntensity => light.ambient_intensity = sf_float(lex)?,
+        Field::Attenuation => light.attenuation = sf_vec3f(lex)?,
+        Field::BeamWidth => light.beam_width = sf_float(lex)?,
+        Field::Color => light.color = sf_vec3f(lex)?,
+        Field::CutOffAngle => light.cut_off_angle = sf_float(lex)?,
+        Field::Direction => light.direction = sf_vec3f(lex)?,
+        Field::Intensity => light.intensity = sf_float(lex)?,
+        Field::Location => light.location = sf_vec3f(lex)?,
+        Field::On => light.on = sf_bool(lex)?,
+        Field::Radius => light.radius = sf_float(lex)?,
+    }
+    Ok(())
+}
+
+/// Reads the value of the Transform field `field` into `transform`.
+pub(crate) fn transform_field(
+    transform: &mut TransformFields,
+    field: TransformField,
+    lex: &mut Lexer<'_>,
+) -> Result<(), SceneError> {
+    match field {
+        TransformField::Center => transform.center = sf_vec3f(lex)?,
+        TransformField::Rotation => transform.rotation = sf_rotation(lex)?,
+        TransformField::Scale => transform.scale = sf_vec3f(lex)?,
+        TransformField::ScaleOrientation => transform.scale_orientation = sf_rotation(lex)?,
+        TransformField::Translation => transform.translation = sf_vec3f(lex)?,
+    }
+    Ok(())
 }

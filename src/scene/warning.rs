@@ -56,6 +56,13 @@ pub enum WarningKind<'a> {
         /// The value read.
         to: f32,
     },
+    /// An EXTERNPROTO or ExternProtoDeclare url naming a file in the other encoding (a classic
+    /// file from an XML one, or the reverse): PROTOs are not shared across encodings, so its
+    /// instances are not placed.
+    OtherEncoding {
+        /// The url, with its `#Name`.
+        url: &'a str,
+    },
     /// A SpotLight inside a node the loader does not descend into (its type is given): not placed
     /// there, though a USE of its DEF elsewhere places it.
     LightNotPlaced {
@@ -86,6 +93,11 @@ impl fmt::Display for WarningKind<'_> {
             WarningKind::Clamped { field, value, to } => write!(
                 f,
                 "SpotLight {field} = {value} is above its range; read as {to}"
+            ),
+            WarningKind::OtherEncoding { url } => write!(
+                f,
+                "`{url}` is in the other encoding (classic or XML), whose PROTOs this one does \
+                 not instance; its instances are not placed"
             ),
             WarningKind::LightNotPlaced { inside } => write!(
                 f,
