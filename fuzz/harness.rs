@@ -1046,7 +1046,59 @@ pub fn seeds() -> Vec<Seed> {
             "#X3D V3.2 utf8\nIMPORT inline.Lamp\nEXPORT Lamp\nDEF Lamp SpotLight { }\nEXPORT Lamp AS Other\n",
         ),
     ];
-    for (name, text) in scenes {
+    // The XML encoding (.x3d).
+    let xml: [(&str, &str); 6] = [
+        (
+            "transforms.x3d",
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
+             <!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D 3.3//EN\" \"x3d-3.3.dtd\">\n\
+             <X3D profile='Immersive' version='3.3' xmlns:xsd='http://www.w3.org/2001/XMLSchema-instance'>\n\
+             <head><meta name='title' content='t'/></head>\n<Scene>\n\
+             <Transform DEF='T' translation='1 2 3' rotation='0 0 1 1.5707963' scale='2 1 1'>\n\
+             <SpotLight DEF='L' location='1 0 0' on='true' beamWidth='0.3' cutOffAngle='0.6'/>\n\
+             </Transform>\n<Group><Transform USE='T'/><SpotLight USE='L'/></Group>\n</Scene>\n</X3D>\n",
+        ),
+        (
+            "containers.x3d",
+            "<X3D version='3.2'><Scene><Switch whichChoice='1'><MetadataString value='\"m\"'/>\
+             <Shape><Appearance><Material/></Appearance><Box/></Shape><SpotLight/></Switch>\
+             <LOD><Group><SpotLight radius='5'/></Group><SpotLight/></LOD>\
+             <Collision><SpotLight containerField='proxy'/><SpotLight on='FALSE'/></Collision>\
+             </Scene></X3D>",
+        ),
+        (
+            "proto.x3d",
+            "<X3D version='4.0'><Scene><ProtoDeclare name='Lamp'><ProtoInterface>\
+             <field name='at' type='SFVec3f' accessType='initializeOnly' value='0 0 1'/>\
+             <field name='kids' type='MFNode' accessType='inputOutput'><SpotLight/></field>\
+             </ProtoInterface><ProtoBody><Transform><IS><connect nodeField='translation' protoField='at'/>\
+             <connect nodeField='children' protoField='kids'/></IS></Transform></ProtoBody></ProtoDeclare>\
+             <ProtoDeclare name='Two'><ProtoInterface><field name='w' type='SFVec3f' accessType='initializeOnly' value='1 0 0'/>\
+             </ProtoInterface><ProtoBody><ProtoInstance name='Lamp'><IS><connect nodeField='at' protoField='w'/></IS>\
+             </ProtoInstance></ProtoBody></ProtoDeclare>\
+             <ProtoInstance name='Lamp' DEF='A'><fieldValue name='at' value='1 2 3'/></ProtoInstance>\
+             <ProtoInstance name='Two'/><Transform><ProtoInstance USE='A'/></Transform></Scene></X3D>",
+        ),
+        (
+            "skipped.x3d",
+            "<X3D version='3.3'><Scene><!-- c --><?pi x?>\
+             <ExternProtoDeclare name='E' url='\"lib.x3d#E\" &quot;lib.wrl&quot;'/>\
+             <Inline url='&quot;a&amp;b.x3d&quot;' load='true'/>\
+             <Script><field name='n' type='SFNode' accessType='initializeOnly'><SpotLight DEF='S'/></field>\
+             <![CDATA[ecmascript: function f() { return 1 < 2; }]]></Script>\
+             <ROUTE fromNode='a' fromField='b' toNode='c' toField='d'/>\
+             <SpotLight USE='S' shadows='true' defaultShadowMap='x'/></Scene></X3D>",
+        ),
+        (
+            "mismatched.x3d",
+            "<X3D version='3.3'><Scene><Group><SpotLight intensity='0.5'/></Transform></Scene></X3D>",
+        ),
+        (
+            "truncated.x3d",
+            "<X3D version='3.3'><Scene><Transform translation='1 2",
+        ),
+    ];
+    for (name, text) in scenes.into_iter().chain(xml) {
         out.push(Seed {
             target: "scene",
             name: name.into(),

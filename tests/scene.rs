@@ -1,6 +1,7 @@
 //! The scene loader: every construct it reads, skips or rejects, with hand-computed placements
 //! and the exact position of every error.
-#![allow(clippy::approx_constant)] // the spec's literal angles
+// The spec's literal angles; results carrying the one-line `SceneError`, as the library's do.
+#![allow(clippy::approx_constant, clippy::result_large_err)]
 
 use spotlight::scene::{
     Expected, FieldType, NoResolver, Options, Scene, SceneError, SceneErrorKind, Source, Version,

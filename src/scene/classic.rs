@@ -9,16 +9,16 @@
 use super::error::{Expected, Found, SceneError, SceneErrorKind};
 use super::graph::Link;
 use super::lex::{Kind, Lexer, Token};
-use super::loader::{Ctx, File, Frame, Loader, Proto, Value};
-use super::nodes::{near_miss, Grouping, NodeType, Role, TransformField, TransformFields};
+use super::loader::{Ctx, Encoding, File, Frame, Loader, Proto, Value};
+use super::nodes::{near_miss, Grouping, NodeType, Role, TransformFields};
 use super::source::{Origin, Resolver, Step, StepKind};
 use super::values::{
-    check, keyword, sf_bool, sf_float, sf_int32, sf_rotation, sf_vec3f, skip_value, starts_node,
-    strings,
+    check, keyword, light_field, sf_bool, sf_float, sf_int32, skip_value, starts_node, strings,
+    transform_field,
 };
 use super::warning::WarningKind;
 use super::{MAX_DEPTH, MAX_NESTING};
-use crate::{Affine, Field};
+use crate::Affine;
 use heapless::Vec;
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
@@ -208,21 +208,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         t: &Token<'a>,
         suggestion: Option<Found>,
     ) -> Result<(), SceneError> {
-        if suggestion.is_some() || self.options.is_strict() {
-            let kind = SceneErrorKind::UnknownField {
-                node: Found::text(node),
-                field: t.found(),
-                suggestion,
-            };
-            return Err(lex.error(t.start, kind));
-        }
-        self.warn(
-            lex.origin(t.start),
-            WarningKind::UnknownField {
-                node,
-                field: t.text,
-            },
-        );
+        self.unknown_field_at(lex.origin(t.start), node, t.text, suggestion)?;
         skip_value(lex)
     }
 
@@ -308,20 +294,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 _ => return skip_value(&mut v.lex),
             };
             written[field as usize] = Some(v.lex.origin(v.lex.peek()?.start));
-            let lex = &mut v.lex;
-            match field {
-                Field::AmbientIntensity => light.ambient_intensity = sf_float(lex)?,
-                Field::Attenuation => light.attenuation = sf_vec3f(lex)?,
-                Field::BeamWidth => light.beam_width = sf_float(lex)?,
-                Field::Color => light.color = sf_vec3f(lex)?,
-                Field::CutOffAngle => light.cut_off_angle = sf_float(lex)?,
-                Field::Direction => light.direction = sf_vec3f(lex)?,
-                Field::Intensity => light.intensity = sf_float(lex)?,
-                Field::Location => light.location = sf_vec3f(lex)?,
-                Field::On => light.on = sf_bool(lex)?,
-                Field::Radius => light.radius = sf_float(lex)?,
-            }
-            Ok(())
+            light_field(&mut light, field, &mut v.lex)
         })?;
         let link = self.spot_light_node(light, &written, def, at, ctx.inside)?;
         Ok(Some(link))
@@ -363,18 +336,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                     choice = Some(sf_int32(lex)?);
                     Ok(())
                 }
-                Role::Transform(field) => {
-                    match field {
-                        TransformField::Center => transform.center = sf_vec3f(lex)?,
-                        TransformField::Rotation => transform.rotation = sf_rotation(lex)?,
-                        TransformField::Scale => transform.scale = sf_vec3f(lex)?,
-                        TransformField::ScaleOrientation => {
-                            transform.scale_orientation = sf_rotation(lex)?
-                        }
-                        TransformField::Translation => transform.translation = sf_vec3f(lex)?,
-                    }
-                    Ok(())
-                }
+                Role::Transform(field) => transform_field(&mut transform, field, lex),
                 Role::Ignored(ty) => check(lex, ty),
                 _ => skip_value(lex),
             }
@@ -515,7 +477,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         })?;
         let mut found = None;
         let mut missing = None;
-        let mut cycle = false;
+        let mut warned = false;
         for &url in &list {
             let (path, fragment) = url.split_once('#').unwrap_or((url, ""));
             let Some(source) = self.resolver.resolve(ctx.file.name, path) else {
@@ -523,10 +485,19 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             };
             if self.is_being_read(source.name) {
                 self.warn(urls.origin(urls.peek()?.start), WarningKind::Cycle { url });
-                cycle = true;
+                warned = true;
                 continue;
             }
             let file = self.open_file(source)?;
+            // A PROTO of the other encoding is not instanced here (see the xml module).
+            if file.encoding != Encoding::Classic {
+                self.warn(
+                    urls.origin(urls.peek()?.start),
+                    WarningKind::OtherEncoding { url },
+                );
+                warned = true;
+                continue;
+            }
             if self.scanning.push(source.name).is_err() {
                 let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
                 return Err(lex.error(name.start, kind));
@@ -555,7 +526,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             None => {
                 let kind = match missing {
                     Some(url) => Some(WarningKind::MissingProto { url }),
-                    None if cycle => None,
+                    None if warned => None,
                     None => Some(WarningKind::Unresolved {
                         url: list.first().copied().unwrap_or(""),
                     }),

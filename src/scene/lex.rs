@@ -131,6 +131,14 @@ impl<'a> Lexer<'a> {
         self.xml
     }
 
+    /// The rest of the input, without surrounding whitespace, consumed (an XML attribute's
+    /// unquoted string).
+    pub fn rest(&mut self) -> &'a str {
+        let rest = self.text.get(self.pos..self.end).unwrap_or("");
+        self.pos = self.end;
+        rest.trim()
+    }
+
     /// Byte offset `at` of this file as an [`Origin`].
     pub fn origin(&self, at: usize) -> Origin<'a> {
         Origin::new(self.file, self.text, at)

@@ -62,6 +62,41 @@
 //! never rendered and places nothing; ROUTEs and Scripts do not run, so lights are placed as the
 //! file is written.
 //!
+//! # The XML encoding (`.x3d`)
+//!
+//! A text whose first character (after a byte-order mark and whitespace) is `<` is an X3D XML
+//! document (ISO/IEC 19776-1), read on the same rules as the classic encoding; an XML file may
+//! inline a classic one and the reverse.
+//!
+//! - **Read:** the `X3D` root's `version` (3.x or 4.x, deciding the defaults as a header does);
+//!   the `Scene`'s elements as nodes and their attributes as fields, each value in the classic
+//!   syntax (`translation="1 2 3"`, `on="true"`, XML's `true`/`false` or `TRUE`/`FALSE`; an
+//!   MFString as quoted strings, `url='"a.x3d" "b.wrl"'` or with `&quot;`, whose entities are
+//!   replaced before the [`Resolver`] sees the url); `DEF` and `USE` (a USE element's other
+//!   attributes and content are not read); `containerField`, which decides the field a child
+//!   element fills: absent, the type's default (`children` for child nodes such as SpotLight,
+//!   Transform, Shape, Inline and ProtoInstance; `metadata` for Metadata nodes; `appearance`,
+//!   `geometry`, … for the nodes a Shape holds), so a Switch's and an LOD's children are its
+//!   child nodes, and `containerField="proxy"` in a Collision is read, not placed.
+//!   `ProtoDeclare` (its `ProtoInterface` `field`s, with a `value` or, for node fields, child
+//!   elements, and its `ProtoBody`), `ProtoInstance` with `fieldValue`s, `IS`/`connect` in a
+//!   body (nested instances pass it on), `ExternProtoDeclare` and `Inline` through the
+//!   [`Resolver`].
+//! - **Skipped:** the `head`, `ROUTE`, `IMPORT` and `EXPORT`; comments, CDATA, processing
+//!   instructions, the DOCTYPE and text; XML's own attributes (`containerField`, `DEF`, `USE`,
+//!   `class`, `id`, `style`, `xmlns` and prefixed ones such as `xsd:…`). With a [`Warning`]: an
+//!   unknown attribute, or a child filling a field its parent does not have, as an unknown
+//!   field; an `ExternProtoDeclare` naming a classic file, or an EXTERNPROTO naming an XML one
+//!   ([`WarningKind::OtherEncoding`]: PROTOs are not shared across encodings).
+//! - **Refused:** a document that is not well-formed XML ([`SceneErrorKind::Xml`], where it
+//!   breaks: a bad attribute, a close tag that closes another element, the input ending inside
+//!   an element), a root that is not `X3D` or a missing or unsupported `version`
+//!   ([`SceneErrorKind::Header`], at the root or the value), a `ProtoDeclare`, `ProtoInstance`,
+//!   `fieldValue` or `connect` without the attribute it needs, a value that does not fill its
+//!   attribute exactly (`location="1 2 3 4"`), and elements nested deeper than the loader follows.
+//!   Entities declared in a DOCTYPE are not expanded; in a field value only the quotes of
+//!   strings may be written as entities.
+//!
 //! # What is refused, with file, line and column
 //!
 //! A missing header, a VRML 1.0 file ([`SceneErrorKind::Vrml1`]), gzip-compressed bytes

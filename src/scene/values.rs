@@ -126,13 +126,18 @@ pub(crate) fn sf_int32(lex: &mut Lexer<'_>) -> Result<i32, SceneError> {
 
 /// Reads an MFString value, giving each string's contents (between its quotes, escapes and
 /// XML entities as written) to `each`: one string or a bracketed list, or in an XML attribute
-/// the strings up to its end.
+/// the strings up to its end (or its whole value, unquoted, as one string).
 pub(crate) fn strings<'a>(
     lex: &mut Lexer<'a>,
     mut each: impl FnMut(&'a str),
 ) -> Result<(), SceneError> {
     let contents = |t: &Token<'a>| string_contents(t.text);
     if lex.is_xml() {
+        // Browsers read an unquoted value (`url="a.x3d"`) as one string.
+        if lex.peek()?.kind == Kind::Word {
+            each(lex.rest());
+            return Ok(());
+        }
         loop {
             let s = lex.next()?;
             match s.kind {
