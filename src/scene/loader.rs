@@ -4,7 +4,8 @@
 use super::error::{Found, SceneError, SceneErrorKind};
 use super::graph::{Link, NodeId, Open};
 use super::lex::{Kind, Lexer};
-use super::source::{Origin, Resolver, Source};
+use super::source::{Origin, Resolver, Source, Step, StepKind};
+use super::url::{decode_entities, split_fragment, URL_BUFFER};
 use super::warning::{Warning, WarningKind, Warnings};
 use super::{
     Options, PlacedLight, Version, Workspace, MAX_FILES, MAX_INSTANCES, MAX_NESTING, MAX_PROTOS,
@@ -325,22 +326,134 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         Ok(())
     }
 
-    pub(super) fn declare(
-        &mut self,
-        lex: &Lexer<'a>,
-        at: usize,
-        proto: Proto<'a>,
-    ) -> Result<u16, SceneError> {
+    pub(super) fn declare(&mut self, at: Origin<'a>, proto: Proto<'a>) -> Result<u16, SceneError> {
         let index = self.ws.protos.len() as u16;
-        self.ws.protos.push(proto).map_err(|_| {
-            lex.error(
-                at,
-                SceneErrorKind::TooManyProtos {
-                    capacity: MAX_PROTOS,
-                },
-            )
-        })?;
+        let kind = SceneErrorKind::TooManyProtos {
+            capacity: MAX_PROTOS,
+        };
+        self.ws
+            .protos
+            .push(proto)
+            .map_err(|_| SceneError::at_origin(at, kind))?;
         Ok(index)
+    }
+
+    /// The file `url`, written in `base`, names (in the XML encoding, its entities replaced
+    /// before the resolver sees it).
+    pub(super) fn resolve_url(&mut self, base: File<'a>, url: &str) -> Option<Source<'a>> {
+        let mut buffer = [0; URL_BUFFER];
+        let url = match base.encoding == Encoding::Xml && url.contains('&') {
+            true => decode_entities(url, &mut buffer).unwrap_or(url),
+            false => url,
+        };
+        self.resolver.resolve(base.name, url)
+    }
+
+    /// An Inline at `at` of the first of `urls` that resolves, read as a file of its own (once,
+    /// however often it is inlined); a warning if none does.
+    pub(super) fn inline_urls(
+        &mut self,
+        urls: &[&'a str],
+        ctx: Ctx<'a>,
+        at: Origin<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        for &url in urls {
+            let Some(source) = self.resolve_url(ctx.file, url) else {
+                continue;
+            };
+            let node = self.include(source, ctx, at, url)?;
+            let step = Step {
+                kind: StepKind::Inline,
+                name: url,
+                at,
+            };
+            let link = node.map(|node| Link { node, via: None });
+            return self.ws.graph.via(link, step, at);
+        }
+        let url = urls.first().copied().unwrap_or("");
+        self.warn(at, WarningKind::Unresolved { url });
+        Ok(None)
+    }
+
+    /// Declares the EXTERNPROTO `name` (written at `name_at`, its urls at `at`, its interface at
+    /// `interface`): the PROTO the first of `urls` that resolves declares (`file#Name`, or the
+    /// file's first PROTO) stands for it; if none does, a warning says why and its instances
+    /// place nothing.
+    pub(super) fn extern_proto_urls(
+        &mut self,
+        name: &'a str,
+        name_at: Origin<'a>,
+        urls: &[&'a str],
+        at: Origin<'a>,
+        interface: usize,
+        ctx: &mut Ctx<'a>,
+    ) -> Result<(), SceneError> {
+        let mut found = None;
+        let mut missing = None;
+        let mut warned = false;
+        for &url in urls {
+            let (path, fragment) = split_fragment(url);
+            let Some(source) = self.resolve_url(ctx.file, path) else {
+                continue;
+            };
+            if self.is_being_read(source.name) {
+                self.warn(at, WarningKind::Cycle { url });
+                warned = true;
+                continue;
+            }
+            let file = self.open_file(source)?;
+            // A PROTO of the other encoding is not instanced (see the module docs).
+            if file.encoding != ctx.file.encoding {
+                self.warn(at, WarningKind::OtherEncoding { url });
+                warned = true;
+                continue;
+            }
+            if self.scanning.push(source.name).is_err() {
+                let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
+                return Err(SceneError::at_origin(name_at, kind));
+            }
+            let target = match file.encoding {
+                Encoding::Classic => self.declarations(file, ctx.depth + 1, fragment),
+                Encoding::Xml => self.xml_declarations(file, ctx.depth + 1, fragment),
+            };
+            self.scanning.pop();
+            match target? {
+                Some(target) => {
+                    found = Some(target);
+                    break;
+                }
+                None => missing = missing.or(Some(url)),
+            }
+        }
+        let proto = match found.and_then(|t| self.ws.protos.get(t as usize)) {
+            Some(t) => Proto {
+                name,
+                prev: ctx.protos,
+                ..*t
+            },
+            None => {
+                let kind = match missing {
+                    Some(url) => Some(WarningKind::MissingProto { url }),
+                    None if warned => None,
+                    None => Some(WarningKind::Unresolved {
+                        url: urls.first().copied().unwrap_or(""),
+                    }),
+                };
+                if let Some(kind) = kind {
+                    self.warn(at, kind);
+                }
+                Proto {
+                    name,
+                    file: ctx.file,
+                    interface,
+                    body: None,
+                    prev: ctx.protos,
+                    sees: ctx.protos,
+                }
+            }
+        };
+        ctx.protos = Some(self.declare(name_at, proto)?);
+        Ok(())
     }
 
     /// The PROTO `name` visible from `latest`.

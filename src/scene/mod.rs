@@ -122,6 +122,7 @@ mod lex;
 mod loader;
 mod nodes;
 mod source;
+mod url;
 mod values;
 mod warning;
 mod xml;

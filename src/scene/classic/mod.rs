@@ -18,7 +18,6 @@ use super::values::{
     check, keyword, light_field, sf_bool, sf_float, sf_int32, skip_value, starts_node, strings,
     transform_field,
 };
-use super::warning::WarningKind;
 use super::MAX_DEPTH;
 use crate::Affine;
 use heapless::Vec;
@@ -427,23 +426,6 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         strings(&mut urls, |url| {
             let _ = list.push(url);
         })?;
-        for &url in &list {
-            let Some(source) = self.resolver.resolve(ctx.file.name, url) else {
-                continue;
-            };
-            let node = self.include(source, ctx, at, url)?;
-            let step = Step {
-                kind: StepKind::Inline,
-                name: url,
-                at,
-            };
-            return self
-                .ws
-                .graph
-                .via(node.map(|node| Link { node, via: None }), step, at);
-        }
-        let url = list.first().copied().unwrap_or("");
-        self.warn(at, WarningKind::Unresolved { url });
-        Ok(None)
+        self.inline_urls(&list, ctx, at)
     }
 }

@@ -4,11 +4,10 @@
 use crate::scene::error::{Expected, Found, SceneError, SceneErrorKind};
 use crate::scene::graph::Link;
 use crate::scene::lex::{Kind, Lexer, Token};
-use crate::scene::loader::{Ctx, Encoding, File, Frame, Loader, Proto, Value};
+use crate::scene::loader::{Ctx, File, Frame, Loader, Proto, Value};
 use crate::scene::nodes::near_miss;
 use crate::scene::source::{Resolver, Step, StepKind};
 use crate::scene::values::{skip_value, starts_node, strings};
-use crate::scene::warning::WarningKind;
 use crate::scene::{MAX_DEPTH, MAX_NESTING};
 use heapless::Vec;
 
@@ -82,7 +81,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             prev: ctx.protos,
             sees: ctx.protos,
         };
-        ctx.protos = Some(self.declare(lex, name.start, proto)?);
+        ctx.protos = Some(self.declare(lex.origin(name.start), proto)?);
         Ok(())
     }
 
@@ -97,87 +96,18 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let open = lex.expect(Kind::OpenBracket, Expected::OpenBracket)?;
         let interface = lex.pos();
         lex.skip_balanced(open)?;
-        let urls = lex.clone();
+        let at = lex.origin(lex.peek()?.start);
         let mut list: Vec<&'a str, 8> = Vec::new();
         strings(lex, |url| {
             let _ = list.push(url);
         })?;
-        let mut found = None;
-        let mut missing = None;
-        let mut warned = false;
-        for &url in &list {
-            let (path, fragment) = url.split_once('#').unwrap_or((url, ""));
-            let Some(source) = self.resolver.resolve(ctx.file.name, path) else {
-                continue;
-            };
-            if self.is_being_read(source.name) {
-                self.warn(urls.origin(urls.peek()?.start), WarningKind::Cycle { url });
-                warned = true;
-                continue;
-            }
-            let file = self.open_file(source)?;
-            // A PROTO of the other encoding is not instanced here (see the xml module).
-            if file.encoding != Encoding::Classic {
-                self.warn(
-                    urls.origin(urls.peek()?.start),
-                    WarningKind::OtherEncoding { url },
-                );
-                warned = true;
-                continue;
-            }
-            if self.scanning.push(source.name).is_err() {
-                let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
-                return Err(lex.error(name.start, kind));
-            }
-            let target = self.declarations(file, ctx.depth + 1, fragment);
-            self.scanning.pop();
-            match target? {
-                Some(target) => {
-                    found = Some(target);
-                    break;
-                }
-                None => missing = missing.or(Some(url)),
-            }
-        }
-        let at = urls.origin(urls.peek()?.start);
-        let proto = match found {
-            Some(target) => {
-                let t = &self.ws.protos[target as usize];
-                Proto {
-                    name: name.text,
-                    prev: ctx.protos,
-                    body: t.body,
-                    ..*t
-                }
-            }
-            None => {
-                let kind = match missing {
-                    Some(url) => Some(WarningKind::MissingProto { url }),
-                    None if warned => None,
-                    None => Some(WarningKind::Unresolved {
-                        url: list.first().copied().unwrap_or(""),
-                    }),
-                };
-                if let Some(kind) = kind {
-                    self.warn(at, kind);
-                }
-                Proto {
-                    name: name.text,
-                    file: ctx.file,
-                    interface,
-                    body: None,
-                    prev: ctx.protos,
-                    sees: ctx.protos,
-                }
-            }
-        };
-        ctx.protos = Some(self.declare(lex, name.start, proto)?);
-        Ok(())
+        let name_at = lex.origin(name.start);
+        self.extern_proto_urls(name.text, name_at, &list, at, interface, ctx)
     }
 
     /// The PROTO and EXTERNPROTO declarations at the top of `file`; returns the one named
     /// `name` (the first if `name` is empty).
-    fn declarations(
+    pub(in crate::scene) fn declarations(
         &mut self,
         file: File<'a>,
         depth: usize,

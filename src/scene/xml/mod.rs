@@ -22,7 +22,6 @@
 mod container;
 mod cursor;
 mod proto;
-mod url;
 mod value;
 
 use super::error::{FieldType, Found, SceneError, SceneErrorKind};
@@ -31,7 +30,6 @@ use super::loader::{Ctx, Encoding, File, Loader};
 use super::nodes::{Grouping, NodeType, Role, TransformFields};
 use super::source::{Origin, Resolver, Step, StepKind};
 use super::values::{light_field, sf_bool, sf_int32, strings, transform_field};
-use super::warning::WarningKind;
 use super::{Version, MAX_DEPTH};
 use crate::Affine;
 use container::default_container;
@@ -424,24 +422,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         strings(&mut urls, |url| {
             let _ = list.push(url);
         })?;
-        for &url in &list {
-            let Some(source) = self.resolve_url(ctx.file, url) else {
-                continue;
-            };
-            let node = self.include(source, ctx, at, url)?;
-            let step = Step {
-                kind: StepKind::Inline,
-                name: url,
-                at,
-            };
-            return self
-                .ws
-                .graph
-                .via(node.map(|node| Link { node, via: None }), step, at);
-        }
-        let url = list.first().copied().unwrap_or("");
-        self.warn(at, WarningKind::Unresolved { url });
-        Ok(None)
+        self.inline_urls(&list, ctx, at)
     }
 }
 

@@ -3,7 +3,6 @@
 //! them.
 
 use super::cursor::{children, error, origin, skip, Attr, Cursor, Element, Item};
-use super::url::split_fragment;
 use super::value::{Value, Written};
 use crate::scene::error::{Found, SceneError, SceneErrorKind};
 use crate::scene::graph::Link;
@@ -11,7 +10,6 @@ use crate::scene::loader::{Ctx, Encoding, File, Frame, Loader, Proto};
 use crate::scene::nodes::{near_miss, NodeType, Role};
 use crate::scene::source::{Origin, Resolver, Step, StepKind};
 use crate::scene::values::strings;
-use crate::scene::warning::WarningKind;
 use crate::scene::{MAX_DEPTH, MAX_NESTING};
 use heapless::Vec;
 
@@ -256,7 +254,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             prev: ctx.protos,
             sees: ctx.protos,
         };
-        ctx.protos = Some(self.declare(&ctx.file.lexer(0), name.span.start(), proto)?);
+        ctx.protos = Some(self.declare(cur.origin(name.span.start()), proto)?);
         Ok(())
     }
 
@@ -278,74 +276,13 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             })?;
         }
         let at = cur.origin(urls.map_or(el.at, |u| u.span.start()));
-        let mut found = None;
-        let mut missing = None;
-        let mut warned = false;
-        for &url in &list {
-            let (path, fragment) = split_fragment(url);
-            let Some(source) = self.resolve_url(ctx.file, path) else {
-                continue;
-            };
-            if self.is_being_read(source.name) {
-                self.warn(at, WarningKind::Cycle { url });
-                warned = true;
-                continue;
-            }
-            let file = self.open_file(source)?;
-            if file.encoding != Encoding::Xml {
-                self.warn(at, WarningKind::OtherEncoding { url });
-                warned = true;
-                continue;
-            }
-            if self.scanning.push(source.name).is_err() {
-                let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
-                return Err(error(&cur.file, name.span.start(), kind));
-            }
-            let target = self.xml_declarations(file, ctx.depth + 1, fragment);
-            self.scanning.pop();
-            match target? {
-                Some(target) => {
-                    found = Some(target);
-                    break;
-                }
-                None => missing = missing.or(Some(url)),
-            }
-        }
-        let proto = match found.and_then(|t| self.ws.protos.get(t as usize)) {
-            Some(t) => Proto {
-                name: name.value,
-                prev: ctx.protos,
-                body: t.body,
-                ..*t
-            },
-            None => {
-                let kind = match missing {
-                    Some(url) => Some(WarningKind::MissingProto { url }),
-                    None if warned => None,
-                    None => Some(WarningKind::Unresolved {
-                        url: list.first().copied().unwrap_or(""),
-                    }),
-                };
-                if let Some(kind) = kind {
-                    self.warn(at, kind);
-                }
-                Proto {
-                    name: name.value,
-                    file: ctx.file,
-                    interface: el.at,
-                    body: None,
-                    prev: ctx.protos,
-                    sees: ctx.protos,
-                }
-            }
-        };
-        ctx.protos = Some(self.declare(&ctx.file.lexer(0), name.span.start(), proto)?);
-        Ok(())
+        let name_at = cur.origin(name.span.start());
+        self.extern_proto_urls(name.value, name_at, &list, at, el.at, ctx)
     }
 
     /// The ProtoDeclare and ExternProtoDeclare elements of the scene of `file`; returns the one
     /// named `name` (the first if `name` is empty).
-    fn xml_declarations(
+    pub(in crate::scene) fn xml_declarations(
         &mut self,
         file: File<'a>,
         depth: usize,

@@ -1,12 +1,9 @@
-//! Urls as the XML encoding writes them: their fragment (`file.x3d#Name`), and XML's entities
-//! replaced before the resolver sees them.
-
-use crate::scene::loader::{File, Loader};
-use crate::scene::source::{Resolver, Source};
+//! Urls as files write them: their fragment (`file.wrl#Name`), and in the XML encoding the
+//! entities to replace before the resolver sees them.
 
 /// The longest url the loader decodes XML entities in before resolving it (a longer one is
 /// resolved as written).
-const URL_BUFFER: usize = 256;
+pub(super) const URL_BUFFER: usize = 256;
 
 /// The first `#` of `url` that is not part of a character reference: where its fragment starts.
 pub(super) fn split_fragment(url: &str) -> (&str, &str) {
@@ -22,7 +19,7 @@ pub(super) fn split_fragment(url: &str) -> (&str, &str) {
 
 /// `text` with XML's five entities and its character references replaced, in `buffer`; `None`
 /// if it does not fit.
-fn decode_entities<'b>(text: &str, buffer: &'b mut [u8; URL_BUFFER]) -> Option<&'b str> {
+pub(super) fn decode_entities<'b>(text: &str, buffer: &'b mut [u8; URL_BUFFER]) -> Option<&'b str> {
     let mut len = 0;
     let mut rest = text;
     let mut put = |s: &str, len: &mut usize| {
@@ -68,21 +65,6 @@ fn entity(name: &str) -> Option<char> {
         None => code.parse().ok()?,
     };
     char::from_u32(value)
-}
-
-impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, '_, R, NAMES, NODES, W>
-{
-    /// The file `url`, written in `base`, names: its XML entities replaced before the resolver
-    /// sees it.
-    pub(super) fn resolve_url(&mut self, base: File<'a>, url: &str) -> Option<Source<'a>> {
-        let mut buffer = [0; URL_BUFFER];
-        let url = match url.contains('&') {
-            true => decode_entities(url, &mut buffer).unwrap_or(url),
-            false => url,
-        };
-        self.resolver.resolve(base.name, url)
-    }
 }
 
 #[cfg(test)]
