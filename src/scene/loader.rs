@@ -338,6 +338,43 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         Ok(index)
     }
 
+    /// `USE name` written at `at` (the name at `name_at`) in `scope`: a link to the node of the
+    /// most recent DEF of `name` (`None` if it places no light), or an error if there is none.
+    pub(super) fn use_name(
+        &self,
+        scope: u32,
+        name: &'a str,
+        at: Origin<'a>,
+        name_at: Origin<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        let Some(node) = self.ws.names.get(&(scope, name)) else {
+            let kind = SceneErrorKind::UndefinedName(Found::text(name));
+            return Err(SceneError::at_origin(name_at, kind));
+        };
+        let via = Some(Step {
+            kind: StepKind::Use,
+            name,
+            at,
+        });
+        Ok(node.map(|node| Link { node, via }))
+    }
+
+    /// `DEF name` (written at `at`) in `scope` for the node `link` leads to.
+    pub(super) fn define(
+        &mut self,
+        scope: u32,
+        name: &'a str,
+        link: Option<Link<'a>>,
+        at: Origin<'a>,
+    ) -> Result<(), SceneError> {
+        let node = link.map(|l| l.node);
+        if self.ws.names.insert((scope, name), node).is_err() {
+            let kind = SceneErrorKind::TooManyNames { capacity: NAMES };
+            return Err(SceneError::at_origin(at, kind));
+        }
+        Ok(())
+    }
+
     /// The file `url`, written in `base`, names (in the XML encoding, its entities replaced
     /// before the resolver sees it).
     pub(super) fn resolve_url(&mut self, base: File<'a>, url: &str) -> Option<Source<'a>> {

@@ -13,7 +13,7 @@ use super::graph::Link;
 use super::lex::{Kind, Lexer, Token};
 use super::loader::{Ctx, Loader, Value};
 use super::nodes::{Grouping, NodeType, Role, TransformFields};
-use super::source::{Origin, Resolver, Step, StepKind};
+use super::source::{Origin, Resolver};
 use super::values::{
     check, keyword, light_field, sf_bool, sf_float, sf_int32, skip_value, starts_node, strings,
     transform_field,
@@ -104,17 +104,8 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         }
         if t.is("USE") {
             let name = lex.word(Expected::Name)?;
-            return match self.ws.names.get(&(ctx.scope, name.text)) {
-                Some(node) => Ok(node.map(|node| Link {
-                    node,
-                    via: Some(Step {
-                        kind: StepKind::Use,
-                        name: name.text,
-                        at: lex.origin(t.start),
-                    }),
-                })),
-                None => Err(lex.error(name.start, SceneErrorKind::UndefinedName(name.found()))),
-            };
+            let (at, name_at) = (lex.origin(t.start), lex.origin(name.start));
+            return self.use_name(ctx.scope, name.text, at, name_at);
         }
         let (def, ty) = if t.is("DEF") {
             (Some(lex.word(Expected::Name)?), lex.word(Expected::Node)?)
@@ -123,13 +114,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         };
         let link = self.node(lex, ty, def.map(|d| d.text), ctx)?;
         if let Some(name) = def {
-            let entry = self
-                .ws
-                .names
-                .insert((ctx.scope, name.text), link.map(|l| l.node));
-            if entry.is_err() {
-                return Err(lex.error(name.start, SceneErrorKind::TooManyNames { capacity: NAMES }));
-            }
+            self.define(ctx.scope, name.text, link, lex.origin(name.start))?;
         }
         Ok(link)
     }

@@ -28,7 +28,7 @@ use super::error::{FieldType, Found, SceneError, SceneErrorKind};
 use super::graph::Link;
 use super::loader::{Ctx, Encoding, File, Loader};
 use super::nodes::{Grouping, NodeType, Role, TransformFields};
-use super::source::{Origin, Resolver, Step, StepKind};
+use super::source::{Origin, Resolver};
 use super::values::{light_field, sf_bool, sf_int32, strings, transform_field};
 use super::{Version, MAX_DEPTH};
 use crate::Affine;
@@ -130,34 +130,14 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         if let Some(name) = el.use_ {
             // A USE element's other attributes and content are not read.
             skip(cur, &el)?;
-            let used = name.text(text);
-            return match self.ws.names.get(&(ctx.scope, used)) {
-                Some(node) => Ok(node.map(|node| Link {
-                    node,
-                    via: Some(Step {
-                        kind: StepKind::Use,
-                        name: used,
-                        at: cur.origin(el.at),
-                    }),
-                })),
-                None => Err(error(
-                    &cur.file,
-                    name.start(),
-                    SceneErrorKind::UndefinedName(Found::text(used)),
-                )),
-            };
+            let (at, name_at) = (cur.origin(el.at), cur.origin(name.start()));
+            return self.use_name(ctx.scope, name.text(text), at, name_at);
         }
         let def = el.def;
         let link = self.xml_node(cur, el, ctx)?;
         if let Some(name) = def {
-            let entry = self
-                .ws
-                .names
-                .insert((ctx.scope, name.text(text)), link.map(|l| l.node));
-            if entry.is_err() {
-                let kind = SceneErrorKind::TooManyNames { capacity: NAMES };
-                return Err(error(&cur.file, name.start(), kind));
-            }
+            let at = cur.origin(name.start());
+            self.define(ctx.scope, name.text(text), link, at)?;
         }
         Ok(link)
     }
