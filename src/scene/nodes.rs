@@ -4,23 +4,29 @@ use super::error::FieldType;
 use super::Version;
 use crate::{Affine, Field};
 
-/// The grouping nodes the loader descends into.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Grouping {
-    Transform,
-    Group,
-    Anchor,
-    Billboard,
-    Collision,
-    Lod,
-    Switch,
+/// A grouping node type the loader descends into.
+#[derive(Debug, PartialEq)]
+pub(crate) struct Grouping {
+    name: &'static str,
+    /// Its fields beyond its children (which [`BOUNDED`] names `children`).
+    fields: &'static [FieldDef],
+    /// Whether it places its children under a Transform's fields.
+    pub transform: bool,
+    /// The child placed when the file chooses none (Switch's −1: none; LOD's most detailed
+    /// level); `None` if every child is placed.
+    pub choice: Option<i32>,
+    /// Whether only X3D has it.
+    x3d: bool,
+    /// Whether its other fields (many, none of them placing anything) are skipped without a
+    /// warning.
+    quiet: bool,
 }
 
 /// A node type the loader reads.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum NodeType {
     SpotLight,
-    Grouping(Grouping),
+    Grouping(&'static Grouping),
     Inline,
 }
 
@@ -56,6 +62,7 @@ pub(crate) enum Role {
 }
 
 /// A field: its name, what it does, and whether only X3D has it.
+#[derive(Debug, PartialEq)]
 struct FieldDef {
     name: &'static str,
     role: Role,
@@ -155,26 +162,132 @@ const INLINE: &[FieldDef] = &[
     x3d("metadata", Role::Ignored(FieldType::Any)),
     x3d("visible", Role::Ignored(FieldType::SFBool)),
     x3d("bboxDisplay", Role::Ignored(FieldType::SFBool)),
+    // X3D 4's Inline is an X3DUrlObject and a light scope.
+    x3d("global", Role::Ignored(FieldType::SFBool)),
+    x3d("description", Role::Ignored(FieldType::SFString)),
+    x3d("autoRefresh", Role::Ignored(FieldType::SFFloat)),
+    x3d("autoRefreshTimeLimit", Role::Ignored(FieldType::SFFloat)),
 ];
+
+/// X3D's layers (Layering, Layout): each layer is a scene of its own, and its lights are
+/// placed as if it were the only one.
+const LAYER_SET: &[FieldDef] = &[
+    x3d("layers", Role::Children),
+    x3d("activeLayer", Role::Ignored(FieldType::SFInt32)),
+    x3d("order", Role::Ignored(FieldType::Any)),
+];
+
+const LAYER: &[FieldDef] = &[
+    x3d("isPickable", Role::Ignored(FieldType::SFBool)),
+    x3d("pickable", Role::Ignored(FieldType::SFBool)),
+    x3d("objectType", Role::Ignored(FieldType::MFString)),
+    x3d("viewport", Role::Ignored(FieldType::Any)),
+    x3d("layout", Role::Ignored(FieldType::Any)),
+];
+
+const PICKABLE: &[FieldDef] = &[
+    x3d("pickable", Role::Ignored(FieldType::SFBool)),
+    x3d("objectType", Role::Ignored(FieldType::MFString)),
+];
+
+const NAMED: &[FieldDef] = &[
+    x3d("name", Role::Ignored(FieldType::SFString)),
+    x3d("visible", Role::Ignored(FieldType::Any)),
+];
+
+const VIEWPORT: &[FieldDef] = &[x3d("clipBoundary", Role::Ignored(FieldType::Any))];
+
+/// A CADFace holds one shape, in `shape`.
+const CAD_FACE: &[FieldDef] = &[
+    x3d("shape", Role::Children),
+    x3d("name", Role::Ignored(FieldType::SFString)),
+];
+
+/// An HAnimHumanoid's joints hang from `skeleton`; its other fields are many and place nothing.
+const HUMANOID: &[FieldDef] = &[x3d("skeleton", Role::Children)];
+
+/// The grouping nodes, by name.
+const GROUPS: &[Grouping] = &[
+    group("Transform", &[], true),
+    group("Group", &[], false),
+    Grouping {
+        x3d: true,
+        ..group("StaticGroup", &[], false)
+    },
+    group("Anchor", ANCHOR, false),
+    group("Billboard", BILLBOARD, false),
+    group("Collision", COLLISION, false),
+    Grouping {
+        choice: Some(0),
+        ..group("LOD", LOD, false)
+    },
+    Grouping {
+        choice: Some(-1),
+        ..group("Switch", SWITCH, false)
+    },
+    x3d_group("LayerSet", LAYER_SET, false),
+    x3d_group("Layer", LAYER, false),
+    x3d_group("LayoutLayer", LAYER, false),
+    x3d_group("LayoutGroup", LAYER, false),
+    x3d_group("Viewport", VIEWPORT, false),
+    x3d_group("PickableGroup", PICKABLE, false),
+    // A ScreenGroup scales its children to the viewer's pixels; read as a Group.
+    x3d_group("ScreenGroup", &[], false),
+    x3d_group("CADAssembly", NAMED, false),
+    x3d_group("CADLayer", NAMED, false),
+    x3d_group("CADPart", NAMED, true),
+    x3d_group("CADFace", CAD_FACE, false),
+    Grouping {
+        quiet: true,
+        ..x3d_group("HAnimHumanoid", HUMANOID, true)
+    },
+    Grouping {
+        quiet: true,
+        ..x3d_group("HAnimJoint", &[], true)
+    },
+    Grouping {
+        quiet: true,
+        ..x3d_group("HAnimSegment", &[], false)
+    },
+    Grouping {
+        quiet: true,
+        ..x3d_group("HAnimSite", &[], true)
+    },
+    Grouping {
+        quiet: true,
+        ..x3d_group("EspduTransform", &[], true)
+    },
+];
+
+const fn group(name: &'static str, fields: &'static [FieldDef], transform: bool) -> Grouping {
+    Grouping {
+        name,
+        fields,
+        transform,
+        choice: None,
+        x3d: false,
+        quiet: false,
+    }
+}
+
+const fn x3d_group(name: &'static str, fields: &'static [FieldDef], transform: bool) -> Grouping {
+    Grouping {
+        x3d: true,
+        ..group(name, fields, transform)
+    }
+}
 
 impl NodeType {
     /// The node type named `name` in a file of `version`, if the loader reads it.
     pub(crate) fn from_name(name: &str, version: Version) -> Option<NodeType> {
-        use Grouping::*;
-        let x3d = version.is_x3d();
-        Some(match name {
-            "SpotLight" => NodeType::SpotLight,
-            "Inline" => NodeType::Inline,
-            "Transform" => NodeType::Grouping(Transform),
-            "Group" => NodeType::Grouping(Group),
-            "StaticGroup" if x3d => NodeType::Grouping(Group),
-            "Anchor" => NodeType::Grouping(Anchor),
-            "Billboard" => NodeType::Grouping(Billboard),
-            "Collision" => NodeType::Grouping(Collision),
-            "LOD" => NodeType::Grouping(Lod),
-            "Switch" => NodeType::Grouping(Switch),
-            _ => return None,
-        })
+        match name {
+            "SpotLight" => Some(NodeType::SpotLight),
+            "Inline" => Some(NodeType::Inline),
+            _ => GROUPS
+                .iter()
+                .find(|g| g.name == name && (version.is_x3d() || !g.x3d))
+                .map(NodeType::Grouping),
+        }
     }
 
     /// The type's name.
@@ -182,36 +295,22 @@ impl NodeType {
         match self {
             NodeType::SpotLight => "SpotLight",
             NodeType::Inline => "Inline",
-            NodeType::Grouping(g) => match g {
-                Grouping::Transform => "Transform",
-                Grouping::Group => "Group",
-                Grouping::Anchor => "Anchor",
-                Grouping::Billboard => "Billboard",
-                Grouping::Collision => "Collision",
-                Grouping::Lod => "LOD",
-                Grouping::Switch => "Switch",
-            },
+            NodeType::Grouping(g) => g.name,
         }
     }
 
     /// The tables of this type's fields.
-    fn tables(self) -> [&'static [FieldDef]; 2] {
+    fn tables(self) -> [&'static [FieldDef]; 3] {
         match self {
-            NodeType::SpotLight => [SPOT_LIGHT, &[]],
-            NodeType::Inline => [INLINE, &[]],
-            NodeType::Grouping(g) => [
-                BOUNDED,
-                match g {
-                    Grouping::Transform => TRANSFORM,
-                    Grouping::Group => &[],
-                    Grouping::Anchor => ANCHOR,
-                    Grouping::Billboard => BILLBOARD,
-                    Grouping::Collision => COLLISION,
-                    Grouping::Lod => LOD,
-                    Grouping::Switch => SWITCH,
-                },
-            ],
+            NodeType::SpotLight => [SPOT_LIGHT, &[], &[]],
+            NodeType::Inline => [INLINE, &[], &[]],
+            NodeType::Grouping(g) => [BOUNDED, g.fields, if g.transform { TRANSFORM } else { &[] }],
         }
+    }
+
+    /// Whether fields this type does not list are skipped without a warning.
+    fn is_quiet(self) -> bool {
+        matches!(self, NodeType::Grouping(g) if g.quiet)
     }
 
     fn fields(self, version: Version) -> impl Iterator<Item = &'static FieldDef> {
@@ -224,9 +323,12 @@ impl NodeType {
     /// What the field `name` does in a file of `version`, or `None` if the type has no such
     /// field.
     pub(crate) fn role(self, name: &str, version: Version) -> Option<Role> {
-        self.fields(version)
-            .find(|d| d.name == name)
-            .map(|d| d.role)
+        let listed = self.fields(version).find(|d| d.name == name);
+        match listed {
+            Some(d) => Some(d.role),
+            None if self.is_quiet() => Some(Role::Ignored(FieldType::Any)),
+            None => None,
+        }
     }
 
     /// The field of this type that `name` nearly spells (see [`near_miss`]).

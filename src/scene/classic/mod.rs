@@ -67,8 +67,25 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             }
             "PROTO" => self.proto(lex, ctx)?,
             "EXTERNPROTO" => self.extern_proto(lex, ctx)?,
-            "PROFILE" | "COMPONENT" if x3d => {
+            "PROFILE" if x3d => {
                 lex.word(Expected::Name)?;
+            }
+            // `COMPONENT name : level`, the colon glued to either side or spaced.
+            "COMPONENT" if x3d => {
+                let name = lex.word(Expected::Name)?.text;
+                let rest = match name.split_once(':') {
+                    Some((_, level)) => level,
+                    None => {
+                        let colon = lex.word(Expected::Keyword(":"))?;
+                        match colon.text.strip_prefix(':') {
+                            Some(level) => level,
+                            None => return Err(lex.unexpected(Expected::Keyword(":"), &colon)),
+                        }
+                    }
+                };
+                if rest.is_empty() {
+                    sf_int32(lex)?;
+                }
             }
             "META" if x3d => {
                 lex.expect(Kind::Str, Expected::String)?;
@@ -247,17 +264,12 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     fn group(
         &mut self,
         lex: &mut Lexer<'a>,
-        group: Grouping,
+        group: &'static Grouping,
         ctx: Ctx<'a>,
         at: Origin<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
         let mut transform = TransformFields::DEFAULT;
-        let mut choice = match group {
-            Grouping::Switch => Some(-1),
-            // The most detailed level; see the module docs.
-            Grouping::Lod => Some(0),
-            _ => None,
-        };
+        let mut choice = group.choice;
         let open = self.ws.graph.open();
         self.fields(lex, NodeType::Grouping(group), ctx, |this, role, v| {
             let lex = &mut v.lex;
@@ -283,9 +295,9 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 _ => skip_value(lex),
             }
         })?;
-        let affine = match group {
-            Grouping::Transform => transform.compose(),
-            _ => Affine::IDENTITY,
+        let affine = match group.transform {
+            true => transform.compose(),
+            false => Affine::IDENTITY,
         };
         let keep = |i: usize| choice.is_none_or(|c| usize::try_from(c) == Ok(i));
         let node = self.ws.graph.close(open, keep, affine, at)?;

@@ -76,6 +76,9 @@ pub(super) fn default_container(name: &str) -> &'static str {
         "FloatVertexAttribute" | "Matrix3VertexAttribute" | "Matrix4VertexAttribute" => "attrib",
         "AudioClip" => "source",
         "GeoOrigin" => "geoOrigin",
+        "Layer" | "LayoutLayer" => "layers",
+        "Viewport" => "viewport",
+        "Layout" => "layout",
         "Contour2D" => "trimmingContour",
         _ => "children",
     }

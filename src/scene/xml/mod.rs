@@ -300,17 +300,12 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         &mut self,
         cur: &mut Cursor<'a>,
         el: Element<'a>,
-        group: Grouping,
+        group: &'static Grouping,
         ctx: Ctx<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
         let at = cur.origin(el.at);
         let mut transform = TransformFields::DEFAULT;
-        let mut choice = match group {
-            Grouping::Switch => Some(-1),
-            // The most detailed level; see the module docs.
-            Grouping::Lod => Some(0),
-            _ => None,
-        };
+        let mut choice = group.choice;
         let open = self.ws.graph.open();
         self.xml_fields(cur, &el, NodeType::Grouping(group), ctx, |this, role, v| {
             match role {
@@ -341,9 +336,9 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
                 _ => Ok(()),
             }
         })?;
-        let affine = match group {
-            Grouping::Transform => transform.compose(),
-            _ => Affine::IDENTITY,
+        let affine = match group.transform {
+            true => transform.compose(),
+            false => Affine::IDENTITY,
         };
         let keep = |i: usize| choice.is_none_or(|c| usize::try_from(c) == Ok(i));
         let node = self.ws.graph.close(open, keep, affine, at)?;
