@@ -394,11 +394,20 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         ctx: Ctx<'a>,
         at: Origin<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
+        let mut warned = false;
         for &url in urls {
             let Some(source) = self.resolve_url(ctx.file, url) else {
                 continue;
             };
-            let node = self.include(source, ctx, at, url)?;
+            let node = match self.include(source, ctx, at, url) {
+                Ok(node) => node,
+                Err(error) if self.skips_file(&error) => {
+                    self.warn(at, WarningKind::Unreadable { url, error });
+                    warned = true;
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
             let step = Step {
                 kind: StepKind::Inline,
                 name: url,
@@ -407,8 +416,10 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             let link = node.map(|node| Link { node, via: None });
             return self.ws.graph.via(link, step, at);
         }
-        let url = urls.first().copied().unwrap_or("");
-        self.warn(at, WarningKind::Unresolved { url });
+        if !warned {
+            let url = urls.first().copied().unwrap_or("");
+            self.warn(at, WarningKind::Unresolved { url });
+        }
         Ok(None)
     }
 
@@ -438,7 +449,15 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 warned = true;
                 continue;
             }
-            let file = self.open_file(source)?;
+            let file = match self.open_file(source) {
+                Ok(file) => file,
+                Err(error) if self.skips_file(&error) => {
+                    self.warn(at, WarningKind::Unreadable { url, error });
+                    warned = true;
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
             // A PROTO of the other encoding is not instanced (see the module docs).
             if file.encoding != ctx.file.encoding {
                 self.warn(at, WarningKind::OtherEncoding { url });
@@ -449,17 +468,24 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
                 return Err(SceneError::at_origin(name_at, kind));
             }
+            let protos = self.ws.protos.len();
             let target = match file.encoding {
                 Encoding::Classic => self.declarations(file, ctx.depth + 1, fragment),
                 Encoding::Xml => self.xml_declarations(file, ctx.depth + 1, fragment),
             };
             self.scanning.pop();
-            match target? {
-                Some(target) => {
+            match target {
+                Ok(Some(target)) => {
                     found = Some(target);
                     break;
                 }
-                None => missing = missing.or(Some(url)),
+                Ok(None) => missing = missing.or(Some(url)),
+                Err(error) if self.skips_file(&error) => {
+                    self.ws.protos.truncate(protos);
+                    self.warn(at, WarningKind::Unreadable { url, error });
+                    warned = true;
+                }
+                Err(e) => return Err(e),
             }
         }
         let proto = match found.and_then(|t| self.ws.protos.get(t as usize)) {
@@ -543,19 +569,55 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             };
             return Err(SceneError::at_origin(at, kind));
         }
-        let file = self.open_file(source)?;
-        let inner = Ctx {
-            inside: ctx.inside,
-            ..self.file_ctx(file, ctx.depth)
-        };
-        let (names, protos) = (self.ws.names.len(), self.ws.protos.len());
+        let (names, protos, frames) =
+            (self.ws.names.len(), self.ws.protos.len(), self.frames.len());
         let open = self.ws.graph.open();
-        self.read(file, inner)?;
-        let node = self.ws.graph.close(open, |_| true, Affine::IDENTITY, at)?;
-        self.leave_scope(inner.scope, names);
+        let read = self.open_file(source).and_then(|file| {
+            let inner = Ctx {
+                inside: ctx.inside,
+                ..self.file_ctx(file, ctx.depth)
+            };
+            self.read(file, inner)
+        });
+        let node = match read {
+            Ok(()) => self.ws.graph.close(open, |_| true, Affine::IDENTITY, at),
+            Err(e) => {
+                self.ws.graph.discard(open);
+                Err(e)
+            }
+        };
+        // The file's DEF names, PROTOs and instances end with it (an included file sees no
+        // scope but its own, so everything recorded since is its own).
+        self.ws.names.truncate(names);
         self.ws.protos.truncate(protos);
-        self.ws.files[index].node = Some(node);
-        Ok(node)
+        self.frames.truncate(frames);
+        match node {
+            Ok(node) => {
+                self.ws.files[index].node = Some(node);
+                Ok(node)
+            }
+            Err(e) => {
+                // Not read: a later Inline of it tries again (and warns again).
+                self.ws.files.truncate(index);
+                Err(e)
+            }
+        }
+    }
+
+    /// Whether `e`, met in an included file, lets the load go on without that file (with a
+    /// warning): any error but a capacity exceeded, unless loading strictly.
+    pub(super) fn skips_file(&self, e: &SceneError) -> bool {
+        use SceneErrorKind::*;
+        let capacity = matches!(
+            e.kind,
+            TooManyLights { .. }
+                | TooManyNames { .. }
+                | TooManyNodes { .. }
+                | TooManyProtos { .. }
+                | TooManyInstances { .. }
+                | TooDeep { .. }
+        );
+        !capacity && !self.options.is_strict()
     }
 
     /// Reads the statements of `file`, in its encoding, into the innermost open node.

@@ -1,5 +1,6 @@
 //! What the loader skipped or could not follow, kept for the caller to read.
 
+use super::error::SceneError;
 use super::source::Origin;
 use crate::Field;
 use core::fmt;
@@ -33,6 +34,15 @@ pub enum WarningKind<'a> {
     Unresolved {
         /// The first url of its list.
         url: &'a str,
+    },
+    /// An Inline or EXTERNPROTO url that resolved to a file the loader cannot read (another
+    /// format such as glTF, VRML 1.0, malformed text): skipped as browsers do, and the next url
+    /// tried. An error under [`Options::strict`](super::Options::strict).
+    Unreadable {
+        /// The url.
+        url: &'a str,
+        /// Why the file cannot be read, where.
+        error: SceneError,
     },
     /// An EXTERNPROTO's file resolved but declares no PROTO of the name it asks for.
     MissingProto {
@@ -79,6 +89,12 @@ impl fmt::Display for WarningKind<'_> {
             }
             WarningKind::Unresolved { url } => {
                 write!(f, "`{url}` was not resolved; what it holds is not placed")
+            }
+            WarningKind::Unreadable { url, error } => {
+                write!(
+                    f,
+                    "`{url}` is not read ({error}); what it holds is not placed"
+                )
             }
             WarningKind::MissingProto { url } => {
                 write!(
