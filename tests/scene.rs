@@ -226,8 +226,9 @@ fn x3d_statements_and_fields_are_read() {
         EXPORT Spot AS Exported
         ",
     );
+    // UNIT converts the lengths written to metres; the default radius is in metres already.
     let radii: Vec<f32> = scene.lights().iter().map(|l| l.light.radius).collect();
-    assert_eq!(radii, [100.0, 2.0, 3.0, 5.0]);
+    assert_eq!(radii, [100.0, 2.0 * 0.01, 3.0 * 0.01, 5.0 * 0.01]);
     assert_eq!(scene.lights()[0].name, Some("Spot"));
     assert_eq!(scene.lights()[0].light.beam_width, 0.589049);
 }
@@ -740,17 +741,29 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
             };
             assert_eq!(read, limit, "{body}");
         } else {
-            assert_eq!(at(&text, line, column), e.kind, "{body}");
+            // Leniently, a light with any other value out of range is not placed, with a
+            // warning at the value, and the rest of the scene loads.
+            let scene = load(&text);
+            assert!(scene.lights().is_empty(), "{body}");
+            let w = &scene.warnings().kept()[0];
+            assert_eq!(w.at.line_column(), (line, column), "{body}");
+            match (w.kind, e.kind) {
+                (WarningKind::InvalidLight(w), SceneErrorKind::InvalidLight(e)) => {
+                    assert_eq!(w, e, "{body}")
+                }
+                other => panic!("{body}: {other:?}"),
+            }
         }
     }
     // X3D 4 allows intensities above 1; the tiers model [0, 1], so they are read as 1.
     let scene = load("#X3D V4.0 utf8\nSpotLight { intensity 2 }");
     assert_eq!(scene.lights()[0].light.intensity, 1.0);
     // Unchosen children are validated too.
-    let e = error(&format!(
-        "{VRML}Switch {{ choice SpotLight {{ radius -1 }} }}"
-    ));
+    let text = format!("{VRML}Switch {{ choice SpotLight {{ radius -1 }} }}");
+    let e = strict(&text).unwrap_err();
     assert!(matches!(e.kind, SceneErrorKind::InvalidLight(_)));
+    let w = load(&text).warnings().kept()[0].kind;
+    assert!(matches!(w, WarningKind::InvalidLight(_)));
 }
 
 #[test]
@@ -820,10 +833,6 @@ fn errors_read_as_sentences() {
             "2:20: expected an SFFloat (a number), found `x`",
         ),
         (
-            "SpotLight { beamWidth -2 }",
-            "2:23: SpotLight beamWidth = -2 is out of range; allowed: (0, pi/2] radians",
-        ),
-        (
             "Transform { translatio 1 2 3 }",
             "2:13: Transform has no field `translatio`; did you mean `translation`?",
         ),
@@ -839,6 +848,11 @@ fn errors_read_as_sentences() {
     for (body, message) in cases {
         assert_eq!(error(&format!("{VRML}{body}")).to_string(), message);
     }
+    let e = strict(&format!("{VRML}SpotLight {{ beamWidth -2 }}")).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "2:23: SpotLight beamWidth = -2 is out of range; allowed: (0, pi/2] radians"
+    );
     assert_eq!(
         error("#VRML V1.0 ascii").to_string(),
         "1:1: this is VRML 1.0, which this crate does not read (VRML97 is V2.0)"

@@ -840,8 +840,26 @@ fn def_names_do_not_cross_an_inline() {
     let main = "#VRML V2.0 utf8\nDEF Outer SpotLight { }\nInline { url \"user.wrl\" }\n";
     let user = "#VRML V2.0 utf8\nTransform { children USE Outer }\n";
     let mut files = Files::new(&[("user.wrl", user)]);
-    let e = load_files(main, &mut files, false).unwrap_err();
+    let e = load_files(main, &mut files, true).unwrap_err();
     assert!(matches!(e.kind, SceneErrorKind::UndefinedName(_)), "{e}");
+    // Leniently, the included file is skipped as unreadable, as browsers skip a broken Inline.
+    let mut files = Files::new(&[("user.wrl", user)]);
+    let scene = load_files(main, &mut files, false).unwrap();
+    assert_eq!(scene.lights().len(), 1);
+    match scene.warnings().kept()[0].kind {
+        WarningKind::Unreadable { url, error } => {
+            assert_eq!(url, "user.wrl");
+            assert!(
+                matches!(error.kind, SceneErrorKind::UndefinedName(_)),
+                "{error}"
+            );
+            assert_eq!(
+                (error.file.as_str(), error.line, error.column),
+                ("user.wrl", 2, 26)
+            );
+        }
+        other => panic!("{other:?}"),
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

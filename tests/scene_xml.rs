@@ -243,11 +243,17 @@ fn values_are_read_inside_their_attribute() {
     assert!(error(&text)
         .to_string()
         .contains("found the end of the attribute value"));
-    // An invalid light is an error at its value.
+    // An invalid light is an error at its value when strict, otherwise a warning there and
+    // the light is not placed.
     let text = x3d("3.3", "<SpotLight radius='-1'/>");
-    let e = error(&text);
+    let e = strict(&text).unwrap_err();
     assert!(matches!(e.kind, SceneErrorKind::InvalidLight(_)), "{e}");
     assert_eq!((e.line, e.column), position(&text, "-1"));
+    let scene = load(&text);
+    assert!(scene.lights().is_empty());
+    let w = &scene.warnings().kept()[0];
+    assert!(matches!(w.kind, WarningKind::InvalidLight(_)));
+    assert_eq!(w.at.line_column(), position(&text, "-1"));
 }
 
 #[test]

@@ -5,6 +5,7 @@ use super::error::{Found, SceneError, SceneErrorKind};
 use super::graph::{Link, NodeId, Open};
 use super::lex::{Kind, Lexer};
 use super::source::{Origin, Resolver, Source, Step, StepKind};
+use super::units::Units;
 use super::url::{decode_entities, split_fragment, URL_BUFFER};
 use super::warning::{Warning, WarningKind, Warnings};
 use super::{
@@ -22,6 +23,9 @@ pub(super) enum Encoding {
     Xml,
 }
 
+/// How far above π/2 an angle written as π/2 rounded may be (`1.5708` is 3.7e-6 above it).
+const ROUNDED_HALF_PI: f32 = 1e-4;
+
 /// One file's text, how it is written, and the version its header gives.
 #[derive(Clone, Copy)]
 pub(crate) struct File<'a> {
@@ -29,6 +33,8 @@ pub(crate) struct File<'a> {
     pub(super) text: &'a str,
     pub(super) version: Version,
     pub(super) encoding: Encoding,
+    /// Its UNIT statements so far.
+    pub(super) units: Units,
 }
 
 impl<'a> File<'a> {
@@ -197,52 +203,79 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         self.warnings
     }
 
-    /// A SpotLight read at `at` (DEF'd as `def`), its fields' values written at `written`
-    /// (indexed by [`Field`]), built into the graph.
+    /// A SpotLight read at `at` in `file` (DEF'd as `def`), its fields' values written at
+    /// `written` (indexed by [`Field`]), built into the graph; `None` if it is not placed.
     ///
-    /// Above-range values that browsers clamp (beamWidth and cutOffAngle above π/2, intensity,
-    /// ambientIntensity and colour components above 1) are clamped with a warning, or are
-    /// errors when loading strictly; any other value out of range is an error at the value.
+    /// - The file's UNIT statements convert what is written to metres and radians.
+    /// - Values above the range the tiers model are clamped with a warning where browsers
+    ///   clamp them: beamWidth and cutOffAngle above π/2 (silently when written as π/2 rounded,
+    ///   as in `1.5708`), intensity, ambientIntensity and colour components above 1. Under
+    ///   strict loading they are errors, except X3D 4's intensities above 1, which are valid.
+    /// - Any other value out of range is an error under strict loading; otherwise the light
+    ///   is not placed, with a warning (as a browser renders the rest of the scene).
     pub(super) fn spot_light_node(
         &mut self,
         mut light: SpotLight,
         written: &[Option<Origin<'a>>; 10],
         def: Option<&'a str>,
         at: Origin<'a>,
-        inside: Option<&'a str>,
-    ) -> Result<Link<'a>, SceneError> {
+        ctx: Ctx<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
         let value_at = |field: Field| written[field as usize].unwrap_or(at);
-        if !self.options.is_strict() {
-            let [r, g, b] = &mut light.color;
-            for (field, value, limit) in [
-                (Field::BeamWidth, &mut light.beam_width, HALF_PI_F32),
-                (Field::CutOffAngle, &mut light.cut_off_angle, HALF_PI_F32),
-                (Field::Intensity, &mut light.intensity, 1.0),
-                (Field::AmbientIntensity, &mut light.ambient_intensity, 1.0),
-                (Field::Color, r, 1.0),
-                (Field::Color, g, 1.0),
-                (Field::Color, b, 1.0),
-            ] {
-                if *value > limit {
-                    let kind = WarningKind::Clamped {
-                        field,
-                        value: *value,
-                        to: limit,
-                    };
-                    self.warn(value_at(field), kind);
-                    *value = limit;
-                }
+        let is_written = |field: Field| written[field as usize].is_some();
+        ctx.file.units.convert(&mut light, is_written);
+        let strict = self.options.is_strict();
+        let x3d4 = matches!(ctx.file.version, Version::X3d4 { .. });
+        let [r, g, b] = &mut light.color;
+        for (field, value, limit, valid_above) in [
+            (Field::BeamWidth, &mut light.beam_width, HALF_PI_F32, false),
+            (
+                Field::CutOffAngle,
+                &mut light.cut_off_angle,
+                HALF_PI_F32,
+                false,
+            ),
+            (Field::Intensity, &mut light.intensity, 1.0, x3d4),
+            (
+                Field::AmbientIntensity,
+                &mut light.ambient_intensity,
+                1.0,
+                false,
+            ),
+            (Field::Color, r, 1.0, false),
+            (Field::Color, g, 1.0, false),
+            (Field::Color, b, 1.0, false),
+        ] {
+            if *value <= limit {
+                continue;
             }
+            let rounded = limit == HALF_PI_F32 && *value <= limit + ROUNDED_HALF_PI;
+            if !rounded {
+                if strict && !valid_above {
+                    continue; // validation reports it
+                }
+                let kind = WarningKind::Clamped {
+                    field,
+                    value: *value,
+                    to: limit,
+                };
+                self.warn(value_at(field), kind);
+            }
+            *value = limit;
         }
         if let Err(e) = light.validate() {
-            let kind = SceneErrorKind::InvalidLight(e);
-            return Err(SceneError::at_origin(value_at(e.field), kind));
+            if strict {
+                let kind = SceneErrorKind::InvalidLight(e);
+                return Err(SceneError::at_origin(value_at(e.field), kind));
+            }
+            self.warn(value_at(e.field), WarningKind::InvalidLight(e));
+            return Ok(None);
         }
-        if let Some(inside) = inside {
+        if let Some(inside) = ctx.inside {
             self.warn(at, WarningKind::LightNotPlaced { inside });
         }
         let node = self.ws.graph.light(def, light, at)?;
-        Ok(Link { node, via: None })
+        Ok(Some(Link { node, via: None }))
     }
 
     /// Counts one more PROTO instance read, at `at`: at most [`MAX_INSTANCES`] per load, so
@@ -281,6 +314,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             text,
             version,
             encoding: Encoding::Classic,
+            units: Units::BASE,
         })
     }
 

@@ -24,7 +24,13 @@
 //! - **SpotLight** with all its fields; **Transform** (translation, rotation, scale,
 //!   scaleOrientation and center, composed in the VRML97 order T·C·R·SR·S·−SR·−C); **Group**,
 //!   **Anchor**, **Collision**, **Switch** (only the chosen child), **Billboard**, **LOD** and,
-//!   in X3D, **StaticGroup**.
+//!   in X3D, **StaticGroup**, the layers (**LayerSet**, **Layer**, **LayoutLayer**,
+//!   **LayoutGroup**, **Viewport**: each layer's lights placed as if it were the only one),
+//!   **PickableGroup**, **ScreenGroup** (read as a Group), the CAD nodes (**CADAssembly**,
+//!   **CADLayer**, **CADFace**, and **CADPart** with a Transform's fields) and the H-Anim and DIS
+//!   nodes that place children under a Transform's fields (**HAnimHumanoid**'s skeleton,
+//!   **HAnimJoint**, **HAnimSegment**, **HAnimSite**, **EspduTransform**; their other fields are
+//!   skipped quietly).
 //! - **DEF and USE:** every DEF is recorded where it stands, inside nodes that place nothing
 //!   (a Shape's Appearance, a Script's field, an unchosen Switch child) too; a USE refers to the
 //!   most recent DEF of its name before it and places that node again under the USE's ancestors.
@@ -36,8 +42,11 @@
 //!   EXTERNPROTO url names its PROTO with `#Name` (or means the file's first PROTO); an Inline's
 //!   file is read once, however often it is placed, with DEF names of its own. X3D's `load FALSE`
 //!   is honoured.
-//! - **X3D statements:** PROFILE, COMPONENT, META, UNIT, and IMPORT and EXPORT with or without
-//!   `AS`; X3D's fields `global`, `shadows`, `shadowIntensity`, `metadata`, `visible` and
+//! - **X3D statements:** PROFILE, COMPONENT (`Name:1` or `Name : 1`), META, IMPORT and EXPORT
+//!   with or without `AS`, and UNIT (and XML's `<unit>`): lengths and angles written in a
+//!   file with UNITs are converted to metres and radians as they are read (a light's location,
+//!   radius, beamWidth, cutOffAngle and attenuation; a Transform's translation, center and
+//!   rotation angles); X3D's fields `global`, `shadows`, `shadowIntensity`, `metadata`, `visible` and
 //!   `bboxDisplay`. Every light lights every point (the VRML97 rule), whatever `global` says.
 //! - **Syntax:** comments, commas, strings with `\"` and `\\` escapes, every VRML number form
 //!   (`1`, `-.5`, `1.`, `2e-3`, `0x1F` for integers), a UTF-8 byte-order mark.
@@ -49,9 +58,17 @@
 //!   [`Options::strict`] they are errors.
 //! - **Urls that do not resolve**, EXTERNPROTO files without the PROTO they name, and Inlines
 //!   that include themselves: what they hold is not placed.
-//! - **SpotLight values above a range that browsers clamp** (beamWidth or cutOffAngle above π/2,
-//!   as in a rounded `1.5708`; intensity, ambientIntensity or a colour component above 1, as X3D 4
-//!   allows): read as the range's end. Under [`Options::strict`] they are errors.
+//! - **Files that resolve but cannot be read** (glTF, VRML 1.0, a malformed file: the inner
+//!   error is in [`WarningKind::Unreadable`]): skipped as browsers skip them, and the url list's
+//!   next entry is tried. Under [`Options::strict`] they are errors.
+//! - **SpotLight values above a range that browsers clamp** (beamWidth or cutOffAngle above π/2;
+//!   intensity, ambientIntensity or a colour component above 1): read as the range's end. Under
+//!   [`Options::strict`] they are errors, except X3D 4's intensities above 1, which are valid
+//!   there and are clamped to the 1 the tiers model. An angle written as π/2 rounded (up to
+//!   1e-4 above it, as in `1.5708`) is π/2, without a warning.
+//! - **A SpotLight with any other value out of range** (a negative radius or attenuation, a
+//!   zero angle or direction): not placed, as a browser renders the rest of the scene. Under
+//!   [`Options::strict`] it is an error at the value.
 //! - **A SpotLight inside a node that places nothing** (a Script's field, a geometry node): not
 //!   placed there, though a USE of its DEF elsewhere places it.
 //!
@@ -103,13 +120,14 @@
 //! ([`SceneErrorKind::Gzip`]: decompress them first), bytes that are not UTF-8, unbalanced
 //! brackets, truncated input, malformed numbers, values of the wrong type, a field name one edit
 //! away from a field of its node (`cutoffAngle`: "did you mean `cutOffAngle`?", in both modes),
-//! `USE` of an undefined name, `IS` outside a PROTO body, SpotLight values out of range and not
-//! clamped (the light's [`InvalidField`](crate::InvalidField), at the value: negative or zero
-//! angles, negative intensities, colours, attenuations or radii, a zero direction), a Transform whose composition
-//! overflows `f32` ([`SceneErrorKind::TransformOverflow`]), and capacities exceeded: lights
+//! `USE` of an undefined name, `IS` outside a PROTO body, a UNIT factor that is not above 0, a
+//! Transform whose composition overflows `f32` ([`SceneErrorKind::TransformOverflow`]), and
+//! capacities exceeded: lights
 //! ([`SceneErrorKind::TooManyLights`]), DEF names and graph nodes ([`Workspace`]), PROTOs in
 //! scope ([`MAX_PROTOS`]), PROTO instances ([`MAX_INSTANCES`]), included files
-//! ([`MAX_FILES`]) and nesting ([`MAX_DEPTH`], [`MAX_NESTING`]).
+//! ([`MAX_FILES`]) and nesting ([`MAX_DEPTH`], [`MAX_NESTING`]). These hold in the main file;
+//! in an included file (an Inline's, an EXTERNPROTO's) all but the capacities make it
+//! [unreadable](WarningKind::Unreadable), as browsers skip a broken Inline.
 
 // A `SceneError` carries its file name and the excerpts it names (about 160 bytes, no
 // allocation); it is returned once per load, never per point.
@@ -122,6 +140,7 @@ mod lex;
 mod loader;
 mod nodes;
 mod source;
+mod units;
 mod url;
 mod values;
 mod warning;
@@ -152,7 +171,7 @@ pub const MAX_PROTOS: usize = 32;
 pub const MAX_INSTANCES: usize = 65_536;
 
 /// How many distinct files Inline nodes and EXTERNPROTOs bring in.
-pub const MAX_FILES: usize = 32;
+pub const MAX_FILES: usize = 128;
 
 /// How to load: leniently (the default: unknown fields are warnings) or strictly.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

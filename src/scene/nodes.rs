@@ -1,6 +1,7 @@
 //! The nodes the loader reads, their fields and what each field does, for both encodings.
 
 use super::error::FieldType;
+use super::units::Units;
 use super::Version;
 use crate::{Affine, Field};
 
@@ -398,17 +399,24 @@ impl TransformFields {
         translation: [0.0; 3],
     };
 
-    /// T × C × R × SR × S × −SR × −C, the VRML97 order.
-    pub(crate) fn compose(&self) -> Affine {
+    /// T × C × R × SR × S × −SR × −C, the VRML97 order, with lengths and angles written in
+    /// `units`.
+    pub(crate) fn compose(&self, units: Units) -> Affine {
+        let length = |v: [f32; 3]| v.map(|x| x * units.length);
         let neg = |v: [f32; 3]| v.map(|x| -x);
+        let center = length(self.center);
         let (sr_axis, sr_angle) = self.scale_orientation;
-        Affine::translation(self.translation)
-            .then_apply(&Affine::translation(self.center))
-            .then_apply(&Affine::rotation(self.rotation.0, self.rotation.1))
+        let sr_angle = sr_angle * units.angle;
+        Affine::translation(length(self.translation))
+            .then_apply(&Affine::translation(center))
+            .then_apply(&Affine::rotation(
+                self.rotation.0,
+                self.rotation.1 * units.angle,
+            ))
             .then_apply(&Affine::rotation(sr_axis, sr_angle))
             .then_apply(&Affine::scale(self.scale))
             .then_apply(&Affine::rotation(sr_axis, -sr_angle))
-            .then_apply(&Affine::translation(neg(self.center)))
+            .then_apply(&Affine::translation(neg(center)))
     }
 }
 

@@ -223,3 +223,14 @@ pub(crate) fn transform_field(
     }
     Ok(())
 }
+
+/// A UNIT's conversion factor: a number above 0.
+pub(crate) fn unit_factor(lex: &mut Lexer<'_>) -> Result<f32, SceneError> {
+    let at = lex.peek()?;
+    let factor = sf_float(lex)?;
+    if factor > 0.0 {
+        Ok(factor)
+    } else {
+        Err(lex.error(at.start, SceneErrorKind::NumberOutOfRange(at.found())))
+    }
+}

@@ -2,7 +2,7 @@
 
 use super::error::SceneError;
 use super::source::Origin;
-use crate::Field;
+use crate::{Field, InvalidField};
 use core::fmt;
 use heapless::Vec;
 
@@ -73,6 +73,9 @@ pub enum WarningKind<'a> {
         /// The url, with its `#Name`.
         url: &'a str,
     },
+    /// A SpotLight with a value out of range that is not clamped (a negative radius, a zero
+    /// direction, …): not placed. An error under [`Options::strict`](super::Options::strict).
+    InvalidLight(InvalidField),
     /// A SpotLight inside a node the loader does not descend into (its type is given): not placed
     /// there, though a USE of its DEF elsewhere places it.
     LightNotPlaced {
@@ -108,13 +111,14 @@ impl fmt::Display for WarningKind<'_> {
             ),
             WarningKind::Clamped { field, value, to } => write!(
                 f,
-                "SpotLight {field} = {value} is above its range; read as {to}"
+                "SpotLight {field} = {value} is above {to}, the most the tiers model; read as {to}"
             ),
             WarningKind::OtherEncoding { url } => write!(
                 f,
                 "`{url}` is in the other encoding (classic or XML), whose PROTOs this one does \
                  not instance; its instances are not placed"
             ),
+            WarningKind::InvalidLight(e) => write!(f, "SpotLight {e}; not placed"),
             WarningKind::LightNotPlaced { inside } => write!(
                 f,
                 "a SpotLight inside {inside}, which places no lights, is not placed here"

@@ -15,8 +15,8 @@ use super::loader::{Ctx, Loader, Value};
 use super::nodes::{Grouping, NodeType, Role, TransformFields};
 use super::source::{Origin, Resolver};
 use super::values::{
-    check, keyword, light_field, sf_bool, sf_float, sf_int32, skip_value, starts_node, strings,
-    transform_field,
+    check, keyword, light_field, sf_bool, sf_int32, skip_value, starts_node, strings,
+    transform_field, unit_factor,
 };
 use super::MAX_DEPTH;
 use crate::Affine;
@@ -92,9 +92,9 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 lex.expect(Kind::Str, Expected::String)?;
             }
             "UNIT" if x3d => {
+                let category = lex.word(Expected::Name)?;
                 lex.word(Expected::Name)?;
-                lex.word(Expected::Name)?;
-                sf_float(lex)?;
+                ctx.file.units.set(category.text, unit_factor(lex)?);
             }
             // `AS name` is optional (X3D 4.4.6.2, 4.4.6.3).
             "IMPORT" | "EXPORT" if x3d => {
@@ -255,8 +255,8 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             written[field as usize] = Some(v.lex.origin(v.lex.peek()?.start));
             light_field(&mut light, field, &mut v.lex)
         })?;
-        let link = self.spot_light_node(light, &written, def, at, ctx.inside)?;
-        Ok(Some(link))
+        let link = self.spot_light_node(light, &written, def, at, ctx)?;
+        Ok(link)
     }
 
     /// A grouping node's body, after its `{`: its children are collected as they come, its
@@ -296,7 +296,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             }
         })?;
         let affine = match group.transform {
-            true => transform.compose(),
+            true => transform.compose(ctx.file.units),
             false => Affine::IDENTITY,
         };
         let keep = |i: usize| choice.is_none_or(|c| usize::try_from(c) == Ok(i));

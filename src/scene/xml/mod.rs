@@ -29,7 +29,8 @@ use super::graph::Link;
 use super::loader::{Ctx, Encoding, File, Loader};
 use super::nodes::{Grouping, NodeType, Role, TransformFields};
 use super::source::{Origin, Resolver};
-use super::values::{light_field, sf_bool, sf_int32, strings, transform_field};
+use super::units::Units;
+use super::values::{light_field, sf_bool, sf_int32, strings, transform_field, unit_factor};
 use super::{Version, MAX_DEPTH};
 use crate::Affine;
 use container::default_container;
@@ -56,7 +57,17 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             Item::Start(root) if root.name == "X3D" => root,
             _ => return Err(error(&file, 0, SceneErrorKind::Header)),
         };
+        let mut ctx = ctx;
         children(&mut cur, &root, |cur, el| match el.name {
+            "head" => children(cur, &el, |cur, el| {
+                if el.name == "unit" {
+                    let category = cur.required(&el, "category")?;
+                    let factor = cur.required(&el, "conversionFactor")?;
+                    let factor = unit_factor(&mut cur.lexer(&factor))?;
+                    ctx.file.units.set(category.value, factor);
+                }
+                skip(cur, &el)
+            }),
             "Scene" => self.xml_statements(cur, &el, ctx),
             _ => skip(cur, &el),
         })?;
@@ -290,8 +301,8 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
                 _ => Ok(()),
             },
         )?;
-        let link = self.spot_light_node(light, &written, def, at, ctx.inside)?;
-        Ok(Some(link))
+        let link = self.spot_light_node(light, &written, def, at, ctx)?;
+        Ok(link)
     }
 
     /// A grouping node's element: its children are collected as they come, its transform and
@@ -337,7 +348,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             }
         })?;
         let affine = match group.transform {
-            true => transform.compose(),
+            true => transform.compose(ctx.file.units),
             false => Affine::IDENTITY,
         };
         let keep = |i: usize| choice.is_none_or(|c| usize::try_from(c) == Ok(i));
@@ -408,6 +419,7 @@ pub(super) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneEr
         text,
         version: Version::X3d3 { minor: 0 },
         encoding: Encoding::Xml,
+        units: Units::BASE,
     };
     let mut cur = Cursor::document(file);
     let root = match cur.next()? {
