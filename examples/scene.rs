@@ -315,10 +315,41 @@ fn read_source(path: String) -> Result<Source<'static>, String> {
                 format!("{path}: decompresses to more than the checker's limit of {limit} MiB")
             })?;
     }
+    let bytes = utf8(&path, bytes);
     Ok(Source {
         name: Box::leak(path.into_boxed_str()),
         bytes: Box::leak(bytes.into_boxed_slice()),
     })
+}
+
+/// `bytes` as UTF-8, which the loader reads: as they are if they are UTF-8, else decoded from
+/// UTF-16 (after its byte-order mark) or Latin-1 (ISO 8859-1, which older tools write), with a
+/// note on stderr.
+fn utf8(path: &str, bytes: Vec<u8>) -> Vec<u8> {
+    if std::str::from_utf8(&bytes).is_ok() {
+        return bytes;
+    }
+    let units = |be: bool| {
+        bytes[2..]
+            .chunks_exact(2)
+            .map(|c| u16::from_be_bytes(if be { [c[0], c[1]] } else { [c[1], c[0]] }))
+            .collect::<Vec<u16>>()
+    };
+    let utf16 = match bytes.get(..2) {
+        Some([0xff, 0xfe]) => String::from_utf16(&units(false)).ok(),
+        Some([0xfe, 0xff]) => String::from_utf16(&units(true)).ok(),
+        _ => None,
+    };
+    if let Some(text) = utf16 {
+        eprintln!("note: {path} is UTF-16; read as such");
+        return text.into_bytes();
+    }
+    eprintln!("note: {path} is not UTF-8; read as Latin-1 (ISO 8859-1)");
+    bytes
+        .iter()
+        .map(|&b| char::from(b))
+        .collect::<String>()
+        .into_bytes()
 }
 
 /// Everything `reader` holds, or `None` if that is more than [`SIZE_LIMIT`] bytes; it stops

@@ -394,3 +394,29 @@ fn an_endless_file_is_refused_at_the_limit() {
     assert_eq!(run.code, Some(1));
     assert!(run.stderr.contains("limit of 64 MiB"), "{}", run.stderr);
 }
+
+#[test]
+fn latin1_and_utf16_files_are_read_with_a_note() {
+    let dir = Dir::new("encodings");
+    let latin1 = dir.write(
+        "latin1.wrl",
+        b"#VRML V2.0 utf8\n# \xa9 1997\nDEF Lumi\xe8re SpotLight { location 1 2 3 }\n",
+    );
+    let run = checker(&[&latin1]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(run.stderr.contains("Latin-1"), "{}", run.stderr);
+    let table = Table::parse(&run.stdout);
+    assert_eq!(table.get(0, "name"), "Lumière");
+    assert_eq!(table.world(0), [1.0, 2.0, 3.0]);
+    // Line and column count characters, as the file's author sees them.
+    assert_eq!((table.get(0, "line"), table.get(0, "column")), ("3", "13"));
+
+    let text = "#X3D V3.3 utf8\nSpotLight { location 4 5 6 }\n";
+    let mut utf16 = vec![0xff, 0xfe];
+    utf16.extend(text.encode_utf16().flat_map(u16::to_le_bytes));
+    let utf16 = dir.write("utf16.x3dv", utf16);
+    let run = checker(&[&utf16]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(run.stderr.contains("UTF-16"), "{}", run.stderr);
+    assert_eq!(Table::parse(&run.stdout).world(0), [4.0, 5.0, 6.0]);
+}
