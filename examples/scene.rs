@@ -6,7 +6,8 @@
 //! cargo run --example scene -- FILE [--strict] --strip X,Y,Z DX,DY,DZ COUNT
 //! ```
 //!
-//! FILE is a `.wrl` or `.x3d` file, gzip-compressed or not (`.wrz`, `.x3dz`). Inline and
+//! FILE is a `.wrl`, `.x3dv` or `.x3d` file, gzip-compressed or not (`.wrz`, `.x3dz`), in
+//! UTF-8 (or UTF-16 with its byte-order mark, or Latin-1, decoded with a note). Inline and
 //! EXTERNPROTO urls are read from disk relative to the file that names them: plain paths and
 //! `file:` urls, percent-decoded; network urls are not fetched (a note on stderr, and the
 //! loader's warning). A file larger than 64 MiB, or decompressing to more, is refused.
