@@ -1,5 +1,6 @@
 //! The XML encoding (`.x3d`): hand-written documents whose placements are computed by hand, and
 //! the exact position of every error.
+#![cfg(feature = "xml")]
 #![allow(clippy::approx_constant, clippy::result_large_err)] // the spec's literal angles
 
 use spotlight::scene::{

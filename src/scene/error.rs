@@ -32,6 +32,8 @@ pub enum SceneErrorKind {
     Header,
     /// The header says VRML 1.0, a different language that this crate does not read.
     Vrml1,
+    /// An X3D XML document, in a build without the `xml` feature (which reads it).
+    XmlNotEnabled,
     /// The bytes are gzip-compressed (`.wrz`, `.x3dz`, a compressed `.wrl`): decompress first.
     Gzip,
     /// The bytes are not UTF-8 (the position is that of the first invalid byte).
@@ -465,6 +467,9 @@ impl fmt::Display for SceneErrorKind {
                 f.write_str("this is VRML 1.0, which this crate does not read (VRML97 is V2.0)")
             }
             SceneErrorKind::Gzip => f.write_str("gzip-compressed: decompress it first"),
+            SceneErrorKind::XmlNotEnabled => f.write_str(
+                "an X3D XML document: this build reads the classic encoding only (the `xml` feature reads XML)",
+            ),
             SceneErrorKind::NotUtf8 => f.write_str("the input is not UTF-8"),
             SceneErrorKind::Unexpected { expected, found } => {
                 write!(f, "expected {expected}, found {found}")

@@ -114,6 +114,7 @@ impl<'a> Lexer<'a> {
 
     /// A lexer over the XML attribute value at `range` of `text`, the file named `file`: its
     /// end is the value's end, and strings may be quoted by `&quot;`.
+    #[cfg(feature = "xml")]
     pub fn xml(file: &'a str, text: &'a str, range: core::ops::Range<usize>) -> Self {
         let end = range.end.min(text.len());
         Lexer {

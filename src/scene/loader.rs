@@ -6,7 +6,9 @@ use super::graph::{Link, NodeId, Open};
 use super::lex::{Kind, Lexer};
 use super::source::{Origin, Resolver, Source, Step, StepKind};
 use super::units::Units;
-use super::url::{decode_entities, split_fragment, URL_BUFFER};
+use super::url::split_fragment;
+#[cfg(feature = "xml")]
+use super::url::{decode_entities, URL_BUFFER};
 use super::warning::{Warning, WarningKind, Warnings};
 use super::{
     Options, PlacedLight, Version, Workspace, MAX_FILES, MAX_INSTANCES, MAX_NESTING, MAX_PROTOS,
@@ -20,6 +22,7 @@ pub(super) enum Encoding {
     /// VRML97 and X3D's classic encoding (`.wrl`, `.x3dv`).
     Classic,
     /// X3D's XML encoding (`.x3d`).
+    #[cfg(feature = "xml")]
     Xml,
 }
 
@@ -306,7 +309,13 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let text = decode(source)?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         if text.trim_start().starts_with('<') {
+            #[cfg(feature = "xml")]
             return super::xml::open(source.name, text);
+            #[cfg(not(feature = "xml"))]
+            return Err(SceneError::at_origin(
+                Origin::new(source.name, text, 0),
+                SceneErrorKind::XmlNotEnabled,
+            ));
         }
         let version = header(source.name, text)?;
         Ok(File {
@@ -412,11 +421,12 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     /// The file `url`, written in `base`, names (in the XML encoding, its entities replaced
     /// before the resolver sees it).
     pub(super) fn resolve_url(&mut self, base: File<'a>, url: &str) -> Option<Source<'a>> {
-        let mut buffer = [0; URL_BUFFER];
-        let url = match base.encoding == Encoding::Xml && url.contains('&') {
-            true => decode_entities(url, &mut buffer).unwrap_or(url),
-            false => url,
-        };
+        #[cfg(feature = "xml")]
+        if base.encoding == Encoding::Xml && url.contains('&') {
+            let mut buffer = [0; URL_BUFFER];
+            let decoded = decode_entities(url, &mut buffer).unwrap_or(url);
+            return self.resolver.resolve(base.name, decoded);
+        }
         self.resolver.resolve(base.name, url)
     }
 
@@ -505,6 +515,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             let protos = self.ws.protos.len();
             let target = match file.encoding {
                 Encoding::Classic => self.declarations(file, ctx.depth + 1, fragment),
+                #[cfg(feature = "xml")]
                 Encoding::Xml => self.xml_declarations(file, ctx.depth + 1, fragment),
             };
             self.scanning.pop();
@@ -658,6 +669,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     pub(super) fn read(&mut self, file: File<'a>, ctx: Ctx<'a>) -> Result<(), SceneError> {
         match file.encoding {
             Encoding::Classic => self.statements(file.lexer(0), ctx, Kind::End),
+            #[cfg(feature = "xml")]
             Encoding::Xml => self.xml_document(file, ctx),
         }
     }

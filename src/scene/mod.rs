@@ -144,6 +144,7 @@ mod units;
 mod url;
 mod values;
 mod warning;
+#[cfg(feature = "xml")]
 mod xml;
 
 pub use error::{

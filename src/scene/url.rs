@@ -3,6 +3,7 @@
 
 /// The longest url the loader decodes XML entities in before resolving it (a longer one is
 /// resolved as written).
+#[cfg(feature = "xml")]
 pub(super) const URL_BUFFER: usize = 256;
 
 /// The first `#` of `url` that is not part of a character reference: where its fragment starts.
@@ -19,6 +20,7 @@ pub(super) fn split_fragment(url: &str) -> (&str, &str) {
 
 /// `text` with XML's five entities and its character references replaced, in `buffer`; `None`
 /// if it does not fit.
+#[cfg(feature = "xml")]
 pub(super) fn decode_entities<'b>(text: &str, buffer: &'b mut [u8; URL_BUFFER]) -> Option<&'b str> {
     let mut len = 0;
     let mut rest = text;
@@ -51,6 +53,7 @@ pub(super) fn decode_entities<'b>(text: &str, buffer: &'b mut [u8; URL_BUFFER]) 
 }
 
 /// The character the entity `name` (between `&` and `;`) stands for.
+#[cfg(feature = "xml")]
 fn entity(name: &str) -> Option<char> {
     let code = match name {
         "quot" => return Some('"'),
@@ -69,10 +72,12 @@ fn entity(name: &str) -> Option<char> {
 
 #[cfg(test)]
 mod tests {
-    use super::{decode_entities, split_fragment, URL_BUFFER};
+    use super::split_fragment;
 
     #[test]
+    #[cfg(feature = "xml")]
     fn entities_are_replaced_in_urls() {
+        use super::{decode_entities, URL_BUFFER};
         let mut buffer = [0; URL_BUFFER];
         for (written, decoded) in [
             ("a&amp;b.x3d", "a&b.x3d"),
