@@ -199,8 +199,7 @@ impl<'a, const G: usize> Graph<'a, G> {
             .map(|(_, link)| *link)
     }
 
-    /// `link` as placed through `step` (a PROTO instance, an Inline): a node placed by one
-    /// step is wrapped, so that each link records one step.
+    /// `link` as placed through `step` (a PROTO instance, an Inline), one step per link.
     pub(crate) fn via(
         &mut self,
         link: Option<Link<'a>>,
@@ -210,18 +209,25 @@ impl<'a, const G: usize> Graph<'a, G> {
         let Some(link) = link else {
             return Ok(None);
         };
-        let node = match link.via {
-            None => Some(link.node),
-            Some(_) => {
-                let open = self.open();
-                self.child(Some(link), at)?;
-                self.close(open, |_| true, Affine::IDENTITY, at)?
-            }
-        };
-        Ok(node.map(|node| Link {
+        let node = self.node_of(link, at)?;
+        Ok(Some(Link {
             node,
             via: Some(step),
         }))
+    }
+
+    /// A node that places what `link` places, its step included: the link's own node, or one
+    /// wrapping the link if it records a step (so that a USE of a DEF'd PROTO instance or Inline
+    /// keeps that step in its lights' chains).
+    pub(crate) fn node_of(&mut self, link: Link<'a>, at: Origin<'a>) -> Result<NodeId, SceneError> {
+        if link.via.is_none() {
+            return Ok(link.node);
+        }
+        let open = self.open();
+        self.child(Some(link), at)?;
+        // The link holds a light, so the wrapper does too.
+        let wrapper = self.close(open, |_| true, Affine::IDENTITY, at)?;
+        Ok(wrapper.unwrap_or(link.node))
     }
 
     /// Drops the children of the node opened at `open` (a Switch's, a proxy's): their nodes stay

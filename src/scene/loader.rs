@@ -402,7 +402,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         Ok(node.map(|node| Link { node, via }))
     }
 
-    /// `DEF name` (written at `at`) in `scope` for the node `link` leads to.
+    /// `DEF name` (written at `at`) in `scope` for what `link` places.
     pub(super) fn define(
         &mut self,
         scope: u32,
@@ -410,7 +410,10 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         link: Option<Link<'a>>,
         at: Origin<'a>,
     ) -> Result<(), SceneError> {
-        let node = link.map(|l| l.node);
+        let node = match link {
+            Some(link) => Some(self.ws.graph.node_of(link, at)?),
+            None => None,
+        };
         if self.ws.names.insert((scope, name), node).is_err() {
             let kind = SceneErrorKind::TooManyNames { capacity: NAMES };
             return Err(SceneError::at_origin(at, kind));
