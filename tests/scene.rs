@@ -858,3 +858,19 @@ fn errors_read_as_sentences() {
         "1:1: this is VRML 1.0, which this crate does not read (VRML97 is V2.0)"
     );
 }
+
+#[test]
+fn a_use_of_a_defd_instance_keeps_its_proto_step() {
+    let text = format!(
+        "{VRML}PROTO Holder [ field MFNode kids [ ] ] {{ Transform {{ translation 0 1 0 children IS kids }} }}
+DEF K Holder {{ kids [ SpotLight {{ }} ] }}
+Transform {{ translation 10 0 0 children USE K }}"
+    );
+    let scene = load(&text);
+    let chains: Vec<String> = scene.lights().iter().map(|l| l.chain.to_string()).collect();
+    assert_eq!(
+        chains,
+        ["PROTO Holder at 3:7", "USE K at 4:41 > PROTO Holder at 3:7"]
+    );
+    assert!(close(scene.lights()[1].world_location(), [10.0, 1.0, 0.0]));
+}
