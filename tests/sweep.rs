@@ -2,7 +2,7 @@
 //! contract.
 //!
 //! `cargo test --release --test sweep -- --nocapture` prints the measured worst cases per tier
-//! (the table in the README).
+//! (the contract tables in `benches/mcu/README.md`).
 
 use spotlight::float::{MicromathLight, F32};
 use spotlight::{fast, point_from_f64, precise, Affine, Evaluate, SpotLight};

@@ -2,9 +2,10 @@
 # Cost per evaluation of every tier and backend on a Cortex-M0 (QEMU -M microbit) and a
 # Cortex-M4F (QEMU -M mps2-an386), and the flash each adds to a firmware:
 #
-#   bash benches/mcu/run.sh             # the table (markdown)
-#   bash benches/mcu/run.sh --profile   # and, per region and core, instructions per eval by function
-#   bash benches/mcu/run.sh --quick     # smoke test: fast over scene (b) on the M0 only
+#   bash benches/mcu/run.sh               # the table (markdown); writes results.csv and README.md
+#   bash benches/mcu/run.sh --report-only # only rewrites README.md from the committed results.csv
+#   bash benches/mcu/run.sh --profile     # and, per region and core, instructions per eval by function
+#   bash benches/mcu/run.sh --quick       # smoke test: fast over scene (b) on the M0 only
 #
 # Instruction counts are exact: the firmware runs each region between calls of `bench_begin` and
 # `bench_end`, QEMU's single-step trace (-singlestep -d exec,nochain) logs every executed
@@ -14,6 +15,9 @@
 # checks the model on every run. .text (and .rodata) bytes come from minimal firmwares that
 # evaluate one backend over scene (b) (`--features only-*`), less an empty one (`--features empty`).
 #
+# README.md is written from results.csv and the template readme.md.in (readme.awk) after every full
+# run; --report-only does only that, without QEMU, rustup or a build.
+#
 # Needs qemu-system-arm (Debian: apt-get install qemu-system-arm) and rustup; the targets
 # thumbv6m-none-eabi and thumbv7em-none-eabihf and the llvm-tools component are added here.
 set -euo pipefail
@@ -21,20 +25,36 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 
 profile=false
 quick=false
+report_only=false
 for arg in "$@"; do
     case $arg in
     --profile) profile=true ;;
     --quick) quick=true ;;
+    --report-only) report_only=true ;;
     -h | --help)
         sed -n '2,/^set -euo/{/^#/s/^# \{0,1\}//p}' "$0"
         exit 0
         ;;
     *)
-        echo "run.sh: unknown argument $arg (--profile, --quick)" >&2
+        echo "run.sh: unknown argument $arg (--profile, --quick, --report-only)" >&2
         exit 2
         ;;
     esac
 done
+
+# write_readme: README.md from results.csv and readme.md.in (replaced only if that succeeds).
+write_readme() {
+    awk -f readme.awk results.csv readme.md.in >README.md.new || {
+        rm -f README.md.new
+        exit 1
+    }
+    mv README.md.new README.md
+    echo "run.sh: wrote benches/mcu/README.md from results.csv" >&2
+}
+if $report_only; then
+    write_readme
+    exit 0
+fi
 
 readonly M0=thumbv6m-none-eabi M4F=thumbv7em-none-eabihf NAME=spotlight-mcu-bench
 # Backends with a size probe: the table's name and the feature that builds its probe. A backend
@@ -145,3 +165,4 @@ $quick || csv="$PWD/results.csv"
 awk -v profile="$profile" -v quick="$quick" -v csv="$csv" -f report.awk \
     "$work/sizes" "$work/m0.map" "$work/m0.counts" "$work/m0.regions" \
     "$work/m4f.map" "$work/m4f.counts" "$work/m4f.regions"
+$quick || write_readme

@@ -1,0 +1,57 @@
+# Writes benches/mcu/README.md: the template (readme.md.in) with its `@MCU_TABLE@` line replaced
+# by the MCU table built from results.csv. Arguments, in order: results.csv, readme.md.in.
+#
+#   awk -f readme.awk results.csv readme.md.in > README.md
+#
+# run.sh does this after every full run, and alone with `bash benches/mcu/run.sh --report-only`.
+BEGIN { FS = "," }
+# 1234.5 -> "1 235" (rounded half up, thin groups of three as the tables elsewhere).
+function n(x,    s, out) {
+    if (x == "") return "—"
+    s = sprintf("%d", int(x + 0.5))
+    out = ""
+    while (length(s) > 3) {
+        out = " " substr(s, length(s) - 2) out
+        s = substr(s, 1, length(s) - 3)
+    }
+    return s out
+}
+FNR == 1 { file++ }
+file == 1 && FNR == 1 {
+    if ($0 != "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f") {
+        print "readme.awk: unexpected header in " FILENAME ": " $0 > "/dev/stderr"
+        failed = 1
+        exit 1
+    }
+    next
+}
+file == 1 {
+    name = $1
+    sub(/ lines$/, ", by rows", name)
+    scene = "(" $2 ")"
+    if ($2 == "d") scene = scene ", per light-point"
+    text = ($6 == "" && $7 == "") ? "(as above)" : n($6) " / " n($7)
+    table = table sprintf("| %s | %s | %s | %s | %s | %s |\n", name, scene, n($3), n($4), n($5), text)
+    rows++
+    next
+}
+$0 == "@MCU_TABLE@" {
+    if (!rows) {
+        print "readme.awk: no rows in results.csv" > "/dev/stderr"
+        failed = 1
+        exit 1
+    }
+    print "| tier or backend | scene | M0 instructions/eval | M0 cycles/eval (est.) | M4F instructions/eval | .text added, M0 / M4F |"
+    print "|---|---|---|---|---|---|"
+    printf "%s", table
+    placed = 1
+    next
+}
+{ print }
+END {
+    if (failed) exit 1
+    if (!placed) {
+        print "readme.awk: the template has no @MCU_TABLE@ line" > "/dev/stderr"
+        exit 1
+    }
+}
