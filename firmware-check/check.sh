@@ -96,7 +96,7 @@ sizes() { # sizes ELF: section sizes and the flash total
 
 build() { # build PROFILE [cargo args...]: prints the ELF path
     local profile=$1; shift
-    cargo build --quiet --profile "$profile" "$@" >&2
+    cargo build --quiet --locked --profile "$profile" "$@" >&2
     echo "$CARGO_TARGET_DIR/$TARGET/$profile/$NAME"
 }
 

@@ -365,11 +365,22 @@ pub fn within_contract<E: Evaluate>(
     ancestors: &Affine,
     world: [f64; 3],
 ) -> Result<(), String> {
-    let q = E::CONTRACT.output_step;
-    let point = point_from_f64(world);
     let b = E::CONTRACT
         .bracket_placed(light, ancestors, world)
         .map_err(|e| e.to_string())?;
+    within_bracket(compiled, light, &b, world)
+}
+
+/// Every output of `compiled` at the world point `world`, rounded to the point format, lies in
+/// [0, 1] and within the bracket `b` (colour: `b.light` × each channel of the light's colour).
+pub fn within_bracket<E: Evaluate>(
+    compiled: &E,
+    light: &SpotLight,
+    b: &spotlight::Bracket,
+    world: [f64; 3],
+) -> Result<(), String> {
+    let q = E::CONTRACT.output_step;
+    let point = point_from_f64(world);
     let color = compiled.color(point);
     let mut checks = vec![
         ("spot", E::to_f64(compiled.spot(point)), b.spot),

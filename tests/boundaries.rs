@@ -306,10 +306,13 @@ fn radius_inclusive<T: Tier>(radius: f32) {
     let compiled = compile::<T>(&light);
     let out = check::<T>(&light, &compiled, at);
     assert!(out.light > 0.0, "{}: at radius {r} not lit", T::NAME);
-    let product = out.attenuation * 0.75;
+    // Lit: the reference's attenuation bracket × intensity (not the tier's own attenuation).
+    let q = T::CONTRACT.output_step;
+    let a = T::CONTRACT.bracket(&light, at).attenuation;
+    let (lo, hi) = (a.lo * 0.75f32 as f64 - q, a.hi * 0.75f32 as f64 + q);
     assert!(
-        (out.light - product).abs() <= T::CONTRACT.output_step,
-        "{}: light {} vs attenuation × intensity {product}",
+        (lo..=hi).contains(&out.light),
+        "{}: light {} vs the reference's attenuation × intensity [{lo}, {hi}]",
         T::NAME,
         out.light
     );
@@ -779,15 +782,17 @@ fn colour<T: Tier>() {
     let compiled = compile::<T>(&light);
     let q = T::CONTRACT.output_step;
     for p in grid([0.5, 0.5, -5.0], 6.0, 5) {
+        // `check` brackets each colour channel by the reference's light × colour.
         let out = check::<T>(&light, &compiled, p);
         let p = rounded(p);
+        let b = T::CONTRACT.bracket(&light, p);
         for (i, c) in [1.0, 0.5, 0.0].into_iter().enumerate() {
+            let (lo, hi) = (b.light.lo * c - q, b.light.hi * c + q);
             assert!(
-                (out.color[i] - out.light * c).abs() <= q,
-                "{}: colour[{i}] = {} vs light {} × {c} at {p:?}",
+                (lo..=hi).contains(&out.color[i]),
+                "{}: colour[{i}] = {} vs the reference's light × {c} in [{lo}, {hi}] at {p:?}",
                 T::NAME,
                 out.color[i],
-                out.light
             );
         }
         assert_eq!(out.color[0], out.light, "{}: colour 1 at {p:?}", T::NAME);

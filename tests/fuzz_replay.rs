@@ -20,13 +20,20 @@ const TARGETS: [(&str, Target); 4] = [
     ("scene", harness::scene),
 ];
 
+/// How many minimised findings each target has committed under `fuzz/regressions/<target>/`
+/// (0: no folder). A missing or partly missing folder fails instead of replaying nothing.
+const REGRESSIONS: [(&str, usize); 4] = [("light", 0), ("eval", 8), ("reaim", 1), ("scene", 0)];
+
+/// Replays every file in `fuzz/<dir>/<target>/`; a missing folder replays none.
 fn replay(dir: &str, target: &str, run: Target) -> usize {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("fuzz")
         .join(dir)
         .join(target);
-    let Ok(entries) = fs::read_dir(&dir) else {
-        return 0;
+    let entries = match fs::read_dir(&dir) {
+        Ok(entries) => entries,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return 0,
+        Err(e) => panic!("{}: {e}", dir.display()),
     };
     let mut count = 0;
     for entry in entries {
@@ -62,8 +69,22 @@ fn seeds_are_committed_and_pass() {
 }
 
 #[test]
-fn regressions_pass() {
-    for (target, run) in TARGETS {
-        replay("regressions", target, run);
+fn regressions_are_committed_and_pass() {
+    for ((target, run), (name, expected)) in TARGETS.into_iter().zip(REGRESSIONS) {
+        assert_eq!(target, name);
+        assert_eq!(
+            replay("regressions", target, run),
+            expected,
+            "fuzz/regressions/{target}/: files replayed (update REGRESSIONS when adding one)"
+        );
+    }
+    // No folder for a target the replay does not know.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/regressions");
+    for entry in fs::read_dir(&root).unwrap() {
+        let name = entry.unwrap().file_name();
+        assert!(
+            REGRESSIONS.iter().any(|(t, _)| name == *t),
+            "fuzz/regressions/{name:?} is not a fuzz target"
+        );
     }
 }

@@ -5,7 +5,9 @@ use proptest::prelude::*;
 use spotlight::format::point_on_line;
 use spotlight::rig::{Rig, RigError};
 use spotlight::scene::Scene;
-use spotlight::{fast, point_from_f64, point_to_f64, precise, CompileError, Tier};
+use spotlight::{fast, point_from_f64, precise, CompileError, Tier};
+
+mod common;
 
 const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
 
@@ -13,13 +15,12 @@ const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
 /// within N·q of [Σ lo·c, Σ hi·c], clipped to [0, 1].
 fn check<T: Tier, const N: usize>(scene: &Scene<'_, N>, rig: &Rig<T, N>, p: [f64; 3]) {
     let q = T::CONTRACT.output_step;
-    let at = point_to_f64(point_from_f64(p));
+    // Centred on `p` itself: δp is the point's rounding (counted once).
+    let at = common::bracket_centre(p);
     let got = rig.color(point_from_f64(p)).map(T::level_to_f64);
     let (mut lo, mut hi) = ([0.0; 3], [0.0; 3]);
     for placed in scene.lights() {
-        let b = T::CONTRACT
-            .bracket_placed(&placed.light, &placed.ancestors, at)
-            .unwrap();
+        let b = common::bracket_placed(&T::CONTRACT, &placed.light, &placed.ancestors, at);
         for k in 0..3 {
             let c = placed.light.color[k] as f64;
             lo[k] += b.light.lo * c;

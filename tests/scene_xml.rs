@@ -483,8 +483,8 @@ fn proto_instances_take_field_values_or_interface_defaults() {
     let steps = lights[4].chain.steps();
     assert_eq!(
         steps.iter().map(|s| (s.kind, s.name)).collect::<Vec<_>>(),
-        // A DEF names the instance's node: its USE is one step (as in the classic encoding).
-        [(StepKind::Use, "One")]
+        // A USE of a DEF'd instance keeps the instance's step (as in the classic encoding).
+        [(StepKind::Use, "One"), (StepKind::Proto, "Lamp")]
     );
     let steps = lights[6].chain.steps();
     assert_eq!(

@@ -88,7 +88,7 @@ trap cleanup EXIT
 
 # build TARGET FEATURES OUT: the firmware with those features, copied to OUT.
 build() {
-    cargo build --quiet --release --target "$1" ${2:+--features "$2"}
+    cargo build --quiet --locked --release --target "$1" ${2:+--features "$2"}
     cp "$CARGO_TARGET_DIR/$1/release/$NAME" "$3"
 }
 

@@ -42,7 +42,7 @@ if ! command -v defmt-print >/dev/null; then
     command -v defmt-print >/dev/null || export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 fi
 
-CARGO_TARGET_DIR="$FIRMWARE_TARGET_DIR" cargo build --quiet --release
+CARGO_TARGET_DIR="$FIRMWARE_TARGET_DIR" cargo build --quiet --locked --release
 elf="$FIRMWARE_TARGET_DIR/$TARGET/release/$NAME"
 
 work=$(mktemp -d)
@@ -59,7 +59,7 @@ if [[ $status -ne 0 ]]; then
     exit 1
 fi
 
-(cd "$ROOT" && cargo run --quiet --release --example scene -- \
+(cd "$ROOT" && cargo run --quiet --locked --release --example scene -- \
     examples/scenes/stage.wrl --strip -4,0,0 0.25,0,0 32) >"$work/host.csv"
 
 if ! diff -u --label host "$work/host.csv" --label firmware "$work/firmware.csv"; then

@@ -2,7 +2,7 @@
 //! contracts) and `examples/accuracy.rs` (which reports the errors): 19 lights, angles densest
 //! in the ramp and at both edges, distances from 1e-4 to beyond the radius, four azimuths.
 
-use super::{basis, unit};
+use super::{basis, bracket_placed, local_point, unit};
 use spotlight::{
     point_from_f64, point_to_f64, reference, Affine, Contract, Evaluate, SpotLight, HALF_PI_F32,
 };
@@ -273,14 +273,12 @@ pub fn sweep<E: Evaluate>() -> Worst {
             let point = point_from_f64(world);
             let out = E::to_f64(compiled.light(point));
             let admitted = |contract: Contract| {
-                contract
-                    .bracket_placed(light, &case.ancestors, world)
-                    .unwrap()
+                bracket_placed(&contract, light, &case.ancestors, world)
                     .light
                     .admits(out, q)
             };
             w.points += 1;
-            let rounded = case.ancestors.to_local(point_to_f64(point)).unwrap();
+            let rounded = local_point(&case.ancestors, point_to_f64(point));
             let error = out - reference::light_arriving(light, rounded);
             w.squares += error * error;
             if interior(light, rounded) && error.abs() > w.interior_error {
@@ -293,7 +291,7 @@ pub fn sweep<E: Evaluate>() -> Worst {
                 continue;
             }
             let here = || format!("{}, local point {local:.6?}", case.name);
-            let bracket = c.bracket_placed(light, &case.ancestors, world).unwrap();
+            let bracket = bracket_placed(&c, light, &case.ancestors, world);
             if bracket.spot.hi == bracket.spot.lo && bracket.light.hi - bracket.light.lo < q {
                 let e = error.abs() / q;
                 if e > w.flat_error {
