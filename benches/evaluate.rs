@@ -1,5 +1,5 @@
 //! Host wall time per evaluation for every tier, float backend and the reference over the
-//! measured scenes of `benches/mcu/src/scenes.rs` (their one home): (a) the VRML97 default
+//! measured scenes of `testkit::scenes` (their one home): (a) the VRML97 default
 //! light, (b) the soft spot, (c) the soft spot with every point in its ramp, each over 256
 //! points; and (d) a rig of 8 lights lighting 256 points per frame (throughput in points per
 //! second; the tiers through `Rig::render`). The tiers also light (a), (b) and (d) a grid row at
@@ -11,10 +11,7 @@ use spotlight::rig::Rig;
 use spotlight::{fast, point_to_f64, precise, reference, Affine, Evaluate, Point, SpotLight, Tier};
 use std::hint::black_box;
 
-#[allow(dead_code)]
-#[path = "mcu/src/scenes.rs"]
-mod scenes;
-use scenes::{DEFAULT, GRID, POINTS, RAMP, RIG_LIGHTS, ROW, ROW_STEP, SOFT};
+use testkit::scenes::{self, DEFAULT, GRID, POINTS, RAMP, RIG_LIGHTS, ROW, ROW_STEP, SOFT};
 
 /// The single-light scenes: name, light, points.
 fn single() -> [(&'static str, SpotLight, &'static [Point; POINTS]); 3] {

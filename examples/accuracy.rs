@@ -15,15 +15,12 @@
 //! `bash benches/mcu/run.sh` measured (`benches/mcu/results.csv`), as an SVG (default
 //! `doc/accuracy.svg`).
 
-#[path = "../tests/common/mod.rs"]
-mod common;
-
-use common::sweep::{sweep, Worst};
 use spotlight::float::{MicromathLight, F32};
 use spotlight::{fast, precise, Evaluate};
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
+use testkit::sweep::{sweep, Worst};
 
 /// One measured tier or backend.
 struct Row {

@@ -11,8 +11,7 @@ use spotlight::fast::Fast;
 use spotlight::precise::Precise;
 use spotlight::{point_from_f64, reference, SpotLight, Tier, HALF_PI_F32};
 
-mod common;
-use common::*;
+use testkit::*;
 
 // ---------------------------------------------------------------------------------------------
 // The spot factor's edges (Table 4.7)

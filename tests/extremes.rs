@@ -15,8 +15,7 @@ use spotlight::{
     point_from_f64, reference, Affine, Light, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
 };
 
-mod common;
-use common::*;
+use testkit::*;
 
 // ---------------------------------------------------------------------------------------------
 // Helpers

@@ -2,13 +2,11 @@
 //! (`fuzz/regressions/<target>/`) through the harness the fuzz targets call.
 //!
 //! `SPOTLIGHT_WRITE_SEEDS=1 cargo test --test fuzz_replay` rewrites the seed files from
-//! `harness::seeds()`.
-
-#[path = "../fuzz/harness.rs"]
-mod harness;
+//! `testkit::fuzz::seeds()`.
 
 use std::fs;
 use std::path::Path;
+use testkit::fuzz as harness;
 
 /// A fuzz target's harness function.
 type Target = fn(&[u8]);

@@ -7,8 +7,6 @@ use spotlight::rig::{Rig, RigError};
 use spotlight::scene::Scene;
 use spotlight::{fast, point_from_f64, precise, CompileError, Tier};
 
-mod common;
-
 const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
 
 /// Checks the rig's colour at world `p` against the sum of its lights' brackets: each channel
@@ -16,11 +14,11 @@ const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
 fn check<T: Tier, const N: usize>(scene: &Scene<'_, N>, rig: &Rig<T, N>, p: [f64; 3]) {
     let q = T::CONTRACT.output_step;
     // Centred on `p` itself: δp is the point's rounding (counted once).
-    let at = common::bracket_centre(p);
+    let at = testkit::bracket_centre(p);
     let got = rig.color(point_from_f64(p)).map(T::level_to_f64);
     let (mut lo, mut hi) = ([0.0; 3], [0.0; 3]);
     for placed in scene.lights() {
-        let b = common::bracket_placed(&T::CONTRACT, &placed.light, &placed.ancestors, at);
+        let b = testkit::bracket_placed(&T::CONTRACT, &placed.light, &placed.ancestors, at);
         for k in 0..3 {
             let c = placed.light.color[k] as f64;
             lo[k] += b.light.lo * c;
@@ -58,11 +56,7 @@ fn the_stage_floor_is_within_the_summed_contracts() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig {
-        cases: 10_000,
-        failure_persistence: Some(Box::new(proptest::test_runner::FileFailurePersistence::WithSource("proptest-regressions"))),
-        ..ProptestConfig::default()
-    })]
+    #![proptest_config(testkit::config())]
 
     #[test]
     fn any_point_near_the_stage_is_within_the_summed_contracts(

@@ -13,8 +13,6 @@ use spotlight::scene::{
 use spotlight::SpotLight;
 use std::collections::HashMap;
 
-mod common;
-
 /// Independent f64 geometry: 4×4 homogeneous matrices, row-major, acting on column vectors.
 mod oracle {
     pub type M = [[f64; 4]; 4];
@@ -1029,7 +1027,7 @@ fn a_hundred_thousand_uses_of_a_lightless_def_load() {
 /// A light under one Transform with rotation, non-uniform scale, scaleOrientation and center
 /// (and translation) is lit, in each tier, within the contract's bracket computed in the frame of
 /// the oracle's matrix: the world point is carried back by the inverse of the f64 matrix of the
-/// fields as written, not by the loader's `Affine` (`common::inverse3`).
+/// fields as written, not by the loader's `Affine` (`testkit::inverse3`).
 #[test]
 fn a_light_under_every_transform_field_is_lit_where_the_oracle_places_it() {
     let text = "#VRML V2.0 utf8
@@ -1061,7 +1059,7 @@ fn oracle_contract<T: spotlight::Tier>(placed: &PlacedLight, m: &oracle::M) {
     let light = &placed.light;
     let compiled = Light::<T>::compile_placed(light, &placed.ancestors).unwrap();
     let linear: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| m[r][c]));
-    let inv = common::inverse3(linear);
+    let inv = testkit::inverse3(linear);
     let column = |c: usize| inv[0][c].abs() + inv[1][c].abs() + inv[2][c].abs();
     let row = |r: usize| inv[r][0].abs() + inv[r][1].abs() + inv[r][2].abs();
     let scale = (column(0).max(column(1)).max(column(2)) * row(0).max(row(1)).max(row(2))).sqrt();
@@ -1075,10 +1073,10 @@ fn oracle_contract<T: spotlight::Tier>(placed: &PlacedLight, m: &oracle::M) {
     for distance in [0.05, 0.5, 2.0, 5.0, 7.9, 8.1] {
         for angle in [0.0, 0.1, 0.29, 0.31, 0.4, 0.5, 0.59, 0.61, 1.0, 2.0] {
             for k in 0..4 {
-                let local = common::point_at(light, angle, k as f64 * 1.6, distance);
+                let local = testkit::point_at(light, angle, k as f64 * 1.6, distance);
                 let world = point_to_f64(point_from_f64(oracle::point(m, local)));
                 let t = [m[0][3], m[1][3], m[2][3]];
-                let at = common::mul3(&inv, [world[0] - t[0], world[1] - t[1], world[2] - t[2]]);
+                let at = testkit::mul3(&inv, [world[0] - t[0], world[1] - t[1], world[2] - t[2]]);
                 let b = contract.bracket(light, at);
                 let out = T::level_to_f64(compiled.light(point_from_f64(world)));
                 assert!(

@@ -7,8 +7,7 @@
 use spotlight::float::{MicromathLight, F32};
 use spotlight::{fast, point_from_f64, precise, Affine, Evaluate, SpotLight};
 
-mod common;
-use common::sweep::{soft, sweep, Worst};
+use testkit::sweep::{soft, sweep, Worst};
 
 fn report<E: Evaluate>(w: Worst) -> Worst {
     let c = E::CONTRACT;

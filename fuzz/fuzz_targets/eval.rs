@@ -1,7 +1,6 @@
-//! cargo-fuzz target `eval`: see [`harness::eval`].
+//! cargo-fuzz target `eval`: see [`testkit::fuzz::eval`].
 #![no_main]
 
-#[path = "../harness.rs"]
-mod harness;
+use testkit::fuzz as harness;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| harness::eval(data));

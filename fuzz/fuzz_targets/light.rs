@@ -1,7 +1,6 @@
-//! cargo-fuzz target `light`: see [`harness::light`].
+//! cargo-fuzz target `light`: see [`testkit::fuzz::light`].
 #![no_main]
 
-#[path = "../harness.rs"]
-mod harness;
+use testkit::fuzz as harness;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| harness::light(data));

@@ -1,7 +1,6 @@
-//! cargo-fuzz target `reaim`: see [`harness::reaim`].
+//! cargo-fuzz target `reaim`: see [`testkit::fuzz::reaim`].
 #![no_main]
 
-#[path = "../harness.rs"]
-mod harness;
+use testkit::fuzz as harness;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| harness::reaim(data));

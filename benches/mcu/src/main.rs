@@ -2,7 +2,7 @@
 //! thumbv6m-none-eabi (Cortex-M0, `-M microbit`) and thumbv7em-none-eabihf (Cortex-M4F,
 //! `-M mps2-an386`).
 //!
-//! Without features it runs every backend over every scene of [`scenes`], each in a region that
+//! Without features it runs every backend over every scene of [`scenes`] (the test kit's), each in a region that
 //! run.sh measures in QEMU's single-step trace ([`bench`]); `quick` runs one region for a smoke
 //! test; `empty` and `only-*` build the size probes of [`only`] instead. The firmware exits
 //! through semihosting: success, or failure if a light does not compile or it panics.
@@ -10,16 +10,15 @@
 #![no_main]
 // `unsafe` only for the cycle-model calibration sequence (bench.rs).
 #![deny(unsafe_code)]
-// The probes use only part of the scenes.
-#![cfg_attr(probe, allow(dead_code))]
 
 use core::panic::PanicInfo;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 
-mod scenes;
+// The measured scenes: the test kit's, shared with the host benches and the tests.
+use testkit::scenes;
 
-#[cfg(not(any(feature = "only-fast", feature = "only-precise", feature = "empty")))]
+#[cfg(any(not(probe), feature = "only-libm", feature = "only-micromath"))]
 mod naive;
 
 #[cfg(not(probe))]

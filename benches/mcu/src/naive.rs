@@ -20,8 +20,10 @@ pub trait Math {
 }
 
 /// `libm`'s correctly rounded-ish f32 functions.
+#[cfg(any(not(probe), feature = "only-libm"))]
 pub struct LibmMath;
 
+#[cfg(any(not(probe), feature = "only-libm"))]
 impl Math for LibmMath {
     fn sqrt(x: f32) -> f32 {
         libm::sqrtf(x)
@@ -32,8 +34,10 @@ impl Math for LibmMath {
 }
 
 /// `micromath`'s fast approximations.
+#[cfg(any(not(probe), feature = "only-micromath"))]
 pub struct MicromathMath;
 
+#[cfg(any(not(probe), feature = "only-micromath"))]
 impl Math for MicromathMath {
     fn sqrt(x: f32) -> f32 {
         micromath::F32Ext::sqrt(x)
@@ -44,8 +48,10 @@ impl Math for MicromathMath {
 }
 
 /// The naive f32 port with libm.
+#[cfg(any(not(probe), feature = "only-libm"))]
 pub type Libm = Naive<LibmMath>;
 /// The naive f32 port with micromath.
+#[cfg(any(not(probe), feature = "only-micromath"))]
 pub type Micromath = Naive<MicromathMath>;
 
 /// A SpotLight with its fields as f32, the direction normalised.

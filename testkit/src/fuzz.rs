@@ -1,12 +1,14 @@
 //! The fuzz harness: one function per cargo-fuzz target, each taking the raw input and panicking
-//! on a finding. The fuzz targets call it, and so does `tests/fuzz_replay.rs`, which replays the
-//! committed seeds and regressions in `cargo test`: one harness, not a copy.
+//! on a finding. The fuzz targets (`fuzz/fuzz_targets/`) call it, and so does
+//! `tests/fuzz_replay.rs`, which replays the committed seeds and regressions in `cargo test`: one
+//! harness, not a copy.
 //!
 //! Inputs are structured with `arbitrary`; [`Encode`] writes the same layout, so that the seeds
 //! (the spec's edge cases, [`seeds`]) are built from readable values.
 
-#![allow(dead_code)]
-
+use crate::contract::within_contract;
+use crate::geometry::{point_at, unit};
+use crate::scenes::SOFT;
 use arbitrary::{Arbitrary, Unstructured};
 use spotlight::float::{MicromathLight, F32};
 use spotlight::scene::{Options, PlacedLight, Resolver, Scene, SceneError, Source, Workspace};
@@ -303,39 +305,9 @@ impl Where {
         let angle = fold(self.angle, 0.0, core::f32::consts::PI) as f64;
         let azimuth = fold(self.azimuth, 0.0, 7.0) as f64;
         let distance = fold(self.distance, 0.0, 1e4) as f64;
-        let world = ancestors.apply(at_angle(light, angle, azimuth, distance));
+        let world = ancestors.apply(point_at(light, angle, azimuth, distance));
         spotlight::try_point_from_f64(world).map(|_| world)
     }
-}
-
-/// The local point at `angle` from the axis, `azimuth` around it, `distance` from the apex.
-pub fn at_angle(light: &SpotLight, angle: f64, azimuth: f64, distance: f64) -> [f64; 3] {
-    let d = unit(light.direction.map(f64::from));
-    let helper = if d[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
-    } else {
-        [0.0, 1.0, 0.0]
-    };
-    let e1 = unit(cross(d, helper));
-    let e2 = cross(d, e1);
-    let l = light.location.map(f64::from);
-    std::array::from_fn(|i| {
-        let radial = azimuth.cos() * e1[i] + azimuth.sin() * e2[i];
-        l[i] + distance * (angle.cos() * d[i] + angle.sin() * radial)
-    })
-}
-
-fn unit(v: [f64; 3]) -> [f64; 3] {
-    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    v.map(|c| c / n)
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 fn eval_tier<E: Evaluate>(
@@ -355,61 +327,6 @@ fn eval_tier<E: Evaluate>(
     if cut - beam >= monotone_penumbra {
         monotone_in_angle(&compiled, light, ancestors, point, monotone_slack);
     }
-}
-
-/// Every output of `compiled` at the world point `world`, rounded to the point format, lies in
-/// [0, 1] and within the contract's bracket around `world`.
-pub fn within_contract<E: Evaluate>(
-    compiled: &E,
-    light: &SpotLight,
-    ancestors: &Affine,
-    world: [f64; 3],
-) -> Result<(), String> {
-    let b = E::CONTRACT
-        .bracket_placed(light, ancestors, world)
-        .map_err(|e| e.to_string())?;
-    within_bracket(compiled, light, &b, world)
-}
-
-/// Every output of `compiled` at the world point `world`, rounded to the point format, lies in
-/// [0, 1] and within the bracket `b` (colour: `b.light` × each channel of the light's colour).
-pub fn within_bracket<E: Evaluate>(
-    compiled: &E,
-    light: &SpotLight,
-    b: &spotlight::Bracket,
-    world: [f64; 3],
-) -> Result<(), String> {
-    let q = E::CONTRACT.output_step;
-    let point = point_from_f64(world);
-    let color = compiled.color(point);
-    let mut checks = vec![
-        ("spot", E::to_f64(compiled.spot(point)), b.spot),
-        (
-            "attenuation",
-            E::to_f64(compiled.attenuation(point)),
-            b.attenuation,
-        ),
-        ("light", E::to_f64(compiled.light(point)), b.light),
-    ];
-    for (i, c) in color.iter().enumerate() {
-        let k = light.color[i] as f64;
-        let interval = spotlight::Interval {
-            lo: b.light.lo * k,
-            hi: b.light.hi * k,
-        };
-        checks.push(("color", E::to_f64(*c), interval));
-    }
-    for (what, value, interval) in checks {
-        if !(0.0..=1.0).contains(&value) || !interval.admits(value, q) {
-            return Err(format!(
-                "{}: {what} {value} outside [{} - q, {} + q], q = {q}",
-                E::NAME,
-                interval.lo,
-                interval.hi
-            ));
-        }
-    }
-    Ok(())
 }
 
 /// The point twice as far from the apex along the same ray (exact when the world location is
@@ -708,12 +625,6 @@ pub struct Seed {
     pub bytes: Vec<u8>,
 }
 
-/// The benchmark scenes, whose soft spot the seeds vary.
-#[allow(dead_code)]
-#[path = "../benches/mcu/src/scenes.rs"]
-mod scenes;
-use scenes::SOFT;
-
 /// The edge-case lights of the spec, by name.
 fn edge_lights() -> Vec<(&'static str, SpotLight)> {
     vec![
@@ -988,7 +899,7 @@ pub fn seeds() -> Vec<Seed> {
         });
     }
     let scenes: [(&str, &str); 16] = [
-        ("stage.wrl", include_str!("../examples/scenes/stage.wrl")),
+        ("stage.wrl", include_str!("../../examples/scenes/stage.wrl")),
         ("default.wrl", "#VRML V2.0 utf8\nSpotLight { }\n"),
         (
             "fields.wrl",

@@ -2,7 +2,8 @@
 //! contracts) and `examples/accuracy.rs` (which reports the errors): 19 lights, angles densest
 //! in the ramp and at both edges, distances from 1e-4 to beyond the radius, four azimuths.
 
-use super::{basis, bracket_placed, local_point, unit};
+use crate::contract::bracket_placed;
+use crate::geometry::{local_point, point_at};
 use spotlight::{
     point_from_f64, point_to_f64, reference, Affine, Contract, Evaluate, SpotLight, HALF_PI_F32,
 };
@@ -25,7 +26,7 @@ fn case(name: &'static str, light: SpotLight) -> Case {
 
 /// The soft spot of the benchmark scenes.
 pub fn soft() -> SpotLight {
-    super::scenes::SOFT
+    crate::scenes::SOFT
 }
 
 pub fn cases() -> Vec<Case> {
@@ -176,18 +177,12 @@ pub fn points(light: &SpotLight) -> Vec<[f64; 3]> {
         .map(|i| 1e-4 * (1.1 * radius / 1e-4).powf(i as f64 / 48.0))
         .collect();
     distances.push(radius);
-    let d = unit(light.direction.map(f64::from));
-    let (e1, e2) = basis(d);
-    let l = light.location.map(f64::from);
-    let mut out = vec![l];
+    let mut out = vec![light.location.map(f64::from)];
     for &theta in &angles {
         for &dist in &distances {
             for k in 0..4 {
                 let phi = 0.4 + k as f64 * FRAC_PI_2;
-                let dir: [f64; 3] = std::array::from_fn(|i| {
-                    theta.cos() * d[i] + theta.sin() * (phi.cos() * e1[i] + phi.sin() * e2[i])
-                });
-                out.push(std::array::from_fn(|i| l[i] + dist * dir[i]));
+                out.push(point_at(light, theta, phi, dist));
             }
         }
     }

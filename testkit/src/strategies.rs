@@ -1,0 +1,237 @@
+//! The proptest strategies of the property tests, and their one configuration ([`config`]):
+//! one case count, from `PROPTEST_CASES` (default [`DEFAULT_CASES`]), and one place for the
+//! regression files, `proptest-regressions/` at the repository root.
+
+use crate::geometry::point_at;
+use proptest::prelude::*;
+use proptest::test_runner::{Config, FailurePersistence, FileFailurePersistence, PersistedSeed};
+use spotlight::{point_from_f64, Affine, Point, SpotLight};
+use std::any::Any;
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::fmt;
+
+/// Cases per property unless `PROPTEST_CASES` says otherwise.
+pub const DEFAULT_CASES: u32 = 10_000;
+
+/// The case count: `PROPTEST_CASES` (proptest's own variable, for a deeper or a quicker search),
+/// or [`DEFAULT_CASES`].
+pub fn cases() -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(DEFAULT_CASES)
+}
+
+/// The one configuration of every property test: [`cases`] cases, failures kept in
+/// [`Regressions`] and replayed first.
+pub fn config() -> Config {
+    Config {
+        cases: cases(),
+        failure_persistence: Some(Box::new(Regressions)),
+        ..Config::default()
+    }
+}
+
+/// The repository root (the kit's parent folder).
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+
+/// Where failures persist: `proptest-regressions/<source path>.txt` at the repository root, the
+/// test's source path taken relative to the root without a leading `src/` (so the library's own
+/// `src/tier.rs`, under proptest's default, lands beside them as `tier.txt`): for example
+/// `proptest-regressions/tests/properties.txt`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Regressions;
+
+impl Regressions {
+    /// The file for the test source `source` (as `file!()` gives it).
+    pub fn file(source: &str) -> String {
+        let relative = source.strip_prefix("src/").unwrap_or(source);
+        let file = std::path::Path::new(ROOT)
+            .join("proptest-regressions")
+            .join(relative)
+            .with_extension("txt");
+        file.to_string_lossy().into_owned()
+    }
+
+    fn direct(source: Option<&'static str>) -> Option<FileFailurePersistence> {
+        let file: &'static str = Box::leak(Self::file(source?).into_boxed_str());
+        Some(FileFailurePersistence::Direct(file))
+    }
+}
+
+impl FailurePersistence for Regressions {
+    fn load_persisted_failures2(&self, source_file: Option<&'static str>) -> Vec<PersistedSeed> {
+        Self::direct(source_file).map_or_else(Vec::new, |f| f.load_persisted_failures2(source_file))
+    }
+
+    fn save_persisted_failure2(
+        &mut self,
+        source_file: Option<&'static str>,
+        seed: PersistedSeed,
+        shrunken_value: &dyn fmt::Debug,
+    ) {
+        if let Some(mut f) = Self::direct(source_file) {
+            f.save_persisted_failure2(source_file, seed, shrunken_value);
+        }
+    }
+
+    fn box_clone(&self) -> Box<dyn FailurePersistence> {
+        Box::new(*self)
+    }
+
+    fn eq(&self, other: &dyn FailurePersistence) -> bool {
+        other.as_any().is::<Regressions>()
+    }
+
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}
+
+/// log-uniform in [lo, hi].
+pub fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    (lo.ln()..hi.ln()).prop_map(f64::exp)
+}
+
+/// Cones from 1e-3 rad to π/2, penumbras from 1e-4 rad to the whole cone, and hard edges.
+pub fn angles() -> impl Strategy<Value = (f32, f32)> {
+    prop_oneof![
+        // A ramp: beamWidth = cutOffAngle − penumbra.
+        log_uniform(1e-3, FRAC_PI_2).prop_flat_map(|cut| {
+            log_uniform(1e-4, 0.999 * cut).prop_map(move |pen| ((cut - pen) as f32, cut as f32))
+        }),
+        // A hard edge: beamWidth ≥ cutOffAngle.
+        (log_uniform(1e-3, FRAC_PI_2), 0.0..1.0f64).prop_map(|(cut, t)| {
+            let beam = cut + t * (FRAC_PI_2 - cut);
+            (beam as f32, cut as f32)
+        }),
+        Just((spotlight::HALF_PI_F32, spotlight::HALF_PI_F32)),
+    ]
+}
+
+pub fn coefficient() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        Just(0.0f32),
+        Just(1.0f32),
+        log_uniform(1e-6, 1e6).prop_map(|c| c as f32)
+    ]
+}
+
+pub fn unit_vector() -> impl Strategy<Value = [f64; 3]> {
+    (-1.0..1.0f64, 0.0..2.0 * PI).prop_map(|(z, phi)| {
+        let r = (1.0 - z * z).sqrt();
+        [r * phi.cos(), r * phi.sin(), z]
+    })
+}
+
+pub fn light() -> impl Strategy<Value = SpotLight> {
+    (
+        angles(),
+        prop::array::uniform3(-100.0..100.0f32),
+        (unit_vector(), -30i32..30),
+        prop_oneof![log_uniform(1e-2, 1e4).prop_map(|r| r as f32), Just(1e30f32)],
+        prop::array::uniform3(coefficient()),
+        (
+            0.0..=1.0f32,
+            prop::array::uniform3(0.0..=1.0f32),
+            prop::bool::weighted(0.95),
+        ),
+    )
+        .prop_map(
+            |((beam, cut), location, (d, exp), radius, attenuation, (intensity, color, on))| {
+                let scale = 10f64.powi(exp);
+                SpotLight {
+                    beam_width: beam,
+                    cut_off_angle: cut,
+                    location,
+                    direction: d.map(|c| (c * scale) as f32),
+                    radius,
+                    attenuation,
+                    intensity,
+                    color,
+                    on,
+                    ..SpotLight::VRML97
+                }
+            },
+        )
+        .prop_filter("direction rounds to zero", |l| l.validate().is_ok())
+}
+
+/// A point near `light`: at an angle from its axis drawn densest around the cone's edges, and at
+/// a distance from 1e-4 to beyond the radius (at most 1.5 × `reach`).
+pub fn point_near(light: SpotLight, reach: f64) -> impl Strategy<Value = [f64; 3]> {
+    let (beam, cut) = (light.beam_width as f64, light.cut_off_angle as f64);
+    let radius = (light.radius as f64).min(reach);
+    (
+        prop_oneof![
+            0.0..PI,
+            (beam.min(cut) - 1e-3).max(0.0)..(cut + 1e-3),
+            (cut - 1e-5).max(0.0)..(cut + 1e-5),
+            (beam - 1e-5).max(0.0)..(beam + 1e-5),
+        ],
+        0.0..2.0 * PI,
+        prop_oneof![log_uniform(1e-4, 1.5 * radius.max(1e-3)), Just(radius)],
+    )
+        .prop_map(move |(theta, phi, dist)| {
+            point_at(&light, theta, phi, dist).map(|c| c.clamp(-32767.0, 32767.0))
+        })
+}
+
+pub fn light_and_point(reach: f64) -> impl Strategy<Value = (SpotLight, [f64; 3])> {
+    light().prop_flat_map(move |l| (Just(l), point_near(l, reach)))
+}
+
+/// A composed ancestor transform: translation · rotation · scale (uniform or not).
+pub fn ancestors() -> impl Strategy<Value = Affine> {
+    (
+        prop::array::uniform3(-50.0..50.0f32),
+        (prop::array::uniform3(-1.0..1.0f32), -PI..PI),
+        prop_oneof![
+            (0.25..4.0f32).prop_map(|s| [s, s, s]),
+            prop::array::uniform3(0.25..4.0f32),
+        ],
+    )
+        .prop_map(|(t, (axis, angle), s)| {
+            Affine::translation(t)
+                .then_apply(&Affine::rotation(axis, angle as f32))
+                .then_apply(&Affine::scale(s))
+        })
+}
+
+/// A line near `light`: from a point around it, with a step from tiny to beyond one world unit
+/// (the stepped path's limit), of up to 300 points; some run through the apex, some leave the
+/// point format.
+pub fn line_near(light: SpotLight) -> impl Strategy<Value = (Point, Point, usize)> {
+    let step = prop_oneof![log_uniform(1e-4, 0.9), log_uniform(0.9, 3e4), Just(0.5),];
+    (
+        point_near(light, 1e3),
+        unit_vector(),
+        step,
+        prop::bool::weighted(0.2),
+        0usize..300,
+    )
+        .prop_map(move |(p, u, length, through_apex, n)| {
+            let step = point_from_f64(u.map(|c| c * length));
+            let start = if through_apex {
+                // Start before the apex, so that the line passes next to it.
+                let l = light.location.map(f64::from);
+                point_from_f64([0, 1, 2].map(|i| l[i] - u[i] * length * (n / 2) as f64))
+            } else {
+                point_from_f64(p)
+            };
+            (start, step, n)
+        })
+}
+
+/// Lights whose ramp is wide enough that each tier's angle error moves the spot factor by less
+/// than half an output step: 0.1 rad for `fast`, 2e-3 rad for `precise`.
+pub fn wide_ramp(min_penumbra: f64) -> impl Strategy<Value = SpotLight> {
+    (light(), 0.2..FRAC_PI_2, 0.0..1.0f64).prop_map(move |(l, cut, t)| {
+        let pen = min_penumbra + t * (cut - min_penumbra) * 0.99;
+        SpotLight {
+            cut_off_angle: cut as f32,
+            beam_width: (cut - pen.min(cut * 0.99)) as f32,
+            ..l
+        }
+    })
+}
