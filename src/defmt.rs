@@ -17,11 +17,12 @@ use crate::fast::Fast;
 use crate::float::{self, FloatMath, Libm, Micromath};
 use crate::format::{U16F16, U8F8};
 use crate::light::{Allowed, Field, InvalidField, SpotLight};
+use crate::placement::CompileError;
 use crate::precise::Precise;
 use crate::reference::Geometry;
 use crate::rig::{Rig, RigError};
 use crate::scene::{Excerpt, FileName, Found, Scene, Warnings};
-use crate::tier::{CompileError, Kernel, Light, Sample, Tier};
+use crate::tier::{Kernel, Light, Sample, Tier};
 use crate::transform::{Affine, TransformError};
 use defmt::{write, Format, Formatter};
 

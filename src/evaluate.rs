@@ -3,7 +3,8 @@
 
 use crate::contract::Contract;
 use crate::float::{self, FloatMath};
-use crate::tier::{self, CompileError, Tier};
+use crate::placement::CompileError;
+use crate::tier::{self, Tier};
 use crate::{Affine, InvalidField, Point, SpotLight};
 
 /// A compiled light of some tier or backend, evaluated per point.

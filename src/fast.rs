@@ -15,7 +15,7 @@
 
 use crate::contract::Contract;
 use crate::format::U8F8;
-use crate::tier::{private::Arithmetic, Tier};
+use crate::tier::arith::{Arithmetic, Tier};
 
 /// The `fast` tier (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,9 +73,11 @@ mod tests {
     use super::*;
     use crate::fixmath::{atan2_first_quadrant, atan_unit};
 
-    /// Every Q15 argument of the polynomial: the documented 9.7e-5 rad bound, and monotone.
+    /// Every Q15 argument of the polynomial: the documented 9.7e-5 rad bound, and monotone; the
+    /// coefficients meet [`atan_unit`]'s bound.
     #[test]
     fn atan_exhaustive() {
+        assert!(Fast::ATAN.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
         let frac = Fast::FRAC_BITS;
         let (mut worst, mut previous) = (0.0f64, 0);
         for t in 0..=1i64 << frac {

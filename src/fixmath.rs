@@ -423,6 +423,34 @@ pub(crate) fn atan_unit15(t: u32, coeffs: &[i32; 4]) -> i32 {
     (acc * t + (1 << 14)) >> 15
 }
 
+/// u·d for |u_i| ≤ 2^15, |d_i| ≤ 2^14 and |u|·|d| < 2^31.
+#[inline(always)]
+pub(crate) fn dot32(u: &[i32; 3], d: &[i32; 3]) -> i32 {
+    u[0] * d[0] + u[1] * d[1] + u[2] * d[2]
+}
+
+/// |u|² for |u_i| ≤ 2^15 (below 3·2^30 + 1).
+#[inline(always)]
+pub(crate) fn norm2_32(u: &[i32; 3]) -> u32 {
+    // Each square is at most 2^30: exact in an i32, and the sum fits a u32.
+    let sq = |a: i32| (a * a) as u32;
+    sq(u[0]) + sq(u[1]) + sq(u[2])
+}
+
+/// (|u × d|, u·d) with each product shifted right by `shift`, then squared: `(w2, s2)`, for
+/// s = u·d > 0 and |u|·|d|·2^-`shift` below √3·2^15 (so w2 + s2 < 3·2^30).
+#[inline(always)]
+pub(crate) fn cone_squares(u: &[i32; 3], d: &[i32; 3], s: i32, shift: u32) -> (u32, u32) {
+    let sq = |a: i32| {
+        let c = a.unsigned_abs() >> shift;
+        c * c
+    };
+    let w2 = sq(u[1] * d[2] - u[2] * d[1])
+        + sq(u[2] * d[0] - u[0] * d[2])
+        + sq(u[0] * d[1] - u[1] * d[0]);
+    (w2, sq(s))
+}
+
 /// atan2(√w2, x) in Q15 radians for x ≥ 0, w2 < 2^32 and x below 2^16 (not both 0), folded through
 /// π/2 − atan(x/y) so the polynomial only sees [0, 1]. `half_pi` is π/2 in Q15.
 pub(crate) fn atan2_q15(w2: u32, x: u32, coeffs: &[i32; 4], half_pi: i32) -> i32 {
@@ -442,15 +470,6 @@ pub(crate) fn atan2_q15(w2: u32, x: u32, coeffs: &[i32; 4], half_pi: i32) -> i32
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Each tier's atan coefficients meet [`atan_unit`]'s bound.
-    #[test]
-    fn atan_partial_sums_fit_an_i32() {
-        use crate::tier::private::Arithmetic;
-        for coeffs in [crate::fast::Fast::ATAN, crate::precise::Precise::ATAN] {
-            assert!(coeffs.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
-        }
-    }
 
     /// The ARMv6-M product against the compiler's, over edges and a dense pseudo-random sample.
     #[test]

@@ -17,7 +17,7 @@
 use crate::contract::Contract;
 use crate::light::{check_direction, check_location, InvalidField};
 use crate::math::{self, HALF_PI};
-use crate::tier::{placement, world_location, CompileError};
+use crate::placement::{self, placement, q30_inverse, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
 use core::marker::PhantomData;
@@ -173,8 +173,8 @@ impl<M: FloatMath> Light<M> {
         let (to_local, s) = match shape {
             Shape::Uniform(s) => (None, s),
             Shape::General(inverse) => {
-                let (m, s) = q30_inverse(inverse);
-                (Some(m), s)
+                let (m, exp) = q30_inverse(inverse);
+                (Some(m), math::ldexp(1.0, -exp))
             }
         };
         let [c1, c2, c3] = math::widen(light.attenuation);
@@ -330,31 +330,8 @@ const fn aim(
     ancestors: &Affine,
     direction: [f32; 3],
 ) -> [f32; 3] {
-    let d = math::widen(direction);
-    let d = match to_local {
-        None => ancestors.apply_linear(d),
-        Some(_) => d,
-    };
-    let u = math::normalize(d);
+    let u = placement::axis(ancestors, direction, to_local.is_none());
     [u[0] as f32, u[1] as f32, u[2] as f32]
-}
-
-/// The inverse in Q30 relative to the power of two 2^e above its largest entry, and s = 2⁻ᵉ.
-const fn q30_inverse(inverse: [[f64; 3]; 3]) -> ([[i32; 3]; 3], f64) {
-    let mut largest = 0.0f64;
-    let mut i = 0;
-    while i < 9 {
-        largest = largest.max(inverse[i / 3][i % 3].abs());
-        i += 1;
-    }
-    let e = math::exponent(largest) + 1;
-    let mut m = [[0i32; 3]; 3];
-    let mut i = 0;
-    while i < 9 {
-        m[i / 3][i % 3] = math::round(math::ldexp(inverse[i / 3][i % 3], 30 - e)) as i32;
-        i += 1;
-    }
-    (m, math::ldexp(1.0, -e))
 }
 
 /// x·2^e as f32, correctly rounded (so that doubling x doubles the result exactly), for

@@ -13,7 +13,7 @@
 
 use crate::contract::Contract;
 use crate::format::U16F16;
-use crate::tier::{private::Arithmetic, Tier};
+use crate::tier::arith::{Arithmetic, Tier};
 
 /// The `precise` tier (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,9 +73,11 @@ mod tests {
     use super::*;
     use crate::fixmath::atan_unit;
 
-    /// 2^20 + 1 arguments evenly over [0, 1]: the documented 2.6e-7 rad bound.
+    /// 2^20 + 1 arguments evenly over [0, 1]: the documented 2.6e-7 rad bound; the coefficients
+    /// meet [`atan_unit`]'s bound.
     #[test]
     fn atan_dense() {
+        assert!(Precise::ATAN.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
         let frac = Precise::FRAC_BITS;
         let mut worst = 0.0f64;
         for i in 0..=1i64 << 20 {

@@ -4,8 +4,9 @@
 //! channel, saturating at full scale. Each term is within its tier's contract, so a channel is
 //! within `N·q` of the sum of the lights' brackets (before saturation).
 
+use crate::placement::CompileError;
 use crate::scene::Scene;
-use crate::tier::{CompileError, Light, Tier};
+use crate::tier::{Light, Tier};
 use crate::Point;
 use core::fmt;
 use heapless::Vec;

@@ -15,10 +15,10 @@
 //! own threshold errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so 2⁻⁸ = 3.9·10⁻³
 //! is more than twice the two together.
 
+use super::cone::{tan2, Tan2};
 use crate::fixmath;
 use crate::format::{point_on_line, Point, I16F16};
 use crate::math::{self, HALF_PI};
-use crate::tier::{self, Tan2};
 
 /// The margin in angle (radians) and in relative distance by which a settled point is clear of
 /// every threshold.
@@ -49,9 +49,11 @@ pub(crate) enum Verdict {
     Unknown,
 }
 
-/// A light's screen: its direction and the thresholds moved out by the margin.
+/// A light's screen: its floor and direction, and the thresholds moved out by the margin.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Screen {
+    /// The light's location rounded down to the point format (in its units).
+    pub floor: [i32; 3],
     /// The unit direction in Q`DIRECTION_BITS` (world frame).
     pub direction: [i32; 3],
     /// θ not below cutOffAngle + margin is dark (`None` when that reaches π/2).
@@ -85,7 +87,7 @@ impl Edge {
             let (_, c) = math::sin_cos(angle);
             Some(Edge::Cosine(math::round(math::ldexp(c * c, 16)) as u32))
         } else {
-            Some(Edge::Tangent(tier::tan2(angle)))
+            Some(Edge::Tangent(tan2(angle)))
         }
     }
 
@@ -157,10 +159,13 @@ impl Reach {
 }
 
 impl Screen {
-    /// The screen of a world-frame light: `cut_off` and `lit` the angles of its cone's outer
-    /// edge and of its fully lit core (radians, ≤ π/2), `radius` in world units (`None` when
-    /// unbounded), `attenuates` whether its attenuation is below 1 anywhere inside the radius.
+    /// The screen of a world-frame light: `floor` its location rounded down to the point format,
+    /// `direction` its unit axis in Q`DIRECTION_BITS`, `cut_off` and `lit` the angles of its
+    /// cone's outer edge and of its fully lit core (radians, ≤ π/2), `radius` in world units
+    /// (`None` when unbounded), `attenuates` whether its attenuation is below 1 anywhere inside
+    /// the radius.
     pub(crate) const fn new(
+        floor: [i32; 3],
         direction: [i32; 3],
         cut_off: f64,
         lit: f64,
@@ -168,6 +173,7 @@ impl Screen {
         attenuates: bool,
     ) -> Screen {
         Screen {
+            floor,
             direction,
             dark: Edge::new(cut_off + MARGIN),
             lit: if attenuates {
@@ -182,12 +188,12 @@ impl Screen {
         }
     }
 
-    /// Looks at `point`, `floor` being the light's location rounded down to the point format.
+    /// Looks at `point`.
     #[inline(never)]
-    pub(crate) fn classify(&self, point: Point, floor: &[i32; 3]) -> Verdict {
+    pub(crate) fn classify(&self, point: Point) -> Verdict {
         let mut d = [0i32; 3];
         for i in 0..3 {
-            match point[i].to_bits().checked_sub(floor[i]) {
+            match point[i].to_bits().checked_sub(self.floor[i]) {
                 Some(x) => d[i] = x,
                 None => return Verdict::Unknown,
             }
@@ -214,16 +220,15 @@ impl Screen {
     #[inline(never)]
     pub(crate) fn line(
         &self,
-        floor: &[i32; 3],
         start: Point,
         step: Point,
         n: usize,
         mut f: impl FnMut(usize, Verdict, Point),
     ) {
-        let Some((mut d, m)) = line_offsets(floor, start, step, n) else {
+        let Some((mut d, m)) = line_offsets(&self.floor, start, step, n) else {
             for t in 0..n {
                 let p = point_on_line(start, step, t);
-                f(t, self.classify(p, floor), p);
+                f(t, self.classify(p), p);
             }
             return;
         };
@@ -264,12 +269,12 @@ impl Screen {
     #[inline(always)]
     fn decide(&self, c: &[i32; 3], (outer, inner): (u32, u32)) -> Verdict {
         // |c|² (scaled as s2 below, |d|² being 2^28 up to its rounding): below 3·2^30 + 1.
-        let n2 = tier::norm2_32(c);
+        let n2 = fixmath::norm2_32(c);
         if n2 < 1 << (2 * (NEAR_BITS - 1)) {
             // |c| < 2^13: too coarse (only on a line through the apex's neighbourhood).
             return Verdict::Unknown;
         }
-        let s = tier::dot32(c, &self.direction);
+        let s = fixmath::dot32(c, &self.direction);
         if s <= 0 {
             // θ ≥ π/2: dark unless the cone reaches π/2.
             return match self.dark {
@@ -279,7 +284,7 @@ impl Screen {
         }
         let x = s as u32 >> PRODUCT_SHIFT;
         let s2 = x * x;
-        let w2 = || tier::cone_squares(c, &self.direction, s, PRODUCT_SHIFT).0;
+        let w2 = || fixmath::cone_squares(c, &self.direction, s, PRODUCT_SHIFT).0;
         if let Some(dark) = self.dark {
             if !dark.below(s2, n2, w2) {
                 return Verdict::Dark;

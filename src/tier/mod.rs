@@ -1,0 +1,506 @@
+//! A light compiled into a tier: everything per-light precomputed once, then integer-only
+//! evaluation per point.
+//!
+//! The per-point pipeline of [`Light::light`], in the spec's terms:
+//! 1. a dark light (off, intensity 0, or attenuated below half a level even at its apex) gives 0
+//!    with no arithmetic;
+//! 2. the screen, for a world-frame light whose location lies within 2¹⁵ world units: a coarse
+//!    look in 32-bit arithmetic at d = point − ⌊location⌋ settles the points clearly outside the
+//!    cone or beyond the radius (0) and, for a light that does not attenuate inside its radius,
+//!    those clearly inside the beam (on × intensity); a settled point gets exactly what the steps
+//!    below would give it, and only the others go on;
+//! 3. `v` = point − location in units of 2⁻³², exact (the location keeps 32 fraction bits, so
+//!    only the point's own rounding to the format matters): for a world-frame light within 2¹⁵
+//!    world units, from the split location `hi · 2¹⁶ + lo` in 32-bit pieces, already normalised
+//!    (step 5); otherwise, or for offsets those pieces do not cover, in 64 bits. The apex (v = 0)
+//!    takes its documented value;
+//! 4. the light's frame: for a world-frame light (no transform, or a rotation with uniform scale)
+//!    `v` is used as is, after a box test against the radius (a point beyond it on some axis
+//!    gives 0); under a non-uniform scale `v` is mapped into the light's local frame by the Q30
+//!    inverse of the ancestor transform;
+//! 5. `v` is normalised by a power of two to the tier's operand width, so angles keep their
+//!    relative precision from the apex to the format's limits;
+//! 6. behind the light (v·d ≤ 0) → 0;
+//! 7. the cone: θ ≥ cutOffAngle → 0 and θ ≤ beamWidth → 1 are decided without any angle, by
+//!    comparing |v × d|²·cos² against (v·d)²·sin² (in the 32-bit kernel, |v × d|² against
+//!    (v·d)²·tan²); only inside the ramp is θ = atan2(|v × d|, v·d) computed;
+//! 8. beyond the radius (|v|² > r², inclusive) → 0;
+//! 9. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1;
+//! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
+//!
+//! [`Light::light_line`] and [`Light::color`] take the same steps (the screen stepping a line's
+//! offsets with additions); [`Light::spot`] and [`Light::attenuation`] take steps 3–7 and 3–5
+//! with 9 alone, without the box test, whatever the radius and `on`.
+//!
+//! What a light does not need is not in its compiled form: [`Kernel`] reports which parts it has.
+
+pub(crate) mod arith;
+mod cone;
+mod falloff;
+mod offset;
+mod radius;
+pub(crate) mod screen;
+
+pub use arith::Tier;
+
+use crate::format::{point_on_line, Point};
+use crate::light::{check_direction, check_location, InvalidField};
+use crate::math::{self, HALF_PI};
+use crate::placement::{placement, world_location, CompileError};
+use crate::transform::{Affine, Shape};
+use crate::SpotLight;
+use arith::{dot, fraction, level_bits, mul_frac, one};
+use cone::Cone;
+use core::marker::PhantomData;
+use falloff::Falloff;
+use offset::{Frame, Located, Near};
+use radius::Reach;
+use screen::{Screen, Verdict};
+
+/// The parts of the lighting model a compiled light evaluates per point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Kernel {
+    /// The light is off, has intensity 0, or attenuates below half a level everywhere: every
+    /// point gets 0 without any arithmetic.
+    pub dark: bool,
+    /// Points are mapped into the light's local frame (only under a non-uniform scale).
+    pub affine: bool,
+    /// A radius test is made per point: the radius is below 2³¹ units (a larger one covers every
+    /// point the format can hold).
+    pub radius: bool,
+    /// The cone has a ramp (beamWidth < cutOffAngle by more than the tier's angle tolerance);
+    /// otherwise it is a hard edge and no angle is ever computed.
+    pub ramp: bool,
+    /// The attenuation can be below 1 inside the radius; otherwise no distance is computed.
+    pub attenuation: bool,
+}
+
+/// Spot factor, attenuation and light arriving at one point, as levels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<L> {
+    /// The spot factor (Table 4.7).
+    pub spot: L,
+    /// 1 / max(c1 + c2·dL + c3·dL², 1).
+    pub attenuation: L,
+    /// on × attenuation × spot × intensity, with `on` false beyond the radius.
+    pub light: L,
+}
+
+/// A SpotLight compiled for tier `T`. Use the aliases [`fast::Light`](crate::fast::Light) and
+/// [`precise::Light`](crate::precise::Light).
+///
+/// Compiling is a `const fn`, so a light known at build time can be baked into flash:
+///
+/// ```
+/// use spotlight::{fast, SpotLight};
+/// const STAGE_LEFT: fast::Light = match fast::Light::compile(&SpotLight {
+///     location: [-2.0, 0.0, 4.0],
+///     ..SpotLight::VRML97
+/// }) {
+///     Ok(light) => light,
+///     Err(_) => panic!("invalid light"),
+/// };
+/// assert!(!STAGE_LEFT.kernel().ramp);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light<T: Tier> {
+    ancestors: Affine,
+    frame: Frame,
+    location: [i64; 3],
+    /// The location split for the 32-bit offset path.
+    near: Near,
+    direction: [i32; 3],
+    /// The coarse first look at each point (world-frame lights only).
+    screen: Option<Screen>,
+    reach: Reach,
+    cone: Cone,
+    falloff: Falloff,
+    /// on × intensity in Q`FRAC_BITS`; 0 when the light is dark.
+    intensity: u64,
+    color: [u64; 3],
+    /// The attenuation at the apex, 1 / max(c1, 1), Q`FRAC_BITS`.
+    apex_attenuation: u64,
+    tier: PhantomData<T>,
+}
+
+impl<T: Tier> Light<T> {
+    /// Compiles `light` in world coordinates (no ancestor transform).
+    pub const fn compile(light: &SpotLight) -> Result<Self, CompileError> {
+        Self::compile_placed(light, &Affine::IDENTITY)
+    }
+
+    /// Compiles `light` placed by `ancestors` (its Transform nodes, composed).
+    ///
+    /// A rotation with uniform scale is folded into the light; any other invertible transform
+    /// makes the light evaluate each point in its local frame.
+    pub const fn compile_placed(
+        light: &SpotLight,
+        ancestors: &Affine,
+    ) -> Result<Self, CompileError> {
+        let (shape, location) = match placement(light, ancestors) {
+            Ok(placed) => placed,
+            Err(e) => return Err(e),
+        };
+        let (frame, length_scale) = match shape {
+            Shape::Uniform(s) => (Frame::World, s),
+            Shape::General(inverse) => (Frame::local(inverse), 1.0),
+        };
+        let [c1, c2, c3] = math::widen(light.attenuation);
+        let (c2, c3) = (c2 / length_scale, c3 / (length_scale * length_scale));
+        let radius = light.radius as f64 * length_scale;
+        let falloff = Falloff::new::<T>(c1, c2, c3, radius);
+        let apex_attenuation = fraction::<T>(1.0 / if c1 > 1.0 { c1 } else { 1.0 });
+        // The apex is the brightest point; a light that rounds to 0 there is dark everywhere.
+        let intensity = fraction::<T>(light.intensity as f64);
+        let dark = !light.on || level_bits::<T>(mul_frac::<T>(intensity, apex_attenuation)) == 0;
+        let intensity = if dark { 0 } else { intensity };
+        let c = math::widen(light.color);
+        // The angles of the beam and the cone's outer edge, at most π/2.
+        let beam = (light.beam_width as f64).min(HALF_PI);
+        let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
+        let cone = Cone::new::<T>(beam, cut_off);
+        let reach = Reach::new(radius);
+        let near = Near::new(&location);
+        let screen = match frame {
+            Frame::World => {
+                // The edge of the cone's fully lit core.
+                let lit = if cone.is_ramp() { beam } else { cut_off };
+                Some(Screen::new(
+                    near.hi,
+                    frame.aim(ancestors, light.direction, screen::DIRECTION_BITS),
+                    cut_off,
+                    lit,
+                    match reach.bound() {
+                        Some(_) => Some(radius),
+                        None => None,
+                    },
+                    falloff.within_radius,
+                ))
+            }
+            Frame::Local { .. } => None,
+        };
+        Ok(Light {
+            ancestors: *ancestors,
+            frame,
+            location,
+            near,
+            direction: frame.aim(ancestors, light.direction, T::OPERAND_BITS),
+            screen,
+            reach,
+            cone,
+            falloff,
+            intensity,
+            color: [
+                fraction::<T>(c[0]),
+                fraction::<T>(c[1]),
+                fraction::<T>(c[2]),
+            ],
+            apex_attenuation,
+            tier: PhantomData,
+        })
+    }
+
+    /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
+    ///
+    /// Gives exactly the light that compiling with the new direction gives.
+    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+        check_direction(direction)?;
+        self.direction = self.frame.aim(&self.ancestors, direction, T::OPERAND_BITS);
+        if let Some(screen) = &mut self.screen {
+            screen.direction = self
+                .frame
+                .aim(&self.ancestors, direction, screen::DIRECTION_BITS);
+        }
+        Ok(())
+    }
+
+    /// Moves the light: a new `location` in its local frame; nothing else is recomputed.
+    ///
+    /// Gives exactly the light that compiling with the new location gives.
+    pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
+        check_location(location)?;
+        self.location = world_location(&self.ancestors, location)?;
+        self.near = Near::new(&self.location);
+        if let Some(screen) = &mut self.screen {
+            screen.floor = self.near.hi;
+        }
+        Ok(())
+    }
+
+    /// Which parts of the model this light evaluates.
+    pub const fn kernel(&self) -> Kernel {
+        Kernel {
+            dark: self.intensity == 0,
+            affine: matches!(self.frame, Frame::Local { .. }),
+            radius: self.reach.bound().is_some(),
+            ramp: self.cone.is_ramp(),
+            attenuation: self.falloff.within_radius,
+        }
+    }
+
+    /// The light arriving at `point`: on × attenuation × spot × intensity.
+    pub fn light(&self, point: Point) -> T::Level {
+        T::level(level_bits::<T>(self.light_frac(point)))
+    }
+
+    /// The light arriving along a line: `out[t]` = [`light`](Self::light)`(start + t·step)` for
+    /// every `t < out.len()`, each coordinate saturating at the point format's limits (as
+    /// [`point_from_f64`](crate::point_from_f64) does). `step` is a displacement in the point
+    /// format.
+    ///
+    /// Exactly the values of `light` point by point, in less time: a line of at most 2^15 points
+    /// with steps below one world unit (an LED strip, a row of a pixel map) that stays inside the
+    /// format shares one scaling of its offsets and steps them with additions.
+    pub fn light_line(&self, start: Point, step: Point, out: &mut [T::Level]) {
+        self.line_frac(start, step, out.len(), |t, x| {
+            if let Some(o) = out.get_mut(t) {
+                *o = T::level(level_bits::<T>(x));
+            }
+        });
+    }
+
+    /// [`light_frac`](Self::light_frac) at `start + t·step` for each t < `n`, as `f(t, light)`.
+    #[inline(always)]
+    pub(crate) fn line_frac(
+        &self,
+        start: Point,
+        step: Point,
+        n: usize,
+        mut f: impl FnMut(usize, u64),
+    ) {
+        if self.intensity == 0 {
+            (0..n).for_each(|t| f(t, 0));
+            return;
+        }
+        match (&self.screen, self.near.usable) {
+            (Some(screen), true) => screen.line(start, step, n, |t, verdict, p| {
+                f(t, self.settle(verdict, p))
+            }),
+            _ => (0..n).for_each(|t| f(t, self.kernel_light_frac(point_on_line(start, step, t)))),
+        }
+    }
+
+    /// A light arriving `x` (Q`FRAC_BITS`) times the light's colour, as levels: what
+    /// [`color`](Self::color) gives.
+    #[inline(always)]
+    pub(crate) fn colored(&self, x: u64) -> [T::Level; 3] {
+        self.color
+            .map(|c| T::level(level_bits::<T>(mul_frac::<T>(x, c))))
+    }
+
+    /// The light arriving at `point` in colour: [`light`](Self::light) × color.
+    pub fn color(&self, point: Point) -> [T::Level; 3] {
+        self.colored(self.light_frac(point))
+    }
+
+    /// Spot factor, attenuation and light arriving at `point`.
+    pub fn evaluate(&self, point: Point) -> Sample<T::Level> {
+        Sample {
+            spot: self.spot(point),
+            attenuation: self.attenuation(point),
+            light: self.light(point),
+        }
+    }
+
+    /// The spot factor at `point` (Table 4.7), whatever the radius and `on`.
+    pub fn spot(&self, point: Point) -> T::Level {
+        let spot = match self.locate(point, false) {
+            Located::Apex => one::<T>(),
+            Located::Outside => 0,
+            Located::At(n) => {
+                let s = dot::<T>(&n.u, &self.direction);
+                if s <= 0 {
+                    0
+                } else {
+                    self.cone.spot::<T>(&n.u, &self.direction, s)
+                }
+            }
+        };
+        T::level(level_bits::<T>(spot))
+    }
+
+    /// The attenuation factor at `point`, whatever the radius and `on`.
+    pub fn attenuation(&self, point: Point) -> T::Level {
+        let a = match self.locate(point, false) {
+            Located::Apex => self.apex_attenuation,
+            Located::Outside => 0,
+            Located::At(n) => self.falloff.attenuation::<T>(&n),
+        };
+        T::level(level_bits::<T>(a))
+    }
+
+    /// The light arriving, in Q`FRAC_BITS`.
+    fn light_frac(&self, point: Point) -> u64 {
+        if self.intensity == 0 {
+            return 0;
+        }
+        match (&self.screen, self.near.usable) {
+            (Some(screen), true) => self.settle(screen.classify(point), point),
+            _ => self.kernel_light_frac(point),
+        }
+    }
+
+    /// The light arriving at `point` given the screen's verdict on it: the kernel only where the
+    /// screen left it open.
+    #[inline(always)]
+    fn settle(&self, verdict: Verdict, point: Point) -> u64 {
+        match verdict {
+            Verdict::Dark => 0,
+            Verdict::Lit => self.intensity,
+            Verdict::Unknown => self.kernel_light_frac(point),
+        }
+    }
+
+    /// [`light_frac`](Self::light_frac) by the kernel alone (not inlined, so that a point the
+    /// screen settles pays nothing for the kernel's registers and stack).
+    #[inline(never)]
+    fn kernel_light_frac(&self, point: Point) -> u64 {
+        let n = match self.locate(point, true) {
+            Located::Apex => return mul_frac::<T>(self.apex_attenuation, self.intensity),
+            Located::Outside => return 0,
+            Located::At(n) => n,
+        };
+        let s = dot::<T>(&n.u, &self.direction);
+        if s <= 0 {
+            return 0;
+        }
+        // The cone first: it rejects more points than the radius in most scenes.
+        let spot = self.cone.spot::<T>(&n.u, &self.direction, s);
+        if spot == 0 || !self.reach.contains::<T>(&n) {
+            return 0;
+        }
+        let attenuated = if self.falloff.within_radius {
+            mul_frac::<T>(spot, self.falloff.attenuation::<T>(&n))
+        } else {
+            spot
+        };
+        mul_frac::<T>(attenuated, self.intensity)
+    }
+
+    /// Where `point` is: the apex, outside the radius's box (only when `boxed`, for a world-frame
+    /// light), or elsewhere, normalised.
+    #[inline(always)]
+    fn locate(&self, point: Point, boxed: bool) -> Located {
+        let bound = if boxed { self.reach.bound() } else { None };
+        if let Frame::World = self.frame {
+            if let Some(located) = self.near.locate(point, bound, T::OPERAND_BITS) {
+                return located;
+            }
+        }
+        let (v, largest) = offset::offset(point, &self.location);
+        if largest == 0 {
+            Located::Apex
+        } else if matches!(self.frame, Frame::World) && bound.is_some_and(|b| largest > b) {
+            // A component beyond the radius, so the point is: the box test that spares such
+            // points every multiply.
+            Located::Outside
+        } else {
+            Located::At(self.frame.normalised(&v, largest, T::OPERAND_BITS))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{fast::Fast, format, precise::Precise};
+    use core::f64::consts::PI;
+    use proptest::prelude::*;
+
+    /// A light whose cone, radius and attenuation put every threshold of the screen in play.
+    fn light() -> impl Strategy<Value = SpotLight> {
+        (
+            (1e-3f64.ln()..HALF_PI.ln()).prop_map(f64::exp),
+            0.0..1.2f64,
+            prop::array::uniform3(-200.0..200.0f32),
+            prop::array::uniform3(-1.0..1.0f32),
+            prop_oneof![
+                (0.1f64.ln()..1e4f64.ln()).prop_map(|r| r.exp() as f32),
+                Just(1e30)
+            ],
+            prop_oneof![
+                Just([1.0, 0.0, 0.0]),
+                Just([0.0, 0.0, 0.0]),
+                Just([1.0, 0.1, 0.01])
+            ],
+        )
+            .prop_map(
+                |(cut, beam, location, direction, radius, attenuation)| SpotLight {
+                    cut_off_angle: cut as f32,
+                    beam_width: (beam * cut) as f32,
+                    location,
+                    direction,
+                    radius,
+                    attenuation,
+                    ..SpotLight::VRML97
+                },
+            )
+            .prop_filter("a valid light", |l| l.validate().is_ok())
+    }
+
+    /// A point within twice the screen's margin of one of `light`'s thresholds (or anywhere).
+    fn point(light: SpotLight) -> impl Strategy<Value = Point> {
+        let (cut, beam) = (light.cut_off_angle as f64, light.beam_width as f64);
+        let radius = (light.radius as f64).min(3e4);
+        let m = 2.0 * screen::MARGIN;
+        (
+            prop_oneof![
+                0.0..PI,
+                (cut - m).max(0.0)..cut + m,
+                (beam - m).max(0.0)..beam + m,
+            ],
+            0.0..2.0 * PI,
+            prop_oneof![
+                (1e-3f64.ln()..(2.0 * radius).ln()).prop_map(f64::exp),
+                radius * (1.0 - m)..radius * (1.0 + m),
+            ],
+        )
+            .prop_map(move |(theta, phi, dist)| {
+                let d = math::normalize(math::widen(light.direction));
+                // Two unit vectors normal to d.
+                let a = if d[0].abs() < 0.9 {
+                    [1.0, 0.0, 0.0]
+                } else {
+                    [0.0, 1.0, 0.0]
+                };
+                let e1 = math::normalize([
+                    a[1] * d[2] - a[2] * d[1],
+                    a[2] * d[0] - a[0] * d[2],
+                    a[0] * d[1] - a[1] * d[0],
+                ]);
+                let e2 = [
+                    d[1] * e1[2] - d[2] * e1[1],
+                    d[2] * e1[0] - d[0] * e1[2],
+                    d[0] * e1[1] - d[1] * e1[0],
+                ];
+                let mut p = [0.0; 3];
+                for i in 0..3 {
+                    let across = phi.cos() * e1[i] + phi.sin() * e2[i];
+                    p[i] = light.location[i] as f64
+                        + dist * (theta.cos() * d[i] + theta.sin() * across);
+                }
+                format::point_from_f64(p)
+            })
+    }
+
+    /// The screen settles a point only where the kernel gives the same value.
+    fn screened_equals_kernel<T: Tier>(light: &SpotLight, p: Point) -> Result<(), TestCaseError> {
+        let compiled = Light::<T>::compile(light).expect("a valid light compiles");
+        prop_assert_eq!(compiled.light_frac(p), compiled.kernel_light_frac(p));
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        #[test]
+        fn fast_screen_equals_kernel((light, p) in light().prop_flat_map(|l| (Just(l), point(l)))) {
+            screened_equals_kernel::<Fast>(&light, p)?;
+        }
+
+        #[test]
+        fn precise_screen_equals_kernel((light, p) in light().prop_flat_map(|l| (Just(l), point(l)))) {
+            screened_equals_kernel::<Precise>(&light, p)?;
+        }
+    }
+}

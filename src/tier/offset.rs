@@ -1,0 +1,226 @@
+//! The offset of a point from the light: exact, in the light's frame, normalised to the tier's
+//! operand width.
+//!
+//! `v` = point − location is taken in raw units (2⁻³², [`RAW_BITS`]) and is exact in 64 bits;
+//! it is then scaled by a power of two so that its largest component has the tier's operand
+//! width ([`Normalised`]). A world-frame light whose location lies within 2¹⁵ world units has a
+//! faster path that gives the same result: the location split into `hi · 2¹⁶ + lo` ([`Near`]),
+//! so that the offset is assembled from 32-bit pieces. A light under a non-uniform scale maps `v`
+//! into its local frame by the Q30 inverse of its ancestors' linear part ([`Frame::Local`]).
+
+use crate::fixmath;
+use crate::format::Point;
+use crate::math;
+use crate::placement::{self, RAW_BITS};
+use crate::transform::Affine;
+
+/// The frame a light evaluates its points in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Frame {
+    /// Evaluate in world coordinates (the transform, if any, is folded into the light).
+    World,
+    /// Map `v` into the local frame: `to_local · 2^(exp − 30)` is the inverse linear part.
+    Local { to_local: [[i32; 3]; 3], exp: i32 },
+}
+
+impl Frame {
+    /// The local frame of a light whose ancestors' linear part has the inverse `inverse`.
+    pub(crate) const fn local(inverse: [[f64; 3]; 3]) -> Frame {
+        let (to_local, exp) = placement::q30_inverse(inverse);
+        Frame::Local { to_local, exp }
+    }
+
+    /// The light's direction in this frame, unit length in Q`bits`.
+    pub(crate) const fn aim(&self, ancestors: &Affine, direction: [f32; 3], bits: u32) -> [i32; 3] {
+        let d = placement::axis(ancestors, direction, matches!(self, Frame::World));
+        let scale = bits as i32;
+        [
+            math::round(math::ldexp(d[0], scale)) as i32,
+            math::round(math::ldexp(d[1], scale)) as i32,
+            math::round(math::ldexp(d[2], scale)) as i32,
+        ]
+    }
+
+    /// The non-zero offset `v` (raw units, largest magnitude `largest`) in this frame, normalised
+    /// to `bits`.
+    pub(crate) fn normalised(&self, v: &[i64; 3], largest: u64, bits: u32) -> Normalised {
+        match *self {
+            Frame::World => {
+                let (u, exp) = normalise32(v, largest, bits);
+                Normalised { u, exp }
+            }
+            Frame::Local { to_local, exp } => {
+                let (w, exp_world) = normalise(v, largest, 30);
+                let mut l = [0i64; 3];
+                for (r, out) in l.iter_mut().enumerate() {
+                    *out = to_local[r][0] as i64 * w[0]
+                        + to_local[r][1] as i64 * w[1]
+                        + to_local[r][2] as i64 * w[2];
+                }
+                let (u, exp_local) = normalise(&l, max_abs(&l), bits);
+                Normalised {
+                    u: narrow(&u),
+                    exp: exp_world + exp_local + exp - 30,
+                }
+            }
+        }
+    }
+}
+
+/// `v` in the light's frame, normalised: v (raw units) ≈ `u · 2^exp`, |u_i| < 2^OPERAND_BITS.
+pub(crate) struct Normalised {
+    pub u: [i32; 3],
+    pub exp: i32,
+}
+
+/// Where a point lies, for the per-point paths.
+pub(crate) enum Located {
+    Apex,
+    /// Beyond the radius by the box test.
+    Outside,
+    At(Normalised),
+}
+
+/// point − `location` in raw units (2⁻³²), exact, and its largest component's magnitude.
+pub(crate) fn offset(point: Point, location: &[i64; 3]) -> ([i64; 3], u64) {
+    let mut v = [0i64; 3];
+    for (i, c) in v.iter_mut().enumerate() {
+        *c = ((point[i].to_bits() as i64) << (RAW_BITS - 16)) - location[i];
+    }
+    (v, max_abs(&v))
+}
+
+/// The location as `hi · 2^16 + lo` raw units (`lo` < 2^16), `hi` in the point format's units: then
+/// v = (p − hi)·2^16 − lo, and while p − hi fits an i32 the offset is exact in 32-bit pieces.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Near {
+    pub hi: [i32; 3],
+    lo: [u32; 3],
+    /// Whether every `hi` fits an i32 (the location lies within 2^15 world units).
+    pub usable: bool,
+}
+
+impl Near {
+    pub(crate) const fn new(location: &[i64; 3]) -> Near {
+        let mut near = Near {
+            hi: [0; 3],
+            lo: [0; 3],
+            usable: true,
+        };
+        let mut i = 0;
+        while i < 3 {
+            let hi = location[i] >> 16;
+            near.lo[i] = (location[i] & 0xffff) as u32;
+            if hi < i32::MIN as i64 || hi > i32::MAX as i64 {
+                near.usable = false;
+            } else {
+                near.hi[i] = hi as i32;
+            }
+            i += 1;
+        }
+        near
+    }
+
+    /// The world-frame offset of `point` in 32-bit pieces, normalised to `bits` (≤ 30) as
+    /// [`normalise`] would, exactly; `None` where this path does not apply (a far location, an
+    /// offset beyond an i32 in point units, or one below 2^-16 world units). With `bound` (the
+    /// radius in raw units, rounded up), a point beyond it on some axis is
+    /// [`Outside`](Located::Outside).
+    #[inline(always)]
+    pub(crate) fn locate(&self, point: Point, bound: Option<u64>, bits: u32) -> Option<Located> {
+        if !self.usable {
+            return None;
+        }
+        // |v_i| = e_i·2^16 + r_i with r_i < 2^16.
+        let mut e = [0u32; 3];
+        let mut r = [0u32; 3];
+        let mut neg = [false; 3];
+        for i in 0..3 {
+            let d = point[i].to_bits().checked_sub(self.hi[i])?;
+            let lo = self.lo[i];
+            (e[i], r[i], neg[i]) = if lo == 0 {
+                (d.unsigned_abs(), 0, d < 0)
+            } else if d > 0 {
+                (d as u32 - 1, (1 << 16) - lo, false)
+            } else {
+                (d.unsigned_abs(), lo, true)
+            };
+        }
+        let largest = e[0].max(e[1]).max(e[2]);
+        if largest == 0 {
+            if r == [0; 3] {
+                return Some(Located::Apex);
+            }
+            return None;
+        }
+        if let Some(bound) = bound {
+            // |v_i| ≥ e_i·2^16 > bound: beyond the radius (a conservative box).
+            if largest as u64 > bound >> 16 {
+                return Some(Located::Outside);
+            }
+        }
+        // max|v_i| has 16 + bit_length(largest) bits.
+        let exp = 16 + fixmath::bit_length(largest) as i32 - bits as i32;
+        let mut u = [0i32; 3];
+        for i in 0..3 {
+            let m = if exp >= 16 {
+                e[i] >> (exp - 16)
+            } else if exp >= 0 {
+                (e[i] << (16 - exp)) | (r[i] >> exp)
+            } else {
+                ((e[i] << 16) | r[i]) << -exp
+            } as i32;
+            u[i] = if neg[i] { -m } else { m };
+        }
+        Some(Located::At(Normalised { u, exp }))
+    }
+}
+
+fn max_abs(v: &[i64; 3]) -> u64 {
+    v[0].unsigned_abs()
+        .max(v[1].unsigned_abs())
+        .max(v[2].unsigned_abs())
+}
+
+/// Scales `v` by a power of two so that `largest` = max|v_i| > 0 lands in [2^(bits−1), 2^bits):
+/// a left shift is exact, a right shift truncates magnitudes. Returns the scaled vector and the
+/// exponent e with v ≈ result · 2^e.
+fn normalise(v: &[i64; 3], largest: u64, bits: u32) -> ([i64; 3], i32) {
+    let exp = fixmath::bit_length64(largest) as i32 - bits as i32;
+    let scale = |c: i64| {
+        let m = c.unsigned_abs();
+        let m = if exp >= 0 { m >> exp } else { m << -exp } as i64;
+        if c < 0 {
+            -m
+        } else {
+            m
+        }
+    };
+    ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
+}
+
+/// [`normalise`] into i32 components, `bits` ≤ 30, on 32-bit halves: no 64-bit shift calls.
+#[inline(always)]
+fn normalise32(v: &[i64; 3], largest: u64, bits: u32) -> ([i32; 3], i32) {
+    let exp = fixmath::bit_length64(largest) as i32 - bits as i32;
+    let scale = |c: i64| {
+        let m = c.unsigned_abs();
+        // The result is below 2^bits; for exp < 0 so is m.
+        let m = if exp >= 0 {
+            fixmath::shr64(m, exp as u32)
+        } else {
+            (m as u32) << -exp
+        } as i32;
+        if c < 0 {
+            -m
+        } else {
+            m
+        }
+    };
+    ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
+}
+
+/// Normalised components (below 2^30 in magnitude, so exact) as i32.
+fn narrow(v: &[i64; 3]) -> [i32; 3] {
+    v.map(|c| c as i32)
+}
