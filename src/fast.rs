@@ -10,12 +10,13 @@
 //!
 //! Per point, the offset from the light is normalised to operands below 2¹⁴ and the unit
 //! direction held in Q14, so every dot- and cross-product term is one 16×16 → 32-bit multiply
-//! (a single `MULS` on a Cortex-M0). Angles and factors inside the kernel are Q15; the cone's
-//! threshold comparisons, the ramp's atan and the attenuation use 64-bit intermediates.
+//! (a single `MULS` on a Cortex-M0). Angles and factors inside the kernel are Q15, and the cone,
+//! the attenuation and the radius test run in 32-bit arithmetic (the narrow width).
 
 use crate::contract::Contract;
 use crate::format::U8F8;
 use crate::tier::arith::{Arithmetic, Tier};
+use crate::tier::narrow::Narrow;
 
 /// The `fast` tier (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,16 +56,26 @@ impl Tier for Fast {
 
 impl Arithmetic for Fast {
     const OPERAND_BITS: u32 = 14;
-    const PRODUCT_SHIFT: u32 = 0;
     const FRAC_BITS: u32 = 15;
     const LEVEL_BITS: u32 = 8;
     // Fitted (iteratively reweighted least squares, near-minimax on [0, 1], 8.2e-5 rad); the
     // exhaustive test over all Q15 arguments measures at most 9.7e-5 rad with the final rounding.
     const ATAN: &'static [i64] = &[1072897723, -344859641, 157051857, -41862524];
 
-    fn mul(a: i32, b: i32) -> i64 {
-        // Both operands are below 2^14 in magnitude: a 32-bit product cannot overflow.
-        (a * b) as i64
+    type Cone = Narrow;
+    type Falloff = Narrow;
+    type Radius = Narrow;
+
+    #[inline(always)]
+    fn dot(u: &[i32; 3], d: &[i32; 3]) -> i64 {
+        // Each term is one 32-bit product, and so is their sum.
+        crate::fixmath::dot32(u, d) as i64
+    }
+
+    #[inline(always)]
+    fn mul_frac(a: u64, b: u64) -> u64 {
+        // Both ≤ 2^15: one 32-bit product.
+        ((a as u32 * b as u32) >> Self::FRAC_BITS) as u64
     }
 }
 

@@ -8,10 +8,12 @@ use crate::math;
 /// A non-negative real as `mant · 2^exp`, with `mant < 2^32` (0 for zero).
 ///
 /// Per-light factors whose magnitude is unknown until compile time (attenuation coefficients,
-/// 1 / penumbra) are stored this way so that every per-point product fits in 64 bits.
+/// 1 / penumbra) are stored this way so that every per-point product fits in 64 bits; a 32-bit
+/// kernel keeps them to 16 significant bits ([`rounded`](Self::rounded)), so that their product
+/// with a 16-bit operand is one 32-bit multiply.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Scaled {
-    pub mant: u64,
+pub struct Scaled {
+    pub mant: u32,
     pub exp: i32,
 }
 
@@ -30,13 +32,37 @@ impl Scaled {
                 exp: e - 30,
             }
         } else {
-            Scaled { mant, exp: e - 31 }
+            Scaled {
+                mant: mant as u32,
+                exp: e - 31,
+            }
+        }
+    }
+
+    /// `self` rounded to `bits` (1 to 32) significant bits: `mant < 2^bits`; itself for 32.
+    pub const fn rounded(self, bits: u32) -> Scaled {
+        let k = 32 - bits;
+        if k == 0 || self.mant == 0 {
+            return self;
+        }
+        let mant = (self.mant as u64 + (1 << (k - 1))) >> k;
+        if mant >> bits != 0 {
+            // Rounded up to 2^bits.
+            Scaled {
+                mant: 1 << (bits - 1),
+                exp: self.exp + k as i32 + 1,
+            }
+        } else {
+            Scaled {
+                mant: mant as u32,
+                exp: self.exp + k as i32,
+            }
         }
     }
 
     /// `self · x · 2^shift`, truncated, saturating at `cap`; `x < 2^32`.
     pub fn mul_shifted(self, x: u64, shift: i32, cap: u64) -> u64 {
-        shift_saturating(mul_wide(self.mant as u32, x as u32), self.exp + shift, cap)
+        shift_saturating(mul_wide(self.mant, x as u32), self.exp + shift, cap)
     }
 }
 
@@ -224,35 +250,6 @@ pub(crate) fn atan2_first_quadrant(y: u64, x: u64, coeffs: &[i64], frac: u32, ha
         atan_unit(quotient(y, x.max(1), frac) as i64, coeffs, frac)
     } else {
         half_pi - atan_unit(quotient(x, y, frac) as i64, coeffs, frac)
-    }
-}
-
-/// A non-negative real as `mant · 2^exp` with `mant < 2^16` (0 for zero): the 16-bit form of
-/// [`Scaled`], so that its product with a 16-bit operand is one 32-bit multiply.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Scaled16 {
-    pub mant: u32,
-    pub exp: i32,
-}
-
-impl Scaled16 {
-    /// `x` rounded to 16 significant bits.
-    pub const fn from_scaled(x: Scaled) -> Scaled16 {
-        if x.mant == 0 {
-            return Scaled16 { mant: 0, exp: 0 };
-        }
-        let mant = ((x.mant + (1 << 15)) >> 16) as u32;
-        if mant >> 16 != 0 {
-            Scaled16 {
-                mant: 1 << 15,
-                exp: x.exp + 17,
-            }
-        } else {
-            Scaled16 {
-                mant,
-                exp: x.exp + 16,
-            }
-        }
     }
 }
 
@@ -581,9 +578,31 @@ mod tests {
             let s = Scaled::from_f64(x);
             let back = s.mant as f64 * libm::pow(2.0, s.exp as f64);
             assert!((back - x).abs() <= x * 2.4e-10, "{x}");
-            assert!(s.mant < 1 << 32 && s.mant >= 1 << 31);
+            assert!(s.mant >= 1 << 31);
+            // To 16 bits: within half a unit of the 16th bit, below 2^16.
+            let r = s.rounded(16);
+            let back16 = r.mant as f64 * libm::pow(2.0, r.exp as f64);
+            assert!((back16 - back).abs() <= back * libm::pow(2.0, -16.0), "{x}");
+            assert!(r.mant < 1 << 16 && r.mant >= 1 << 15);
+            assert_eq!(s.rounded(32), s);
         }
         assert_eq!(Scaled::from_f64(0.0).mant, 0);
+        assert_eq!(
+            Scaled::from_f64(0.0).rounded(16),
+            Scaled { mant: 0, exp: 0 }
+        );
+        // 2^32 − 1 rounds up to 2^16 in 16 bits, held as 2^15 one exponent up.
+        let top = Scaled {
+            mant: u32::MAX,
+            exp: -32,
+        };
+        assert_eq!(
+            top.rounded(16),
+            Scaled {
+                mant: 1 << 15,
+                exp: -15
+            }
+        );
     }
 
     #[test]

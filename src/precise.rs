@@ -14,6 +14,7 @@
 use crate::contract::Contract;
 use crate::format::U16F16;
 use crate::tier::arith::{Arithmetic, Tier};
+use crate::tier::wide::Wide;
 
 /// The `precise` tier (see the module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,7 +54,6 @@ impl Tier for Precise {
 
 impl Arithmetic for Precise {
     const OPERAND_BITS: u32 = 30;
-    const PRODUCT_SHIFT: u32 = 30;
     const FRAC_BITS: u32 = 30;
     const LEVEL_BITS: u32 = 16;
     // Fitted (iteratively reweighted least squares, near-minimax on [0, 1]); the dense test
@@ -62,9 +62,19 @@ impl Arithmetic for Precise {
         1073737649, -357742511, 212684758, -142091763, 85494953, -36081974, 7314010,
     ];
 
+    type Cone = Wide;
+    type Falloff = Wide;
+    type Radius = Wide;
+
     #[inline(always)]
-    fn mul(a: i32, b: i32) -> i64 {
-        crate::fixmath::mul_wide_signed(a, b)
+    fn dot(u: &[i32; 3], d: &[i32; 3]) -> i64 {
+        crate::tier::wide::dot(u, d)
+    }
+
+    #[inline(always)]
+    fn mul_frac(a: u64, b: u64) -> u64 {
+        // Both ≤ 2^30.
+        crate::fixmath::mul_wide(a as u32, b as u32) >> Self::FRAC_BITS
     }
 }
 

@@ -1,9 +1,20 @@
 //! The tier traits and the Q-format helpers every part of the kernel shares.
 //!
 //! [`Tier`] is public: a tier's name, contract and level type. Its sealed supertrait
-//! [`Arithmetic`] holds the numeric parameters of the kernel: the operand width, the fraction bits
-//! of angles and factors (Q`FRAC_BITS`) and of the output level, and the arctangent polynomial.
+//! [`Arithmetic`] holds the numeric parameters of the kernel (the operand width, the fraction
+//! bits of angles and factors, Q`FRAC_BITS`, and of the output level, and the arctangent
+//! polynomial), the tier's products, and, as associated types, the implementations of the cone,
+//! the falloff and the radius for its operand width ([`ConeWidth`], [`FalloffWidth`],
+//! [`RadiusWidth`]): `narrow::Narrow` (16-bit operands, 32-bit products) or `wide::Wide`
+//! (30-bit operands, 64-bit products). Each is one algorithm for its width, with no branch on the
+//! width inside it; the representation each part of a compiled light takes is set by the width's
+//! constants (`FORM`, `R2_BITS`), which a `const fn` can read where it could not call a trait
+//! method.
 
+use super::cone::{self, Cone};
+use super::falloff::{self, Falloff};
+use super::offset::Normalised;
+use super::radius::Reach;
 use crate::contract::Contract;
 use crate::fixmath;
 use crate::math::{self, HALF_PI};
@@ -31,80 +42,72 @@ pub trait Tier: Arithmetic {
 pub trait Arithmetic: Copy + core::fmt::Debug + PartialEq {
     /// Normalised operands and unit directions have magnitude ≤ 2^OPERAND_BITS.
     const OPERAND_BITS: u32;
-    /// Right shift applied to dot and cross products before they are squared.
-    const PRODUCT_SHIFT: u32;
     /// Fraction bits of angles and factors inside the kernel.
     const FRAC_BITS: u32;
     /// Fraction bits of the output level.
     const LEVEL_BITS: u32;
     /// atan(t) = t·P(t²) on [0, 1]: P's coefficients in Q30, lowest order first.
     const ATAN: &'static [i64];
-    /// The product of two operands (each ≤ 2^OPERAND_BITS in magnitude).
-    fn mul(a: i32, b: i32) -> i64;
+    /// The cone at this tier's operand width.
+    type Cone: ConeWidth;
+    /// The attenuation at this tier's operand width.
+    type Falloff: FalloffWidth;
+    /// The radius test at this tier's operand width.
+    type Radius: RadiusWidth;
+    /// u·d for a normalised offset `u` and the unit direction `d` (Q`OPERAND_BITS`).
+    fn dot(u: &[i32; 3], d: &[i32; 3]) -> i64;
+    /// a·b for a, b in Q`FRAC_BITS` ≤ 1, truncated.
+    fn mul_frac(a: u64, b: u64) -> u64;
 }
 
-/// Whether tier `T` runs the 32-bit kernel: operands and directions within 2^14 in magnitude, so
-/// every dot- and cross-product term is one 32-bit multiply and every sum of three fits an i32.
-pub(crate) const fn is_narrow<T: Tier>() -> bool {
-    T::OPERAND_BITS <= 14
+/// A cone's per-point evaluation at one operand width.
+pub trait ConeWidth {
+    /// The form of the thresholds this width compares with.
+    const FORM: cone::Form;
+    /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0, `u` the normalised
+    /// offset and `d` the unit direction.
+    fn spot<A: Arithmetic>(cone: &Cone, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64;
+}
+
+/// An attenuation's per-point evaluation at one operand width.
+pub trait FalloffWidth {
+    /// How this width holds the coefficients and the sum.
+    const FORM: falloff::Form;
+    /// 1 / max(c1 + c2·dL + c3·dL², 1) in Q`FRAC_BITS` at the offset `n`.
+    fn attenuation<A: Arithmetic>(falloff: &Falloff, n: &Normalised) -> u64;
+}
+
+/// A radius test at one operand width.
+pub trait RadiusWidth {
+    /// Significant bits of r² (rounded up) this width compares with.
+    const R2_BITS: u32;
+    /// |v|² ≤ r² at the offset `n`, never excluding a point at or inside the radius.
+    fn contains(reach: &Reach, n: &Normalised) -> bool;
 }
 
 /// 1 in Q`FRAC_BITS`.
-pub(crate) const fn one<T: Tier>() -> u64 {
-    1 << T::FRAC_BITS
+pub(crate) const fn one<A: Arithmetic>() -> u64 {
+    1 << A::FRAC_BITS
 }
 
 /// π/2 in Q`FRAC_BITS`.
-pub(crate) const fn half_pi<T: Tier>() -> i64 {
-    math::round(math::ldexp(HALF_PI, T::FRAC_BITS as i32))
+pub(crate) const fn half_pi<A: Arithmetic>() -> i64 {
+    math::round(math::ldexp(HALF_PI, A::FRAC_BITS as i32))
 }
 
 /// x in [0, 1] as Q`FRAC_BITS`, rounded.
-pub(crate) const fn fraction<T: Tier>(x: f64) -> u64 {
-    math::round(math::ldexp(x, T::FRAC_BITS as i32)) as u64
+pub(crate) const fn fraction<A: Arithmetic>(x: f64) -> u64 {
+    math::round(math::ldexp(x, A::FRAC_BITS as i32)) as u64
 }
 
-/// a·b for a, b in Q`FRAC_BITS` ≤ 1.
-#[inline(always)]
-pub(crate) const fn mul_frac<T: Tier>(a: u64, b: u64) -> u64 {
-    if is_narrow::<T>() {
-        // Both ≤ 2^15: one 32-bit product.
-        ((a as u32 * b as u32) >> T::FRAC_BITS) as u64
-    } else {
-        // Both ≤ 2^30.
-        fixmath::mul_wide(a as u32, b as u32) >> T::FRAC_BITS
-    }
+/// a·b for a, b in Q`FRAC_BITS` ≤ 1, truncated, for a `const fn`: what
+/// [`Arithmetic::mul_frac`] gives, by a product wide enough for every tier.
+pub(crate) const fn mul_frac_wide<A: Arithmetic>(a: u64, b: u64) -> u64 {
+    fixmath::mul_wide(a as u32, b as u32) >> A::FRAC_BITS
 }
 
 /// A Q`FRAC_BITS` factor ≤ 1 rounded to the level's bits.
-pub(crate) const fn level_bits<T: Tier>(x: u64) -> u32 {
-    let sh = T::FRAC_BITS - T::LEVEL_BITS;
+pub(crate) const fn level_bits<A: Arithmetic>(x: u64) -> u32 {
+    let sh = A::FRAC_BITS - A::LEVEL_BITS;
     ((x + (1 << (sh - 1))) >> sh) as u32
-}
-
-/// u·d for normalised operands and a unit direction.
-#[inline(always)]
-pub(crate) fn dot<T: Tier>(u: &[i32; 3], d: &[i32; 3]) -> i64 {
-    if is_narrow::<T>() {
-        fixmath::dot32(u, d) as i64
-    } else {
-        T::mul(u[0], d[0]) + T::mul(u[1], d[1]) + T::mul(u[2], d[2])
-    }
-}
-
-/// |u|² for normalised operands.
-pub(crate) fn norm2<T: Tier>(u: &[i32; 3]) -> u64 {
-    (T::mul(u[0], u[0]) + T::mul(u[1], u[1]) + T::mul(u[2], u[2])) as u64
-}
-
-/// |u × d|², each component shifted right by `PRODUCT_SHIFT` first.
-pub(crate) fn cross_norm2<T: Tier>(u: &[i32; 3], d: &[i32; 3]) -> u64 {
-    let sq = |a: i64| {
-        // |a| < 3·2^(2·OPERAND_BITS): below 2^32 after the shift.
-        let c = (a >> T::PRODUCT_SHIFT).unsigned_abs() as u32;
-        fixmath::mul_wide(c, c)
-    };
-    sq(T::mul(u[1], d[2]) - T::mul(u[2], d[1]))
-        + sq(T::mul(u[2], d[0]) - T::mul(u[0], d[2]))
-        + sq(T::mul(u[0], d[1]) - T::mul(u[1], d[0]))
 }

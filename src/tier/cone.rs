@@ -1,61 +1,130 @@
 //! The cone: the spot factor of Table 4.7 from the angle θ between the offset and the axis.
 //!
-//! θ ≥ cutOffAngle and θ ≤ beamWidth are decided without any angle, by comparing |v × d|²·cos²α
-//! with (v·d)²·sin²α ([`Threshold`]), or in the 32-bit kernel |v × d|² with (v·d)²·tan²α
-//! ([`Tan2`]); only inside the ramp is θ = atan2(|v × d|, v·d) computed, and the factor is
-//! (cutOffAngle − θ) / (cutOffAngle − beamWidth).
+//! θ ≥ cutOffAngle and θ ≤ beamWidth are decided without any angle, by comparing squares: a wide
+//! width compares |v × d|²·cos²α with (v·d)²·sin²α ([`Squares`], 64-bit products), a narrow one
+//! |v × d|² with (v·d)²·tan²α ([`Tan2`], 32-bit products). Only inside the ramp is
+//! θ = atan2(|v × d|, v·d) computed, and the factor is (cutOffAngle − θ) / (cutOffAngle −
+//! beamWidth). A light's [`Cone`] holds its thresholds in the one form its width compares with
+//! (its [`Form`]); the per-point evaluations are the widths' (`narrow`, `wide`).
+//!
+//! The form is a variant rather than a type chosen by the tier because `Light::compile` is a
+//! generic `const fn`, and stable Rust cannot call a trait method there to build a value of a
+//! tier's associated type; so both tiers' lights have the same layout, each width reads only its
+//! own variant, and compiling for a width never builds the other.
 
-use super::arith::{cross_norm2, half_pi, is_narrow, one, Tier};
-use crate::fixmath::{self, Scaled, Scaled16};
+use crate::fixmath::{self, Scaled};
 use crate::math;
 use core::cmp::Ordering;
 
-/// An angle threshold for the squared comparison |v × d|²·cos²α against (v·d)²·sin²α.
+/// The form of a cone's thresholds, and so of the whole cone.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Form {
+    /// [`Tan2`] thresholds and 1 / penumbra to [`TANGENT_MANTISSA_BITS`] bits (32-bit kernels).
+    Tangent,
+    /// [`Squares`] thresholds and 1 / penumbra to 32 bits (64-bit kernels).
+    Squares,
+}
+
+/// Significant bits of 1 / penumbra in the tangent form: its product with a Q15 angle is one
+/// 32-bit multiply.
+const TANGENT_MANTISSA_BITS: u32 = 16;
+
+/// A light's cone, in the form of its width.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Threshold {
+pub enum Cone {
+    /// The tangent form.
+    Tangent(Beam<Tan2>),
+    /// The squares form.
+    Squares(Beam<Squares>),
+}
+
+/// A cone with thresholds `E`: a hard edge, or a ramp between beamWidth and cutOffAngle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Beam<E> {
+    /// θ ≥ cutOffAngle → 0, otherwise 1.
+    Hard { cut_off: E },
+    /// The linear ramp (θ − cutOffAngle) / (beamWidth − cutOffAngle).
+    Ramp {
+        cut_off: E,
+        beam_width: E,
+        /// cutOffAngle in Q`FRAC_BITS` radians.
+        cut_off_angle: i32,
+        /// 1 / (cutOffAngle − beamWidth), to the form's bits.
+        inverse_penumbra: Scaled,
+    },
+}
+
+/// An angle threshold in the squares form: |v × d|²·cos²α against (v·d)²·sin²α.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Squares {
     /// cos²α and sin²α in Q32, saturated at 2^32 − 1.
     cos2: u32,
     sin2: u32,
-    /// The 32-bit kernel's form.
-    tan2: Tan2,
 }
 
-/// For the 32-bit kernel: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`, `mant ≤ 2^16`, with
-/// `cot` telling which (0 for α = 0 or π/2).
+/// An angle threshold in the tangent form: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`,
+/// `mant ≤ 2^16`, with `cot` telling which (0 for α = 0 or π/2).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Tan2 {
+pub struct Tan2 {
     mant: u32,
     shift: u32,
     cot: bool,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Cone {
-    /// θ ≥ cutOffAngle → 0, otherwise 1.
-    Hard { cut_off: Threshold },
-    /// The linear ramp (θ − cutOffAngle) / (beamWidth − cutOffAngle).
-    Ramp {
-        cut_off: Threshold,
-        beam_width: Threshold,
-        /// cutOffAngle in Q`FRAC_BITS` radians.
-        cut_off_angle: i64,
-        inverse_penumbra: Scaled,
-        /// 1 / penumbra to 16 bits (the 32-bit kernel's form).
-        inverse_penumbra16: Scaled16,
-    },
+impl Cone {
+    /// The cone for beamWidth `beam` and cutOffAngle `cut_off`, both already at most π/2, in
+    /// `form`, for a tier with angles in Q`frac_bits` and the angle tolerance `tolerance`.
+    pub(crate) const fn new(
+        beam: f64,
+        cut_off: f64,
+        form: Form,
+        tolerance: f64,
+        frac_bits: u32,
+    ) -> Cone {
+        // A penumbra narrower than half the angle tolerance is a hard edge within the contract.
+        if cut_off - beam <= tolerance / 2.0 {
+            return match form {
+                Form::Tangent => Cone::Tangent(Beam::Hard {
+                    cut_off: tan2(cut_off),
+                }),
+                Form::Squares => Cone::Squares(Beam::Hard {
+                    cut_off: Squares::new(cut_off),
+                }),
+            };
+        }
+        let cut_off_angle = math::round(math::ldexp(cut_off, frac_bits as i32)) as i32;
+        let inverse_penumbra = Scaled::from_f64(1.0 / (cut_off - beam));
+        match form {
+            Form::Tangent => Cone::Tangent(Beam::Ramp {
+                cut_off: tan2(cut_off),
+                beam_width: tan2(beam),
+                cut_off_angle,
+                inverse_penumbra: inverse_penumbra.rounded(TANGENT_MANTISSA_BITS),
+            }),
+            Form::Squares => Cone::Squares(Beam::Ramp {
+                cut_off: Squares::new(cut_off),
+                beam_width: Squares::new(beam),
+                cut_off_angle,
+                inverse_penumbra,
+            }),
+        }
+    }
+
+    /// Whether the cone has a ramp.
+    pub(crate) const fn is_ramp(&self) -> bool {
+        matches!(
+            self,
+            Cone::Tangent(Beam::Ramp { .. }) | Cone::Squares(Beam::Ramp { .. })
+        )
+    }
 }
 
-/// The 32-bit kernel scales v·d and the components of v × d by 2^-13 before squaring them:
-/// |v|·|d| < √3·2^28, so the sum of the squares stays below 3·2^30.
-const NARROW_SHIFT: u32 = 13;
-
-impl Threshold {
-    const fn new(angle: f64) -> Threshold {
+impl Squares {
+    const fn new(angle: f64) -> Squares {
         let (s, c) = math::sin_cos(angle);
-        Threshold {
+        Squares {
             cos2: q32_saturated(c * c),
             sin2: q32_saturated(s * s),
-            tan2: tan2(angle),
         }
     }
 
@@ -63,7 +132,7 @@ impl Threshold {
     ///
     /// Compares w2·cos²α with s2·sin²α exactly up to the 32-bit truncation of each of w2 and s2
     /// (each keeps its own exponent, so neither loses its bits to the other).
-    fn compare(&self, w2: u64, s2: u64) -> Ordering {
+    pub(crate) fn compare(&self, w2: u64, s2: u64) -> Ordering {
         let (w, w_exp) = top_bits(w2);
         let (s, s_exp) = top_bits(s2);
         let (a, b) = (
@@ -142,7 +211,7 @@ const fn q32_saturated(x: f64) -> u32 {
     }
 }
 
-/// The 32-bit threshold for `angle` in [0, π/2].
+/// The tangent-form threshold for `angle` in [0, π/2].
 pub(crate) const fn tan2(angle: f64) -> Tan2 {
     let (s, c) = math::sin_cos(angle);
     Tan2::new(s * s, c * c)
@@ -170,112 +239,5 @@ fn compare_shifted(a: u64, b: u64, k: u32) -> Ordering {
         Ordering::Less
     } else {
         Ordering::Equal
-    }
-}
-
-impl Cone {
-    /// The cone for beamWidth `beam` and cutOffAngle `cut_off`, both already at most π/2.
-    pub(crate) const fn new<T: Tier>(beam: f64, cut_off: f64) -> Cone {
-        // A penumbra narrower than half the angle tolerance is a hard edge within the contract.
-        if cut_off - beam <= T::CONTRACT.angle / 2.0 {
-            return Cone::Hard {
-                cut_off: Threshold::new(cut_off),
-            };
-        }
-        Cone::Ramp {
-            cut_off: Threshold::new(cut_off),
-            beam_width: Threshold::new(beam),
-            cut_off_angle: math::round(math::ldexp(cut_off, T::FRAC_BITS as i32)),
-            inverse_penumbra: Scaled::from_f64(1.0 / (cut_off - beam)),
-            inverse_penumbra16: Scaled16::from_scaled(Scaled::from_f64(1.0 / (cut_off - beam))),
-        }
-    }
-
-    /// Whether the cone has a ramp.
-    pub(crate) const fn is_ramp(&self) -> bool {
-        matches!(self, Cone::Ramp { .. })
-    }
-
-    /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0.
-    pub(crate) fn spot<T: Tier>(&self, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64 {
-        if is_narrow::<T>() {
-            return self.spot_narrow::<T>(u, d, s as i32);
-        }
-        let x = (s >> T::PRODUCT_SHIFT) as u64;
-        let s2 = fixmath::mul_wide(x as u32, x as u32);
-        let w2 = cross_norm2::<T>(u, d);
-        match *self {
-            Cone::Hard { cut_off } => {
-                if cut_off.compare(w2, s2) == Ordering::Less {
-                    one::<T>()
-                } else {
-                    0
-                }
-            }
-            Cone::Ramp {
-                cut_off,
-                beam_width,
-                cut_off_angle,
-                inverse_penumbra,
-                ..
-            } => {
-                if cut_off.compare(w2, s2) != Ordering::Less {
-                    return 0;
-                }
-                if beam_width.compare(w2, s2) != Ordering::Greater {
-                    return one::<T>();
-                }
-                let angle = fixmath::atan2_first_quadrant(
-                    fixmath::isqrt(w2),
-                    x,
-                    T::ATAN,
-                    T::FRAC_BITS,
-                    const { half_pi::<T>() },
-                );
-                let below_cut_off = (cut_off_angle - angle).max(0) as u64;
-                inverse_penumbra
-                    .mul_shifted(below_cut_off, 0, one::<T>())
-                    .min(one::<T>())
-            }
-        }
-    }
-
-    /// [`Cone::spot`] in 32-bit arithmetic, for a narrow tier: |u_i|, |d_i| ≤ 2^14, s = u·d > 0.
-    #[inline(always)]
-    fn spot_narrow<T: Tier>(&self, u: &[i32; 3], d: &[i32; 3], s: i32) -> u64 {
-        let (w2, s2) = fixmath::cone_squares(u, d, s, NARROW_SHIFT);
-        let x = s as u32 >> NARROW_SHIFT;
-        match *self {
-            Cone::Hard { cut_off } => {
-                if cut_off.tan2.below(w2, s2) {
-                    one::<T>()
-                } else {
-                    0
-                }
-            }
-            Cone::Ramp {
-                cut_off,
-                beam_width,
-                cut_off_angle,
-                inverse_penumbra16,
-                ..
-            } => {
-                if !cut_off.tan2.below(w2, s2) {
-                    return 0;
-                }
-                if beam_width.tan2.below(w2, s2) {
-                    return one::<T>();
-                }
-                let angle = fixmath::atan2_q15(
-                    w2,
-                    x,
-                    const { &fixmath::atan_q15(T::ATAN) },
-                    const { half_pi::<T>() as i32 },
-                );
-                let below_cut_off = (cut_off_angle as i32 - angle).max(0) as u32;
-                let Scaled16 { mant, exp } = inverse_penumbra16;
-                fixmath::shift_saturating32(below_cut_off * mant, exp, one::<T>() as u32) as u64
-            }
-        }
     }
 }

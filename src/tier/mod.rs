@@ -37,9 +37,11 @@
 pub(crate) mod arith;
 mod cone;
 mod falloff;
+pub(crate) mod narrow;
 mod offset;
 mod radius;
 pub(crate) mod screen;
+pub(crate) mod wide;
 
 pub use arith::Tier;
 
@@ -49,7 +51,7 @@ use crate::math::{self, HALF_PI};
 use crate::placement::{placement, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::SpotLight;
-use arith::{dot, fraction, level_bits, mul_frac, one};
+use arith::{fraction, level_bits, mul_frac_wide, one, ConeWidth, FalloffWidth, RadiusWidth};
 use cone::Cone;
 use core::marker::PhantomData;
 use falloff::Falloff;
@@ -148,18 +150,30 @@ impl<T: Tier> Light<T> {
         let [c1, c2, c3] = math::widen(light.attenuation);
         let (c2, c3) = (c2 / length_scale, c3 / (length_scale * length_scale));
         let radius = light.radius as f64 * length_scale;
-        let falloff = Falloff::new::<T>(c1, c2, c3, radius);
+        let falloff = Falloff::new(
+            [c1, c2, c3],
+            radius,
+            <T::Falloff as FalloffWidth>::FORM,
+            T::LEVEL_BITS,
+        );
         let apex_attenuation = fraction::<T>(1.0 / if c1 > 1.0 { c1 } else { 1.0 });
         // The apex is the brightest point; a light that rounds to 0 there is dark everywhere.
         let intensity = fraction::<T>(light.intensity as f64);
-        let dark = !light.on || level_bits::<T>(mul_frac::<T>(intensity, apex_attenuation)) == 0;
+        let dark =
+            !light.on || level_bits::<T>(mul_frac_wide::<T>(intensity, apex_attenuation)) == 0;
         let intensity = if dark { 0 } else { intensity };
         let c = math::widen(light.color);
         // The angles of the beam and the cone's outer edge, at most π/2.
         let beam = (light.beam_width as f64).min(HALF_PI);
         let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
-        let cone = Cone::new::<T>(beam, cut_off);
-        let reach = Reach::new(radius);
+        let cone = Cone::new(
+            beam,
+            cut_off,
+            <T::Cone as ConeWidth>::FORM,
+            T::CONTRACT.angle,
+            T::FRAC_BITS,
+        );
+        let reach = Reach::new(radius, <T::Radius as RadiusWidth>::R2_BITS);
         let near = Near::new(&location);
         let screen = match frame {
             Frame::World => {
@@ -285,7 +299,7 @@ impl<T: Tier> Light<T> {
     #[inline(always)]
     pub(crate) fn colored(&self, x: u64) -> [T::Level; 3] {
         self.color
-            .map(|c| T::level(level_bits::<T>(mul_frac::<T>(x, c))))
+            .map(|c| T::level(level_bits::<T>(T::mul_frac(x, c))))
     }
 
     /// The light arriving at `point` in colour: [`light`](Self::light) × color.
@@ -308,11 +322,11 @@ impl<T: Tier> Light<T> {
             Located::Apex => one::<T>(),
             Located::Outside => 0,
             Located::At(n) => {
-                let s = dot::<T>(&n.u, &self.direction);
+                let s = T::dot(&n.u, &self.direction);
                 if s <= 0 {
                     0
                 } else {
-                    self.cone.spot::<T>(&n.u, &self.direction, s)
+                    T::Cone::spot::<T>(&self.cone, &n.u, &self.direction, s)
                 }
             }
         };
@@ -324,7 +338,7 @@ impl<T: Tier> Light<T> {
         let a = match self.locate(point, false) {
             Located::Apex => self.apex_attenuation,
             Located::Outside => 0,
-            Located::At(n) => self.falloff.attenuation::<T>(&n),
+            Located::At(n) => T::Falloff::attenuation::<T>(&self.falloff, &n),
         };
         T::level(level_bits::<T>(a))
     }
@@ -356,25 +370,25 @@ impl<T: Tier> Light<T> {
     #[inline(never)]
     fn kernel_light_frac(&self, point: Point) -> u64 {
         let n = match self.locate(point, true) {
-            Located::Apex => return mul_frac::<T>(self.apex_attenuation, self.intensity),
+            Located::Apex => return T::mul_frac(self.apex_attenuation, self.intensity),
             Located::Outside => return 0,
             Located::At(n) => n,
         };
-        let s = dot::<T>(&n.u, &self.direction);
+        let s = T::dot(&n.u, &self.direction);
         if s <= 0 {
             return 0;
         }
         // The cone first: it rejects more points than the radius in most scenes.
-        let spot = self.cone.spot::<T>(&n.u, &self.direction, s);
-        if spot == 0 || !self.reach.contains::<T>(&n) {
+        let spot = T::Cone::spot::<T>(&self.cone, &n.u, &self.direction, s);
+        if spot == 0 || !T::Radius::contains(&self.reach, &n) {
             return 0;
         }
         let attenuated = if self.falloff.within_radius {
-            mul_frac::<T>(spot, self.falloff.attenuation::<T>(&n))
+            T::mul_frac(spot, T::Falloff::attenuation::<T>(&self.falloff, &n))
         } else {
             spot
         };
-        mul_frac::<T>(attenuated, self.intensity)
+        T::mul_frac(attenuated, self.intensity)
     }
 
     /// Where `point` is: the apex, outside the radius's box (only when `boxed`, for a world-frame

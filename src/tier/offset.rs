@@ -68,7 +68,7 @@ impl Frame {
 }
 
 /// `v` in the light's frame, normalised: v (raw units) ≈ `u · 2^exp`, |u_i| < 2^OPERAND_BITS.
-pub(crate) struct Normalised {
+pub struct Normalised {
     pub u: [i32; 3],
     pub exp: i32,
 }
