@@ -71,6 +71,49 @@ pub struct Tan2 {
     cot: bool,
 }
 
+/// A threshold form's per-point tests, from what a point gives them (`Point`: the squares of
+/// |v × d| and of v·d, scaled alike, v·d > 0).
+pub trait Edge: Copy {
+    /// A point's squares, as this form compares them.
+    type Point: Copy;
+    /// θ < α.
+    fn inside(&self, p: Self::Point) -> bool;
+    /// Whether θ at or below beamWidth `self` gives 1 without the ramp: θ ≤ α in the squares
+    /// form, θ < α in the tangent form (a point at θ = α goes to the ramp).
+    fn lit(&self, p: Self::Point) -> bool;
+}
+
+impl<E: Edge> Beam<E> {
+    /// The spot factor in Table 4.7's order, with `one` for 1: 0 at or beyond cutOffAngle, 1
+    /// within beamWidth, and `ramp(cut_off_angle, inverse_penumbra)` between.
+    #[inline(always)]
+    pub(crate) fn spot(&self, p: E::Point, one: u64, ramp: impl FnOnce(i32, Scaled) -> u64) -> u64 {
+        match *self {
+            Beam::Hard { cut_off } => {
+                if cut_off.inside(p) {
+                    one
+                } else {
+                    0
+                }
+            }
+            Beam::Ramp {
+                cut_off,
+                beam_width,
+                cut_off_angle,
+                inverse_penumbra,
+            } => {
+                if !cut_off.inside(p) {
+                    return 0;
+                }
+                if beam_width.lit(p) {
+                    return one;
+                }
+                ramp(cut_off_angle, inverse_penumbra)
+            }
+        }
+    }
+}
+
 impl Cone {
     /// The cone for beamWidth `beam` and cutOffAngle `cut_off`, both already at most π/2, in
     /// `form`, for a tier with angles in Q`frac_bits` and the angle tolerance `tolerance`.
@@ -132,7 +175,7 @@ impl Squares {
     ///
     /// Compares w2·cos²α with s2·sin²α exactly up to the 32-bit truncation of each of w2 and s2
     /// (each keeps its own exponent, so neither loses its bits to the other).
-    pub(crate) fn compare(&self, w2: u64, s2: u64) -> Ordering {
+    fn compare(&self, w2: u64, s2: u64) -> Ordering {
         let (w, w_exp) = top_bits(w2);
         let (s, s_exp) = top_bits(s2);
         let (a, b) = (
@@ -145,6 +188,36 @@ impl Squares {
         } else {
             compare_shifted(b, a, s_exp - w_exp).reverse()
         }
+    }
+}
+
+/// (w2, s2) = (|v × d|², (v·d)²), each below 2^64.
+impl Edge for Squares {
+    type Point = (u64, u64);
+
+    #[inline(always)]
+    fn inside(&self, (w2, s2): (u64, u64)) -> bool {
+        self.compare(w2, s2) == Ordering::Less
+    }
+
+    #[inline(always)]
+    fn lit(&self, (w2, s2): (u64, u64)) -> bool {
+        self.compare(w2, s2) != Ordering::Greater
+    }
+}
+
+/// (w2, s2) = (|v × d|², (v·d)²), scaled alike, each below 2^32.
+impl Edge for Tan2 {
+    type Point = (u32, u32);
+
+    #[inline(always)]
+    fn inside(&self, (w2, s2): (u32, u32)) -> bool {
+        self.below(w2, s2)
+    }
+
+    #[inline(always)]
+    fn lit(&self, (w2, s2): (u32, u32)) -> bool {
+        self.below(w2, s2)
     }
 }
 

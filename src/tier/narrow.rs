@@ -4,7 +4,7 @@
 //! are in the tangent form, the attenuation sum in Q16.
 
 use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
-use super::cone::{self, Beam, Cone};
+use super::cone::{self, Cone};
 use super::falloff::{self, Falloff};
 use super::offset::Normalised;
 use super::radius::Reach;
@@ -31,37 +31,17 @@ impl ConeWidth for Narrow {
         let s = s as i32;
         let (w2, s2) = fixmath::cone_squares(u, d, s, PRODUCT_SHIFT);
         let x = s as u32 >> PRODUCT_SHIFT;
-        match *beam {
-            Beam::Hard { cut_off } => {
-                if cut_off.below(w2, s2) {
-                    one::<A>()
-                } else {
-                    0
-                }
-            }
-            Beam::Ramp {
-                cut_off,
-                beam_width,
-                cut_off_angle,
-                inverse_penumbra,
-            } => {
-                if !cut_off.below(w2, s2) {
-                    return 0;
-                }
-                if beam_width.below(w2, s2) {
-                    return one::<A>();
-                }
-                let angle = fixmath::atan2_q15(
-                    w2,
-                    x,
-                    const { &fixmath::atan_q15(A::ATAN) },
-                    const { half_pi::<A>() as i32 },
-                );
-                let below_cut_off = (cut_off_angle - angle).max(0) as u32;
-                let fixmath::Scaled { mant, exp } = inverse_penumbra;
-                fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
-            }
-        }
+        beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
+            let angle = fixmath::atan2_q15(
+                w2,
+                x,
+                const { &fixmath::atan_q15(A::ATAN) },
+                const { half_pi::<A>() as i32 },
+            );
+            let below_cut_off = (cut_off_angle - angle).max(0) as u32;
+            let fixmath::Scaled { mant, exp } = inverse_penumbra;
+            fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
+        })
     }
 }
 

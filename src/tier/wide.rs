@@ -3,13 +3,12 @@
 //! the squares form, the attenuation sum in Q32.
 
 use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
-use super::cone::{self, Beam, Cone};
+use super::cone::{self, Cone};
 use super::falloff::{self, Falloff};
 use super::offset::Normalised;
 use super::radius::Reach;
 use crate::fixmath;
 use crate::placement::RAW_BITS;
-use core::cmp::Ordering;
 
 /// The wide width's cone, falloff and radius.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -56,39 +55,19 @@ impl ConeWidth for Wide {
         let x = (s >> A::OPERAND_BITS) as u64;
         let s2 = fixmath::mul_wide(x as u32, x as u32);
         let w2 = cross_norm2::<A>(u, d);
-        match *beam {
-            Beam::Hard { cut_off } => {
-                if cut_off.compare(w2, s2) == Ordering::Less {
-                    one::<A>()
-                } else {
-                    0
-                }
-            }
-            Beam::Ramp {
-                cut_off,
-                beam_width,
-                cut_off_angle,
-                inverse_penumbra,
-            } => {
-                if cut_off.compare(w2, s2) != Ordering::Less {
-                    return 0;
-                }
-                if beam_width.compare(w2, s2) != Ordering::Greater {
-                    return one::<A>();
-                }
-                let angle = fixmath::atan2_first_quadrant(
-                    fixmath::isqrt(w2),
-                    x,
-                    A::ATAN,
-                    A::FRAC_BITS,
-                    const { half_pi::<A>() },
-                );
-                let below_cut_off = (cut_off_angle as i64 - angle).max(0) as u64;
-                inverse_penumbra
-                    .mul_shifted(below_cut_off, 0, one::<A>())
-                    .min(one::<A>())
-            }
-        }
+        beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
+            let angle = fixmath::atan2_first_quadrant(
+                fixmath::isqrt(w2),
+                x,
+                A::ATAN,
+                A::FRAC_BITS,
+                const { half_pi::<A>() },
+            );
+            let below_cut_off = (cut_off_angle as i64 - angle).max(0) as u64;
+            inverse_penumbra
+                .mul_shifted(below_cut_off, 0, one::<A>())
+                .min(one::<A>())
+        })
     }
 }
 
