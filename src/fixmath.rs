@@ -8,10 +8,12 @@ use crate::math;
 /// A non-negative real as `mant · 2^exp`, with `mant < 2^32` (0 for zero).
 ///
 /// Per-light factors whose magnitude is unknown until compile time (attenuation coefficients,
-/// 1 / penumbra) are stored this way so that every per-point product fits in 64 bits.
+/// 1 / penumbra) are stored this way so that every per-point product fits in 64 bits; a 32-bit
+/// kernel keeps them to 16 significant bits ([`rounded`](Self::rounded)), so that their product
+/// with a 16-bit operand is one 32-bit multiply.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Scaled {
-    pub mant: u64,
+pub struct Scaled {
+    pub mant: u32,
     pub exp: i32,
 }
 
@@ -30,13 +32,37 @@ impl Scaled {
                 exp: e - 30,
             }
         } else {
-            Scaled { mant, exp: e - 31 }
+            Scaled {
+                mant: mant as u32,
+                exp: e - 31,
+            }
+        }
+    }
+
+    /// `self` rounded to `bits` (1 to 32) significant bits: `mant < 2^bits`; itself for 32.
+    pub const fn rounded(self, bits: u32) -> Scaled {
+        let k = 32 - bits;
+        if k == 0 || self.mant == 0 {
+            return self;
+        }
+        let mant = (self.mant as u64 + (1 << (k - 1))) >> k;
+        if mant >> bits != 0 {
+            // Rounded up to 2^bits.
+            Scaled {
+                mant: 1 << (bits - 1),
+                exp: self.exp + k as i32 + 1,
+            }
+        } else {
+            Scaled {
+                mant: mant as u32,
+                exp: self.exp + k as i32,
+            }
         }
     }
 
     /// `self · x · 2^shift`, truncated, saturating at `cap`; `x < 2^32`.
     pub fn mul_shifted(self, x: u64, shift: i32, cap: u64) -> u64 {
-        shift_saturating(mul_wide(self.mant as u32, x as u32), self.exp + shift, cap)
+        shift_saturating(mul_wide(self.mant, x as u32), self.exp + shift, cap)
     }
 }
 
@@ -227,35 +253,6 @@ pub(crate) fn atan2_first_quadrant(y: u64, x: u64, coeffs: &[i64], frac: u32, ha
     }
 }
 
-/// A non-negative real as `mant · 2^exp` with `mant < 2^16` (0 for zero): the 16-bit form of
-/// [`Scaled`], so that its product with a 16-bit operand is one 32-bit multiply.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Scaled16 {
-    pub mant: u32,
-    pub exp: i32,
-}
-
-impl Scaled16 {
-    /// `x` rounded to 16 significant bits.
-    pub const fn from_scaled(x: Scaled) -> Scaled16 {
-        if x.mant == 0 {
-            return Scaled16 { mant: 0, exp: 0 };
-        }
-        let mant = ((x.mant + (1 << 15)) >> 16) as u32;
-        if mant >> 16 != 0 {
-            Scaled16 {
-                mant: 1 << 15,
-                exp: x.exp + 17,
-            }
-        } else {
-            Scaled16 {
-                mant,
-                exp: x.exp + 16,
-            }
-        }
-    }
-}
-
 /// The number of significant bits of `x` (0 for 0), by a binary search: ARMv6-M has no CLZ, and
 /// `leading_zeros` calls the library's `__clzsi2`.
 #[inline(always)]
@@ -423,6 +420,34 @@ pub(crate) fn atan_unit15(t: u32, coeffs: &[i32; 4]) -> i32 {
     (acc * t + (1 << 14)) >> 15
 }
 
+/// u·d for |u_i| ≤ 2^15, |d_i| ≤ 2^14 and |u|·|d| < 2^31.
+#[inline(always)]
+pub(crate) fn dot32(u: &[i32; 3], d: &[i32; 3]) -> i32 {
+    u[0] * d[0] + u[1] * d[1] + u[2] * d[2]
+}
+
+/// |u|² for |u_i| ≤ 2^15 (below 3·2^30 + 1).
+#[inline(always)]
+pub(crate) fn norm2_32(u: &[i32; 3]) -> u32 {
+    // Each square is at most 2^30: exact in an i32, and the sum fits a u32.
+    let sq = |a: i32| (a * a) as u32;
+    sq(u[0]) + sq(u[1]) + sq(u[2])
+}
+
+/// (|u × d|, u·d) with each product shifted right by `shift`, then squared: `(w2, s2)`, for
+/// s = u·d > 0 and |u|·|d|·2^-`shift` below √3·2^15 (so w2 + s2 < 3·2^30).
+#[inline(always)]
+pub(crate) fn cone_squares(u: &[i32; 3], d: &[i32; 3], s: i32, shift: u32) -> (u32, u32) {
+    let sq = |a: i32| {
+        let c = a.unsigned_abs() >> shift;
+        c * c
+    };
+    let w2 = sq(u[1] * d[2] - u[2] * d[1])
+        + sq(u[2] * d[0] - u[0] * d[2])
+        + sq(u[0] * d[1] - u[1] * d[0]);
+    (w2, sq(s))
+}
+
 /// atan2(√w2, x) in Q15 radians for x ≥ 0, w2 < 2^32 and x below 2^16 (not both 0), folded through
 /// π/2 − atan(x/y) so the polynomial only sees [0, 1]. `half_pi` is π/2 in Q15.
 pub(crate) fn atan2_q15(w2: u32, x: u32, coeffs: &[i32; 4], half_pi: i32) -> i32 {
@@ -442,15 +467,6 @@ pub(crate) fn atan2_q15(w2: u32, x: u32, coeffs: &[i32; 4], half_pi: i32) -> i32
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Each tier's atan coefficients meet [`atan_unit`]'s bound.
-    #[test]
-    fn atan_partial_sums_fit_an_i32() {
-        use crate::tier::private::Arithmetic;
-        for coeffs in [crate::fast::Fast::ATAN, crate::precise::Precise::ATAN] {
-            assert!(coeffs.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
-        }
-    }
 
     /// The ARMv6-M product against the compiler's, over edges and a dense pseudo-random sample.
     #[test]
@@ -562,9 +578,31 @@ mod tests {
             let s = Scaled::from_f64(x);
             let back = s.mant as f64 * libm::pow(2.0, s.exp as f64);
             assert!((back - x).abs() <= x * 2.4e-10, "{x}");
-            assert!(s.mant < 1 << 32 && s.mant >= 1 << 31);
+            assert!(s.mant >= 1 << 31);
+            // To 16 bits: within half a unit of the 16th bit, below 2^16.
+            let r = s.rounded(16);
+            let back16 = r.mant as f64 * libm::pow(2.0, r.exp as f64);
+            assert!((back16 - back).abs() <= back * libm::pow(2.0, -16.0), "{x}");
+            assert!(r.mant < 1 << 16 && r.mant >= 1 << 15);
+            assert_eq!(s.rounded(32), s);
         }
         assert_eq!(Scaled::from_f64(0.0).mant, 0);
+        assert_eq!(
+            Scaled::from_f64(0.0).rounded(16),
+            Scaled { mant: 0, exp: 0 }
+        );
+        // 2^32 − 1 rounds up to 2^16 in 16 bits, held as 2^15 one exponent up.
+        let top = Scaled {
+            mant: u32::MAX,
+            exp: -32,
+        };
+        assert_eq!(
+            top.rounded(16),
+            Scaled {
+                mant: 1 << 15,
+                exp: -15
+            }
+        );
     }
 
     #[test]

@@ -1,0 +1,113 @@
+//! The tier traits and the Q-format helpers every part of the kernel shares.
+//!
+//! [`Tier`] is public: a tier's name, contract and level type. Its sealed supertrait
+//! [`Arithmetic`] holds the numeric parameters of the kernel (the operand width, the fraction
+//! bits of angles and factors, Q`FRAC_BITS`, and of the output level, and the arctangent
+//! polynomial), the tier's products, and, as associated types, the implementations of the cone,
+//! the falloff and the radius for its operand width ([`ConeWidth`], [`FalloffWidth`],
+//! [`RadiusWidth`]): `narrow::Narrow` (16-bit operands, 32-bit products) or `wide::Wide`
+//! (30-bit operands, 64-bit products). Each is one algorithm for its width, with no branch on the
+//! width inside it; the representation each part of a compiled light takes is set by the width's
+//! constants (`FORM`, `R2_BITS`), which a `const fn` can read where it could not call a trait
+//! method.
+
+use super::cone::{self, Cone};
+use super::falloff::{self, Falloff};
+use super::offset::Normalised;
+use super::radius::Reach;
+use crate::contract::Contract;
+use crate::fixmath;
+use crate::math::{self, HALF_PI};
+use core::fmt;
+
+/// A fixed-point tier: its contract and its output type.
+pub trait Tier: Arithmetic {
+    /// The tier's name, as used in tables and CSV headers.
+    const NAME: &'static str;
+    /// The tier's accuracy contract.
+    const CONTRACT: Contract;
+    /// The output type: a level in [0, 1] with the contract's output step.
+    type Level: Copy + Ord + fmt::Debug;
+    /// A level from its raw bits, `raw` ≤ 2^`LEVEL_BITS` (1.0).
+    fn level(raw: u32) -> Self::Level;
+    /// The level as f64.
+    fn level_to_f64(level: Self::Level) -> f64;
+    /// The level's raw bits (2^`LEVEL_BITS` is 1.0).
+    fn raw(level: Self::Level) -> u32;
+    /// Full scale (1.0) in raw bits.
+    const FULL_SCALE: u32 = 1 << <Self as Arithmetic>::LEVEL_BITS;
+}
+
+/// The numeric parameters of a tier's kernel (sealed: the module is private to the crate).
+pub trait Arithmetic: Copy + core::fmt::Debug + PartialEq {
+    /// Normalised operands and unit directions have magnitude ≤ 2^OPERAND_BITS.
+    const OPERAND_BITS: u32;
+    /// Fraction bits of angles and factors inside the kernel.
+    const FRAC_BITS: u32;
+    /// Fraction bits of the output level.
+    const LEVEL_BITS: u32;
+    /// atan(t) = t·P(t²) on [0, 1]: P's coefficients in Q30, lowest order first.
+    const ATAN: &'static [i64];
+    /// The cone at this tier's operand width.
+    type Cone: ConeWidth;
+    /// The attenuation at this tier's operand width.
+    type Falloff: FalloffWidth;
+    /// The radius test at this tier's operand width.
+    type Radius: RadiusWidth;
+    /// u·d for a normalised offset `u` and the unit direction `d` (Q`OPERAND_BITS`).
+    fn dot(u: &[i32; 3], d: &[i32; 3]) -> i64;
+    /// a·b for a, b in Q`FRAC_BITS` ≤ 1, truncated.
+    fn mul_frac(a: u64, b: u64) -> u64;
+}
+
+/// A cone's per-point evaluation at one operand width.
+pub trait ConeWidth {
+    /// The form of the thresholds this width compares with.
+    const FORM: cone::Form;
+    /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0, `u` the normalised
+    /// offset and `d` the unit direction.
+    fn spot<A: Arithmetic>(cone: &Cone, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64;
+}
+
+/// An attenuation's per-point evaluation at one operand width.
+pub trait FalloffWidth {
+    /// How this width holds the coefficients and the sum.
+    const FORM: falloff::Form;
+    /// 1 / max(c1 + c2·dL + c3·dL², 1) in Q`FRAC_BITS` at the offset `n`.
+    fn attenuation<A: Arithmetic>(falloff: &Falloff, n: &Normalised) -> u64;
+}
+
+/// A radius test at one operand width.
+pub trait RadiusWidth {
+    /// Significant bits of r² (rounded up) this width compares with.
+    const R2_BITS: u32;
+    /// |v|² ≤ r² at the offset `n`, never excluding a point at or inside the radius.
+    fn contains(reach: &Reach, n: &Normalised) -> bool;
+}
+
+/// 1 in Q`FRAC_BITS`.
+pub(crate) const fn one<A: Arithmetic>() -> u64 {
+    1 << A::FRAC_BITS
+}
+
+/// π/2 in Q`FRAC_BITS`.
+pub(crate) const fn half_pi<A: Arithmetic>() -> i64 {
+    math::round(math::ldexp(HALF_PI, A::FRAC_BITS as i32))
+}
+
+/// x in [0, 1] as Q`FRAC_BITS`, rounded.
+pub(crate) const fn fraction<A: Arithmetic>(x: f64) -> u64 {
+    math::round(math::ldexp(x, A::FRAC_BITS as i32)) as u64
+}
+
+/// a·b for a, b in Q`FRAC_BITS` ≤ 1, truncated, for a `const fn`: what
+/// [`Arithmetic::mul_frac`] gives, by a product wide enough for every tier.
+pub(crate) const fn mul_frac_wide<A: Arithmetic>(a: u64, b: u64) -> u64 {
+    fixmath::mul_wide(a as u32, b as u32) >> A::FRAC_BITS
+}
+
+/// A Q`FRAC_BITS` factor ≤ 1 rounded to the level's bits.
+pub(crate) const fn level_bits<A: Arithmetic>(x: u64) -> u32 {
+    let sh = A::FRAC_BITS - A::LEVEL_BITS;
+    ((x + (1 << (sh - 1))) >> sh) as u32
+}

@@ -1,0 +1,316 @@
+//! The cone: the spot factor of Table 4.7 from the angle θ between the offset and the axis.
+//!
+//! θ ≥ cutOffAngle and θ ≤ beamWidth are decided without any angle, by comparing squares: a wide
+//! width compares |v × d|²·cos²α with (v·d)²·sin²α ([`Squares`], 64-bit products), a narrow one
+//! |v × d|² with (v·d)²·tan²α ([`Tan2`], 32-bit products). Only inside the ramp is
+//! θ = atan2(|v × d|, v·d) computed, and the factor is (cutOffAngle − θ) / (cutOffAngle −
+//! beamWidth). A light's [`Cone`] holds its thresholds in the one form its width compares with
+//! (its [`Form`]); the per-point evaluations are the widths' (`narrow`, `wide`).
+//!
+//! The form is a variant rather than a type chosen by the tier because `Light::compile` is a
+//! generic `const fn`, and stable Rust cannot call a trait method there to build a value of a
+//! tier's associated type; so both tiers' lights have the same layout, each width reads only its
+//! own variant, and compiling for a width never builds the other.
+
+use crate::fixmath::{self, Scaled};
+use crate::math;
+use core::cmp::Ordering;
+
+/// The form of a cone's thresholds, and so of the whole cone.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Form {
+    /// [`Tan2`] thresholds and 1 / penumbra to [`TANGENT_MANTISSA_BITS`] bits (32-bit kernels).
+    Tangent,
+    /// [`Squares`] thresholds and 1 / penumbra to 32 bits (64-bit kernels).
+    Squares,
+}
+
+/// Significant bits of 1 / penumbra in the tangent form: its product with a Q15 angle is one
+/// 32-bit multiply.
+const TANGENT_MANTISSA_BITS: u32 = 16;
+
+/// A light's cone, in the form of its width.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cone {
+    /// The tangent form.
+    Tangent(Beam<Tan2>),
+    /// The squares form.
+    Squares(Beam<Squares>),
+}
+
+/// A cone with thresholds `E`: a hard edge, or a ramp between beamWidth and cutOffAngle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Beam<E> {
+    /// θ ≥ cutOffAngle → 0, otherwise 1.
+    Hard { cut_off: E },
+    /// The linear ramp (θ − cutOffAngle) / (beamWidth − cutOffAngle).
+    Ramp {
+        cut_off: E,
+        beam_width: E,
+        /// cutOffAngle in Q`FRAC_BITS` radians.
+        cut_off_angle: i32,
+        /// 1 / (cutOffAngle − beamWidth), to the form's bits.
+        inverse_penumbra: Scaled,
+    },
+}
+
+/// An angle threshold in the squares form: |v × d|²·cos²α against (v·d)²·sin²α.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Squares {
+    /// cos²α and sin²α in Q32, saturated at 2^32 − 1.
+    cos2: u32,
+    sin2: u32,
+}
+
+/// An angle threshold in the tangent form: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`,
+/// `mant ≤ 2^16`, with `cot` telling which (0 for α = 0 or π/2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tan2 {
+    mant: u32,
+    shift: u32,
+    cot: bool,
+}
+
+/// A threshold form's per-point tests, from what a point gives them (`Point`: the squares of
+/// |v × d| and of v·d, scaled alike, v·d > 0).
+pub trait Edge: Copy {
+    /// A point's squares, as this form compares them.
+    type Point: Copy;
+    /// θ < α.
+    fn inside(&self, p: Self::Point) -> bool;
+    /// Whether θ at or below beamWidth `self` gives 1 without the ramp: θ ≤ α in the squares
+    /// form, θ < α in the tangent form (a point at θ = α goes to the ramp).
+    fn lit(&self, p: Self::Point) -> bool;
+}
+
+impl<E: Edge> Beam<E> {
+    /// The spot factor in Table 4.7's order, with `one` for 1: 0 at or beyond cutOffAngle, 1
+    /// within beamWidth, and `ramp(cut_off_angle, inverse_penumbra)` between.
+    #[inline(always)]
+    pub(crate) fn spot(&self, p: E::Point, one: u64, ramp: impl FnOnce(i32, Scaled) -> u64) -> u64 {
+        match *self {
+            Beam::Hard { cut_off } => {
+                if cut_off.inside(p) {
+                    one
+                } else {
+                    0
+                }
+            }
+            Beam::Ramp {
+                cut_off,
+                beam_width,
+                cut_off_angle,
+                inverse_penumbra,
+            } => {
+                if !cut_off.inside(p) {
+                    return 0;
+                }
+                if beam_width.lit(p) {
+                    return one;
+                }
+                ramp(cut_off_angle, inverse_penumbra)
+            }
+        }
+    }
+}
+
+impl Cone {
+    /// The cone for beamWidth `beam` and cutOffAngle `cut_off`, both already at most π/2, in
+    /// `form`, for a tier with angles in Q`frac_bits` and the angle tolerance `tolerance`.
+    pub(crate) const fn new(
+        beam: f64,
+        cut_off: f64,
+        form: Form,
+        tolerance: f64,
+        frac_bits: u32,
+    ) -> Cone {
+        // A penumbra narrower than half the angle tolerance is a hard edge within the contract.
+        if cut_off - beam <= tolerance / 2.0 {
+            return match form {
+                Form::Tangent => Cone::Tangent(Beam::Hard {
+                    cut_off: tan2(cut_off),
+                }),
+                Form::Squares => Cone::Squares(Beam::Hard {
+                    cut_off: Squares::new(cut_off),
+                }),
+            };
+        }
+        let cut_off_angle = math::round(math::ldexp(cut_off, frac_bits as i32)) as i32;
+        let inverse_penumbra = Scaled::from_f64(1.0 / (cut_off - beam));
+        match form {
+            Form::Tangent => Cone::Tangent(Beam::Ramp {
+                cut_off: tan2(cut_off),
+                beam_width: tan2(beam),
+                cut_off_angle,
+                inverse_penumbra: inverse_penumbra.rounded(TANGENT_MANTISSA_BITS),
+            }),
+            Form::Squares => Cone::Squares(Beam::Ramp {
+                cut_off: Squares::new(cut_off),
+                beam_width: Squares::new(beam),
+                cut_off_angle,
+                inverse_penumbra,
+            }),
+        }
+    }
+
+    /// Whether the cone has a ramp.
+    pub(crate) const fn is_ramp(&self) -> bool {
+        matches!(
+            self,
+            Cone::Tangent(Beam::Ramp { .. }) | Cone::Squares(Beam::Ramp { .. })
+        )
+    }
+}
+
+impl Squares {
+    const fn new(angle: f64) -> Squares {
+        let (s, c) = math::sin_cos(angle);
+        Squares {
+            cos2: q32_saturated(c * c),
+            sin2: q32_saturated(s * s),
+        }
+    }
+
+    /// θ compared with this threshold's angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0.
+    ///
+    /// Compares w2·cos²α with s2·sin²α exactly up to the 32-bit truncation of each of w2 and s2
+    /// (each keeps its own exponent, so neither loses its bits to the other).
+    fn compare(&self, w2: u64, s2: u64) -> Ordering {
+        let (w, w_exp) = top_bits(w2);
+        let (s, s_exp) = top_bits(s2);
+        let (a, b) = (
+            fixmath::mul_wide(w as u32, self.cos2),
+            fixmath::mul_wide(s as u32, self.sin2),
+        );
+        // Compare a·2^w_exp with b·2^s_exp.
+        if w_exp >= s_exp {
+            compare_shifted(a, b, w_exp - s_exp)
+        } else {
+            compare_shifted(b, a, s_exp - w_exp).reverse()
+        }
+    }
+}
+
+/// (w2, s2) = (|v × d|², (v·d)²), each below 2^64.
+impl Edge for Squares {
+    type Point = (u64, u64);
+
+    #[inline(always)]
+    fn inside(&self, (w2, s2): (u64, u64)) -> bool {
+        self.compare(w2, s2) == Ordering::Less
+    }
+
+    #[inline(always)]
+    fn lit(&self, (w2, s2): (u64, u64)) -> bool {
+        self.compare(w2, s2) != Ordering::Greater
+    }
+}
+
+/// (w2, s2) = (|v × d|², (v·d)²), scaled alike, each below 2^32.
+impl Edge for Tan2 {
+    type Point = (u32, u32);
+
+    #[inline(always)]
+    fn inside(&self, (w2, s2): (u32, u32)) -> bool {
+        self.below(w2, s2)
+    }
+
+    #[inline(always)]
+    fn lit(&self, (w2, s2): (u32, u32)) -> bool {
+        self.below(w2, s2)
+    }
+}
+
+impl Tan2 {
+    /// From sin²α and cos²α.
+    const fn new(sin2: f64, cos2: f64) -> Tan2 {
+        let (num, den, cot) = if sin2 <= cos2 {
+            (sin2, cos2, false)
+        } else {
+            (cos2, sin2, true)
+        };
+        let r = num / den;
+        if r <= 0.0 {
+            return Tan2 {
+                mant: 0,
+                shift: 0,
+                cot,
+            };
+        }
+        // r in [2^e, 2^(e+1)), e ≤ 0: mant = r·2^(15 − e) in [2^15, 2^16], shift = −e − 1.
+        let e = math::exponent(r);
+        let shift = -e - 1;
+        let mant = math::round(math::ldexp(r, 15 - e)) as u32;
+        if shift < 0 {
+            // r = 1 (α = π/4): mant = 2^16 with shift 0.
+            Tan2 {
+                mant: 1 << 16,
+                shift: 0,
+                cot,
+            }
+        } else if shift >= 32 {
+            Tan2 {
+                mant: 0,
+                shift: 0,
+                cot,
+            }
+        } else {
+            Tan2 {
+                mant,
+                shift: shift as u32,
+                cot,
+            }
+        }
+    }
+
+    /// θ < α, from w2 = |v × d|² and s2 = (v·d)² (scaled alike, each below 2^32), v·d > 0.
+    #[inline(always)]
+    pub(crate) fn below(&self, w2: u32, s2: u32) -> bool {
+        if self.cot {
+            fixmath::mul_hi16(w2, self.mant) >> self.shift < s2
+        } else {
+            w2 < fixmath::mul_hi16(s2, self.mant) >> self.shift
+        }
+    }
+}
+
+/// x in [0, 1] in Q32, rounded, saturated at 2^32 − 1.
+const fn q32_saturated(x: f64) -> u32 {
+    let q = math::round(math::ldexp(x, 32));
+    if q > u32::MAX as i64 {
+        u32::MAX
+    } else {
+        q as u32
+    }
+}
+
+/// The tangent-form threshold for `angle` in [0, π/2].
+pub(crate) const fn tan2(angle: f64) -> Tan2 {
+    let (s, c) = math::sin_cos(angle);
+    Tan2::new(s * s, c * c)
+}
+
+/// `x` as `(m, e)` with `m < 2^32` and x ≈ m·2^e (truncated).
+fn top_bits(x: u64) -> (u64, u32) {
+    let e = (64 - x.leading_zeros()).saturating_sub(32);
+    (x >> e, e)
+}
+
+/// `a·2^k` compared with `b`, exactly.
+fn compare_shifted(a: u64, b: u64, k: u32) -> Ordering {
+    if k >= 64 || a > b >> k {
+        if a == 0 {
+            // 0 against b ≥ 0.
+            0.cmp(&b)
+        } else {
+            Ordering::Greater
+        }
+    } else if a < b >> k {
+        Ordering::Less
+    } else if b & ((1 << k) - 1) != 0 {
+        // Equal top parts; b has more below.
+        Ordering::Less
+    } else {
+        Ordering::Equal
+    }
+}
