@@ -245,5 +245,8 @@ fn ray_monotone<E: Evaluate>(
 fn regressions_are_found() {
     let file = testkit::strategies::Regressions::file(file!());
     let text = std::fs::read_to_string(&file).unwrap_or_else(|e| panic!("{file}: {e}"));
-    assert!(text.lines().any(|l| l.starts_with("cc ")), "{file}: no seed");
+    assert!(
+        text.lines().any(|l| l.starts_with("cc ")),
+        "{file}: no seed"
+    );
 }
