@@ -874,3 +874,29 @@ Transform {{ translation 10 0 0 children USE K }}"
     );
     assert!(close(scene.lights()[1].world_location(), [10.0, 1.0, 0.0]));
 }
+
+#[test]
+fn units_convert_lengths_and_angles_to_metres_and_radians() {
+    // Centimetres and degrees, computed by hand: a quarter turn about y maps the axis (0, 0, −1)
+    // to (−1, 0, 0) and keeps (0, 2 m, 0); the Transform then moves it by 1 m along x.
+    let scene = load(
+        "#X3D V3.3 utf8
+        UNIT angle degree 0.017453292519943295
+        UNIT length centimetre 0.01
+        Transform { rotation 0 1 0 90 translation 100 0 0 children
+            SpotLight { location 0 200 0 cutOffAngle 30 radius 500 attenuation 1 1 1 } }",
+    );
+    let placed = &scene.lights()[0];
+    assert!(close(placed.world_location(), [1.0, 2.0, 0.0]));
+    assert!(close(placed.world_direction(), [-1.0, 0.0, 0.0]));
+    let l = &placed.light;
+    assert!((l.cut_off_angle - 0.523_598_8).abs() < 1e-6);
+    assert!((l.radius - 5.0).abs() < 1e-6);
+    // dL in metres is dL in centimetres / 100: c2 per length, c3 per length squared.
+    let [c1, c2, c3] = l.attenuation;
+    assert_eq!(c1, 1.0);
+    assert!((c2 - 100.0).abs() < 1e-3 && (c3 - 10_000.0).abs() < 1e-1);
+    // Defaults are in metres already: an unwritten radius stays 100.
+    let scene = load("#X3D V3.3 utf8\nUNIT length centimetre 0.01\nSpotLight { }");
+    assert_eq!(scene.lights()[0].light.radius, 100.0);
+}
