@@ -3,10 +3,10 @@
 //! light, (b) the soft spot, (c) the soft spot with every point in its ramp, each over 256
 //! points; and (d) a rig of 8 lights lighting 256 points per frame (throughput in points per
 //! second; the tiers through `Rig::render`). The tiers also light (a), (b) and (d) a grid row at
-//! a time (`Light::light_line`, `Rig::render_line`).
+//! a time (`Light::along`, `Rig::render_line`).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use spotlight::float::{MicromathLight, F32};
+use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::rig::Rig;
 use spotlight::{fast, point_to_f64, precise, reference, Affine, Evaluate, Point, SpotLight, Tier};
 use std::hint::black_box;
@@ -31,7 +31,7 @@ fn one<E: Evaluate>(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| {
                 for p in points {
-                    black_box(compiled.light(black_box(*p)));
+                    black_box(compiled.at(black_box(*p)));
                 }
             })
         });
@@ -78,7 +78,7 @@ fn rig<T: Tier>() -> Rig<T, RIG_LIGHTS> {
 /// Scene (d) through a tier's `Rig::render`.
 fn rig_render<T: Tier>(c: &mut Criterion) {
     let rig = rig::<T>();
-    let mut out = [[T::level(0); 3]; POINTS];
+    let mut out = [[spotlight::Level::<T>::ZERO; 3]; POINTS];
     let mut group = c.benchmark_group(T::NAME);
     group.throughput(Throughput::Elements(POINTS as u64));
     group.bench_function("d rig of 8, Rig::render", |b| {
@@ -93,17 +93,17 @@ fn rows<T: Tier>(c: &mut Criterion) {
     group.throughput(Throughput::Elements(POINTS as u64));
     for (name, light) in [("a default, by rows", DEFAULT), ("b soft, by rows", SOFT)] {
         let compiled = spotlight::Light::<T>::compile(&light).unwrap();
-        let mut out = [T::level(0); POINTS];
+        let mut out = [spotlight::Level::<T>::ZERO; POINTS];
         group.bench_function(name, |b| {
             b.iter(|| {
                 for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
-                    compiled.light_line(black_box(*start), ROW_STEP, row);
+                    compiled.along(black_box(*start), ROW_STEP, row);
                 }
             })
         });
     }
     let rig = rig::<T>();
-    let mut out = [[T::level(0); 3]; POINTS];
+    let mut out = [[spotlight::Level::<T>::ZERO; 3]; POINTS];
     group.bench_function("d rig of 8, Rig::render_line by rows", |b| {
         b.iter(|| {
             for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
@@ -133,14 +133,14 @@ fn reference_scenes(c: &mut Criterion) {
 fn bench(c: &mut Criterion) {
     one::<fast::Light>(c);
     one::<precise::Light>(c);
-    one::<F32>(c);
+    one::<LibmLight>(c);
     one::<MicromathLight>(c);
     reference_scenes(c);
     rig_render::<fast::Fast>(c);
     rig_render::<precise::Precise>(c);
     rows::<fast::Fast>(c);
     rows::<precise::Precise>(c);
-    rig_sum::<F32>(c);
+    rig_sum::<LibmLight>(c);
     rig_sum::<MicromathLight>(c);
 }
 

@@ -15,7 +15,7 @@
 //! `bash benches/mcu/run.sh` measured (`benches/mcu/results.csv`), as an SVG (default
 //! `doc/accuracy.svg`).
 
-use spotlight::float::{MicromathLight, F32};
+use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::{fast, precise, Evaluate};
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -47,7 +47,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let rows = [
         measure::<fast::Light>(),
         measure::<precise::Light>(),
-        measure::<F32>(),
+        measure::<LibmLight>(),
         measure::<MicromathLight>(),
     ];
     println!(

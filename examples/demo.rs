@@ -70,7 +70,7 @@ fn main() {
         println!("  tier       max |err|   in q excess  kernel                   ns/point");
         report::<fast::Light>(&light, &dense, &kernel::<Fast>(&light));
         report::<precise::Light>(&light, &dense, &kernel::<Precise>(&light));
-        report::<float::F32>(&light, &dense, "float: libm");
+        report::<float::LibmLight>(&light, &dense, "float: libm");
         report::<float::MicromathLight>(&light, &dense, "float: micromath");
         let ns = ns_per_point(dense.len(), || {
             for &p in &dense {
@@ -130,7 +130,7 @@ fn report<E: Evaluate>(light: &SpotLight, points: &[[f64; 3]], kernel: &str) {
     let quantised: Vec<_> = points.iter().map(|&p| point_from_f64(p)).collect();
     let (mut err, mut excess) = (0.0f64, 0.0f64);
     for (&p, &fixed) in points.iter().zip(&quantised) {
-        let value = E::to_f64(compiled.light(fixed));
+        let value = E::to_f64(compiled.at(fixed));
         let exact = reference::light_arriving(light, point_to_f64(fixed));
         err = err.max((value - exact).abs());
         let bracket = E::CONTRACT.bracket(light, p);
@@ -138,7 +138,7 @@ fn report<E: Evaluate>(light: &SpotLight, points: &[[f64; 3]], kernel: &str) {
     }
     let ns = ns_per_point(points.len(), || {
         for &p in &quantised {
-            black_box(compiled.light(black_box(p)));
+            black_box(compiled.at(black_box(p)));
         }
     });
     println!(

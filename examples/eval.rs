@@ -93,7 +93,7 @@ struct TierEntry {
 const TIERS: [TierEntry; 4] = [
     entry::<fast::Light>(),
     entry::<precise::Light>(),
-    entry::<float::F32>(),
+    entry::<float::LibmLight>(),
     entry::<float::MicromathLight>(),
 ];
 
@@ -108,7 +108,7 @@ const fn entry<E: Evaluate>() -> TierEntry {
 fn values<E: Evaluate>(light: &SpotLight, point: [f64; 3]) -> Result<[f64; 2], CompileError> {
     let compiled = E::compile_placed(light, &Affine::IDENTITY)?;
     let p = point_from_f64(point);
-    Ok([compiled.spot(p), compiled.light(p)].map(E::to_f64))
+    Ok([compiled.spot(p), compiled.at(p)].map(E::to_f64))
 }
 
 fn main() -> ExitCode {

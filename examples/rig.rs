@@ -99,7 +99,7 @@ fn render<T: Tier>(
 ) -> Result<(Image, Image), Box<dyn std::error::Error>> {
     let rig = Rig::<T, LIGHTS>::compile(scene)?;
     let points: Vec<_> = floor.iter().map(|&p| point_from_f64(p)).collect();
-    let mut levels = vec![[T::level(0); 3]; points.len()];
+    let mut levels = vec![[spotlight::Level::<T>::ZERO; 3]; points.len()];
     let repeats = 5;
     let start = Instant::now();
     for _ in 0..repeats {
@@ -107,7 +107,10 @@ fn render<T: Tier>(
     }
     let per_light_point =
         start.elapsed().as_nanos() as f64 / (repeats * points.len() * rig.lights().len()) as f64;
-    let image: Image = levels.iter().map(|c| c.map(T::level_to_f64)).collect();
+    let image: Image = levels
+        .iter()
+        .map(|c| c.map(spotlight::Level::to_f64))
+        .collect();
     let Contract { output_step: q, .. } = T::CONTRACT;
     let errors: Vec<f64> = image
         .iter()

@@ -403,9 +403,7 @@ fn print_strip(
 ) -> io::Result<()> {
     writeln!(out, "led,red,green,blue")?;
     for i in 0..strip.count {
-        let [r, g, b] = rig
-            .color(point_from_f64(strip.pixel(i)))
-            .map(|c| c.to_bits());
+        let [r, g, b] = rig.color(point_from_f64(strip.pixel(i))).map(|c| c.raw());
         writeln!(out, "{i},{r},{g},{b}")?;
     }
     Ok(())

@@ -12,6 +12,7 @@ use crate::{Affine, SpotLight, TransformError};
 
 /// The tolerances a tier promises.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Contract {
     /// q: the output step, and the output error allowed beyond the perturbation.
     pub output_step: f64,
@@ -25,6 +26,7 @@ pub struct Contract {
 
 /// A closed interval of exact values.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Interval {
     /// The smallest exact value in the perturbation.
     pub lo: f64,
@@ -46,6 +48,7 @@ impl Interval {
 
 /// The exact values a tier's outputs must lie near, at one point.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Bracket {
     /// Spot factor.
     pub spot: Interval,

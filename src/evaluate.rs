@@ -5,7 +5,7 @@ use crate::contract::Contract;
 use crate::float::{self, FloatMath};
 use crate::placement::CompileError;
 use crate::tier::{self, Tier};
-use crate::{Affine, InvalidField, Point, SpotLight};
+use crate::{Affine, Point, SpotLight};
 
 /// A compiled light of some tier or backend, evaluated per point.
 ///
@@ -22,15 +22,15 @@ pub trait Evaluate: Sized + Copy + PartialEq + core::fmt::Debug {
     /// Compiles `light` placed by `ancestors`.
     fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError>;
     /// On × attenuation × spot × intensity at `point`.
-    fn light(&self, point: Point) -> Self::Level;
-    /// [`light`](Self::light) × color.
+    fn at(&self, point: Point) -> Self::Level;
+    /// [`at`](Self::at) × color.
     fn color(&self, point: Point) -> [Self::Level; 3];
     /// The spot factor at `point`.
     fn spot(&self, point: Point) -> Self::Level;
     /// The attenuation factor at `point`.
     fn attenuation(&self, point: Point) -> Self::Level;
     /// Re-aims the light (a new local `direction`).
-    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField>;
+    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), CompileError>;
     /// Moves the light (a new local `location`).
     fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError>;
     /// A level as f64.
@@ -40,31 +40,31 @@ pub trait Evaluate: Sized + Copy + PartialEq + core::fmt::Debug {
 impl<T: Tier> Evaluate for tier::Light<T> {
     const NAME: &'static str = T::NAME;
     const CONTRACT: Contract = T::CONTRACT;
-    type Level = T::Level;
+    type Level = tier::Level<T>;
 
     fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError> {
         tier::Light::compile_placed(light, ancestors)
     }
-    fn light(&self, point: Point) -> T::Level {
-        self.light(point)
+    fn at(&self, point: Point) -> tier::Level<T> {
+        self.at(point)
     }
-    fn color(&self, point: Point) -> [T::Level; 3] {
+    fn color(&self, point: Point) -> [tier::Level<T>; 3] {
         self.color(point)
     }
-    fn spot(&self, point: Point) -> T::Level {
+    fn spot(&self, point: Point) -> tier::Level<T> {
         self.spot(point)
     }
-    fn attenuation(&self, point: Point) -> T::Level {
+    fn attenuation(&self, point: Point) -> tier::Level<T> {
         self.attenuation(point)
     }
-    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), CompileError> {
         self.set_direction(direction)
     }
     fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
         self.set_location(location)
     }
-    fn to_f64(level: T::Level) -> f64 {
-        T::level_to_f64(level)
+    fn to_f64(level: tier::Level<T>) -> f64 {
+        level.to_f64()
     }
 }
 
@@ -76,8 +76,8 @@ impl<M: FloatMath> Evaluate for float::Light<M> {
     fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError> {
         float::Light::compile_placed(light, ancestors)
     }
-    fn light(&self, point: Point) -> f32 {
-        self.light(point)
+    fn at(&self, point: Point) -> f32 {
+        self.at(point)
     }
     fn color(&self, point: Point) -> [f32; 3] {
         self.color(point)
@@ -88,7 +88,7 @@ impl<M: FloatMath> Evaluate for float::Light<M> {
     fn attenuation(&self, point: Point) -> f32 {
         self.attenuation(point)
     }
-    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+    fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), CompileError> {
         self.set_direction(direction)
     }
     fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {

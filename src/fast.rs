@@ -14,19 +14,19 @@
 //! the attenuation and the radius test run in 32-bit arithmetic (the narrow width).
 
 use crate::contract::Contract;
-use crate::format::U8F8;
 use crate::tier::arith::{Arithmetic, Tier};
 use crate::tier::narrow::Narrow;
 
 /// The `fast` tier (see the module docs).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Fast;
 
 /// A light compiled for the `fast` tier.
 pub type Light = crate::tier::Light<Fast>;
 
 /// The `fast` tier's output: [0, 1] in steps of 2⁻⁸; 1.0 is 256 raw.
-pub type Level = U8F8;
+pub type Level = crate::tier::Level<Fast>;
 
 /// The `fast` tier's accuracy contract.
 pub const CONTRACT: Contract = Contract {
@@ -39,22 +39,12 @@ pub const CONTRACT: Contract = Contract {
 impl Tier for Fast {
     const NAME: &'static str = "fast";
     const CONTRACT: Contract = CONTRACT;
-    type Level = Level;
-
-    fn level(raw: u32) -> Level {
-        Level::from_bits(raw as u16)
-    }
-
-    fn level_to_f64(level: Level) -> f64 {
-        level.to_num()
-    }
-
-    fn raw(level: Level) -> u32 {
-        level.to_bits().into()
-    }
 }
 
 impl Arithmetic for Fast {
+    type Raw = u16;
+    const RAW_ZERO: u16 = 0;
+    const RAW_ONE: u16 = 1 << Self::LEVEL_BITS;
     const OPERAND_BITS: u32 = 14;
     const FRAC_BITS: u32 = 15;
     const LEVEL_BITS: u32 = 8;

@@ -15,7 +15,7 @@
 //! decides it), and a light whose attenuation cannot exceed 1 inside its radius needs no distance.
 
 use crate::contract::Contract;
-use crate::light::{check_direction, check_location, InvalidField};
+use crate::light::{check_direction, check_location};
 use crate::math::{self, HALF_PI};
 use crate::placement::{self, placement, q30_inverse, world_location, CompileError};
 use crate::transform::{Affine, Shape};
@@ -42,10 +42,12 @@ mod private {
 
 /// `f32` with `libm`'s correctly rounded (or nearly) square root and arctangent.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Libm;
 
 /// `f32` with micromath's fast approximations.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Micromath;
 
 /// The `f32` + libm backend's contract: output within 2⁻²⁰ of the exact value at a point within
@@ -68,7 +70,7 @@ pub const MICROMATH: Contract = Contract {
 };
 
 impl FloatMath for Libm {
-    const NAME: &'static str = "f32";
+    const NAME: &'static str = "libm";
     const CONTRACT: Contract = LIBM;
 
     fn sqrt(x: f32) -> f32 {
@@ -93,7 +95,7 @@ impl FloatMath for Micromath {
     }
 }
 
-/// A light compiled for a float backend: the `f32` + libm one is [`F32`], micromath's
+/// A light compiled for a float backend: the `f32` + libm one is [`LibmLight`], micromath's
 /// [`MicromathLight`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light<M: FloatMath> {
@@ -121,10 +123,18 @@ pub struct Light<M: FloatMath> {
 }
 
 /// The `f32` + libm backend's light.
-pub type F32 = Light<Libm>;
+pub type LibmLight = Light<Libm>;
 
 /// The micromath backend's light.
 pub type MicromathLight = Light<Micromath>;
+
+/// The backend, not the light's internals.
+#[cfg(feature = "defmt")]
+impl<M: FloatMath> defmt::Format for Light<M> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "float::Light<{=str}>", M::NAME)
+    }
+}
 
 /// An angle of the cone with its squared cosine and sine.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -206,7 +216,7 @@ impl<M: FloatMath> Light<M> {
     }
 
     /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
-    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), CompileError> {
         check_direction(direction)?;
         self.direction = aim(&self.to_local, &self.ancestors, direction);
         Ok(())
@@ -220,7 +230,7 @@ impl<M: FloatMath> Light<M> {
     }
 
     /// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1].
-    pub fn light(&self, point: Point) -> f32 {
+    pub fn at(&self, point: Point) -> f32 {
         if self.intensity == 0.0 {
             return 0.0;
         }
@@ -241,9 +251,9 @@ impl<M: FloatMath> Light<M> {
         spot * attenuation * self.intensity
     }
 
-    /// The light arriving at `point` in colour: [`light`](Self::light) × color.
+    /// The light arriving at `point` in colour: [`at`](Self::at) × color.
     pub fn color(&self, point: Point) -> [f32; 3] {
-        let arriving = self.light(point);
+        let arriving = self.at(point);
         self.color.map(|c| arriving * c)
     }
 

@@ -4,10 +4,11 @@
 //! tier. A tier's per-point path is exact for every value the format holds; coordinates beyond it
 //! cannot be expressed, and [`point_from_f64`] saturates them to the nearest limit.
 //!
-//! **Levels** are outputs in [0, 1] with 0 and 1 exactly representable: [`U8F8`] (step 2⁻⁸) for
-//! `fast`, [`U16F16`] (step 2⁻¹⁶) for `precise`.
+//! **Levels** are outputs in [0, 1] with 0 and 1 exactly representable:
+//! [`Level`](crate::Level) in steps of 2⁻⁸ for `fast` and of 2⁻¹⁶ for `precise`.
 
-pub use fixed::types::{I16F16, U16F16, U8F8};
+use fixed::traits::ToFixed;
+pub use fixed::types::I16F16;
 
 /// A world point: x, y, z in [`I16F16`].
 pub type Point = [I16F16; 3];
@@ -31,15 +32,35 @@ pub fn try_point_from_f64(p: [f64; 3]) -> Option<Point> {
     Some(out)
 }
 
-/// Rounds an f64 point to the point format (nearest, saturating at the format's limits; NaN → 0).
+/// A point from three numbers of any type `fixed` converts (integers, floats, fixed-point
+/// numbers), each rounded to nearest and saturating at the format's limits; NaN gives 0.
+///
+/// ```
+/// use spotlight::{point, point_from_f64};
+/// assert_eq!(point(1, 0.5, -2.25f32), point_from_f64([1.0, 0.5, -2.25]));
+/// assert_eq!(point(0, 1e9, f64::NAN), point_from_f64([0.0, 32768.0, 0.0]));
+/// ```
+pub fn point(
+    x: impl ToFixed + PartialOrd + Copy,
+    y: impl ToFixed + PartialOrd + Copy,
+    z: impl ToFixed + PartialOrd + Copy,
+) -> Point {
+    [coordinate(x), coordinate(y), coordinate(z)]
+}
+
+/// One coordinate, as [`point`] takes it.
+fn coordinate(c: impl ToFixed + PartialOrd + Copy) -> I16F16 {
+    // Only NaN is unordered with itself.
+    if c.partial_cmp(&c).is_none() {
+        I16F16::ZERO
+    } else {
+        c.saturating_to_fixed()
+    }
+}
+
+/// Rounds an f64 point to the point format, as [`point`] does.
 pub fn point_from_f64(p: [f64; 3]) -> Point {
-    p.map(|c| {
-        if c.is_nan() {
-            I16F16::ZERO
-        } else {
-            I16F16::saturating_from_num(c)
-        }
-    })
+    p.map(coordinate)
 }
 
 /// A point in the format, widened back to f64 (exact).
@@ -48,7 +69,7 @@ pub fn point_to_f64(p: Point) -> [f64; 3] {
 }
 
 /// Point `t` of the line from `start` in steps of `step` (a displacement in the format), as
-/// [`Light::light_line`](crate::Light::light_line) and
+/// [`Light::along`](crate::Light::along) and
 /// [`Rig::render_line`](crate::rig::Rig::render_line) light it: `start + t·step`, each coordinate
 /// saturating at the format's limits.
 pub fn point_on_line(start: Point, step: Point, t: usize) -> Point {

@@ -22,7 +22,7 @@
 //!     radius: 10.0,
 //!     ..SpotLight::VRML97
 //! })?;
-//! let level = light.light(point_from_f64([0.5, 0.0, 0.0]));
+//! let level = light.at(point_from_f64([0.5, 0.0, 0.0]));
 //! assert!(level > fast::Level::ZERO);
 //! # Ok::<(), spotlight::CompileError>(())
 //! ```
@@ -31,8 +31,6 @@
 #![warn(missing_docs)]
 
 pub mod contract;
-#[cfg(feature = "defmt")]
-mod defmt;
 mod evaluate;
 pub mod fast;
 mod fixmath;
@@ -45,6 +43,7 @@ pub mod precise;
 pub mod reference;
 pub mod rig;
 pub mod scene;
+mod text;
 mod tier;
 mod transform;
 
@@ -55,8 +54,65 @@ pub struct ReadmeDoctests;
 
 pub use contract::{Bracket, Contract, Interval};
 pub use evaluate::Evaluate;
-pub use format::{point_from_f64, point_to_f64, try_point_from_f64, Point};
+pub use format::{point, point_from_f64, point_to_f64, try_point_from_f64, Point};
 pub use light::{Allowed, Field, InvalidField, SpotLight, HALF_PI_F32};
 pub use placement::{CompileError, LOCATION_LIMIT};
-pub use tier::{Kernel, Light, Sample, Tier};
+pub use tier::{Kernel, Level, Light, Sample, Tier};
 pub use transform::{Affine, TransformError};
+
+/// Every public type formats with defmt: a type missing from the feature fails to build here.
+#[cfg(feature = "defmt")]
+const _: fn() = || {
+    fn format<T: defmt::Format>() {}
+    use scene::*;
+    format::<SpotLight>();
+    format::<Field>();
+    format::<Allowed>();
+    format::<InvalidField>();
+    format::<Affine>();
+    format::<TransformError>();
+    format::<CompileError>();
+    format::<Kernel>();
+    format::<fast::Fast>();
+    format::<precise::Precise>();
+    format::<fast::Level>();
+    format::<precise::Level>();
+    format::<Sample<fast::Level>>();
+    format::<Sample<precise::Level>>();
+    format::<fast::Light>();
+    format::<precise::Light>();
+    format::<float::Libm>();
+    format::<float::Micromath>();
+    format::<float::LibmLight>();
+    format::<float::MicromathLight>();
+    format::<Contract>();
+    format::<Interval>();
+    format::<Bracket>();
+    format::<reference::Geometry>();
+    format::<rig::Rig<fast::Fast, 1>>();
+    format::<rig::RigError>();
+    format::<Scene<'static, 1>>();
+    format::<PlacedLight<'static>>();
+    format::<Version>();
+    format::<Options>();
+    format::<Workspace<'static>>();
+    format::<Source<'static>>();
+    format::<NoResolver>();
+    format::<Origin<'static>>();
+    format::<Step<'static>>();
+    format::<StepKind>();
+    format::<Chain<'static>>();
+    format::<SceneError>();
+    format::<SceneErrorKind>();
+    format::<XmlError>();
+    format::<XmlConstruct>();
+    format::<XmlProblem>();
+    format::<Expected>();
+    format::<FieldType>();
+    format::<Found>();
+    format::<Excerpt>();
+    format::<FileName>();
+    format::<Warning<'static>>();
+    format::<WarningKind<'static>>();
+    format::<Warnings<'static, 1>>();
+};

@@ -1,6 +1,6 @@
 //! The authored SpotLight node (ISO/IEC 14772-1 §6.45) and its validation.
 
-use core::fmt;
+use crate::text::message;
 
 /// π/2 as the nearest `f32` (1.5707964), the largest angle validation accepts.
 ///
@@ -13,6 +13,7 @@ pub const HALF_PI_F32: f32 = core::f32::consts::FRAC_PI_2;
 /// Angles are in radians, `location` and `radius` in the light's local units. [`Default`] gives the
 /// VRML97 defaults: a hard-edged cone of half-angle π/4 (beamWidth π/2 ≥ cutOffAngle π/4).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct SpotLight {
     /// `ambientIntensity`, in [0, 1].
     pub ambient_intensity: f32,
@@ -180,11 +181,9 @@ impl Field {
     }
 }
 
-impl fmt::Display for Field {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.vrml_name())
-    }
-}
+message!(Field, |field, f| {
+    out!(f, "{}", field.vrml_name());
+});
 
 /// The values a field allows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -218,17 +217,15 @@ impl Allowed {
     }
 }
 
-impl fmt::Display for Allowed {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            Allowed::UnitInterval => "[0, 1]",
-            Allowed::NonNegative => "[0, inf)",
-            Allowed::Angle => "(0, pi/2] radians",
-            Allowed::Finite => "any finite number",
-            Allowed::NonZero => "a non-zero vector",
-        })
+message!(Allowed, |allowed, f| {
+    match allowed {
+        Allowed::UnitInterval => out!(f, "[0, 1]"),
+        Allowed::NonNegative => out!(f, "[0, inf)"),
+        Allowed::Angle => out!(f, "(0, pi/2] radians"),
+        Allowed::Finite => out!(f, "any finite number"),
+        Allowed::NonZero => out!(f, "a non-zero vector"),
     }
-}
+});
 
 /// A field value outside its VRML97 range.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -245,15 +242,13 @@ pub struct InvalidField {
     pub allowed: Allowed,
 }
 
-impl fmt::Display for InvalidField {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.component {
-            Some(i) => write!(f, "{}[{}] = {}", self.field, i, self.value)?,
-            None if self.allowed == Allowed::NonZero => write!(f, "{} = 0 0 0", self.field)?,
-            None => write!(f, "{} = {}", self.field, self.value)?,
-        }
-        write!(f, " is out of range; allowed: {}", self.allowed)
+message!(InvalidField, |e, f| {
+    match e.component {
+        Some(i) => out!(f, "{}[{}] = {}", e.field, i, e.value),
+        None if e.allowed == Allowed::NonZero => out!(f, "{} = 0 0 0", e.field),
+        None => out!(f, "{} = {}", e.field, e.value),
     }
-}
+    out!(f, " is out of range; allowed: {}", e.allowed);
+});
 
 impl core::error::Error for InvalidField {}

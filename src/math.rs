@@ -53,7 +53,7 @@ const fn max3(v: [f64; 3]) -> f64 {
 }
 
 /// `v` divided by its norm; `v` must be non-zero.
-pub(crate) const fn normalize(v: [f64; 3]) -> [f64; 3] {
+pub(crate) const fn normalise(v: [f64; 3]) -> [f64; 3] {
     let n = norm(v);
     [v[0] / n, v[1] / n, v[2] / n]
 }

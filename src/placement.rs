@@ -5,9 +5,9 @@
 
 use crate::light::InvalidField;
 use crate::math;
+use crate::text::message;
 use crate::transform::{Affine, Shape, TransformError};
 use crate::SpotLight;
-use core::fmt;
 
 /// Location components (world units) a compiled light can hold: |x| ≤ 2^30.
 pub const LOCATION_LIMIT: f64 = 1073741824.0;
@@ -33,18 +33,18 @@ pub enum CompileError {
     },
 }
 
-impl fmt::Display for CompileError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CompileError::Light(e) => e.fmt(f),
-            CompileError::Transform(e) => e.fmt(f),
-            CompileError::LocationOutOfRange { component, value } => write!(
-                f,
-                "world location[{component}] = {value} is out of range; allowed: [-2^30, 2^30]"
-            ),
-        }
+message!(CompileError, |e, f| {
+    match *e {
+        CompileError::Light(e) => out!(f, "{}", e),
+        CompileError::Transform(e) => out!(f, "{}", e),
+        CompileError::LocationOutOfRange { component, value } => out!(
+            f,
+            "world location[{}] = {} is out of range; allowed: [-2^30, 2^30]",
+            component,
+            value
+        ),
     }
-}
+});
 
 impl core::error::Error for CompileError {}
 
@@ -105,7 +105,7 @@ pub(crate) const fn world_location(
 pub(crate) const fn axis(ancestors: &Affine, direction: [f32; 3], world: bool) -> [f64; 3] {
     let d = math::widen(direction);
     let d = if world { ancestors.apply_linear(d) } else { d };
-    math::normalize(d)
+    math::normalise(d)
 }
 
 /// The inverse linear part `inverse` as `(m, exp)`: entries in Q30 relative to the power of two

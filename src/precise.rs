@@ -12,19 +12,19 @@
 //! held in Q30, with 64-bit products; angles and factors inside the kernel are Q30.
 
 use crate::contract::Contract;
-use crate::format::U16F16;
 use crate::tier::arith::{Arithmetic, Tier};
 use crate::tier::wide::Wide;
 
 /// The `precise` tier (see the module docs).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Precise;
 
 /// A light compiled for the `precise` tier.
 pub type Light = crate::tier::Light<Precise>;
 
-/// The `precise` tier's output: [0, 1] in steps of 2⁻¹⁶; 1.0 is 65536 raw.
-pub type Level = U16F16;
+/// The `precise` tier's output: [0, 1] in steps of 2⁻¹⁶; 1.0 is 65 536 raw.
+pub type Level = crate::tier::Level<Precise>;
 
 /// The `precise` tier's accuracy contract.
 pub const CONTRACT: Contract = Contract {
@@ -37,22 +37,12 @@ pub const CONTRACT: Contract = Contract {
 impl Tier for Precise {
     const NAME: &'static str = "precise";
     const CONTRACT: Contract = CONTRACT;
-    type Level = Level;
-
-    fn level(raw: u32) -> Level {
-        Level::from_bits(raw)
-    }
-
-    fn level_to_f64(level: Level) -> f64 {
-        level.to_num()
-    }
-
-    fn raw(level: Level) -> u32 {
-        level.to_bits()
-    }
 }
 
 impl Arithmetic for Precise {
+    type Raw = u32;
+    const RAW_ZERO: u32 = 0;
+    const RAW_ONE: u32 = 1 << Self::LEVEL_BITS;
     const OPERAND_BITS: u32 = 30;
     const FRAC_BITS: u32 = 30;
     const LEVEL_BITS: u32 = 16;

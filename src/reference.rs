@@ -13,6 +13,7 @@ use crate::SpotLight;
 
 /// Where a point sits relative to a light.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Geometry {
     /// The true angle between the cone's axis and the vector to the point, in [0, π] radians
     /// (0 at the apex). The spec's modified dot product makes every angle ≥ π/2 count as π/2,
@@ -34,7 +35,7 @@ pub fn geometry(light: &SpotLight, point: [f64; 3]) -> Geometry {
             distance,
         };
     }
-    let d = math::normalize(math::widen(light.direction));
+    let d = math::normalise(math::widen(light.direction));
     let dot = v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
     let cross = [
         v[1] * d[2] - v[2] * d[1],
@@ -113,10 +114,10 @@ pub fn diffuse(
     let l = math::widen(light.location);
     let to_light = [l[0] - point[0], l[1] - point[1], l[2] - point[2]];
     let unit = if math::norm(to_light) == 0.0 {
-        let d = math::normalize(math::widen(light.direction));
+        let d = math::normalise(math::widen(light.direction));
         [-d[0], -d[1], -d[2]]
     } else {
-        math::normalize(to_light)
+        math::normalise(to_light)
     };
     let n_dot_l = (normal[0] * unit[0] + normal[1] * unit[1] + normal[2] * unit[2]).max(0.0);
     scale_by_material(color(light, point), material_diffuse, n_dot_l)

@@ -6,9 +6,9 @@
 
 use crate::placement::CompileError;
 use crate::scene::Scene;
-use crate::tier::{Light, Tier};
+use crate::text::message;
+use crate::tier::{Level, Light, Tier};
 use crate::Point;
-use core::fmt;
 use heapless::Vec;
 
 /// Up to `N` lights compiled for tier `T`.
@@ -62,20 +62,20 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     }
 
     /// The light arriving at `point` in colour, summed over the lights, saturating at 1.
-    pub fn color(&self, point: Point) -> [T::Level; 3] {
+    pub fn color(&self, point: Point) -> [Level<T>; 3] {
         let mut sum = [0u32; 3];
         for light in &self.lights {
             let c = light.color(point);
             for (s, c) in sum.iter_mut().zip(c) {
-                *s += T::raw(c);
+                *s += c.raw();
             }
         }
-        sum.map(|s| T::level(s.min(T::FULL_SCALE)))
+        sum.map(|s| Level::new(s.min(Level::<T>::ONE.raw())))
     }
 
     /// Lights a batch of points (an LED map): `out[i]` = [`color`](Self::color)`(points[i])`,
     /// for as many points as both slices hold.
-    pub fn render(&self, points: &[Point], out: &mut [[T::Level; 3]]) {
+    pub fn render(&self, points: &[Point], out: &mut [[Level<T>; 3]]) {
         for (p, o) in points.iter().zip(out) {
             *o = self.color(*p);
         }
@@ -83,9 +83,9 @@ impl<T: Tier, const N: usize> Rig<T, N> {
 
     /// Lights a line of points (an LED strip, a row of a pixel map): `out[t]` =
     /// [`color`](Self::color)`(start + t·step)` for every `t < out.len()`, exactly, by
-    /// [`Light::light_line`]'s stepping, one light at a time.
-    pub fn render_line(&self, start: Point, step: Point, out: &mut [[T::Level; 3]]) {
-        out.fill([T::level(0); 3]);
+    /// [`Light::along`]'s stepping, one light at a time.
+    pub fn render_line(&self, start: Point, step: Point, out: &mut [[Level<T>; 3]]) {
+        out.fill([Level::ZERO; 3]);
         for light in &self.lights {
             light.line_frac(start, step, out.len(), |t, x| {
                 let Some(o) = out.get_mut(t).filter(|_| x != 0) else {
@@ -93,7 +93,7 @@ impl<T: Tier, const N: usize> Rig<T, N> {
                 };
                 for (sum, term) in o.iter_mut().zip(light.colored(x)) {
                     // min(a + b, 1) term by term is min(Σ, 1): the sum `color` saturates once.
-                    *sum = T::level((T::raw(*sum) + T::raw(term)).min(T::FULL_SCALE));
+                    *sum = sum.saturating_add(term);
                 }
             });
         }
@@ -106,10 +106,16 @@ impl<T: Tier, const N: usize> Default for Rig<T, N> {
     }
 }
 
-impl fmt::Display for RigError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "scene light {}: {}", self.index, self.error)
+/// The lights, each as its tier and kernel.
+#[cfg(feature = "defmt")]
+impl<T: Tier, const N: usize> defmt::Format for Rig<T, N> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "Rig {{ lights: {} }}", self.lights())
     }
 }
+
+message!(RigError, |e, f| {
+    out!(f, "scene light {}: {}", e.index, e.error);
+});
 
 impl core::error::Error for RigError {}

@@ -7,10 +7,11 @@
 //! c3 / s²), which costs nothing per point; only a non-uniform scale needs the per-point map.
 
 use crate::math;
-use core::fmt;
+use crate::text::message;
 
 /// An affine map `p ↦ linear · p + translation`, row-major, as authored (`f32`).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Affine {
     /// The 3×3 linear part, `linear[row][column]`.
     pub linear: [[f32; 3]; 3],
@@ -62,7 +63,7 @@ impl Affine {
         if math::norm(a) == 0.0 {
             return Affine::IDENTITY;
         }
-        let [x, y, z] = math::normalize(a);
+        let [x, y, z] = math::normalise(a);
         let (s, c) = (libm::sin(angle as f64), libm::cos(angle as f64));
         let t = 1.0 - c;
         let m = [
@@ -289,19 +290,21 @@ pub enum TransformError {
     },
 }
 
-impl fmt::Display for TransformError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            TransformError::NotFinite { row, column, value } => write!(
-                f,
-                "transform entry [{row}][{column}] = {value}; allowed: any finite number"
-            ),
-            TransformError::Singular { determinant } => write!(
-                f,
-                "transform is singular (determinant {determinant}); allowed: an invertible linear part"
-            ),
-        }
+message!(TransformError, |e, f| {
+    match *e {
+        TransformError::NotFinite { row, column, value } => out!(
+            f,
+            "transform entry [{}][{}] = {}; allowed: any finite number",
+            row,
+            column,
+            value
+        ),
+        TransformError::Singular { determinant } => out!(
+            f,
+            "transform is singular (determinant {}); allowed: an invertible linear part",
+            determinant
+        ),
     }
-}
+});
 
 impl core::error::Error for TransformError {}

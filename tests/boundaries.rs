@@ -500,16 +500,11 @@ fn attenuation_zero_is_one<T: Tier>() {
         let q = point_from_f64(p);
         let p = rounded(p);
         for (l, c) in [(&zero, &cz), (&half, &ch)] {
-            assert_eq!(
-                c.light(q),
-                co.light(q),
-                "{}: light at {p:?}, {l:?}",
-                T::NAME
-            );
+            assert_eq!(c.at(q), co.at(q), "{}: light at {p:?}, {l:?}", T::NAME);
             assert_eq!(c.spot(q), co.spot(q), "{}: spot at {p:?}", T::NAME);
             assert_eq!(c.attenuation(q), co.attenuation(q), "{}: at {p:?}", T::NAME);
             assert_eq!(c.color(q), co.color(q), "{}: colour at {p:?}", T::NAME);
-            assert_eq!(T::level_to_f64(c.attenuation(q)), 1.0, "{}: {p:?}", T::NAME);
+            assert_eq!(c.attenuation(q).to_f64(), 1.0, "{}: {p:?}", T::NAME);
             assert_eq!(
                 reference::light_arriving(l, p),
                 reference::light_arriving(&one, p)

@@ -406,8 +406,8 @@ fn unnormalised_directions<T: Tier>() {
         for p in grid(centre, 5.0, 5) {
             let q = point_from_f64(p);
             assert_eq!(
-                (a.light(q), a.spot(q), a.attenuation(q), a.color(q)),
-                (b.light(q), b.spot(q), b.attenuation(q), b.color(q)),
+                (a.at(q), a.spot(q), a.attenuation(q), a.color(q)),
+                (b.at(q), b.spot(q), b.attenuation(q), b.color(q)),
                 "{}: direction {scaled:?} vs {base:?} at {p:?}",
                 T::NAME
             );

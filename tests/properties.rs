@@ -6,7 +6,7 @@
 //! `proptest-regressions/tests/properties.txt` and replayed first.
 
 use proptest::prelude::*;
-use spotlight::float::{MicromathLight, F32};
+use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::format::point_on_line;
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Evaluate, Light,
@@ -51,7 +51,7 @@ proptest! {
 
     #[test]
     fn f32_within_contract((light, p) in light_and_point(1e4)) {
-        world_contract::<F32>(&light, p)?;
+        world_contract::<LibmLight>(&light, p)?;
     }
 
     #[test]
@@ -63,7 +63,7 @@ proptest! {
     fn placed_lights_within_contract((light, p) in light_and_point(3e3), a in ancestors()) {
         placed_contract::<Light<Fast>>(&light, &a, p)?;
         placed_contract::<Light<Precise>>(&light, &a, p)?;
-        placed_contract::<F32>(&light, &a, p)?;
+        placed_contract::<LibmLight>(&light, &a, p)?;
         placed_contract::<MicromathLight>(&light, &a, p)?;
     }
 
@@ -78,7 +78,7 @@ proptest! {
         prop_assume!(spotlight::SpotLight { direction, ..light }.validate().is_ok());
         reaim::<Light<Fast>>(&light, &a, direction, location)?;
         reaim::<Light<Precise>>(&light, &a, direction, location)?;
-        reaim::<F32>(&light, &a, direction, location)?;
+        reaim::<LibmLight>(&light, &a, direction, location)?;
         reaim::<MicromathLight>(&light, &a, direction, location)?;
     }
 
@@ -107,7 +107,7 @@ proptest! {
     ) {
         angle_monotone::<Light<Fast>>(&coarse, angles, phi, distance)?;
         angle_monotone::<Light<Precise>>(&fine, angles, phi, distance)?;
-        angle_monotone::<F32>(&fine, angles, phi, distance)?;
+        angle_monotone::<LibmLight>(&fine, angles, phi, distance)?;
     }
 
     /// Along any ray from the apex whose points are exact in the point format, each tier's
@@ -125,28 +125,22 @@ proptest! {
         };
         ray_monotone::<Light<Fast>>(&located, step, k)?;
         ray_monotone::<Light<Precise>>(&located, step, k)?;
-        ray_monotone::<F32>(&located, step, k)?;
+        ray_monotone::<LibmLight>(&located, step, k)?;
         ray_monotone::<MicromathLight>(&located, step, k)?;
     }
 }
 
-/// `light_line` gives what `light` gives at each point of the line.
+/// `along` gives what `light` gives at each point of the line.
 fn line_equals_points<T: Tier>(
     light: &SpotLight,
     (start, step, n): (Point, Point, usize),
 ) -> Result<(), TestCaseError> {
     let compiled = Light::<T>::compile(light).expect("a valid light compiles");
-    let mut out = vec![T::level(0); n];
-    compiled.light_line(start, step, &mut out);
+    let mut out = vec![spotlight::Level::<T>::ZERO; n];
+    compiled.along(start, step, &mut out);
     for (t, got) in out.iter().enumerate() {
         let p = point_on_line(start, step, t);
-        prop_assert_eq!(
-            *got,
-            compiled.light(p),
-            "t = {} at {:?}",
-            t,
-            point_to_f64(p)
-        );
+        prop_assert_eq!(*got, compiled.at(p), "t = {} at {:?}", t, point_to_f64(p));
     }
     Ok(())
 }

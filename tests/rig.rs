@@ -15,7 +15,7 @@ fn check<T: Tier, const N: usize>(scene: &Scene<'_, N>, rig: &Rig<T, N>, p: [f64
     let q = T::CONTRACT.output_step;
     // Centred on `p` itself: δp is the point's rounding (counted once).
     let at = testkit::bracket_centre(p);
-    let got = rig.color(point_from_f64(p)).map(T::level_to_f64);
+    let got = rig.color(point_from_f64(p)).map(spotlight::Level::to_f64);
     let (mut lo, mut hi) = ([0.0; 3], [0.0; 3]);
     for placed in scene.lights() {
         let b = testkit::bracket_placed(&T::CONTRACT, &placed.light, &placed.ancestors, at);
@@ -75,7 +75,7 @@ fn channels_saturate_at_full_scale() {
     let rig = Rig::<fast::Fast, 4>::compile(&scene).unwrap();
     let below = point_from_f64([0.0, 0.0, -1.0]);
     assert_eq!(rig.color(below), [fast::Level::ONE; 3]);
-    assert_eq!(rig.color(below).map(|c| c.to_bits()), [256; 3]);
+    assert_eq!(rig.color(below).map(|c| c.raw()), [256; 3]);
     let behind = point_from_f64([0.0, 0.0, 1.0]);
     assert_eq!(rig.color(behind), [fast::Level::ZERO; 3]);
     assert_eq!(
@@ -109,7 +109,7 @@ fn render_is_color_per_point() {
 fn render_line_is_color_per_point() {
     fn check<T: Tier>(rig: &Rig<T, 8>, start: [f64; 3], step: [f64; 3], n: usize) {
         let (start, step) = (point_from_f64(start), point_from_f64(step));
-        let mut out = vec![[T::level(0); 3]; n];
+        let mut out = vec![[spotlight::Level::<T>::ZERO; 3]; n];
         rig.render_line(start, step, &mut out);
         for (t, o) in out.iter().enumerate() {
             assert_eq!(*o, rig.color(point_on_line(start, step, t)), "t = {t}");

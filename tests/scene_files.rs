@@ -1078,7 +1078,7 @@ fn oracle_contract<T: spotlight::Tier>(placed: &PlacedLight, m: &oracle::M) {
                 let t = [m[0][3], m[1][3], m[2][3]];
                 let at = testkit::mul3(&inv, [world[0] - t[0], world[1] - t[1], world[2] - t[2]]);
                 let b = contract.bracket(light, at);
-                let out = T::level_to_f64(compiled.light(point_from_f64(world)));
+                let out = compiled.at(point_from_f64(world)).to_f64();
                 assert!(
                     b.light.admits(out, q),
                     "{}: light {out} at local {local:?} (oracle {at:?}) outside [{}, {}] ± q",
@@ -1086,7 +1086,9 @@ fn oracle_contract<T: spotlight::Tier>(placed: &PlacedLight, m: &oracle::M) {
                     b.light.lo,
                     b.light.hi
                 );
-                let colour = compiled.color(point_from_f64(world)).map(T::level_to_f64);
+                let colour = compiled
+                    .color(point_from_f64(world))
+                    .map(spotlight::Level::to_f64);
                 for (i, value) in colour.into_iter().enumerate() {
                     let k = light.color[i] as f64;
                     assert!(

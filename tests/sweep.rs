@@ -4,7 +4,7 @@
 //! `cargo test --release --test sweep -- --nocapture` prints the measured worst cases per tier
 //! (the contract tables in `benches/mcu/README.md`).
 
-use spotlight::float::{MicromathLight, F32};
+use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::{fast, point_from_f64, precise, Affine, Evaluate, SpotLight};
 
 use testkit::sweep::{soft, sweep, Worst};
@@ -34,7 +34,7 @@ fn dense_sweep_within_contract() {
     let worst = [
         report::<fast::Light>(sweep::<fast::Light>()),
         report::<precise::Light>(sweep::<precise::Light>()),
-        report::<F32>(sweep::<F32>()),
+        report::<LibmLight>(sweep::<LibmLight>()),
         report::<MicromathLight>(sweep::<MicromathLight>()),
     ];
     for w in worst {
@@ -53,7 +53,7 @@ fn every_raw_x_across_the_edges() {
         let mut violations = 0;
         for i in 0..65_536 {
             let p = [x0 + i as f64 / 65_536.0, y, z];
-            let out = E::to_f64(compiled.light(point_from_f64(p)));
+            let out = E::to_f64(compiled.at(point_from_f64(p)));
             if !E::CONTRACT.bracket(light, p).light.admits(out, q) {
                 violations += 1;
             }
@@ -71,7 +71,7 @@ fn every_raw_x_across_the_edges() {
     ] {
         assert_eq!(line::<fast::Light>(&light, 0.1, z, x0), 0);
         assert_eq!(line::<precise::Light>(&light, 0.1, z, x0), 0);
-        assert_eq!(line::<F32>(&light, 0.1, z, x0), 0);
+        assert_eq!(line::<LibmLight>(&light, 0.1, z, x0), 0);
         assert_eq!(line::<MicromathLight>(&light, 0.1, z, x0), 0);
     }
 }

@@ -848,15 +848,17 @@ fn set_direction_errors<T: Tier>() {
     let original = Light::<T>::compile(&base).unwrap();
     let mut light = original;
     for direction in [[0.0, 0.0, 0.0], [-0.0, 0.0, -0.0]] {
-        let e = light.set_direction(direction).unwrap_err();
-        assert_error(
-            &e,
-            Field::Direction,
-            None,
-            0.0,
-            Allowed::NonZero,
-            &format!("{}: set_direction({direction:?})", T::NAME),
-        );
+        match light.set_direction(direction) {
+            Err(CompileError::Light(e)) => assert_error(
+                &e,
+                Field::Direction,
+                None,
+                0.0,
+                Allowed::NonZero,
+                &format!("{}: set_direction({direction:?})", T::NAME),
+            ),
+            other => panic!("{}: set_direction({direction:?}): {other:?}", T::NAME),
+        }
         assert_eq!(
             light,
             original,
@@ -868,15 +870,17 @@ fn set_direction_errors<T: Tier>() {
         for value in NON_FINITE {
             let mut direction = [0.0, 0.0, -1.0];
             direction[i as usize] = value;
-            let e = light.set_direction(direction).unwrap_err();
-            assert_error(
-                &e,
-                Field::Direction,
-                Some(i),
-                value,
-                Allowed::Finite,
-                &format!("{}: set_direction({direction:?})", T::NAME),
-            );
+            match light.set_direction(direction) {
+                Err(CompileError::Light(e)) => assert_error(
+                    &e,
+                    Field::Direction,
+                    Some(i),
+                    value,
+                    Allowed::Finite,
+                    &format!("{}: set_direction({direction:?})", T::NAME),
+                ),
+                other => panic!("{}: set_direction({direction:?}): {other:?}", T::NAME),
+            }
             assert_eq!(light, original, "{}: light changed", T::NAME);
         }
     }

@@ -59,7 +59,7 @@ fi
 readonly M0=thumbv6m-none-eabi M4F=thumbv7em-none-eabihf NAME=spotlight-mcu-bench
 # Backends with a size probe: the table's name and the feature that builds its probe. A backend
 # without one gets no .text figure.
-readonly PROBES="fast=only-fast;precise=only-precise;f32=only-f32;micromath=only-float-micromath;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
+readonly PROBES="fast=only-fast;precise=only-precise;libm=only-float-libm;micromath=only-float-micromath;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
 
 # RUSTFLAGS would replace the flags in .cargo/config.toml (the linker script among them).
 unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS

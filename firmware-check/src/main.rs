@@ -68,10 +68,10 @@ fn point(bits: &[i32; 3]) -> Point {
 /// Every per-point entry of a light, and a line from `p` in steps of `step`.
 #[inline(never)]
 fn shade<T: Tier>(light: &Light<T>, p: Point, step: Point) {
-    let mut line = [T::level(0); 4];
-    light.light_line(p, step, &mut line);
+    let mut line = [spotlight::Level::<T>::ZERO; 4];
+    light.along(p, step, &mut line);
     black_box(&line);
-    black_box(light.light(p));
+    black_box(light.at(p));
     black_box(light.color(p));
     black_box(light.spot(p));
     black_box(light.attenuation(p));

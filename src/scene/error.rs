@@ -1,13 +1,13 @@
 //! What went wrong while loading a scene, and where.
 
 use super::source::Origin;
+use crate::text::message;
 use crate::InvalidField;
 use core::fmt;
 
 /// A loading error: where it is (the file, 1-based line and column, in characters) and what it
 /// is. Its `Display` is one line: `file:line:column: message`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub struct SceneError {
     /// The file's name as its [`Source`](super::Source) gave it (its end, if long); empty for
@@ -23,7 +23,6 @@ pub struct SceneError {
 
 /// What is wrong.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum SceneErrorKind {
     /// The first line is not `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`, and the
@@ -105,7 +104,6 @@ pub enum SceneErrorKind {
 
 /// What makes an XML document malformed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum XmlError {
     /// Not well-formed: in `construct`, `problem`, at the character `found`.
@@ -133,7 +131,6 @@ pub enum XmlError {
 
 /// The XML construct a malformed document breaks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum XmlConstruct {
     /// `<?xml version="1.0"?>`.
@@ -160,7 +157,6 @@ pub enum XmlConstruct {
 
 /// What is wrong in a malformed XML construct.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum XmlProblem {
     /// The input ends inside it.
@@ -195,7 +191,6 @@ pub enum XmlProblem {
 
 /// What the grammar allows where an error occurred.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum Expected {
     /// Any token (a character that starts none was found).
@@ -232,7 +227,6 @@ pub enum Expected {
 
 /// The VRML field types the loader reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum FieldType {
     /// `TRUE` or `FALSE`.
@@ -376,6 +370,17 @@ impl fmt::Display for FileName {
     }
 }
 
+/// The name, `...` first when its start was cut.
+#[cfg(feature = "defmt")]
+impl defmt::Format for FileName {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        if self.truncated {
+            defmt::write!(f, "...");
+        }
+        defmt::write!(f, "{=str}", self.as_str());
+    }
+}
+
 impl fmt::Debug for Excerpt {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         fmt::Debug::fmt(self.as_str(), f)
@@ -409,209 +414,237 @@ impl fmt::Debug for Found {
     }
 }
 
-impl fmt::Display for Found {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Found::EndOfInput => f.write_str("the end of the input"),
-            Found::EndOfValue => f.write_str("the end of the attribute value"),
-            Found::Text(e) => write!(f, "`{e}`"),
+/// The text, `...` last when it was cut.
+#[cfg(feature = "defmt")]
+impl defmt::Format for Excerpt {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "{=str}", self.as_str());
+        if self.truncated {
+            defmt::write!(f, "...");
         }
     }
 }
 
-impl fmt::Display for FieldType {
+message!(Found, |found, f| {
+    match found {
+        Found::EndOfInput => out!(f, "the end of the input"),
+        Found::EndOfValue => out!(f, "the end of the attribute value"),
+        Found::Text(e) => out!(f, "`{}`", e),
+    }
+});
+
+message!(FieldType, |t, f| {
+    match t {
+        FieldType::SFBool => out!(f, "an SFBool (TRUE or FALSE)"),
+        FieldType::SFFloat => out!(f, "an SFFloat (a number)"),
+        FieldType::SFInt32 => out!(f, "an SFInt32 (an integer)"),
+        FieldType::SFRotation => out!(f, "an SFRotation (four numbers: axis and angle)"),
+        FieldType::SFVec3f => out!(f, "an SFVec3f (three numbers)"),
+        FieldType::SFString => out!(f, "an SFString (a quoted string)"),
+        FieldType::MFString => out!(f, "an MFString (quoted strings)"),
+        FieldType::Any => out!(f, "a field value"),
+    }
+});
+
+message!(Expected, |expected, f| {
+    match expected {
+        Expected::Token => out!(f, "a token"),
+        Expected::Statement => out!(f, "a node, DEF, USE, ROUTE, PROTO or EXTERNPROTO"),
+        Expected::Node => out!(f, "a node, DEF, USE or NULL"),
+        Expected::NodeOrCloseBracket => out!(f, "a node, DEF, USE, NULL or `]`"),
+        Expected::Name => out!(f, "a name"),
+        Expected::FieldOrCloseBrace => out!(f, "a field name or `}}`"),
+        Expected::OpenBrace => out!(f, "`{{`"),
+        Expected::CloseBrace => out!(f, "`}}`"),
+        Expected::OpenBracket => out!(f, "`[`"),
+        Expected::CloseBracket => out!(f, "`]`"),
+        Expected::String => out!(f, "a quoted string"),
+        Expected::Keyword(k) => out!(f, "`{}`", k),
+        Expected::Value(t) => out!(f, "{}", t),
+        Expected::EndOfValue => out!(f, "the end of the attribute value"),
+        Expected::Attribute(name) => out!(f, "the attribute `{}`", name),
+    }
+});
+
+message!(SceneErrorKind, |kind, f| {
+    match kind {
+        SceneErrorKind::Header => out!(
+            f,
+            "expected the header `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`, \
+             or an XML root element `<X3D version=\"3.x\">` or `\"4.x\"`"
+        ),
+        SceneErrorKind::Vrml1 => out!(
+            f,
+            "this is VRML 1.0, which this crate does not read (VRML97 is V2.0)"
+        ),
+        SceneErrorKind::Gzip => out!(f, "gzip-compressed: decompress it first"),
+        SceneErrorKind::XmlNotEnabled => out!(
+            f,
+            "an X3D XML document: this build reads the classic encoding only (the `xml` feature reads XML)"
+        ),
+        SceneErrorKind::NotUtf8 => out!(f, "the input is not UTF-8"),
+        SceneErrorKind::Unexpected { expected, found } => {
+            out!(f, "expected {}, found {}", expected, found)
+        }
+        SceneErrorKind::UnknownField {
+            node,
+            field,
+            suggestion,
+        } => {
+            match node {
+                Found::Text(node) => out!(f, "{} has no field {}", node, field),
+                _ => out!(f, "the node has no field {}", field),
+            }
+            if let Some(s) = suggestion {
+                out!(f, "; did you mean {}?", s);
+            }
+        }
+        SceneErrorKind::BadIs(name) => out!(
+            f,
+            "IS {} names no field of an enclosing PROTO's interface",
+            name
+        ),
+        SceneErrorKind::TransformOverflow => out!(
+            f,
+            "this Transform, composed with its ancestors, overflows the range of f32"
+        ),
+        SceneErrorKind::UndefinedName(name) => {
+            out!(f, "USE of {}, which no earlier DEF defines", name)
+        }
+        SceneErrorKind::UnterminatedString => out!(f, "a string without its closing quote"),
+        SceneErrorKind::TooManyLights { capacity } => out!(
+            f,
+            "more SpotLights than the scene's capacity of {}",
+            capacity
+        ),
+        SceneErrorKind::TooManyNames { capacity } => out!(
+            f,
+            "more DEF names in scope than the workspace's capacity of {}",
+            capacity
+        ),
+        SceneErrorKind::TooManyNodes { capacity } => out!(
+            f,
+            "more lights, nodes holding them and their USEs than the workspace's capacity of {}",
+            capacity
+        ),
+        SceneErrorKind::TooManyProtos { capacity } => out!(
+            f,
+            "more PROTO declarations or included files than the loader's capacity of {}",
+            capacity
+        ),
+        SceneErrorKind::TooManyInstances { limit } => out!(
+            f,
+            "more PROTO instances than the loader's limit of {}",
+            limit
+        ),
+        SceneErrorKind::TooDeep { limit } => {
+            out!(f, "nested deeper than the loader's limit of {}", limit)
+        }
+        SceneErrorKind::NumberOutOfRange(n) => out!(
+            f,
+            "{} is beyond the range of the field's number type",
+            n
+        ),
+        SceneErrorKind::InvalidLight(e) => out!(f, "SpotLight {}", e),
+        SceneErrorKind::Xml(e) => out!(f, "{}", e),
+    }
+});
+
+message!(XmlConstruct, |construct, f| {
+    match construct {
+        XmlConstruct::Declaration => out!(f, "the XML declaration"),
+        XmlConstruct::Comment => out!(f, "a comment"),
+        XmlConstruct::ProcessingInstruction => out!(f, "a processing instruction"),
+        XmlConstruct::Doctype => out!(f, "the DOCTYPE"),
+        XmlConstruct::EntityDeclaration => out!(f, "an entity declaration"),
+        XmlConstruct::Element => out!(f, "a tag"),
+        XmlConstruct::Attribute => out!(f, "an attribute"),
+        XmlConstruct::Cdata => out!(f, "a CDATA section"),
+        XmlConstruct::Text => out!(f, "text"),
+        XmlConstruct::Markup => out!(f, "markup"),
+    }
+});
+
+/// An ASCII byte the tokenizer names, escaped as Rust escapes a `char` (`\"`, `\'`).
+#[derive(Clone, Copy)]
+struct Ascii(u8);
+
+impl fmt::Display for Ascii {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            FieldType::SFBool => "an SFBool (TRUE or FALSE)",
-            FieldType::SFFloat => "an SFFloat (a number)",
-            FieldType::SFInt32 => "an SFInt32 (an integer)",
-            FieldType::SFRotation => "an SFRotation (four numbers: axis and angle)",
-            FieldType::SFVec3f => "an SFVec3f (three numbers)",
-            FieldType::SFString => "an SFString (a quoted string)",
-            FieldType::MFString => "an MFString (quoted strings)",
-            FieldType::Any => "a field value",
-        })
+        fmt::Display::fmt(&char::from(self.0).escape_default(), f)
     }
 }
 
-impl fmt::Display for Expected {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Expected::Token => f.write_str("a token"),
-            Expected::Statement => f.write_str("a node, DEF, USE, ROUTE, PROTO or EXTERNPROTO"),
-            Expected::Node => f.write_str("a node, DEF, USE or NULL"),
-            Expected::NodeOrCloseBracket => f.write_str("a node, DEF, USE, NULL or `]`"),
-            Expected::Name => f.write_str("a name"),
-            Expected::FieldOrCloseBrace => f.write_str("a field name or `}`"),
-            Expected::OpenBrace => f.write_str("`{`"),
-            Expected::CloseBrace => f.write_str("`}`"),
-            Expected::OpenBracket => f.write_str("`[`"),
-            Expected::CloseBracket => f.write_str("`]`"),
-            Expected::String => f.write_str("a quoted string"),
-            Expected::Keyword(k) => write!(f, "`{k}`"),
-            Expected::Value(t) => fmt::Display::fmt(t, f),
-            Expected::EndOfValue => f.write_str("the end of the attribute value"),
-            Expected::Attribute(name) => write!(f, "the attribute `{name}`"),
+#[cfg(feature = "defmt")]
+impl defmt::Format for Ascii {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        for c in char::from(self.0).escape_default() {
+            defmt::write!(f, "{=char}", c);
         }
     }
 }
 
-impl fmt::Display for SceneErrorKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SceneErrorKind::Header => f.write_str(
-                "expected the header `#VRML V2.0 utf8`, `#X3D V3.x utf8` or `#X3D V4.x utf8`, \
-                 or an XML root element `<X3D version=\"3.x\">` or `\"4.x\"`",
-            ),
-            SceneErrorKind::Vrml1 => {
-                f.write_str("this is VRML 1.0, which this crate does not read (VRML97 is V2.0)")
-            }
-            SceneErrorKind::Gzip => f.write_str("gzip-compressed: decompress it first"),
-            SceneErrorKind::XmlNotEnabled => f.write_str(
-                "an X3D XML document: this build reads the classic encoding only (the `xml` feature reads XML)",
-            ),
-            SceneErrorKind::NotUtf8 => f.write_str("the input is not UTF-8"),
-            SceneErrorKind::Unexpected { expected, found } => {
-                write!(f, "expected {expected}, found {found}")
-            }
-            SceneErrorKind::UnknownField {
-                node,
-                field,
-                suggestion,
-            } => {
-                match node {
-                    Found::Text(node) => write!(f, "{node} has no field {field}")?,
-                    _ => write!(f, "the node has no field {field}")?,
-                }
-                match suggestion {
-                    Some(s) => write!(f, "; did you mean {s}?"),
-                    None => Ok(()),
-                }
-            }
-            SceneErrorKind::BadIs(name) => write!(
-                f,
-                "IS {name} names no field of an enclosing PROTO's interface"
-            ),
-            SceneErrorKind::TransformOverflow => f.write_str(
-                "this Transform, composed with its ancestors, overflows the range of f32",
-            ),
-            SceneErrorKind::UndefinedName(name) => {
-                write!(f, "USE of {name}, which no earlier DEF defines")
-            }
-            SceneErrorKind::UnterminatedString => f.write_str("a string without its closing quote"),
-            SceneErrorKind::TooManyLights { capacity } => {
-                write!(f, "more SpotLights than the scene's capacity of {capacity}")
-            }
-            SceneErrorKind::TooManyNames { capacity } => write!(
-                f,
-                "more DEF names in scope than the workspace's capacity of {capacity}"
-            ),
-            SceneErrorKind::TooManyNodes { capacity } => write!(
-                f,
-                "more lights, nodes holding them and their USEs than the workspace's capacity of {capacity}"
-            ),
-            SceneErrorKind::TooManyProtos { capacity } => write!(
-                f,
-                "more PROTO declarations or included files than the loader's capacity of {capacity}"
-            ),
-            SceneErrorKind::TooManyInstances { limit } => {
-                write!(f, "more PROTO instances than the loader's limit of {limit}")
-            }
-            SceneErrorKind::TooDeep { limit } => {
-                write!(f, "nested deeper than the loader's limit of {limit}")
-            }
-            SceneErrorKind::NumberOutOfRange(n) => {
-                write!(f, "{n} is beyond the range of the field's number type")
-            }
-            SceneErrorKind::InvalidLight(e) => write!(f, "SpotLight {e}"),
-            SceneErrorKind::Xml(e) => fmt::Display::fmt(e, f),
-        }
-    }
-}
-
-impl fmt::Display for XmlConstruct {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(match self {
-            XmlConstruct::Declaration => "the XML declaration",
-            XmlConstruct::Comment => "a comment",
-            XmlConstruct::ProcessingInstruction => "a processing instruction",
-            XmlConstruct::Doctype => "the DOCTYPE",
-            XmlConstruct::EntityDeclaration => "an entity declaration",
-            XmlConstruct::Element => "a tag",
-            XmlConstruct::Attribute => "an attribute",
-            XmlConstruct::Cdata => "a CDATA section",
-            XmlConstruct::Text => "text",
-            XmlConstruct::Markup => "markup",
-        })
-    }
-}
-
-/// Writes `bytes`, ASCII as the tokenizer names them, as `` `a` ``, `` `b` `` or `` `c` ``.
-fn write_chars(f: &mut fmt::Formatter<'_>, bytes: &[u8]) -> fmt::Result {
-    for (i, &b) in bytes.iter().enumerate() {
-        match i {
-            0 => {}
-            _ if i + 1 == bytes.len() => f.write_str(" or ")?,
-            _ => f.write_str(", ")?,
-        }
-        write!(f, "`{}`", char::from(b).escape_default())?;
-    }
-    Ok(())
-}
-
-impl fmt::Display for XmlProblem {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            XmlProblem::End => f.write_str("it is not finished"),
-            XmlProblem::Name => f.write_str("expected an XML name"),
-            XmlProblem::Character => f.write_str("a character XML does not allow"),
-            XmlProblem::Expected(b) => {
-                f.write_str("expected ")?;
-                write_chars(f, &[*b])
-            }
-            XmlProblem::ExpectedOneOf(bytes) => {
-                f.write_str("expected ")?;
-                write_chars(f, bytes)
-            }
-            XmlProblem::Quote => f.write_str("expected a quote (`\"` or `'`)"),
-            XmlProblem::Space => f.write_str("expected whitespace"),
-            XmlProblem::Text(t) => write!(f, "expected `{t}`"),
-            XmlProblem::Reference => f.write_str("a malformed entity or character reference"),
-            XmlProblem::ExternalId => f.write_str("a malformed SYSTEM or PUBLIC id"),
-            XmlProblem::DoubleHyphen => f.write_str("`--` inside it"),
-            XmlProblem::CommentEnd => f.write_str("it ends in `-`"),
-            XmlProblem::CdataEnd => f.write_str("`]]>` inside it"),
-            XmlProblem::Unknown => f.write_str("nothing can start here"),
-        }
-    }
-}
-
-impl fmt::Display for XmlError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            XmlError::Malformed {
-                construct,
-                problem,
-                found,
-            } => write!(f, "malformed XML in {construct}: {problem}, found {found}"),
-            XmlError::Mismatched { open, close } => write!(
-                f,
-                "malformed XML: the close tag {close} does not close the element {open}"
-            ),
-            XmlError::Unclosed { open } => {
-                write!(f, "malformed XML: the input ends inside the element {open}")
+message!(XmlProblem, |problem, f| {
+    match problem {
+        XmlProblem::End => out!(f, "it is not finished"),
+        XmlProblem::Name => out!(f, "expected an XML name"),
+        XmlProblem::Character => out!(f, "a character XML does not allow"),
+        XmlProblem::Expected(b) => out!(f, "expected `{}`", Ascii(*b)),
+        XmlProblem::ExpectedOneOf(bytes) => {
+            out!(f, "expected ");
+            for (i, &b) in bytes.iter().enumerate() {
+                let separator = match i {
+                    0 => "",
+                    _ if i + 1 == bytes.len() => " or ",
+                    _ => ", ",
+                };
+                out!(f, "{}`{}`", separator, Ascii(b));
             }
         }
+        XmlProblem::Quote => out!(f, "expected a quote (`\"` or `'`)"),
+        XmlProblem::Space => out!(f, "expected whitespace"),
+        XmlProblem::Text(t) => out!(f, "expected `{}`", t),
+        XmlProblem::Reference => out!(f, "a malformed entity or character reference"),
+        XmlProblem::ExternalId => out!(f, "a malformed SYSTEM or PUBLIC id"),
+        XmlProblem::DoubleHyphen => out!(f, "`--` inside it"),
+        XmlProblem::CommentEnd => out!(f, "it ends in `-`"),
+        XmlProblem::CdataEnd => out!(f, "`]]>` inside it"),
+        XmlProblem::Unknown => out!(f, "nothing can start here"),
     }
-}
+});
 
-impl fmt::Display for SceneError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if !self.file.as_str().is_empty() {
-            write!(f, "{}:", self.file)?;
-        }
-        write!(f, "{}:{}: {}", self.line, self.column, self.kind)
+message!(XmlError, |e, f| {
+    match e {
+        XmlError::Malformed {
+            construct,
+            problem,
+            found,
+        } => out!(
+            f,
+            "malformed XML in {}: {}, found {}",
+            construct,
+            problem,
+            found
+        ),
+        XmlError::Mismatched { open, close } => out!(
+            f,
+            "malformed XML: the close tag {} does not close the element {}",
+            close,
+            open
+        ),
+        XmlError::Unclosed { open } => out!(
+            f,
+            "malformed XML: the input ends inside the element {}",
+            open
+        ),
     }
-}
+});
+
+message!(SceneError, |e, f| {
+    if !e.file.as_str().is_empty() {
+        out!(f, "{}:", e.file);
+    }
+    out!(f, "{}:{}: {}", e.line, e.column, e.kind);
+});
 
 impl core::error::Error for SceneError {}

@@ -155,6 +155,7 @@ pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind, CH
 pub use warning::{Warning, WarningKind, Warnings};
 
 use crate::{math, reference, Affine, SpotLight, TransformError};
+use core::fmt;
 use heapless::Vec;
 
 /// The deepest nesting of nodes the loader follows (grouping nodes, PROTO instances and
@@ -235,6 +236,26 @@ impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
 impl<const NAMES: usize, const NODES: usize> Default for Workspace<'_, NAMES, NODES> {
     fn default() -> Self {
         Self::new()
+    }
+}
+
+/// Its capacities, not what the last load left in it.
+impl<const NAMES: usize, const NODES: usize> fmt::Debug for Workspace<'_, NAMES, NODES> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Workspace {{ names: {NAMES}, nodes: {NODES} }}")
+    }
+}
+
+/// Its capacities, as `Debug` prints them.
+#[cfg(feature = "defmt")]
+impl<const NAMES: usize, const NODES: usize> defmt::Format for Workspace<'_, NAMES, NODES> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(
+            f,
+            "Workspace {{ names: {=usize}, nodes: {=usize} }}",
+            NAMES,
+            NODES
+        )
     }
 }
 
@@ -327,7 +348,7 @@ impl PlacedLight<'_> {
             .ancestors
             .apply_linear(math::widen(self.light.direction));
         if math::norm(d) > 0.0 {
-            math::normalize(d)
+            math::normalise(d)
         } else {
             [0.0; 3]
         }
@@ -350,6 +371,20 @@ pub struct Scene<'a, const N: usize, const W: usize = 8> {
     version: Version,
     lights: Vec<PlacedLight<'a>, N>,
     warnings: Warnings<'a, W>,
+}
+
+/// The version, the lights and the warnings.
+#[cfg(feature = "defmt")]
+impl<const N: usize, const W: usize> defmt::Format for Scene<'_, N, W> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(
+            f,
+            "Scene {{ version: {}, lights: {}, warnings: {} }}",
+            self.version(),
+            self.lights(),
+            self.warnings()
+        )
+    }
 }
 
 impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {

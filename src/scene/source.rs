@@ -1,6 +1,7 @@
 //! Where text comes from: the files of a scene, the resolver that serves Inline and EXTERNPROTO
 //! urls, and the positions and placement chains that say where each light came from.
 
+use crate::text::message;
 use core::fmt;
 
 /// One file of a scene: a name (shown in errors and provenance, and the base the resolver
@@ -98,24 +99,13 @@ impl fmt::Debug for Origin<'_> {
     }
 }
 
-impl fmt::Display for Origin<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (line, column) = self.line_column();
-        if self.file.is_empty() {
-            write!(f, "{line}:{column}")
-        } else {
-            write!(f, "{}:{line}:{column}", self.file)
-        }
+message!(Origin<'_>, |at, f| {
+    let (line, column) = at.line_column();
+    if !at.file.is_empty() {
+        out!(f, "{}:", at.file);
     }
-}
-
-#[cfg(feature = "defmt")]
-impl defmt::Format for Origin<'_> {
-    fn format(&self, f: defmt::Formatter<'_>) {
-        let (line, column) = self.line_column();
-        defmt::write!(f, "{=str}:{=u32}:{=u32}", self.file, line, column)
-    }
-}
+    out!(f, "{}:{}", line, column);
+});
 
 /// How a light came to be placed where it is: one step of its placement chain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -132,7 +122,6 @@ pub enum StepKind {
 /// One step of a light's placement chain: what it was, its name (the DEF name, the PROTO's
 /// name or the Inline's url) and where it is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Step<'a> {
     /// A USE, a PROTO instance or an Inline.
     pub kind: StepKind,
@@ -142,16 +131,14 @@ pub struct Step<'a> {
     pub at: Origin<'a>,
 }
 
-impl fmt::Display for Step<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let kind = match self.kind {
-            StepKind::Use => "USE",
-            StepKind::Proto => "PROTO",
-            StepKind::Inline => "Inline",
-        };
-        write!(f, "{kind} {} at {}", self.name, self.at)
-    }
-}
+message!(Step<'_>, |step, f| {
+    let kind = match step.kind {
+        StepKind::Use => "USE",
+        StepKind::Proto => "PROTO",
+        StepKind::Inline => "Inline",
+    };
+    out!(f, "{} {} at {}", kind, step.name, step.at);
+});
 
 /// The most steps a light's [`Chain`] keeps.
 pub const CHAIN: usize = 8;
@@ -191,25 +178,15 @@ impl<'a> Chain<'a> {
     }
 }
 
-impl fmt::Display for Chain<'_> {
-    /// The steps joined by ` > `, outermost first (empty for a light written where it is placed).
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, step) in self.steps.iter().enumerate() {
-            if i > 0 {
-                f.write_str(" > ")?;
-            }
-            write!(f, "{step}")?;
+message!(Chain<'_>, |chain, f| {
+    // The steps joined by ` > `, outermost first (empty for a light written where it is placed).
+    for (i, step) in chain.steps.iter().enumerate() {
+        if i > 0 {
+            out!(f, " > ");
         }
-        if self.dropped > 0 {
-            write!(f, " > … ({} more)", self.dropped)?;
-        }
-        Ok(())
+        out!(f, "{}", step);
     }
-}
-
-#[cfg(feature = "defmt")]
-impl defmt::Format for Chain<'_> {
-    fn format(&self, f: defmt::Formatter<'_>) {
-        defmt::write!(f, "{} (+{=u16})", self.steps.as_slice(), self.dropped)
+    if chain.dropped > 0 {
+        out!(f, " > … ({} more)", chain.dropped);
     }
-}
+});

@@ -2,13 +2,12 @@
 
 use super::error::SceneError;
 use super::source::Origin;
+use crate::text::message;
 use crate::{Field, InvalidField};
-use core::fmt;
 use heapless::Vec;
 
 /// Something a browser would accept or work around, which the loader skipped.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Warning<'a> {
     /// Where it is.
     pub at: Origin<'a>,
@@ -18,7 +17,6 @@ pub struct Warning<'a> {
 
 /// What a warning is about.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[non_exhaustive]
 pub enum WarningKind<'a> {
     /// A field the node type does not have (e.g. a shadow-map extension of a SpotLight); its
@@ -84,60 +82,70 @@ pub enum WarningKind<'a> {
     },
 }
 
-impl fmt::Display for WarningKind<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            WarningKind::UnknownField { node, field } => {
-                write!(f, "{node} has no field `{field}`; skipped")
-            }
-            WarningKind::Unresolved { url } => {
-                write!(f, "`{url}` was not resolved; what it holds is not placed")
-            }
-            WarningKind::Unreadable { url, error } => {
-                write!(
-                    f,
-                    "`{url}` is not read ({error}); what it holds is not placed"
-                )
-            }
-            WarningKind::MissingProto { url } => {
-                write!(
-                    f,
-                    "`{url}` declares no such PROTO; its instances are not placed"
-                )
-            }
-            WarningKind::Cycle { url } => write!(
-                f,
-                "`{url}` is already being read (it includes itself); not read again"
-            ),
-            WarningKind::Clamped { field, value, to } => write!(
-                f,
-                "SpotLight {field} = {value} is above {to}, the most the tiers model; read as {to}"
-            ),
-            WarningKind::OtherEncoding { url } => write!(
-                f,
-                "`{url}` is in the other encoding (classic or XML), whose PROTOs this one does \
-                 not instance; its instances are not placed"
-            ),
-            WarningKind::InvalidLight(e) => write!(f, "SpotLight {e}; not placed"),
-            WarningKind::LightNotPlaced { inside } => write!(
-                f,
-                "a SpotLight inside {inside}, which places no lights, is not placed here"
-            ),
+message!(WarningKind<'_>, |kind, f| {
+    match kind {
+        WarningKind::UnknownField { node, field } => {
+            out!(f, "{} has no field `{}`; skipped", node, field)
         }
+        WarningKind::Unresolved { url } => {
+            out!(f, "`{}` was not resolved; what it holds is not placed", url)
+        }
+        WarningKind::Unreadable { url, error } => out!(
+            f,
+            "`{}` is not read ({}); what it holds is not placed",
+            url,
+            error
+        ),
+        WarningKind::MissingProto { url } => out!(
+            f,
+            "`{}` declares no such PROTO; its instances are not placed",
+            url
+        ),
+        WarningKind::Cycle { url } => out!(
+            f,
+            "`{}` is already being read (it includes itself); not read again",
+            url
+        ),
+        WarningKind::Clamped { field, value, to } => out!(
+            f,
+            "SpotLight {} = {} is above {}, the most the tiers model; read as {}",
+            field,
+            value,
+            to,
+            to
+        ),
+        WarningKind::OtherEncoding { url } => out!(
+            f,
+            "`{}` is in the other encoding (classic or XML), whose PROTOs this one does \
+             not instance; its instances are not placed",
+            url
+        ),
+        WarningKind::InvalidLight(e) => out!(f, "SpotLight {}; not placed", e),
+        WarningKind::LightNotPlaced { inside } => out!(
+            f,
+            "a SpotLight inside {}, which places no lights, is not placed here",
+            inside
+        ),
     }
-}
+});
 
-impl fmt::Display for Warning<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: warning: {}", self.at, self.kind)
-    }
-}
+message!(Warning<'_>, |warning, f| {
+    out!(f, "{}: warning: {}", warning.at, warning.kind);
+});
 
 /// The warnings of a load: the first `W`, and a count of those not kept.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Warnings<'a, const W: usize> {
     kept: Vec<Warning<'a>, W>,
     dropped: usize,
+}
+
+/// The warnings kept, and how many were not.
+#[cfg(feature = "defmt")]
+impl<const W: usize> defmt::Format for Warnings<'_, W> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "{} (+{=usize})", self.kept(), self.dropped());
+    }
 }
 
 impl<'a, const W: usize> Warnings<'a, W> {

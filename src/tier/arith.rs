@@ -1,6 +1,6 @@
 //! The tier traits and the Q-format helpers every part of the kernel shares.
 //!
-//! [`Tier`] is public: a tier's name, contract and level type. Its sealed supertrait
+//! [`Tier`] is public: a tier's name and contract. Its sealed supertrait
 //! [`Arithmetic`] holds the numeric parameters of the kernel (the operand width, the fraction
 //! bits of angles and factors, Q`FRAC_BITS`, and of the output level, and the arctangent
 //! polynomial), the tier's products, and, as associated types, the implementations of the cone,
@@ -13,33 +13,29 @@
 
 use super::cone::{self, Cone};
 use super::falloff::{self, Falloff};
+use super::level::Raw;
 use super::offset::Normalised;
-use super::radius::Reach;
+use super::radius::Radius;
 use crate::contract::Contract;
 use crate::fixmath;
 use crate::math::{self, HALF_PI};
-use core::fmt;
 
-/// A fixed-point tier: its contract and its output type.
+/// A fixed-point tier: its name and contract; its output is [`Level<Self>`](super::Level).
 pub trait Tier: Arithmetic {
     /// The tier's name, as used in tables and CSV headers.
     const NAME: &'static str;
     /// The tier's accuracy contract.
     const CONTRACT: Contract;
-    /// The output type: a level in [0, 1] with the contract's output step.
-    type Level: Copy + Ord + fmt::Debug;
-    /// A level from its raw bits, `raw` ≤ 2^`LEVEL_BITS` (1.0).
-    fn level(raw: u32) -> Self::Level;
-    /// The level as f64.
-    fn level_to_f64(level: Self::Level) -> f64;
-    /// The level's raw bits (2^`LEVEL_BITS` is 1.0).
-    fn raw(level: Self::Level) -> u32;
-    /// Full scale (1.0) in raw bits.
-    const FULL_SCALE: u32 = 1 << <Self as Arithmetic>::LEVEL_BITS;
 }
 
 /// The numeric parameters of a tier's kernel (sealed: the module is private to the crate).
-pub trait Arithmetic: Copy + core::fmt::Debug + PartialEq {
+pub trait Arithmetic: Copy + Ord + core::hash::Hash + core::fmt::Debug {
+    /// The integer a level is held in: the narrowest that holds 2^`LEVEL_BITS`.
+    type Raw: Raw;
+    /// 0 and 1.0 (2^`LEVEL_BITS`) as [`Raw`](Self::Raw).
+    const RAW_ZERO: Self::Raw;
+    /// See [`RAW_ZERO`](Self::RAW_ZERO).
+    const RAW_ONE: Self::Raw;
     /// Normalised operands and unit directions have magnitude ≤ 2^OPERAND_BITS.
     const OPERAND_BITS: u32;
     /// Fraction bits of angles and factors inside the kernel.
@@ -62,7 +58,7 @@ pub trait Arithmetic: Copy + core::fmt::Debug + PartialEq {
 
 /// A cone's per-point evaluation at one operand width.
 pub trait ConeWidth {
-    /// The form of the thresholds this width compares with.
+    /// The form of the edges this width compares with.
     const FORM: cone::Form;
     /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0, `u` the normalised
     /// offset and `d` the unit direction.
@@ -82,7 +78,7 @@ pub trait RadiusWidth {
     /// Significant bits of r² (rounded up) this width compares with.
     const R2_BITS: u32;
     /// |v|² ≤ r² at the offset `n`, never excluding a point at or inside the radius.
-    fn contains(reach: &Reach, n: &Normalised) -> bool;
+    fn contains(radius: &Radius, n: &Normalised) -> bool;
 }
 
 /// 1 in Q`FRAC_BITS`.

@@ -4,7 +4,7 @@
 //! width compares |v × d|²·cos²α with (v·d)²·sin²α ([`Squares`], 64-bit products), a narrow one
 //! |v × d|² with (v·d)²·tan²α ([`Tan2`], 32-bit products). Only inside the ramp is
 //! θ = atan2(|v × d|, v·d) computed, and the factor is (cutOffAngle − θ) / (cutOffAngle −
-//! beamWidth). A light's [`Cone`] holds its thresholds in the one form its width compares with
+//! beamWidth). A light's [`Cone`] holds its edges in the one form its width compares with
 //! (its [`Form`]); the per-point evaluations are the widths' (`narrow`, `wide`).
 //!
 //! The form is a variant rather than a type chosen by the tier because `Light::compile` is a
@@ -16,12 +16,12 @@ use crate::fixmath::{self, Scaled};
 use crate::math;
 use core::cmp::Ordering;
 
-/// The form of a cone's thresholds, and so of the whole cone.
+/// The form of a cone's edges, and so of the whole cone.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Form {
-    /// [`Tan2`] thresholds and 1 / penumbra to [`TANGENT_MANTISSA_BITS`] bits (32-bit kernels).
+    /// [`Tan2`] edges and 1 / penumbra to [`TANGENT_MANTISSA_BITS`] bits (32-bit kernels).
     Tangent,
-    /// [`Squares`] thresholds and 1 / penumbra to 32 bits (64-bit kernels).
+    /// [`Squares`] edges and 1 / penumbra to 32 bits (64-bit kernels).
     Squares,
 }
 
@@ -38,7 +38,7 @@ pub enum Cone {
     Squares(Beam<Squares>),
 }
 
-/// A cone with thresholds `E`: a hard edge, or a ramp between beamWidth and cutOffAngle.
+/// A cone with edges `E`: a hard edge, or a ramp between beamWidth and cutOffAngle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Beam<E> {
     /// θ ≥ cutOffAngle → 0, otherwise 1.
@@ -54,7 +54,7 @@ pub enum Beam<E> {
     },
 }
 
-/// An angle threshold in the squares form: |v × d|²·cos²α against (v·d)²·sin²α.
+/// An edge in the squares form: |v × d|²·cos²α against (v·d)²·sin²α.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Squares {
     /// cos²α and sin²α in Q32, saturated at 2^32 − 1.
@@ -62,7 +62,7 @@ pub struct Squares {
     sin2: u32,
 }
 
-/// An angle threshold in the tangent form: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`,
+/// An edge in the tangent form: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`,
 /// `mant ≤ 2^16`, with `cot` telling which (0 for α = 0 or π/2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Tan2 {
@@ -71,7 +71,7 @@ pub struct Tan2 {
     cot: bool,
 }
 
-/// A threshold form's per-point tests, from what a point gives them (`Point`: the squares of
+/// A edge form's per-point tests, from what a point gives them (`Point`: the squares of
 /// |v × d| and of v·d, scaled alike, v·d > 0).
 pub trait Edge: Copy {
     /// A point's squares, as this form compares them.
@@ -171,7 +171,7 @@ impl Squares {
         }
     }
 
-    /// θ compared with this threshold's angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0.
+    /// θ compared with this edge's angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0.
     ///
     /// Compares w2·cos²α with s2·sin²α exactly up to the 32-bit truncation of each of w2 and s2
     /// (each keeps its own exponent, so neither loses its bits to the other).
@@ -284,7 +284,7 @@ const fn q32_saturated(x: f64) -> u32 {
     }
 }
 
-/// The tangent-form threshold for `angle` in [0, π/2].
+/// The tangent-form edge for `angle` in [0, π/2].
 pub(crate) const fn tan2(angle: f64) -> Tan2 {
     let (s, c) = math::sin_cos(angle);
     Tan2::new(s * s, c * c)

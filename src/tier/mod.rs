@@ -1,7 +1,7 @@
 //! A light compiled into a tier: everything per-light precomputed once, then integer-only
 //! evaluation per point.
 //!
-//! The per-point pipeline of [`Light::light`], in the spec's terms:
+//! The per-point pipeline of [`Light::at`], in the spec's terms:
 //! 1. a dark light (off, intensity 0, or attenuated below half a level even at its apex) gives 0
 //!    with no arithmetic;
 //! 2. the screen, for a world-frame light whose location lies within 2¹⁵ world units: a coarse
@@ -28,7 +28,7 @@
 //! 9. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
 //!
-//! [`Light::light_line`] and [`Light::color`] take the same steps (the screen stepping a line's
+//! [`Light::along`] and [`Light::color`] take the same steps (the screen stepping a line's
 //! offsets with additions); [`Light::spot`] and [`Light::attenuation`] take steps 3–7 and 3–5
 //! with 9 alone, without the box test, whatever the radius and `on`.
 //!
@@ -37,6 +37,7 @@
 pub(crate) mod arith;
 mod cone;
 mod falloff;
+mod level;
 pub(crate) mod narrow;
 mod offset;
 mod radius;
@@ -44,9 +45,10 @@ pub(crate) mod screen;
 pub(crate) mod wide;
 
 pub use arith::Tier;
+pub use level::Level;
 
 use crate::format::{point_on_line, Point};
-use crate::light::{check_direction, check_location, InvalidField};
+use crate::light::{check_direction, check_location};
 use crate::math::{self, HALF_PI};
 use crate::placement::{placement, world_location, CompileError};
 use crate::transform::{Affine, Shape};
@@ -56,11 +58,12 @@ use cone::Cone;
 use core::marker::PhantomData;
 use falloff::Falloff;
 use offset::{Frame, Located, Near};
-use radius::Reach;
+use radius::Radius;
 use screen::{Screen, Verdict};
 
 /// The parts of the lighting model a compiled light evaluates per point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Kernel {
     /// The light is off, has intensity 0, or attenuates below half a level everywhere: every
     /// point gets 0 without any arithmetic.
@@ -79,6 +82,7 @@ pub struct Kernel {
 
 /// Spot factor, attenuation and light arriving at one point, as levels.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Sample<L> {
     /// The spot factor (Table 4.7).
     pub spot: L,
@@ -114,7 +118,7 @@ pub struct Light<T: Tier> {
     direction: [i32; 3],
     /// The coarse first look at each point (world-frame lights only).
     screen: Option<Screen>,
-    reach: Reach,
+    radius: Radius,
     cone: Cone,
     falloff: Falloff,
     /// on × intensity in Q`FRAC_BITS`; 0 when the light is dark.
@@ -173,7 +177,7 @@ impl<T: Tier> Light<T> {
             T::CONTRACT.angle,
             T::FRAC_BITS,
         );
-        let reach = Reach::new(radius, <T::Radius as RadiusWidth>::R2_BITS);
+        let radius_test = Radius::new(radius, <T::Radius as RadiusWidth>::R2_BITS);
         let near = Near::new(&location);
         let screen = match frame {
             Frame::World => {
@@ -184,7 +188,7 @@ impl<T: Tier> Light<T> {
                     frame.aim(ancestors, light.direction, screen::DIRECTION_BITS),
                     cut_off,
                     lit,
-                    match reach.bound() {
+                    match radius_test.bound() {
                         Some(_) => Some(radius),
                         None => None,
                     },
@@ -200,7 +204,7 @@ impl<T: Tier> Light<T> {
             near,
             direction: frame.aim(ancestors, light.direction, T::OPERAND_BITS),
             screen,
-            reach,
+            radius: radius_test,
             cone,
             falloff,
             intensity,
@@ -217,7 +221,7 @@ impl<T: Tier> Light<T> {
     /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
     ///
     /// Gives exactly the light that compiling with the new direction gives.
-    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), InvalidField> {
+    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), CompileError> {
         check_direction(direction)?;
         self.direction = self.frame.aim(&self.ancestors, direction, T::OPERAND_BITS);
         if let Some(screen) = &mut self.screen {
@@ -246,18 +250,18 @@ impl<T: Tier> Light<T> {
         Kernel {
             dark: self.intensity == 0,
             affine: matches!(self.frame, Frame::Local { .. }),
-            radius: self.reach.bound().is_some(),
+            radius: self.radius.bound().is_some(),
             ramp: self.cone.is_ramp(),
             attenuation: self.falloff.within_radius,
         }
     }
 
     /// The light arriving at `point`: on × attenuation × spot × intensity.
-    pub fn light(&self, point: Point) -> T::Level {
-        T::level(level_bits::<T>(self.light_frac(point)))
+    pub fn at(&self, point: Point) -> Level<T> {
+        Level::new(level_bits::<T>(self.light_frac(point)))
     }
 
-    /// The light arriving along a line: `out[t]` = [`light`](Self::light)`(start + t·step)` for
+    /// The light arriving along a line: `out[t]` = [`at`](Self::at)`(start + t·step)` for
     /// every `t < out.len()`, each coordinate saturating at the point format's limits (as
     /// [`point_from_f64`](crate::point_from_f64) does). `step` is a displacement in the point
     /// format.
@@ -265,10 +269,10 @@ impl<T: Tier> Light<T> {
     /// Exactly the values of `light` point by point, in less time: a line of at most 2^15 points
     /// with steps below one world unit (an LED strip, a row of a pixel map) that stays inside the
     /// format shares one scaling of its offsets and steps them with additions.
-    pub fn light_line(&self, start: Point, step: Point, out: &mut [T::Level]) {
+    pub fn along(&self, start: Point, step: Point, out: &mut [Level<T>]) {
         self.line_frac(start, step, out.len(), |t, x| {
             if let Some(o) = out.get_mut(t) {
-                *o = T::level(level_bits::<T>(x));
+                *o = Level::new(level_bits::<T>(x));
             }
         });
     }
@@ -297,27 +301,27 @@ impl<T: Tier> Light<T> {
     /// A light arriving `x` (Q`FRAC_BITS`) times the light's colour, as levels: what
     /// [`color`](Self::color) gives.
     #[inline(always)]
-    pub(crate) fn colored(&self, x: u64) -> [T::Level; 3] {
+    pub(crate) fn colored(&self, x: u64) -> [Level<T>; 3] {
         self.color
-            .map(|c| T::level(level_bits::<T>(T::mul_frac(x, c))))
+            .map(|c| Level::new(level_bits::<T>(T::mul_frac(x, c))))
     }
 
-    /// The light arriving at `point` in colour: [`light`](Self::light) × color.
-    pub fn color(&self, point: Point) -> [T::Level; 3] {
+    /// The light arriving at `point` in colour: [`at`](Self::at) × color.
+    pub fn color(&self, point: Point) -> [Level<T>; 3] {
         self.colored(self.light_frac(point))
     }
 
     /// Spot factor, attenuation and light arriving at `point`.
-    pub fn evaluate(&self, point: Point) -> Sample<T::Level> {
+    pub fn evaluate(&self, point: Point) -> Sample<Level<T>> {
         Sample {
             spot: self.spot(point),
             attenuation: self.attenuation(point),
-            light: self.light(point),
+            light: self.at(point),
         }
     }
 
     /// The spot factor at `point` (Table 4.7), whatever the radius and `on`.
-    pub fn spot(&self, point: Point) -> T::Level {
+    pub fn spot(&self, point: Point) -> Level<T> {
         let spot = match self.locate(point, false) {
             Located::Apex => one::<T>(),
             Located::Outside => 0,
@@ -330,17 +334,17 @@ impl<T: Tier> Light<T> {
                 }
             }
         };
-        T::level(level_bits::<T>(spot))
+        Level::new(level_bits::<T>(spot))
     }
 
     /// The attenuation factor at `point`, whatever the radius and `on`.
-    pub fn attenuation(&self, point: Point) -> T::Level {
+    pub fn attenuation(&self, point: Point) -> Level<T> {
         let a = match self.locate(point, false) {
             Located::Apex => self.apex_attenuation,
             Located::Outside => 0,
             Located::At(n) => T::Falloff::attenuation::<T>(&self.falloff, &n),
         };
-        T::level(level_bits::<T>(a))
+        Level::new(level_bits::<T>(a))
     }
 
     /// The light arriving, in Q`FRAC_BITS`.
@@ -380,7 +384,7 @@ impl<T: Tier> Light<T> {
         }
         // The cone first: it rejects more points than the radius in most scenes.
         let spot = T::Cone::spot::<T>(&self.cone, &n.u, &self.direction, s);
-        if spot == 0 || !T::Radius::contains(&self.reach, &n) {
+        if spot == 0 || !T::Radius::contains(&self.radius, &n) {
             return 0;
         }
         let attenuated = if self.falloff.within_radius {
@@ -395,7 +399,7 @@ impl<T: Tier> Light<T> {
     /// light), or elsewhere, normalised.
     #[inline(always)]
     fn locate(&self, point: Point, boxed: bool) -> Located {
-        let bound = if boxed { self.reach.bound() } else { None };
+        let bound = if boxed { self.radius.bound() } else { None };
         if let Frame::World = self.frame {
             if let Some(located) = self.near.locate(point, bound, T::OPERAND_BITS) {
                 return located;
@@ -411,6 +415,14 @@ impl<T: Tier> Light<T> {
         } else {
             Located::At(self.frame.normalised(&v, largest, T::OPERAND_BITS))
         }
+    }
+}
+
+/// The tier and the [`Kernel`], not the light's internals.
+#[cfg(feature = "defmt")]
+impl<T: Tier> defmt::Format for Light<T> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(f, "Light<{=str}> {{ {} }}", T::NAME, self.kernel())
     }
 }
 
@@ -470,14 +482,14 @@ mod tests {
             ],
         )
             .prop_map(move |(theta, phi, dist)| {
-                let d = math::normalize(math::widen(light.direction));
+                let d = math::normalise(math::widen(light.direction));
                 // Two unit vectors normal to d.
                 let a = if d[0].abs() < 0.9 {
                     [1.0, 0.0, 0.0]
                 } else {
                     [0.0, 1.0, 0.0]
                 };
-                let e1 = math::normalize([
+                let e1 = math::normalise([
                     a[1] * d[2] - a[2] * d[1],
                     a[2] * d[0] - a[0] * d[2],
                     a[0] * d[1] - a[1] * d[0],

@@ -1,13 +1,13 @@
 //! The narrow width (the `fast` tier): normalised operands and unit directions within 2¹⁴ in
 //! magnitude, so that every dot- and cross-product term is one 32-bit multiply (a single `MULS`
-//! on a Cortex-M0) and every sum of three fits an i32. Angles and factors are Q15; thresholds
+//! on a Cortex-M0) and every sum of three fits an i32. Angles and factors are Q15; edges
 //! are in the tangent form, the attenuation sum in Q16.
 
 use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
 use super::cone::{self, Cone};
 use super::falloff::{self, Falloff};
 use super::offset::Normalised;
-use super::radius::Reach;
+use super::radius::Radius;
 use crate::fixmath;
 use crate::placement::RAW_BITS;
 
@@ -84,10 +84,10 @@ impl FalloffWidth for Narrow {
 impl RadiusWidth for Narrow {
     const R2_BITS: u32 = 32;
 
-    fn contains(reach: &Reach, n: &Normalised) -> bool {
-        match *reach {
-            Reach::Unbounded => true,
-            Reach::Bounded { r2, r2_exp, .. } => {
+    fn contains(radius: &Radius, n: &Normalised) -> bool {
+        match *radius {
+            Radius::Unbounded => true,
+            Radius::Bounded { r2, r2_exp, .. } => {
                 // n2 ≤ |v|² / 4^exp (< 3·2^28), so comparing against ⌊r² / 4^exp⌋ keeps every
                 // lit point; r2 has 32 bits.
                 let limit = fixmath::shift_saturating32(r2 as u32, r2_exp - 2 * n.exp, u32::MAX);

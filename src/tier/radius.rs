@@ -11,7 +11,7 @@ use crate::placement::RAW_BITS;
 
 /// A light's radius.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Reach {
+pub enum Radius {
     /// No point of the format is beyond the radius.
     Unbounded,
     /// `bound`: ⌈radius⌉ in raw units (for the box test); r² ≤ `r2 · 2^r2_exp` raw units², with
@@ -22,13 +22,13 @@ pub enum Reach {
 /// Offsets of 2^63 raw units cannot occur (|location| ≤ 2^30, |point| < 2^15 world units).
 const UNBOUNDED_RAW: f64 = 9223372036854775808.0;
 
-impl Reach {
-    /// The reach of `radius` world units (in the frame the light evaluates points in), r² to
+impl Radius {
+    /// The test for `radius` world units (in the frame the light evaluates points in), r² to
     /// `r2_bits` ≤ 62 significant bits.
-    pub(crate) const fn new(radius: f64, r2_bits: u32) -> Reach {
+    pub(crate) const fn new(radius: f64, r2_bits: u32) -> Radius {
         let raw = math::ldexp(radius, RAW_BITS);
         if raw >= UNBOUNDED_RAW {
-            return Reach::Unbounded;
+            return Radius::Unbounded;
         }
         // raw² (exact in f64 when radius is an f32) rounded up to 62 bits and an exponent.
         let squared = raw * raw;
@@ -49,7 +49,7 @@ impl Reach {
             top >>= 1;
             top_exp += 1;
         }
-        Reach::Bounded {
+        Radius::Bounded {
             bound: math::ceil(raw) as u64,
             r2: top,
             r2_exp: top_exp,
@@ -60,8 +60,8 @@ impl Reach {
     #[inline(always)]
     pub(crate) const fn bound(&self) -> Option<u64> {
         match *self {
-            Reach::Unbounded => None,
-            Reach::Bounded { bound, .. } => Some(bound),
+            Radius::Unbounded => None,
+            Radius::Bounded { bound, .. } => Some(bound),
         }
     }
 }

@@ -12,7 +12,7 @@
 //! √3·2⁻¹³ rad of v's and its length within √3·2⁻¹³ relative. With the direction held to 14 bits
 //! and the products to 16 before they are squared, the look's angle is within 6·10⁻⁴ rad of the
 //! exact one in the tangent form and 10⁻³ in the cosine form (see [`COSINE_FORM`]). The kernels'
-//! own threshold errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so 2⁻⁸ = 3.9·10⁻³
+//! own edge errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so 2⁻⁸ = 3.9·10⁻³
 //! is more than twice the two together.
 
 use super::cone::{tan2, Tan2};
@@ -21,7 +21,7 @@ use crate::format::{point_on_line, Point, I16F16};
 use crate::math::{self, HALF_PI};
 
 /// The margin in angle (radians) and in relative distance by which a settled point is clear of
-/// every threshold.
+/// every edge.
 pub(crate) const MARGIN: f64 = 1.0 / 256.0;
 
 /// Points closer to the location than 2^13 point units (1/8 world unit) on every axis are left
@@ -45,11 +45,11 @@ pub(crate) enum Verdict {
     Dark,
     /// Spot factor 1, inside the radius, no attenuation: the kernel would give on × intensity.
     Lit,
-    /// Too close to a threshold or to the apex: ask the kernel.
+    /// Too close to a edge or to the apex: ask the kernel.
     Unknown,
 }
 
-/// A light's screen: its floor and direction, and the thresholds moved out by the margin.
+/// A light's screen: its floor and direction, and the edges moved out by the margin.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Screen {
     /// The light's location rounded down to the point format (in its units).
@@ -62,7 +62,7 @@ pub(crate) struct Screen {
     /// attenuates inside its radius, or when that angle is not positive).
     lit: Option<Edge>,
     /// The radius, for a bounded light.
-    reach: Option<Reach>,
+    radius: Option<RadiusBand>,
 }
 
 /// An angle α to compare θ with, in the better conditioned of two forms.
@@ -105,20 +105,20 @@ impl Edge {
 /// (r·(1 + margin))² and (r·(1 − margin))² in point units² as `outer · 2^exp` and
 /// `inner · 2^exp`, `outer` in [2^31, 2^32), rounded outwards and inwards.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Reach {
+struct RadiusBand {
     outer: u32,
     inner: u32,
     exp: i32,
 }
 
-impl Reach {
+impl RadiusBand {
     /// For a radius of `r` point units.
-    const fn new(r: f64) -> Reach {
+    const fn new(r: f64) -> RadiusBand {
         let outer = r * (1.0 + MARGIN) * r * (1.0 + MARGIN);
         let inner = r * (1.0 - MARGIN) * r * (1.0 - MARGIN);
         if outer <= 0.0 {
             // 0, or an underflow: nothing is inside (the look sees no offset below 2^13).
-            return Reach {
+            return RadiusBand {
                 outer: 0,
                 inner: 0,
                 exp: 0,
@@ -129,13 +129,13 @@ impl Reach {
         let inner = math::ldexp(inner, -exp) as u64 as u32;
         if outer >= 4294967296.0 {
             // Rounded up to 2^32.
-            Reach {
+            RadiusBand {
                 outer: 1 << 31,
                 inner: inner >> 1,
                 exp: exp + 1,
             }
         } else {
-            Reach {
+            RadiusBand {
                 outer: outer as u32,
                 inner,
                 exp,
@@ -181,8 +181,8 @@ impl Screen {
             } else {
                 Edge::new(lit - MARGIN)
             },
-            reach: match radius {
-                Some(r) => Some(Reach::new(r / crate::format::POINT_RESOLUTION)),
+            radius: match radius {
+                Some(r) => Some(RadiusBand::new(r / crate::format::POINT_RESOLUTION)),
                 None => None,
             },
         }
@@ -259,8 +259,8 @@ impl Screen {
     /// The radius's outer and inner squares at scale 2^-k (`u32::MAX` for an unbounded light).
     #[inline(always)]
     fn limits(&self, k: u32) -> (u32, u32) {
-        match self.reach {
-            Some(reach) => reach.at(k),
+        match self.radius {
+            Some(band) => band.at(k),
             None => (u32::MAX, u32::MAX),
         }
     }

@@ -1,12 +1,12 @@
 //! The wide width (the `precise` tier): normalised operands and unit directions within 2³⁰ in
-//! magnitude, with 64-bit products. Angles and factors are Q`FRAC_BITS` (Q30); thresholds are in
+//! magnitude, with 64-bit products. Angles and factors are Q`FRAC_BITS` (Q30); edges are in
 //! the squares form, the attenuation sum in Q32.
 
 use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
 use super::cone::{self, Cone};
 use super::falloff::{self, Falloff};
 use super::offset::Normalised;
-use super::radius::Reach;
+use super::radius::Radius;
 use crate::fixmath;
 use crate::placement::RAW_BITS;
 
@@ -109,10 +109,10 @@ impl FalloffWidth for Wide {
 impl RadiusWidth for Wide {
     const R2_BITS: u32 = 62;
 
-    fn contains(reach: &Reach, n: &Normalised) -> bool {
-        match *reach {
-            Reach::Unbounded => true,
-            Reach::Bounded { r2, r2_exp, .. } => {
+    fn contains(radius: &Radius, n: &Normalised) -> bool {
+        match *radius {
+            Radius::Unbounded => true,
+            Radius::Bounded { r2, r2_exp, .. } => {
                 // n2 ≤ |v|² / 4^exp, so comparing against ⌊r² / 4^exp⌋ keeps every lit point.
                 let limit = fixmath::shift_saturating(r2, r2_exp - 2 * n.exp, u64::MAX);
                 norm2(&n.u) <= limit

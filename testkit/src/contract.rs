@@ -20,7 +20,7 @@ impl Out {
     /// Every output of `compiled` at `point`.
     pub fn of<E: Evaluate>(compiled: &E, point: Point) -> Out {
         Out {
-            light: E::to_f64(compiled.light(point)),
+            light: E::to_f64(compiled.at(point)),
             spot: E::to_f64(compiled.spot(point)),
             attenuation: E::to_f64(compiled.attenuation(point)),
             color: compiled.color(point).map(E::to_f64),

@@ -10,7 +10,7 @@ use crate::contract::within_contract;
 use crate::geometry::{point_at, unit};
 use crate::scenes::SOFT;
 use arbitrary::{Arbitrary, Unstructured};
-use spotlight::float::{MicromathLight, F32};
+use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::scene::{Options, PlacedLight, Resolver, Scene, SceneError, Source, Workspace};
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, CompileError,
@@ -84,7 +84,7 @@ pub fn light(data: &[u8]) {
     let Some(fields) = decode::<Fields>(data) else {
         return;
     };
-    let light = fields.light();
+    let light = fields.at();
     let expected = first_invalid(&light);
     match light.validate() {
         Ok(()) => {
@@ -143,7 +143,7 @@ fn compiles<T: Tier>(light: &SpotLight) {
 
 impl Fields {
     /// The fields as authored, unchanged.
-    pub fn light(&self) -> SpotLight {
+    pub fn at(&self) -> SpotLight {
         SpotLight {
             ambient_intensity: self.ambient_intensity,
             attenuation: self.attenuation,
@@ -267,27 +267,27 @@ pub fn eval(data: &[u8]) {
     };
     eval_tier::<Light<Fast>>(&light, &ancestors, world, MONOTONE[0]);
     eval_tier::<Light<Precise>>(&light, &ancestors, world, MONOTONE[1]);
-    eval_tier::<F32>(&light, &ancestors, world, MONOTONE[2]);
+    eval_tier::<LibmLight>(&light, &ancestors, world, MONOTONE[2]);
     eval_tier::<MicromathLight>(&light, &ancestors, world, MONOTONE[3]);
     line_equals_points::<Fast>(&light, &ancestors, world);
     line_equals_points::<Precise>(&light, &ancestors, world);
 }
 
 /// The line from `world` through the light's apex and beyond, in 32 steps to the apex: each
-/// fixed tier's `light_line` is its `light` at every point.
+/// fixed tier's `along` is its `light` at every point.
 fn line_equals_points<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [f64; 3]) {
     let compiled = Light::<T>::compile_placed(light, ancestors).expect("compiles");
     let apex = ancestors.apply(light.location.map(f64::from));
     let start = point_from_f64(world);
     let step = point_from_f64(std::array::from_fn(|i| (apex[i] - world[i]) / 32.0));
-    let mut out = [T::level(0); 48];
-    compiled.light_line(start, step, &mut out);
+    let mut out = [spotlight::Level::<T>::ZERO; 48];
+    compiled.along(start, step, &mut out);
     for (t, got) in out.iter().enumerate() {
         let p = spotlight::format::point_on_line(start, step, t);
         assert_eq!(
             *got,
-            compiled.light(p),
-            "{}: light_line differs from light at t = {t} ({:?})\nlight: {light:?}\nancestors: {ancestors:?}\nstart: {world:?}",
+            compiled.at(p),
+            "{}: along differs from light at t = {t} ({:?})\nlight: {light:?}\nancestors: {ancestors:?}\nstart: {world:?}",
             T::NAME,
             point_to_f64(p),
         );
@@ -352,7 +352,7 @@ fn doubling_never_brightens<E: Evaluate>(
         .collect();
     let Some(far) = far else { return };
     let far: Point = [far[0], far[1], far[2]];
-    let sample = |p: Point| (compiled.spot(p), compiled.attenuation(p), compiled.light(p));
+    let sample = |p: Point| (compiled.spot(p), compiled.attenuation(p), compiled.at(p));
     let (near, farther) = (sample(point), sample(far));
     assert_eq!(
         near.0,
@@ -444,7 +444,7 @@ pub fn reaim(data: &[u8]) {
     let ancestors = input.placement.map_or(Affine::IDENTITY, |p| p.affine());
     reaim_tier::<Light<Fast>>(&light, &ancestors, input.direction, input.location);
     reaim_tier::<Light<Precise>>(&light, &ancestors, input.direction, input.location);
-    reaim_tier::<F32>(&light, &ancestors, input.direction, input.location);
+    reaim_tier::<LibmLight>(&light, &ancestors, input.direction, input.location);
     reaim_tier::<MicromathLight>(&light, &ancestors, input.direction, input.location);
 }
 
@@ -465,7 +465,7 @@ fn reaim_tier<E: Evaluate>(
         E::compile_placed(&aimed, ancestors),
     ) {
         (Ok(()), Ok(expected)) => assert_eq!(moved, expected, "{}: set_direction", E::NAME),
-        (Err(e), Err(CompileError::Light(f))) => {
+        (Err(e), Err(f @ CompileError::Light(_))) => {
             same_error(&e, &f);
             assert_eq!(
                 moved,
@@ -740,7 +740,7 @@ pub fn scene(data: &[u8]) {
             for placed in scene.lights() {
                 evaluates::<Light<Fast>>(placed);
                 evaluates::<Light<Precise>>(placed);
-                evaluates::<F32>(placed);
+                evaluates::<LibmLight>(placed);
                 evaluates::<MicromathLight>(placed);
             }
         }

@@ -266,7 +266,7 @@ pub fn sweep<E: Evaluate>() -> Worst {
                 continue;
             }
             let point = point_from_f64(world);
-            let out = E::to_f64(compiled.light(point));
+            let out = E::to_f64(compiled.at(point));
             let admitted = |contract: Contract| {
                 bracket_placed(&contract, light, &case.ancestors, world)
                     .light

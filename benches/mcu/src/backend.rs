@@ -39,16 +39,16 @@ pub trait Backend {
 pub struct Fixed<T>(PhantomData<T>);
 
 impl<T: Tier> Eval for Light<T> {
-    type Out = T::Level;
-    fn eval(&self, point: Point) -> T::Level {
-        self.light(point)
+    type Out = spotlight::Level<T>;
+    fn eval(&self, point: Point) -> spotlight::Level<T> {
+        self.at(point)
     }
 }
 
 impl<T: Tier> Frame for Rig<T, RIG_LIGHTS> {
-    type Out = [T::Level; 3];
+    type Out = [spotlight::Level<T>; 3];
     fn zero() -> Self::Out {
-        [T::level(0); 3]
+        [spotlight::Level::<T>::ZERO; 3]
     }
     fn render(&self, points: &[Point], out: &mut [Self::Out]) {
         Rig::render(self, points, out)
@@ -77,7 +77,7 @@ impl<T: Tier> Backend for Fixed<T> {
 pub trait FloatLight: Sized {
     const NAME: &'static str;
     fn compile(light: &SpotLight) -> Option<Self>;
-    fn light(&self, point: Point) -> f32;
+    fn at(&self, point: Point) -> f32;
 }
 
 /// A float backend: its lights, and a rig of them.
@@ -94,7 +94,7 @@ impl<L: FloatLight> FloatRig<L> {
     pub fn color(&self, point: Point) -> [f32; 3] {
         let mut sum = [0.0f32; 3];
         for (light, color) in self.lights.iter().zip(&self.colors) {
-            let arriving = light.light(point);
+            let arriving = light.at(point);
             for (s, c) in sum.iter_mut().zip(color) {
                 *s += arriving * c;
             }
@@ -121,7 +121,7 @@ pub struct FloatEval<L>(L);
 impl<L: FloatLight> Eval for FloatEval<L> {
     type Out = f32;
     fn eval(&self, point: Point) -> f32 {
-        self.0.light(point)
+        self.0.at(point)
     }
 }
 
@@ -159,8 +159,8 @@ macro_rules! float_row {
                 <$ty>::compile(light).ok().map($name)
             }
             #[inline]
-            fn light(&self, point: spotlight::Point) -> f32 {
-                self.0.light(point)
+            fn at(&self, point: spotlight::Point) -> f32 {
+                self.0.at(point)
             }
         }
         $bench.backend::<$crate::backend::Float<$name>>()

@@ -13,7 +13,7 @@ use cortex_m_semihosting::hprintln;
 use spotlight::fast::Fast;
 use spotlight::precise::Precise;
 use spotlight::rig::Rig;
-use spotlight::{Light, Point, Tier};
+use spotlight::{Level, Light, Point, Tier};
 
 use crate::backend::{Backend, Eval, Fixed, Frame};
 use crate::naive;
@@ -35,7 +35,7 @@ pub fn run() -> Result<(), &'static str> {
     bench.lines::<Fast>("fast lines")?;
     bench.backend::<Fixed<Precise>>()?;
     bench.lines::<Precise>("precise lines")?;
-    crate::float_row!(bench, FloatF32, "f32", spotlight::float::F32)?;
+    crate::float_row!(bench, FloatLibm, "libm", spotlight::float::LibmLight)?;
     crate::float_row!(
         bench,
         FloatMicromath,
@@ -57,8 +57,8 @@ pub fn run() -> Result<(), &'static str> {
 fn check_ramp<T: Tier>() -> Result<(), &'static str> {
     let light = Light::<T>::compile(&scenes::SOFT).map_err(|_| "(c) does not compile")?;
     for &p in &scenes::RAMP {
-        let spot = T::raw(light.spot(p));
-        if spot == 0 || spot >= T::FULL_SCALE || T::raw(light.attenuation(p)) >= T::FULL_SCALE {
+        let spot = light.spot(p);
+        if spot == Level::ZERO || spot == Level::ONE || light.attenuation(p) == Level::ONE {
             return Err("scene (c) has a point outside the ramp or unattenuated");
         }
     }
@@ -145,15 +145,15 @@ fn scene<L: Eval>(light: &L, points: &[Point; POINTS]) {
 
 /// One light over the grid, a row at a time.
 #[inline(never)]
-fn rows<T: Tier>(light: &Light<T>, out: &mut [T::Level; POINTS]) {
+fn rows<T: Tier>(light: &Light<T>, out: &mut [spotlight::Level<T>; POINTS]) {
     for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
-        light.light_line(*start, ROW_STEP, row);
+        light.along(*start, ROW_STEP, row);
     }
 }
 
 /// One frame of a rig over the grid, a row at a time.
 #[inline(never)]
-fn rig_rows<T: Tier>(rig: &Rig<T, RIG_LIGHTS>, out: &mut [[T::Level; 3]; POINTS]) {
+fn rig_rows<T: Tier>(rig: &Rig<T, RIG_LIGHTS>, out: &mut [[spotlight::Level<T>; 3]; POINTS]) {
     for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
         rig.render_line(*start, ROW_STEP, row);
     }
@@ -236,13 +236,13 @@ impl Bench {
         Ok(())
     }
 
-    /// Scenes (a), (b) and (d) for tier `T`, the grid lit a row at a time (`light_line`,
+    /// Scenes (a), (b) and (d) for tier `T`, the grid lit a row at a time (`along`,
     /// `render_line`), as the table's `backend`.
     #[inline(never)]
     pub fn lines<T: Tier>(&mut self, backend: &str) -> Result<(), &'static str> {
         let a = Light::<T>::compile(&scenes::DEFAULT).map_err(|_| "(a) does not compile")?;
         let b = Light::<T>::compile(&scenes::SOFT).map_err(|_| "(b) does not compile")?;
-        let mut out = [T::level(0); POINTS];
+        let mut out = [spotlight::Level::<T>::ZERO; POINTS];
         for (scene, light) in [("(a)", &a), ("(b)", &b)] {
             self.region("lines", backend, scene, POINTS, || {
                 rows(black_box(light), black_box(&mut out))
@@ -250,7 +250,7 @@ impl Bench {
         }
         black_box(&out);
         let rig = <Fixed<T>>::rig(&scenes::rig()).ok_or("(d) does not compile")?;
-        let mut out = [[T::level(0); 3]; POINTS];
+        let mut out = [[spotlight::Level::<T>::ZERO; 3]; POINTS];
         self.region("lines", backend, "(d)", RIG_LIGHTS * POINTS, || {
             rig_rows(black_box(&rig), black_box(&mut out))
         });

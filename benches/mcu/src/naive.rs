@@ -89,7 +89,7 @@ impl<M: Math> Naive<M> {
     }
 
     /// The light arriving at `point`: on × attenuation × spot × intensity.
-    pub fn light(&self, point: Point) -> f32 {
+    pub fn at(&self, point: Point) -> f32 {
         // Exact, like `to_num::<f32>()`, but an int-to-float conversion and a multiply (VCVT and
         // VMUL on an FPU) rather than `fixed`'s bit-by-bit conversion, which costs ~30
         // instructions per component on the M4F.

@@ -8,7 +8,7 @@ use core::hint::black_box;
 #[cfg(any(
     feature = "only-fast",
     feature = "only-precise",
-    feature = "only-f32",
+    feature = "only-float-libm",
     feature = "only-float-micromath"
 ))]
 macro_rules! bake {
@@ -26,8 +26,9 @@ macro_rules! bake {
 static LIGHT: spotlight::fast::Light = bake!(spotlight::fast::Light::compile(&scenes::SOFT));
 #[cfg(feature = "only-precise")]
 static LIGHT: spotlight::precise::Light = bake!(spotlight::precise::Light::compile(&scenes::SOFT));
-#[cfg(feature = "only-f32")]
-static LIGHT: spotlight::float::F32 = bake!(spotlight::float::F32::compile(&scenes::SOFT));
+#[cfg(feature = "only-float-libm")]
+static LIGHT: spotlight::float::LibmLight =
+    bake!(spotlight::float::LibmLight::compile(&scenes::SOFT));
 #[cfg(feature = "only-float-micromath")]
 static LIGHT: spotlight::float::MicromathLight =
     bake!(spotlight::float::MicromathLight::compile(&scenes::SOFT));
@@ -35,14 +36,14 @@ static LIGHT: spotlight::float::MicromathLight =
 #[cfg(any(
     feature = "only-fast",
     feature = "only-precise",
-    feature = "only-f32",
+    feature = "only-float-libm",
     feature = "only-float-micromath"
 ))]
 pub fn run() -> Result<(), &'static str> {
     // black_box: the evaluator must not be specialised for this one light.
     let light = black_box(&LIGHT);
     for p in black_box(&scenes::GRID) {
-        black_box(light.light(*p));
+        black_box(light.at(*p));
     }
     Ok(())
 }
@@ -56,7 +57,7 @@ type Float = crate::naive::Micromath;
 pub fn run() -> Result<(), &'static str> {
     let light = Float::compile(black_box(&scenes::SOFT)).map_err(|_| "invalid light")?;
     for p in black_box(&scenes::GRID) {
-        black_box(light.light(*p));
+        black_box(light.at(*p));
     }
     Ok(())
 }

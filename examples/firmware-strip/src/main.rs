@@ -3,7 +3,7 @@
 //! The scene `examples/scenes/stage.wrl` is embedded at build time, loaded with
 //! [`Scene::load`], compiled into a `fast` [`Rig`] and rendered on the strip whose pixel `i`
 //! sits at (−4 + 0.25·i, 0, 0). The firmware logs, with defmt over semihosting, the line
-//! `led,red,green,blue` and then one line `i,r,g,b` per pixel in raw U8F8 levels (256 is full
+//! `led,red,green,blue` and then one line `i,r,g,b` per pixel in raw `fast` levels (256 is full
 //! scale), then exits QEMU. On an error it logs `error: …` and exits with failure.
 //!
 //! ```text
@@ -58,8 +58,8 @@ fn main() -> ! {
 
     defmt::println!("led,red,green,blue");
     for (i, [r, g, b]) in out.iter().enumerate() {
-        let (r, g, b) = (r.to_bits(), g.to_bits(), b.to_bits());
-        defmt::println!("{=usize},{=u16},{=u16},{=u16}", i, r, g, b);
+        let (r, g, b) = (r.raw(), g.raw(), b.raw());
+        defmt::println!("{=usize},{=u32},{=u32},{=u32}", i, r, g, b);
     }
     exit(debug::EXIT_SUCCESS)
 }
