@@ -23,7 +23,7 @@ fn main() {
         "EMPTY",
         "ONLY_FAST",
         "ONLY_PRECISE",
-        "ONLY_F32",
+        "ONLY_FLOAT_LIBM",
         "ONLY_FLOAT_MICROMATH",
         "ONLY_LIBM",
         "ONLY_MICROMATH",
