@@ -10,6 +10,8 @@
 //! - [`Contract`]: what each tier promises, and the bracket that checks it.
 //! - [`scene`] and [`rig`]: the SpotLights of a VRML97 file, compiled into one tier to light
 //!   LED maps.
+//! - [`output`]: gamma tables and temporal dithering from levels to LED duties; with the
+//!   `smart-leds` feature, a rig's pixels as the iterator `SmartLedsWrite::write` takes.
 //!
 //! ```
 //! use spotlight::{fast, point_from_f64, SpotLight};
@@ -38,6 +40,7 @@ pub mod float;
 pub mod format;
 mod light;
 mod math;
+pub mod output;
 mod placement;
 pub mod precise;
 pub mod reference;
@@ -91,6 +94,9 @@ const _: fn() = || {
     format::<reference::Geometry>();
     format::<rig::Rig<fast::Fast, 1>>();
     format::<rig::RigError>();
+    format::<output::Gamma>();
+    format::<output::Carry>();
+    format::<output::Linear>();
     format::<Scene<'static, 1>>();
     format::<PlacedLight<'static>>();
     format::<Version>();

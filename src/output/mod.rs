@@ -1,0 +1,44 @@
+//! The output stage: levels to LED duties, with gamma correction and temporal dithering.
+//!
+//! A rig's levels are light in [0, 1]. An LED's duty is not perceived linearly, and an 8-bit
+//! duty has too few steps at low brightness for a smooth fade. The stage runs, per channel:
+//!
+//! 1. **curve** ([`Curve`]): the level to a 16-bit duty (1.0 → 65 535), [`Linear`]ly or
+//!    through a [`Gamma`] table chosen at compile time ([`SRGB`], [`GAMMA_2_2`],
+//!    [`GAMMA_2_8`], or [`Gamma::power`] of your own). The curve works on the full level, so a
+//!    `precise` level keeps its 16 bits through it;
+//! 2. **quantize** to the driver's width: 16 bits as they are (DMX, 16-bit drivers); 8 bits
+//!    rounded to nearest ([`nearest_u8`]), or **dithered** ([`Carry`]): the error carried per
+//!    pixel from frame to frame, so the mean over frames is the 16-bit duty.
+//!
+//! Gamma first, then dithering — FastLED's and Fadecandy's order — because the curve squeezes
+//! the low levels into the bottom 8-bit steps: γ 2.2 maps every level below 0.08 to 8-bit
+//! duty 0 or 1, which only the dithered frames tell apart. Dithering pays off with `precise`
+//! levels (2⁻¹⁶ steps); `fast` levels have 257 values, which the curve still spreads over
+//! 16-bit duties.
+//!
+//! With the `smart-leds` feature, [`Rig::pixels`](crate::rig::Rig::pixels) and
+//! [`Rig::pixels_line`](crate::rig::Rig::pixels_line) give the stage as an iterator of
+//! `RGB8` or `RGB16` that a driver's `SmartLedsWrite::write` pulls pixel by pixel:
+//!
+//! ```ignore
+//! let mut carry = [Carry::START; LEDS]; // once; then per frame:
+//! ws2812.write(rig.pixels(&MAP).gamma(&SRGB).dither(&mut carry))?;
+//! ```
+//!
+//! Everything per pixel is integer-only, allocation-free and cannot panic.
+
+mod curve;
+mod dither;
+mod gamma;
+#[cfg(feature = "smart-leds")]
+mod pixels;
+
+pub use curve::{Curve, Linear};
+pub use dither::{nearest_u8, Carry};
+pub use gamma::{Gamma, GAMMA_2_2, GAMMA_2_8, SRGB};
+#[cfg(feature = "smart-leds")]
+pub use pixels::{Dithered, Line, Pixels, Pixels16, Points};
+/// The pixel types the smart-leds drivers take (the `rgb` crate's, as `smart_leds::RGB8`).
+#[cfg(feature = "smart-leds")]
+pub use rgb::{RGB16, RGB8};

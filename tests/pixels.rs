@@ -1,0 +1,249 @@
+//! The smart-leds glue: a rig's pixels pulled by a (mock) `SmartLedsWrite` driver equal the
+//! rig's colours through the output stage, pixel by pixel, computed as the driver pulls them.
+
+use smart_leds_trait::{SmartLedsWrite, RGB16, RGB8};
+use spotlight::output::{nearest_u8, Carry, Gamma, Pixels, GAMMA_2_2, GAMMA_2_8, SRGB};
+use spotlight::rig::Rig;
+use spotlight::scene::Scene;
+use spotlight::{fast, point, point_from_f64, precise, Level, Point, Tier};
+use std::cell::Cell;
+
+const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
+
+/// A driver that records what it was sent, as ws2812-spi's `write` does with its SPI bus:
+/// it pulls the iterator to the end, converting each item with `Into`.
+struct Mock<C> {
+    sent: Vec<C>,
+}
+
+impl<C> Mock<C> {
+    fn new() -> Self {
+        Mock { sent: Vec::new() }
+    }
+}
+
+impl<C> SmartLedsWrite for Mock<C> {
+    type Error = ();
+    type Color = C;
+
+    fn write<T, I>(&mut self, iterator: T) -> Result<(), ()>
+    where
+        T: IntoIterator<Item = I>,
+        I: Into<C>,
+    {
+        self.sent.clear();
+        self.sent.extend(iterator.into_iter().map(Into::into));
+        Ok(())
+    }
+}
+
+fn rgb8(c: [u8; 3]) -> RGB8 {
+    RGB8::new(c[0], c[1], c[2])
+}
+
+fn rgb16(c: [u16; 3]) -> RGB16 {
+    RGB16::new(c[0], c[1], c[2])
+}
+
+/// The stage floor, 41 × 41 points 0.5 apart, lit and dark.
+fn floor() -> Vec<Point> {
+    (-20..=20)
+        .flat_map(|i| {
+            (-20..=20).map(move |j| point_from_f64([i as f64 / 2.0, j as f64 / 2.0, 0.0]))
+        })
+        .collect()
+}
+
+fn rig<T: Tier>() -> Rig<T, 8> {
+    Rig::compile(&Scene::<8>::load(STAGE).unwrap()).unwrap()
+}
+
+fn pixels_are_the_colours<T: Tier>() {
+    let (rig, map) = (rig::<T>(), floor());
+    let colors: Vec<[Level<T>; 3]> = map.iter().map(|&p| rig.color(p)).collect();
+    assert!(colors.iter().any(|c| c.iter().any(|&l| l > Level::ZERO)));
+    assert!(colors.iter().any(|c| c.iter().all(|&l| l == Level::ZERO)));
+
+    let mut driver = Mock::<RGB8>::new();
+    driver.write(rig.pixels(&map)).unwrap();
+    let want: Vec<RGB8> = colors.iter().map(|c| rgb8(c.map(Level::to_u8))).collect();
+    assert_eq!(driver.sent, want);
+    // An array of points, by value, gives the same.
+    driver.write(rig.pixels([map[0], map[1]])).unwrap();
+    assert_eq!(driver.sent, want[..2]);
+
+    for gamma in [&SRGB, &GAMMA_2_2, &GAMMA_2_8] {
+        driver.write(rig.pixels(&map).gamma(gamma)).unwrap();
+        let want: Vec<RGB8> = colors
+            .iter()
+            .map(|c| rgb8(gamma.apply_color(*c).map(nearest_u8)))
+            .collect();
+        assert_eq!(driver.sent, want);
+    }
+
+    let mut wide = Mock::<RGB16>::new();
+    wide.write(rig.pixels(&map).rgb16()).unwrap();
+    let want: Vec<RGB16> = colors.iter().map(|c| rgb16(c.map(Level::to_u16))).collect();
+    assert_eq!(wide.sent, want);
+    wide.write(rig.pixels(&map).gamma(&SRGB).rgb16()).unwrap();
+    let want: Vec<RGB16> = colors.iter().map(|c| rgb16(SRGB.apply_color(*c))).collect();
+    assert_eq!(wide.sent, want);
+}
+
+#[test]
+fn fast_pixels_are_the_colours() {
+    pixels_are_the_colours::<fast::Fast>();
+}
+
+#[test]
+fn precise_pixels_are_the_colours() {
+    pixels_are_the_colours::<precise::Precise>();
+}
+
+/// `pixels_line` is `render_line`, including lines that run off the point format.
+fn lines_are_render_line<T: Tier>() {
+    let rig = rig::<T>();
+    let lines = [
+        (
+            point_from_f64([-5.0, 0.5, 0.0]),
+            point_from_f64([1.0 / 16.0, 0.0, 0.0]),
+            160,
+        ),
+        (
+            point_from_f64([0.0, -3.0, 0.0]),
+            point_from_f64([0.01, 0.04, 0.0]),
+            150,
+        ),
+        (
+            point_from_f64([32760.0, 0.0, -32760.0]),
+            point(2, 0, -3),
+            20,
+        ),
+        (point(0, 0, 0), point(0, 0, 0), 3),
+    ];
+    for (start, step, count) in lines {
+        let mut out = vec![[Level::<T>::ZERO; 3]; count];
+        rig.render_line(start, step, &mut out);
+        let want: Vec<RGB8> = out.iter().map(|c| rgb8(c.map(Level::to_u8))).collect();
+        let mut driver = Mock::<RGB8>::new();
+        let pixels = rig.pixels_line(start, step, count);
+        assert_eq!(pixels.len(), count);
+        driver.write(pixels).unwrap();
+        assert_eq!(driver.sent, want, "line from {start:?}");
+    }
+    assert_eq!(
+        rig.pixels_line(point(0, 0, 0), point(1, 0, 0), 0).count(),
+        0
+    );
+}
+
+#[test]
+fn fast_lines_are_render_line() {
+    lines_are_render_line::<fast::Fast>();
+}
+
+#[test]
+fn precise_lines_are_render_line() {
+    lines_are_render_line::<precise::Precise>();
+}
+
+/// Frames dithered through the driver: pixel i's frames are `carry[i].dither` of the curve's
+/// duties, frame after frame, and their mean is the 16-bit duty within one 8-bit step / n.
+#[test]
+fn dithered_frames_carry_per_pixel() {
+    let (rig, map) = (rig::<precise::Precise>(), floor());
+    let duties: Vec<[u16; 3]> = map
+        .iter()
+        .map(|&p| SRGB.apply_color(rig.color(p)))
+        .collect();
+    let mut carry = vec![Carry::START; map.len()];
+    let mut by_hand = carry.clone();
+    let mut sums = vec![[0u32; 3]; map.len()];
+    let mut driver = Mock::<RGB8>::new();
+    let frames = 40;
+    for _ in 0..frames {
+        driver
+            .write(rig.pixels(&map).gamma(&SRGB).dither(&mut carry))
+            .unwrap();
+        for (i, sent) in driver.sent.iter().enumerate() {
+            assert_eq!(*sent, rgb8(by_hand[i].dither(duties[i])), "pixel {i}");
+            for (s, c) in sums[i].iter_mut().zip([sent.r, sent.g, sent.b]) {
+                *s += u32::from(c);
+            }
+        }
+    }
+    assert_eq!(carry, by_hand);
+    let mut flickering = 0;
+    for (sum, duty) in sums.iter().zip(&duties) {
+        for (&s, &d) in sum.iter().zip(duty) {
+            let mean = f64::from(s) / f64::from(frames);
+            assert!((mean - f64::from(d) / 257.0).abs() < 1.0 / f64::from(frames));
+            flickering += usize::from(d % 257 != 0);
+        }
+    }
+    assert!(flickering > 100, "the floor has levels between 8-bit steps");
+}
+
+/// Pixels past the end of the carry array are rounded, not dropped; the linear curve dithers
+/// `to_u16`.
+#[test]
+fn a_short_carry_rounds_the_rest() {
+    let (rig, map) = (rig::<precise::Precise>(), floor());
+    let mut carry = [Carry::START; 10];
+    let mut driver = Mock::<RGB8>::new();
+    driver.write(rig.pixels(&map).dither(&mut carry)).unwrap();
+    assert_eq!(driver.sent.len(), map.len());
+    for (i, (sent, &p)) in driver.sent.iter().zip(&map).enumerate() {
+        let c = rig.color(p);
+        let want = if i < carry.len() {
+            let mut by_hand = Carry::START;
+            let frame = by_hand.dither(c.map(Level::to_u16));
+            assert_eq!(carry[i], by_hand, "pixel {i}");
+            rgb8(frame)
+        } else {
+            rgb8(c.map(Level::to_u8))
+        };
+        assert_eq!(*sent, want, "pixel {i}");
+    }
+}
+
+/// A driver pulls pixels one at a time and each is lit when pulled: the map is read point by
+/// point, in step with the driver, and no frame buffer stands between them.
+#[test]
+fn pixels_are_computed_as_pulled() {
+    let rig = rig::<fast::Fast>();
+    let map = floor();
+    let read = Cell::new(0usize);
+    let points = map.iter().inspect(|_| read.set(read.get() + 1));
+    let mut pixels = rig.pixels(points).gamma(&GAMMA_2_8);
+    assert_eq!(read.get(), 0);
+    for pulled in 1..=map.len() {
+        let pixel = pixels.next().unwrap();
+        assert_eq!(read.get(), pulled);
+        let want = GAMMA_2_8
+            .apply_color(rig.color(map[pulled - 1]))
+            .map(nearest_u8);
+        assert_eq!(pixel, rgb8(want));
+    }
+    assert_eq!(pixels.next(), None);
+    // The iterators hold a reference to the rig, the points' iterator and the curve: their size
+    // does not grow with the strip.
+    let size = core::mem::size_of_val(&rig.pixels(&map).gamma(&SRGB));
+    assert!(size <= 4 * core::mem::size_of::<usize>(), "{size}");
+    assert!(core::mem::size_of_val(&rig.pixels_line(map[0], map[1], 1 << 20)) <= 48);
+}
+
+/// `Pixels::new` takes any levels: a single light's, point by point.
+#[test]
+fn any_levels_are_pixels() {
+    let light = precise::Light::compile(&testkit::scenes::SOFT).unwrap();
+    let map = floor();
+    let pixels = Pixels::new(map.iter().map(|&p| light.color(p))).gamma(&GAMMA_2_2);
+    let want: Vec<RGB8> = map
+        .iter()
+        .map(|&p| rgb8(GAMMA_2_2.apply_color(light.color(p)).map(nearest_u8)))
+        .collect();
+    assert_eq!(pixels.collect::<Vec<_>>(), want);
+    let custom = Gamma::power(1.0).unwrap();
+    assert_eq!(custom.apply(precise::Level::ONE), 65535);
+}
