@@ -1,5 +1,6 @@
-//! A Cortex-M0 firmware (nRF51, micro:bit v1) that evaluates both tiers per point, for
-//! `check.sh` to inspect: the linked ELF must contain no soft-float routine and no panic path.
+//! A Cortex-M0 firmware (nRF51, micro:bit v1) that evaluates both tiers per point and runs the
+//! output stage per pixel (gamma, dithering, the smart-leds iterators), for `check.sh` to
+//! inspect: the linked ELF must contain no soft-float routine and no panic path.
 //!
 //! The lights are compiled at build time (`static` initialisers are const-evaluated, so the f64
 //! compile code is never linked). Points are read through `black_box` and every light is
@@ -14,6 +15,8 @@ use core::panic::PanicInfo;
 use core::sync::atomic::{compiler_fence, Ordering};
 use cortex_m_rt::entry;
 use spotlight::format::I16F16;
+use spotlight::output::{Carry, Gamma, SRGB};
+use spotlight::rig::Rig;
 use spotlight::{fast, precise, Affine, Light, Point, SpotLight, Tier};
 
 /// A soft-edged, attenuated light 3 units up, pointing down.
@@ -78,8 +81,53 @@ fn shade<T: Tier>(light: &Light<T>, p: Point, step: Point) {
     black_box(light.evaluate(p));
 }
 
+/// The output stage per pixel, as a smart-leds driver pulls it: a rig's pixels at points and
+/// along a line, linear and through a gamma table, rounded, dithered and at 16 bits.
+#[inline(never)]
+fn output<T: Tier>(
+    rig: &Rig<T, 2>,
+    points: &[Point],
+    start: Point,
+    step: Point,
+    carry: &mut [Carry],
+) {
+    // Any table: the curve is read through `black_box`.
+    let gamma: &Gamma = black_box(&SRGB);
+    rig.pixels(points).for_each(|p| {
+        black_box(p);
+    });
+    rig.pixels(points).gamma(gamma).for_each(|p| {
+        black_box(p);
+    });
+    rig.pixels(points).dither(carry).for_each(|p| {
+        black_box(p);
+    });
+    rig.pixels(points).gamma(gamma).dither(carry).for_each(|p| {
+        black_box(p);
+    });
+    rig.pixels(points).rgb16().for_each(|p| {
+        black_box(p);
+    });
+    let line = rig.pixels_line(start, step, black_box(4usize));
+    line.gamma(gamma).rgb16().for_each(|p| {
+        black_box(p);
+    });
+}
+
+/// Rigs of two lights each, pushed at run time (no f64: the lights are baked).
+fn rigs() -> (Rig<fast::Fast, 2>, Rig<precise::Precise, 2>) {
+    let (mut fast, mut precise) = (Rig::new(), Rig::new());
+    let _ = fast.push(black_box(FAST_SOFT));
+    let _ = fast.push(black_box(FAST_SQUASHED));
+    let _ = precise.push(black_box(PRECISE_SOFT));
+    let _ = precise.push(black_box(PRECISE_SQUASHED));
+    (fast, precise)
+}
+
 #[entry]
 fn main() -> ! {
+    let (fast_rig, precise_rig) = rigs();
+    let mut carry = [Carry::START; POINT_COUNT];
     loop {
         // The points, opaque to the optimiser; each line steps by the next point.
         let points = black_box(&POINTS);
@@ -92,6 +140,10 @@ fn main() -> ! {
             shade(black_box(&PRECISE_SOFT), p, step);
             shade(black_box(&PRECISE_SQUASHED), p, step);
         }
+        let all: [Point; POINT_COUNT] = points.each_ref().map(point);
+        let (start, step) = (point(&points[0]), point(&points[1]));
+        output(black_box(&fast_rig), &all, start, step, &mut carry);
+        output(black_box(&precise_rig), &all, start, step, &mut carry);
         #[cfg(feature = "canary")]
         canary();
     }

@@ -39,11 +39,12 @@ impl Carry {
     /// panic.
     #[inline]
     pub fn dither(&mut self, duty: [u16; 3]) -> [u8; 3] {
-        let mut out = [0; 3];
-        for ((o, c), v) in out.iter_mut().zip(&mut self.0).zip(duty) {
-            (*o, *c) = step(v, *c);
-        }
-        out
+        let [r, g, b] = &mut self.0;
+        [
+            channel(duty[0], r),
+            channel(duty[1], g),
+            channel(duty[2], b),
+        ]
     }
 
     /// The carried errors, in 16-bit duty steps, each in [0, 256].
@@ -66,11 +67,19 @@ pub fn nearest_u8(duty: u16) -> u8 {
     step(duty, 128).0
 }
 
-/// (⌊(v + c)/257⌋, (v + c) mod 257) for a carry c ≤ 256.
+/// One channel's frame: shows ⌊(v + c)/257⌋ and carries the remainder.
+#[inline(always)]
+fn channel(duty: u16, carry: &mut u16) -> u8 {
+    let (out, next) = step(duty, *carry);
+    *carry = next;
+    out
+}
+
+/// (⌊(v + c)/257⌋, (v + c) mod 257) for a carry c ≤ 256 (a [`Carry`]'s are, by construction).
 #[inline(always)]
 fn step(duty: u16, carry: u16) -> (u8, u16) {
     // x < 65 792 = 256 · 257, so the quotient is at most 255.
-    let x = u32::from(duty) + u32::from(carry).min(STEP - 1);
+    let x = u32::from(duty) + u32::from(carry);
     // x/256 exceeds x/257 by x/65 792 < 1: the quotient is x >> 8 or one less.
     let high = x >> 8;
     let q = high - u32::from(high * STEP > x);

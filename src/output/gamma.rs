@@ -221,7 +221,10 @@ mod tests {
         }
     }
 
-    fn curves() -> [(&'static str, &'static Gamma, fn(f64) -> f64); 3] {
+    /// A built-in curve: its name, its table and the exact curve.
+    type Curve = (&'static str, &'static Gamma, fn(f64) -> f64);
+
+    fn curves() -> [Curve; 3] {
         [
             ("sRGB", &SRGB, srgb_exact),
             ("2.2", &GAMMA_2_2, |x| libm::pow(x, 2.2)),

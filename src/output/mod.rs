@@ -21,9 +21,29 @@
 //! [`Rig::pixels_line`](crate::rig::Rig::pixels_line) give the stage as an iterator of
 //! `RGB8` or `RGB16` that a driver's `SmartLedsWrite::write` pulls pixel by pixel:
 //!
-//! ```ignore
+//! ```
+//! # #[cfg(feature = "smart-leds")] {
+//! # use smart_leds_trait::{SmartLedsWrite, RGB8};
+//! # struct Ws2812;
+//! # impl SmartLedsWrite for Ws2812 {
+//! #     type Error = ();
+//! #     type Color = RGB8;
+//! #     fn write<T: IntoIterator<Item = I>, I: Into<RGB8>>(&mut self, it: T) -> Result<(), ()> {
+//! #         it.into_iter().for_each(|p| drop(p.into()));
+//! #         Ok(())
+//! #     }
+//! # }
+//! # let mut ws2812 = Ws2812;
+//! use spotlight::output::{Carry, SRGB};
+//! use spotlight::{point, precise, rig::Rig};
+//!
+//! const LEDS: usize = 60;
+//! let map: [spotlight::Point; LEDS] = core::array::from_fn(|i| point(i as i32 / 8, 0, 0));
+//! let rig = Rig::<precise::Precise, 4>::new(); // Rig::compile(&scene), or baked lights
 //! let mut carry = [Carry::START; LEDS]; // once; then per frame:
-//! ws2812.write(rig.pixels(&MAP).gamma(&SRGB).dither(&mut carry))?;
+//! ws2812.write(rig.pixels(&map).gamma(&SRGB).dither(&mut carry))?;
+//! # }
+//! # Ok::<(), ()>(())
 //! ```
 //!
 //! Everything per pixel is integer-only, allocation-free and cannot panic.
