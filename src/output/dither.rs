@@ -15,7 +15,7 @@ const STEP: u32 = 257;
 /// so 0 stays dark and full stays 255, and no sum overflows.
 ///
 /// A firmware keeps one per LED, in an array of its strip's size (6 bytes a pixel), across
-/// frames: see [`Pixels::dither`](crate::output::Pixels::dither) for the smart-leds form.
+/// frames: `Pixels::dither` (feature `smart-leds`) is the form a driver pulls.
 ///
 /// ```
 /// use spotlight::output::Carry;

@@ -17,9 +17,9 @@
 //! levels (2⁻¹⁶ steps); `fast` levels have 257 values, which the curve still spreads over
 //! 16-bit duties.
 //!
-//! With the `smart-leds` feature, [`Rig::pixels`](crate::rig::Rig::pixels) and
-//! [`Rig::pixels_line`](crate::rig::Rig::pixels_line) give the stage as an iterator of
-//! `RGB8` or `RGB16` that a driver's `SmartLedsWrite::write` pulls pixel by pixel:
+//! With the `smart-leds` feature, `Rig::pixels` and `Rig::pixels_line` (with `Pixels`,
+//! `Dithered` and `Pixels16` here) give the stage as an iterator of `RGB8` or `RGB16` that a
+//! driver's `SmartLedsWrite::write` pulls pixel by pixel:
 //!
 //! ```
 //! # #[cfg(feature = "smart-leds")] {
