@@ -16,7 +16,7 @@
 
 use crate::contract::Contract;
 use crate::light::{check_direction, check_location};
-use crate::math::{self, HALF_PI};
+use crate::math;
 use crate::placement::{self, placement, q30_inverse, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
@@ -189,8 +189,8 @@ impl<M: FloatMath> Light<M> {
         };
         let [c1, c2, c3] = math::widen(light.attenuation);
         let (c2, c3, radius) = (c2 / s, c3 / (s * s), light.radius as f64 * s);
-        let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
-        let beam = (light.beam_width as f64).min(HALF_PI);
+        // The floor is libm's: f32's own resolution of an angle at the axis is 6e-8 rad.
+        let (beam, cut_off) = light.evaluated_angles(LIBM.angle / 2.0);
         let ramp = if beam < cut_off {
             Some((Edge::new(beam), (1.0 / (beam - cut_off)) as f32))
         } else {

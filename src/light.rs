@@ -1,5 +1,6 @@
 //! The authored SpotLight node (ISO/IEC 14772-1 §6.45) and its validation.
 
+use crate::math::HALF_PI;
 use crate::text::message;
 
 /// π/2 as the nearest `f32` (1.5707964), the largest angle validation accepts.
@@ -52,6 +53,16 @@ impl SpotLight {
         on: true,
         radius: 100.0,
     };
+
+    /// The beamWidth and cutOffAngle a compiled light evaluates, in radians: each at most π/2
+    /// (the range's end), and cutOffAngle at least `floor`, half the evaluator's angle tolerance,
+    /// so that a cone narrower than its arithmetic resolves still lights its axis. The contract
+    /// allows it: a point within the tolerance of the cone counts as inside.
+    pub(crate) const fn evaluated_angles(&self, floor: f64) -> (f64, f64) {
+        let beam = (self.beam_width as f64).min(HALF_PI);
+        let cut_off = (self.cut_off_angle as f64).min(HALF_PI).max(floor);
+        (beam, cut_off)
+    }
 
     /// Checks every field against its VRML97 range, in the node's field order.
     ///

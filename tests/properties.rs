@@ -233,6 +233,61 @@ fn ray_monotone<E: Evaluate>(
     Ok(())
 }
 
+/// A light whose axis passes through points of the format: its location on a 2⁻⁸ grid and an
+/// integer direction, with a cone from the narrowest valid cutOffAngle (the least subnormal
+/// `f32`) to π/2, hard or with a ramp, unattenuated and reaching far.
+fn axis_light() -> impl Strategy<Value = SpotLight> {
+    let cut_off = prop_oneof![
+        log_uniform(1.4e-45, 1e-3),
+        log_uniform(1e-3, std::f64::consts::FRAC_PI_2),
+    ]
+    .prop_map(|c| (c as f32).max(f32::from_bits(1)));
+    (
+        cut_off,
+        0.0..1.5f64,
+        prop::array::uniform3(-4000i32..4000),
+        prop::array::uniform3(-20i32..=20),
+        0.5..=1.0f32,
+    )
+        .prop_filter_map("a zero direction", |(cut, beam, grid, d, intensity)| {
+            (d != [0; 3]).then(|| SpotLight {
+                cut_off_angle: cut,
+                // From 0 (a ramp from the axis) to past cutOffAngle (a hard edge).
+                beam_width: (beam * cut as f64).min(std::f64::consts::FRAC_PI_2) as f32,
+                location: grid.map(|g| g as f32 / 256.0),
+                direction: d.map(|c| c as f32),
+                intensity,
+                radius: 1e30,
+                ..SpotLight::VRML97
+            })
+        })
+        .prop_filter("a valid light", |l| l.validate().is_ok())
+}
+
+/// The point `k` directions along the axis (exact in the point format) gets light, however
+/// narrow the cone.
+fn axis_lit<E: Evaluate>(light: &SpotLight, k: i32) -> Result<(), TestCaseError> {
+    let compiled = E::compile_placed(light, &Affine::IDENTITY).unwrap();
+    let p: [f64; 3] =
+        std::array::from_fn(|i| light.location[i] as f64 + k as f64 * light.direction[i] as f64);
+    prop_assume!(p.iter().all(|c| c.abs() < 32767.0));
+    let level = E::to_f64(compiled.at(point_from_f64(p)));
+    prop_assert!(level > 0.0, "{}: dark on the axis at {p:?}", E::NAME);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(testkit::config())]
+
+    #[test]
+    fn narrow_cones_stay_lit_on_their_axis(light in axis_light(), k in 1i32..400) {
+        axis_lit::<Light<Fast>>(&light, k)?;
+        axis_lit::<Light<Precise>>(&light, k)?;
+        axis_lit::<LibmLight>(&light, k)?;
+        axis_lit::<MicromathLight>(&light, k)?;
+    }
+}
+
 /// The one configuration finds this file's committed regressions (a failure it saves goes to
 /// the same file).
 #[test]

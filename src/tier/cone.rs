@@ -57,9 +57,12 @@ pub enum Beam<E> {
 /// An edge in the squares form: |v × d|²·cos²α against (v·d)²·sin²α.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Squares {
-    /// cos²α and sin²α in Q32, saturated at 2^32 − 1.
+    /// cos²α in Q32, saturated at 2^32 − 1.
     cos2: u32,
+    /// sin²α ≈ `sin2 · 2^-(32 + shift)`, `sin2` in [2^31, 2^32) below α = π/4 (so a narrow
+    /// cone keeps 32 significant bits), saturated at 2^32 − 1 above.
     sin2: u32,
+    shift: u32,
 }
 
 /// An edge in the tangent form: min(tan²α, cot²α) ≈ `mant · 2^-(16 + shift)`,
@@ -165,9 +168,17 @@ impl Cone {
 impl Squares {
     const fn new(angle: f64) -> Squares {
         let (s, c) = math::sin_cos(angle);
+        let sin2 = s * s;
+        // sin²α in [2^e, 2^(e+1)) for e < −1: scaled by 2^(−e−1) into [1/2, 1).
+        let shift = if sin2 > 0.0 && sin2 < 0.5 {
+            (-math::exponent(sin2) - 1) as u32
+        } else {
+            0
+        };
         Squares {
             cos2: q32_saturated(c * c),
-            sin2: q32_saturated(s * s),
+            sin2: q32_saturated(math::ldexp(sin2, shift as i32)),
+            shift,
         }
     }
 
@@ -182,7 +193,8 @@ impl Squares {
             fixmath::mul_wide(w as u32, self.cos2),
             fixmath::mul_wide(s as u32, self.sin2),
         );
-        // Compare a·2^w_exp with b·2^s_exp.
+        // Compare a·2^(w_exp + shift) with b·2^s_exp: sin²α is sin2·2^−shift in Q32.
+        let w_exp = w_exp + self.shift;
         if w_exp >= s_exp {
             compare_shifted(a, b, w_exp - s_exp)
         } else {

@@ -23,7 +23,9 @@
 //! 6. behind the light (v·d ≤ 0) → 0;
 //! 7. the cone: θ ≥ cutOffAngle → 0 and θ ≤ beamWidth → 1 are decided without any angle, by
 //!    comparing |v × d|²·cos² against (v·d)²·sin² (in the 32-bit kernel, |v × d|² against
-//!    (v·d)²·tan²); only inside the ramp is θ = atan2(|v × d|, v·d) computed;
+//!    (v·d)²·tan²); only inside the ramp is θ = atan2(|v × d|, v·d) computed. A cutOffAngle
+//!    below half the tier's angle tolerance is evaluated as that half, so that the axis of a
+//!    cone narrower than the arithmetic resolves stays lit (the contract allows it);
 //! 8. beyond the radius (|v|² > r², inclusive) → 0;
 //! 9. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
@@ -49,7 +51,7 @@ pub use level::Level;
 
 use crate::format::{point_on_line, Point};
 use crate::light::{check_direction, check_location};
-use crate::math::{self, HALF_PI};
+use crate::math;
 use crate::placement::{placement, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::SpotLight;
@@ -167,9 +169,7 @@ impl<T: Tier> Light<T> {
             !light.on || level_bits::<T>(mul_frac_wide::<T>(intensity, apex_attenuation)) == 0;
         let intensity = if dark { 0 } else { intensity };
         let c = math::widen(light.color);
-        // The angles of the beam and the cone's outer edge, at most π/2.
-        let beam = (light.beam_width as f64).min(HALF_PI);
-        let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
+        let (beam, cut_off) = light.evaluated_angles(T::CONTRACT.angle / 2.0);
         let cone = Cone::new(
             beam,
             cut_off,
@@ -429,6 +429,7 @@ impl<T: Tier> defmt::Format for Light<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::HALF_PI;
     use crate::{fast::Fast, format, precise::Precise};
     use core::f64::consts::PI;
     use proptest::prelude::*;
