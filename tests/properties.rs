@@ -288,6 +288,33 @@ proptest! {
     }
 }
 
+/// A white light's colour is its level in each channel (it multiplies nothing), and a dark
+/// point is black whatever the colour.
+fn white_is_the_level<T: Tier>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
+    let white = SpotLight {
+        color: [1.0; 3],
+        ..*light
+    };
+    let compiled = Light::<T>::compile(&white).unwrap();
+    let p = point_from_f64(p);
+    prop_assert_eq!(compiled.color(p), [compiled.at(p); 3], "{}", T::NAME);
+    let tinted = Light::<T>::compile(light).unwrap();
+    if tinted.at(p) == spotlight::Level::ZERO {
+        prop_assert_eq!(tinted.color(p), [spotlight::Level::ZERO; 3], "{}", T::NAME);
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(testkit::config())]
+
+    #[test]
+    fn a_white_lights_colour_is_its_level((light, p) in light_and_point(1e4)) {
+        white_is_the_level::<Fast>(&light, p)?;
+        white_is_the_level::<Precise>(&light, p)?;
+    }
+}
+
 /// The one configuration finds this file's committed regressions (a failure it saves goes to
 /// the same file).
 #[test]

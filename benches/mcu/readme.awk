@@ -28,6 +28,7 @@ file == 1 && FNR == 1 {
 file == 1 {
     name = $1
     sub(/ lines$/, ", by rows", name)
+    sub(/ color$/, ", in colour", name)
     scene = "(" $2 ")"
     if ($2 == "d") scene = scene ", per light-point"
     text = ($6 == "" && $7 == "") ? "(as above)" : n($6) " / " n($7)

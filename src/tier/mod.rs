@@ -94,6 +94,25 @@ pub struct Sample<L> {
     pub light: L,
 }
 
+/// A light's colour in Q`FRAC_BITS` (each component at most 1, so within 31 bits).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Tint {
+    /// (1, 1, 1): the colour multiplies nothing.
+    White,
+    Rgb([u32; 3]),
+}
+
+impl Tint {
+    /// From the components in Q`FRAC_BITS`, `one` being 1.0 there.
+    const fn new(c: [u64; 3], one: u64) -> Tint {
+        if c[0] == one && c[1] == one && c[2] == one {
+            Tint::White
+        } else {
+            Tint::Rgb([c[0] as u32, c[1] as u32, c[2] as u32])
+        }
+    }
+}
+
 /// A SpotLight compiled for tier `T`. Use the aliases [`fast::Light`](crate::fast::Light) and
 /// [`precise::Light`](crate::precise::Light).
 ///
@@ -125,7 +144,7 @@ pub struct Light<T: Tier> {
     falloff: Falloff,
     /// on × intensity in Q`FRAC_BITS`; 0 when the light is dark.
     intensity: u64,
-    color: [u64; 3],
+    color: Tint,
     /// The attenuation at the apex, 1 / max(c1, 1), Q`FRAC_BITS`.
     apex_attenuation: u64,
     tier: PhantomData<T>,
@@ -208,11 +227,14 @@ impl<T: Tier> Light<T> {
             cone,
             falloff,
             intensity,
-            color: [
-                fraction::<T>(c[0]),
-                fraction::<T>(c[1]),
-                fraction::<T>(c[2]),
-            ],
+            color: Tint::new(
+                [
+                    fraction::<T>(c[0]),
+                    fraction::<T>(c[1]),
+                    fraction::<T>(c[2]),
+                ],
+                one::<T>(),
+            ),
             apex_attenuation,
             tier: PhantomData,
         })
@@ -302,8 +324,14 @@ impl<T: Tier> Light<T> {
     /// [`color`](Self::color) gives.
     #[inline(always)]
     pub(crate) fn colored(&self, x: u64) -> [Level<T>; 3] {
-        self.color
-            .map(|c| Level::new(level_bits::<T>(T::mul_frac(x, c))))
+        // No light (a dark point) and a white light need no product: x × 1 is x.
+        if x == 0 {
+            return [Level::ZERO; 3];
+        }
+        match self.color {
+            Tint::White => [Level::new(level_bits::<T>(x)); 3],
+            Tint::Rgb(c) => c.map(|c| Level::new(level_bits::<T>(T::mul_frac(x, c.into())))),
+        }
     }
 
     /// The light arriving at `point` in colour: [`at`](Self::at) × color.

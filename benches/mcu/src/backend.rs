@@ -45,6 +45,16 @@ impl<T: Tier> Eval for Light<T> {
     }
 }
 
+/// A fixed tier's light evaluated in colour (`Light::color`), as an LED firmware calls it.
+pub struct Colored<T: Tier>(pub Light<T>);
+
+impl<T: Tier> Eval for Colored<T> {
+    type Out = [spotlight::Level<T>; 3];
+    fn eval(&self, point: Point) -> Self::Out {
+        self.0.color(point)
+    }
+}
+
 impl<T: Tier> Frame for Rig<T, RIG_LIGHTS> {
     type Out = [spotlight::Level<T>; 3];
     fn zero() -> Self::Out {

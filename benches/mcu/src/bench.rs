@@ -15,7 +15,7 @@ use spotlight::precise::Precise;
 use spotlight::rig::Rig;
 use spotlight::{Level, Light, Point, Tier};
 
-use crate::backend::{Backend, Eval, Fixed, Frame};
+use crate::backend::{Backend, Colored, Eval, Fixed, Frame};
 use crate::naive;
 use crate::scenes::{self, GRID, POINTS, RIG_LIGHTS, ROW, ROW_STEP};
 
@@ -33,8 +33,10 @@ pub fn run() -> Result<(), &'static str> {
     check_ramp::<Precise>()?;
     bench.backend::<Fixed<Fast>>()?;
     bench.lines::<Fast>("fast lines")?;
+    bench.colors::<Fast>("fast color")?;
     bench.backend::<Fixed<Precise>>()?;
     bench.lines::<Precise>("precise lines")?;
+    bench.colors::<Precise>("precise color")?;
     crate::float_row!(bench, FloatLibm, "libm", spotlight::float::LibmLight)?;
     crate::float_row!(
         bench,
@@ -233,6 +235,18 @@ impl Bench {
             )
         });
         black_box(&out);
+        Ok(())
+    }
+
+    /// Scenes (a) and (b) for tier `T` in colour (`Light::color` per point, as the README's
+    /// firmware example calls it), as the table's `backend`; both lights are white, the VRML
+    /// default (the rig (d) has tinted ones).
+    #[inline(never)]
+    pub fn colors<T: Tier>(&mut self, backend: &str) -> Result<(), &'static str> {
+        let a = Light::<T>::compile(&scenes::DEFAULT).map_err(|_| "(a) does not compile")?;
+        let b = Light::<T>::compile(&scenes::SOFT).map_err(|_| "(b) does not compile")?;
+        self.scene(backend, "(a)", &Colored(a), &scenes::GRID);
+        self.scene(backend, "(b)", &Colored(b), &scenes::GRID);
         Ok(())
     }
 
