@@ -50,6 +50,12 @@ write_readme() {
     }
     mv README.md.new README.md
     echo "run.sh: wrote benches/mcu/README.md from results.csv" >&2
+    awk -f tiers.awk results.csv ../../README.md >README.md.new || {
+        rm -f README.md.new
+        exit 1
+    }
+    mv README.md.new ../../README.md
+    echo "run.sh: wrote the cost columns of README.md's tier table from results.csv" >&2
 }
 if $report_only; then
     write_readme
