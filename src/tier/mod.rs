@@ -23,7 +23,9 @@
 //! 6. behind the light (v·d ≤ 0) → 0;
 //! 7. the cone: θ ≥ cutOffAngle → 0 and θ ≤ beamWidth → 1 are decided without any angle, by
 //!    comparing |v × d|²·cos² against (v·d)²·sin² (in the 32-bit kernel, |v × d|² against
-//!    (v·d)²·tan²); only inside the ramp is θ = atan2(|v × d|, v·d) computed;
+//!    (v·d)²·tan²); only inside the ramp is θ = atan2(|v × d|, v·d) computed. A cutOffAngle
+//!    below half the tier's angle tolerance is evaluated as that half, so that the axis of a
+//!    cone narrower than the arithmetic resolves stays lit (the contract allows it);
 //! 8. beyond the radius (|v|² > r², inclusive) → 0;
 //! 9. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
@@ -49,7 +51,7 @@ pub use level::Level;
 
 use crate::format::{point_on_line, Point};
 use crate::light::{check_direction, check_location};
-use crate::math::{self, HALF_PI};
+use crate::math;
 use crate::placement::{placement, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::SpotLight;
@@ -92,6 +94,25 @@ pub struct Sample<L> {
     pub light: L,
 }
 
+/// A light's colour in Q`FRAC_BITS` (each component at most 1, so within 31 bits).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Tint {
+    /// (1, 1, 1): the colour multiplies nothing.
+    White,
+    Rgb([u32; 3]),
+}
+
+impl Tint {
+    /// From the components in Q`FRAC_BITS`, `one` being 1.0 there.
+    const fn new(c: [u64; 3], one: u64) -> Tint {
+        if c[0] == one && c[1] == one && c[2] == one {
+            Tint::White
+        } else {
+            Tint::Rgb([c[0] as u32, c[1] as u32, c[2] as u32])
+        }
+    }
+}
+
 /// A SpotLight compiled for tier `T`. Use the aliases [`fast::Light`](crate::fast::Light) and
 /// [`precise::Light`](crate::precise::Light).
 ///
@@ -123,7 +144,7 @@ pub struct Light<T: Tier> {
     falloff: Falloff,
     /// on × intensity in Q`FRAC_BITS`; 0 when the light is dark.
     intensity: u64,
-    color: [u64; 3],
+    color: Tint,
     /// The attenuation at the apex, 1 / max(c1, 1), Q`FRAC_BITS`.
     apex_attenuation: u64,
     tier: PhantomData<T>,
@@ -167,9 +188,7 @@ impl<T: Tier> Light<T> {
             !light.on || level_bits::<T>(mul_frac_wide::<T>(intensity, apex_attenuation)) == 0;
         let intensity = if dark { 0 } else { intensity };
         let c = math::widen(light.color);
-        // The angles of the beam and the cone's outer edge, at most π/2.
-        let beam = (light.beam_width as f64).min(HALF_PI);
-        let cut_off = (light.cut_off_angle as f64).min(HALF_PI);
+        let (beam, cut_off) = light.evaluated_angles(T::CONTRACT.angle / 2.0);
         let cone = Cone::new(
             beam,
             cut_off,
@@ -208,11 +227,14 @@ impl<T: Tier> Light<T> {
             cone,
             falloff,
             intensity,
-            color: [
-                fraction::<T>(c[0]),
-                fraction::<T>(c[1]),
-                fraction::<T>(c[2]),
-            ],
+            color: Tint::new(
+                [
+                    fraction::<T>(c[0]),
+                    fraction::<T>(c[1]),
+                    fraction::<T>(c[2]),
+                ],
+                one::<T>(),
+            ),
             apex_attenuation,
             tier: PhantomData,
         })
@@ -302,8 +324,14 @@ impl<T: Tier> Light<T> {
     /// [`color`](Self::color) gives.
     #[inline(always)]
     pub(crate) fn colored(&self, x: u64) -> [Level<T>; 3] {
-        self.color
-            .map(|c| Level::new(level_bits::<T>(T::mul_frac(x, c))))
+        // No light (a dark point) and a white light need no product: x × 1 is x.
+        if x == 0 {
+            return [Level::ZERO; 3];
+        }
+        match self.color {
+            Tint::White => [Level::new(level_bits::<T>(x)); 3],
+            Tint::Rgb(c) => c.map(|c| Level::new(level_bits::<T>(T::mul_frac(x, c.into())))),
+        }
     }
 
     /// The light arriving at `point` in colour: [`at`](Self::at) × color.
@@ -429,6 +457,7 @@ impl<T: Tier> defmt::Format for Light<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::HALF_PI;
     use crate::{fast::Fast, format, precise::Precise};
     use core::f64::consts::PI;
     use proptest::prelude::*;
