@@ -33,6 +33,26 @@ impl<T: Tier, const N: usize> Rig<T, N> {
         Rig { lights: Vec::new() }
     }
 
+    /// A rig of `lights`, in order: a `const fn`, so lights compiled at build time (as
+    /// `spotlight-bake` writes them) make a rig in flash, without the loader. `M ≤ N` is checked
+    /// when it is compiled.
+    ///
+    /// ```
+    /// use spotlight::{fast, rig::Rig, SpotLight};
+    ///
+    /// const WASH: fast::Light = match fast::Light::compile(&SpotLight::VRML97) {
+    ///     Ok(light) => light,
+    ///     Err(_) => panic!("invalid light"),
+    /// };
+    /// static RIG: Rig<fast::Fast, 2> = Rig::from_lights([WASH, WASH]);
+    /// assert_eq!(RIG.lights(), [WASH, WASH]);
+    /// ```
+    pub const fn from_lights<const M: usize>(lights: [Light<T>; M]) -> Self {
+        Rig {
+            lights: Vec::from_array(lights),
+        }
+    }
+
     /// Compiles every light of `scene` under its ancestors.
     pub fn compile<const W: usize>(scene: &Scene<'_, N, W>) -> Result<Self, RigError> {
         let mut rig = Self::new();
