@@ -1,0 +1,475 @@
+//! Bakes a VRML97 or X3D scene and an LED map into Rust source at build time, for
+//! [`spotlight`] firmware that links no loader, no decimal parser and no `f64` code.
+//!
+//! In the firmware's `build.rs` (with `spotlight-bake` as a build dependency):
+//!
+//! ```no_run
+//! use spotlight_bake::{Bake, LedMap, Tier, Unit};
+//!
+//! fn main() -> Result<(), spotlight_bake::Error> {
+//!     Bake::new("scenes/stage.wrl")
+//!         .map(LedMap::new("leds.json").unit(Unit::Millimetre))
+//!         .tier(Tier::Fast)
+//!         .write("stage.rs")
+//! }
+//! ```
+//!
+//! and in the firmware:
+//!
+//! ```ignore
+//! mod stage {
+//!     include!(concat!(env!("OUT_DIR"), "/stage.rs"));
+//! }
+//!
+//! static RIG: spotlight::rig::Rig<stage::Tier, { stage::LIGHTS.len() }> = stage::RIG;
+//! let mut out = [[spotlight::fast::Level::ZERO; 3]; stage::POINTS.len()];
+//! RIG.render(&stage::POINTS, &mut out);
+//! ```
+//!
+//! The scene is read as [`Files`] reads it — classic (`.wrl`, `.x3dv`) or XML (`.x3d`),
+//! gzip-compressed or not (`.wrz`, `.x3dz`), its Inline and EXTERNPROTO files resolved relative
+//! to the file that names them — and its lights are compiled for the tier on the host, so a
+//! light that does not compile is an error naming it and where it is written. The source written
+//! holds, in a module of the firmware's choosing:
+//!
+//! - `Tier`: the tier's type (`spotlight::fast::Fast` or `spotlight::precise::Precise`);
+//! - `PLACED: [(SpotLight, Affine); N]`: each light's fields as read and its composed ancestor
+//!   transform, as `f32` literals that round-trip bit for bit, in scene order;
+//! - `LIGHTS: [Light<Tier>; N]`: each compiled by `Light::compile_placed`, a `const fn`, so
+//!   rustc evaluates it while building the firmware: the result equals the light compiled at
+//!   run time from the same file;
+//! - `NAMES: [Option<&str>; N]`: the lights' DEF names;
+//! - `RIG: Rig<Tier, N>`: the lights as a rig ([`Rig::from_lights`](spotlight::rig::Rig::from_lights));
+//! - with a map, `POINTS: [Point; M]`: the LEDs' positions (see [`map`] for the forms read, the
+//!   units and the errors), exactly as `try_point_from_f64` rounds them.
+//!
+//! [`Bake::write`] puts the file in `OUT_DIR`, tells cargo to rerun the build script when a file
+//! it read changes, and passes the loader's warnings on as cargo warnings.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod files;
+pub mod map;
+
+pub use files::{FileResolver, Files, SIZE_LIMIT};
+pub use map::{LedMap, MapError, Unit};
+
+use spotlight::scene::{Options, PlacedLight, Scene, SceneError, Workspace};
+use spotlight::{fast, precise, CompileError, Point};
+use std::fmt::{self, Write as _};
+use std::path::{Path, PathBuf};
+
+/// The most lights a baked scene holds.
+pub const MAX_LIGHTS: usize = 1024;
+
+/// The most warnings kept from a load (the rest are counted).
+const WARNINGS: usize = 64;
+
+/// The loader's workspace: DEF names in scope at once (a power of two) and light-graph nodes.
+const NAMES: usize = 4096;
+const NODES: usize = 8192;
+
+/// The loading thread's stack: the scene (0.7 MB) lives on it, and the workspace (2.4 MB) passes
+/// through it into its `Box`.
+const STACK: usize = 256 << 20;
+
+/// The scene as the bake loads it.
+type BakedScene<'a> = Scene<'a, MAX_LIGHTS, WARNINGS>;
+
+/// The tier the lights are compiled for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Tier {
+    /// [`spotlight::fast`]: 8-bit LEDs.
+    #[default]
+    Fast,
+    /// [`spotlight::precise`]: 16-bit DMX.
+    Precise,
+}
+
+impl Tier {
+    /// The tier's module in `spotlight` (`fast`, `precise`).
+    pub const fn module(self) -> &'static str {
+        match self {
+            Tier::Fast => "fast",
+            Tier::Precise => "precise",
+        }
+    }
+
+    /// The tier's type, as the generated source names it.
+    const fn type_path(self) -> &'static str {
+        match self {
+            Tier::Fast => "::spotlight::fast::Fast",
+            Tier::Precise => "::spotlight::precise::Precise",
+        }
+    }
+
+    /// Compiles `placed` in this tier (on the host, to report a light that does not compile).
+    fn compile(self, placed: &PlacedLight<'_>) -> Result<(), CompileError> {
+        match self {
+            Tier::Fast => fast::Light::compile_placed(&placed.light, &placed.ancestors).map(drop),
+            Tier::Precise => {
+                precise::Light::compile_placed(&placed.light, &placed.ancestors).map(drop)
+            }
+        }
+    }
+}
+
+/// A scene, an optional LED map and a tier: what to bake.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bake {
+    scene: PathBuf,
+    map: Option<LedMap>,
+    tier: Tier,
+    strict: bool,
+}
+
+/// What [`Bake::generate`] made: the source and what went into it.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct Baked {
+    /// The Rust source, for `include!`.
+    pub source: String,
+    /// How many lights it holds.
+    pub lights: usize,
+    /// The map's points (empty without a map).
+    pub points: Vec<Point>,
+    /// The files read: the scene's, the files it includes and the map.
+    pub paths: Vec<PathBuf>,
+    /// The loader's warnings and the files' notes, one line each.
+    pub warnings: Vec<String>,
+}
+
+/// Why a bake failed.
+#[derive(Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// The scene file cannot be read (the path and the system's message).
+    Read(String),
+    /// The scene does not load: the loader's error, with file, line and column.
+    Scene(Box<SceneError>),
+    /// A light does not compile in the tier.
+    Light {
+        /// Where its SpotLight node is written (`file:line:column`).
+        origin: String,
+        /// Its DEF name, if it has one.
+        name: Option<String>,
+        /// Why it does not compile.
+        error: CompileError,
+    },
+    /// The LED map is bad.
+    Map(MapError),
+    /// `OUT_DIR` is not set: [`Bake::write`] runs in a build script.
+    NoOutDir,
+    /// The source cannot be written (the path and the system's message).
+    Write(String),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Read(why) | Error::Write(why) => write!(f, "{why}"),
+            Error::Scene(e) => write!(f, "{e}"),
+            Error::Light {
+                origin,
+                name,
+                error,
+            } => match name {
+                Some(name) => write!(f, "{origin}: SpotLight {name}: {error}"),
+                None => write!(f, "{origin}: SpotLight: {error}"),
+            },
+            Error::Map(e) => write!(f, "{e}"),
+            Error::NoOutDir => write!(
+                f,
+                "OUT_DIR is not set: Bake::write runs in a build script (Bake::generate runs anywhere)"
+            ),
+        }
+    }
+}
+
+/// As `Display`: a build script's `main` returning `Result<(), Error>` prints this on failure.
+impl fmt::Debug for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+impl std::error::Error for Error {}
+
+impl From<MapError> for Error {
+    fn from(e: MapError) -> Self {
+        Error::Map(e)
+    }
+}
+
+impl Bake {
+    /// Bakes the scene file at `scene` (a path relative to the build script's package, as
+    /// cargo runs it there), in the `fast` tier, loaded leniently, without a map.
+    pub fn new(scene: impl Into<PathBuf>) -> Self {
+        Bake {
+            scene: scene.into(),
+            map: None,
+            tier: Tier::Fast,
+            strict: false,
+        }
+    }
+
+    /// Bakes `map`'s points too, as `POINTS`.
+    pub fn map(self, map: LedMap) -> Self {
+        Bake {
+            map: Some(map),
+            ..self
+        }
+    }
+
+    /// The tier the lights are compiled for.
+    pub fn tier(self, tier: Tier) -> Self {
+        Bake { tier, ..self }
+    }
+
+    /// Loads strictly: unknown fields of known nodes, unreadable Inline files and SpotLight
+    /// values that browsers clamp are errors ([`Options::strict`]).
+    pub fn strict(self, strict: bool) -> Self {
+        Bake { strict, ..self }
+    }
+
+    /// Loads the scene, compiles its lights, reads the map and writes the source.
+    pub fn generate(&self) -> Result<Baked, Error> {
+        let mut baked = std::thread::scope(|scope| {
+            std::thread::Builder::new()
+                .stack_size(STACK)
+                .spawn_scoped(scope, || self.bake_scene())
+                .map_err(|e| Error::Read(format!("cannot start the bake's thread: {e}")))?
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+        })?;
+        if let Some(map) = &self.map {
+            baked.points = map.read()?;
+            baked.paths.push(map.path().to_path_buf());
+            write_points(&mut baked.source, &baked.points, map);
+        }
+        Ok(baked)
+    }
+
+    /// [`generate`](Self::generate)s the source into `OUT_DIR/file_name`, for a build script:
+    /// prints `cargo:rerun-if-changed` for every file read and a `cargo:warning` for each
+    /// warning. The file is rewritten only when its text changes.
+    pub fn write(&self, file_name: impl AsRef<Path>) -> Result<(), Error> {
+        let out = std::env::var_os("OUT_DIR").ok_or(Error::NoOutDir)?;
+        let path = Path::new(&out).join(file_name);
+        let baked = self.generate()?;
+        for read in &baked.paths {
+            println!("cargo:rerun-if-changed={}", read.display());
+        }
+        for warning in &baked.warnings {
+            println!("cargo:warning={warning}");
+        }
+        if std::fs::read(&path).ok().as_deref() != Some(baked.source.as_bytes()) {
+            std::fs::write(&path, &baked.source)
+                .map_err(|e| Error::Write(format!("{}: {e}", path.display())))?;
+        }
+        Ok(())
+    }
+
+    /// The scene's part of the source, the files read and the warnings.
+    fn bake_scene(&self) -> Result<Baked, Error> {
+        let files = Files::new();
+        let source = files.read(&self.scene).map_err(Error::Read)?;
+        let options = Options::new().strict(self.strict);
+        let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
+        let scene = BakedScene::load_with(source, options, &mut files.resolver(), &mut *workspace)
+            .map_err(|e| Error::Scene(Box::new(e)))?;
+        for placed in scene.lights() {
+            self.tier.compile(placed).map_err(|error| Error::Light {
+                origin: placed.origin.to_string(),
+                name: placed.name.map(str::to_string),
+                error,
+            })?;
+        }
+        let mut warnings = files.notes();
+        warnings.extend(scene.warnings().kept().iter().map(|w| w.to_string()));
+        match scene.warnings().dropped() {
+            0 => {}
+            n => warnings.push(format!("{n} more warnings not shown")),
+        }
+        Ok(Baked {
+            source: scene_source(&self.scene, self.tier, scene.lights()),
+            lights: scene.lights().len(),
+            points: Vec::new(),
+            paths: files.paths(),
+            warnings,
+        })
+    }
+}
+
+/// An `f32` as a Rust literal that reads back bit for bit (the shortest that does, as `Debug`
+/// writes it: `0.2`, `1.0`, `-0.0`, `1e-7`).
+fn literal(x: f32) -> String {
+    let s = format!("{x:?}");
+    debug_assert_eq!(s.parse::<f32>().map(f32::to_bits), Ok(x.to_bits()));
+    s
+}
+
+/// `[a, b, c]` of literals.
+fn vector(v: [f32; 3]) -> String {
+    format!("[{}, {}, {}]", literal(v[0]), literal(v[1]), literal(v[2]))
+}
+
+/// A light's description for comments and panics: `SpotLight Name at file:line:column`, and
+/// what placed it.
+fn describe(placed: &PlacedLight<'_>) -> String {
+    let mut s = String::from("SpotLight");
+    if let Some(name) = placed.name {
+        s += " ";
+        s += name;
+    }
+    let _ = write!(s, " at {}", placed.origin);
+    if !placed.chain.steps().is_empty() {
+        let _ = write!(s, ", placed by {}", placed.chain);
+    }
+    s
+}
+
+/// The source of the scene's items: `Tier`, `PLACED`, `LIGHTS`, `NAMES` and `RIG`.
+fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String {
+    let n = lights.len();
+    let mut s = String::new();
+    let tier_path = tier.type_path();
+    let _ = writeln!(
+        s,
+        "// Baked by spotlight-bake {} from {}, {n} lights in the `{}` tier. Do not edit: the \
+         build script writes it.\n// Every item allows dead code: a firmware uses what it needs.",
+        env!("CARGO_PKG_VERSION"),
+        scene.display(),
+        tier.module()
+    );
+    let _ = writeln!(
+        s,
+        "\n/// The tier the lights are compiled for.\n#[allow(dead_code)]\npub type Tier = {tier_path};"
+    );
+    let _ = writeln!(
+        s,
+        "\n/// Each light's fields as read and its composed ancestor transform, in scene order.\n\
+         #[allow(dead_code)]\npub const PLACED: [(::spotlight::SpotLight, ::spotlight::Affine); {n}] = ["
+    );
+    for placed in lights {
+        let l = &placed.light;
+        let a = &placed.ancestors;
+        let _ = writeln!(s, "    // {}", describe(placed).replace('\n', " "));
+        let _ = writeln!(s, "    (\n        ::spotlight::SpotLight {{");
+        let _ = writeln!(
+            s,
+            "            ambient_intensity: {},\n            attenuation: {},\n            \
+             beam_width: {},\n            color: {},\n            cut_off_angle: {},\n            \
+             direction: {},\n            intensity: {},\n            location: {},\n            \
+             on: {},\n            radius: {},",
+            literal(l.ambient_intensity),
+            vector(l.attenuation),
+            literal(l.beam_width),
+            vector(l.color),
+            literal(l.cut_off_angle),
+            vector(l.direction),
+            literal(l.intensity),
+            vector(l.location),
+            l.on,
+            literal(l.radius),
+        );
+        let _ = writeln!(
+            s,
+            "        }},\n        ::spotlight::Affine {{\n            linear: [{}, {}, {}],\n            \
+             translation: {},\n        }},\n    ),",
+            vector(a.linear[0]),
+            vector(a.linear[1]),
+            vector(a.linear[2]),
+            vector(a.translation)
+        );
+    }
+    let _ = writeln!(s, "];");
+    let _ = writeln!(
+        s,
+        "\n/// The lights compiled for `Tier` by rustc while it builds the firmware \
+         (`Light::compile_placed` is a `const fn`).\n#[allow(dead_code)]\n\
+         pub const LIGHTS: [::spotlight::Light<Tier>; {n}] = ["
+    );
+    for (i, placed) in lights.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            "    match ::spotlight::Light::<Tier>::compile_placed(&PLACED[{i}].0, &PLACED[{i}].1) {{\n        \
+             Ok(light) => light,\n        Err(_) => panic!({:?}),\n    }},",
+            // A panic message is a format string: its braces doubled.
+            format!("{} does not compile", describe(placed))
+                .replace('{', "{{")
+                .replace('}', "}}")
+        );
+    }
+    let _ = writeln!(s, "];");
+    let names: Vec<String> = lights
+        .iter()
+        .map(|l| match l.name {
+            Some(name) => format!("Some({name:?})"),
+            None => "None".into(),
+        })
+        .collect();
+    let _ = writeln!(
+        s,
+        "\n/// The lights' DEF names.\n#[allow(dead_code)]\npub const NAMES: [Option<&str>; {n}] = [{}];",
+        names.join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "\n/// The lights as a rig.\n#[allow(dead_code)]\n\
+         pub const RIG: ::spotlight::rig::Rig<Tier, {n}> = ::spotlight::rig::Rig::from_lights(LIGHTS);"
+    );
+    s
+}
+
+/// The map's items: `POINTS`.
+fn write_points(s: &mut String, points: &[Point], map: &LedMap) {
+    let _ = writeln!(
+        s,
+        "\n/// The LEDs' positions from {} (unit {}, scale {}), in the map's order.\n\
+         #[allow(dead_code)]\npub const POINTS: [::spotlight::Point; {}] = [",
+        map.path().display(),
+        map.get_unit().symbol(),
+        map.get_scale(),
+        points.len()
+    );
+    for (i, p) in points.iter().enumerate() {
+        let bits = p.map(|c| format!("::spotlight::format::I16F16::from_bits({})", c.to_bits()));
+        let _ = writeln!(
+            s,
+            "    // {i}: ({}, {}, {})\n    [{}, {}, {}],",
+            p[0], p[1], p[2], bits[0], bits[1], bits[2]
+        );
+    }
+    let _ = writeln!(s, "];");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every literal reads back bit for bit, at the extremes too.
+    #[test]
+    fn literals_round_trip() {
+        let values = [
+            0.0,
+            -0.0,
+            0.1,
+            0.2,
+            1.0 / 3.0,
+            f32::MIN_POSITIVE,
+            f32::from_bits(1),
+            f32::MAX,
+            -f32::MAX,
+            1e-7,
+            123456789.0,
+            spotlight::HALF_PI_F32,
+        ];
+        for x in values {
+            let s = literal(x);
+            assert_eq!(s.parse::<f32>().unwrap().to_bits(), x.to_bits(), "{s}");
+            assert!(s.contains(['.', 'e']), "{s} is not a float literal");
+        }
+    }
+}
