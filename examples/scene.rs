@@ -4,13 +4,15 @@
 //! ```text
 //! cargo run --example scene -- FILE [--strict]
 //! cargo run --example scene -- FILE [--strict] --strip X,Y,Z DX,DY,DZ COUNT
+//! cargo run --example scene -- FILE [--strict] --map MAP [--unit m|cm|mm|in] [--scale S]
 //! ```
 //!
 //! FILE is a `.wrl`, `.x3dv` or `.x3d` file, gzip-compressed or not (`.wrz`, `.x3dz`), in
 //! UTF-8 (or UTF-16 with its byte-order mark, or Latin-1, decoded with a note). Inline and
 //! EXTERNPROTO urls are read from disk relative to the file that names them: plain paths and
 //! `file:` urls, percent-decoded; network urls are not fetched (a note on stderr, and the
-//! loader's warning). A file larger than 64 MiB, or decompressing to more, is refused.
+//! loader's warning). A file larger than 64 MiB, or decompressing to more, is refused. Files are
+//! read and resolved by `spotlight_bake::Files`, as a firmware's build script bakes them.
 //! `--strict` makes unknown fields of known nodes errors instead of warnings.
 //!
 //! The first form prints one CSV row per placed SpotLight: its DEF name, its fields as read (the
@@ -20,21 +22,21 @@
 //! instances and Inlines that placed it (empty when it is written in place). With `--strip`, it
 //! prints instead what an LED strip of COUNT pixels at `X,Y,Z + i·(DX,DY,DZ)` shows under the
 //! scene's rig in the `fast` tier: `led,red,green,blue` as raw levels (256 is full scale),
-//! exactly what firmware computes.
+//! exactly what firmware computes. With `--map`, it prints the same for the LEDs of an LED map
+//! (a JSON array of `[x, y, z]` or a CSV with columns `x,y,z`, read as `spotlight-bake` reads
+//! it: see `spotlight_bake::map`), in `--unit` (metres by default) times `--scale`, one row per
+//! LED in the map's order; a bad map is an error naming the LED and its line.
 //!
 //! Warnings go to stderr, one a line. An error prints one line, `FILE:line:column: message`
 //! where it has a position, and exits 1.
 
-use flate2::read::MultiGzDecoder;
 use spotlight::format::{POINT_MAX, POINT_MIN};
 use spotlight::rig::Rig;
-use spotlight::scene::{Options, PlacedLight, Resolver, Scene, Source, Workspace};
-use spotlight::{fast, point_from_f64, try_point_from_f64};
+use spotlight::scene::{Options, PlacedLight, Scene, Workspace};
+use spotlight::{fast, point_from_f64, try_point_from_f64, Point};
+use spotlight_bake::{Files, LedMap, Unit};
 use std::borrow::Cow;
-use std::collections::HashMap;
-use std::fs::File;
-use std::io::{self, BufWriter, Read, Write};
-use std::path::{Component, Path, PathBuf};
+use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
 
 /// The most lights the checker loads: a rig of hundreds of fixtures.
@@ -47,26 +49,27 @@ const WARNINGS: usize = 64;
 const NAMES: usize = 4096;
 const NODES: usize = 8192;
 
-/// The largest file the checker reads, and the most a gzip-compressed file may decompress to.
-const SIZE_LIMIT: u64 = 64 << 20;
-
 /// The worker thread's stack: the scene (0.7 MB) lives on it, and the workspace (2.4 MB) and the
 /// rig (0.4 MB) pass through it on their way into a `Box`.
 const STACK: usize = 256 << 20;
 
-/// The first two bytes of every gzip stream.
-const GZIP_MAGIC: [u8; 2] = [0x1f, 0x8b];
+const USAGE: &str = "usage: scene FILE [--strict] \
+    [--strip X,Y,Z DX,DY,DZ COUNT | --map MAP [--unit m|cm|mm|in] [--scale S]]";
 
-const USAGE: &str = "usage: scene FILE [--strict] [--strip X,Y,Z DX,DY,DZ COUNT]";
-
-/// The scene as the checker loads it: borrowing files read for the rest of the run.
-type CheckedScene = Scene<'static, LIGHTS, WARNINGS>;
+/// The scene as the checker loads it, borrowing its files.
+type CheckedScene<'a> = Scene<'a, LIGHTS, WARNINGS>;
 
 /// What the command line asks for.
 struct Command {
     file: String,
     strict: bool,
-    strip: Option<Strip>,
+    leds: Option<Leds>,
+}
+
+/// Which LEDs to light: a strip, or a map file.
+enum Leds {
+    Strip(Strip),
+    Map(LedMap),
 }
 
 /// An LED strip: `count` pixels at `start + i·step`.
@@ -98,18 +101,29 @@ fn main() -> ExitCode {
 
 fn run(args: &[String]) -> Result<(), String> {
     let command = parse_args(args)?;
-    let source = read_source(command.file)?;
+    let files = Files::new();
+    let source = files.read(&command.file)?;
     let options = Options::new().strict(command.strict);
     let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
-    let scene = CheckedScene::load_with(source, options, &mut Files::default(), &mut *workspace)
-        .map_err(|e| e.to_string())?;
+    let loaded = CheckedScene::load_with(source, options, &mut files.resolver(), &mut *workspace);
+    // On None the loader warns that the url was not resolved, with its position.
+    for note in files.notes() {
+        eprintln!("note: {note}");
+    }
+    let scene = loaded.map_err(|e| e.to_string())?;
     print_warnings(&scene);
     let mut out = BufWriter::new(io::stdout().lock());
-    match command.strip {
+    match &command.leds {
         None => print_lights(&mut out, &scene),
-        Some(strip) => {
+        Some(Leds::Strip(strip)) => {
             let rig = compile_rig(&scene)?;
-            print_strip(&mut out, &rig, &strip)
+            let points = (0..strip.count).map(|i| point_from_f64(strip.pixel(i)));
+            print_leds(&mut out, &rig, points)
+        }
+        Some(Leds::Map(map)) => {
+            let points = map.read().map_err(|e| e.to_string())?;
+            let rig = compile_rig(&scene)?;
+            print_leds(&mut out, &rig, points.into_iter())
         }
     }
     .and_then(|()| out.flush())
@@ -127,28 +141,67 @@ fn parse_args(args: &[String]) -> Result<Command, String> {
     let mut command = Command {
         file: file.clone(),
         strict: false,
-        strip: None,
+        leds: None,
     };
+    let (mut unit, mut scale) = (None, None);
     loop {
         rest = match rest {
-            [] => return Ok(command),
+            [] => break,
             [flag, tail @ ..] if flag == "--strict" => {
                 command.strict = true;
                 tail
             }
             [flag, start, step, count, tail @ ..] if flag == "--strip" => {
-                if command.strip.is_some() {
-                    return Err("--strip is given twice".into());
+                if command.leds.is_some() {
+                    return Err("--strip or --map is given twice".into());
                 }
-                command.strip = Some(parse_strip(start, step, count)?);
+                command.leds = Some(Leds::Strip(parse_strip(start, step, count)?));
                 tail
             }
             [flag, ..] if flag == "--strip" => {
                 return Err("--strip takes three arguments: X,Y,Z DX,DY,DZ COUNT".into())
             }
+            [flag, map, tail @ ..] if flag == "--map" => {
+                if command.leds.is_some() {
+                    return Err("--strip or --map is given twice".into());
+                }
+                command.leds = Some(Leds::Map(LedMap::new(map)));
+                tail
+            }
+            [flag, value, tail @ ..] if flag == "--unit" => {
+                unit = Some(value.parse::<Unit>().map_err(|e| format!("--unit: {e}"))?);
+                tail
+            }
+            [flag, value, tail @ ..] if flag == "--scale" => {
+                scale = Some(match value.parse::<f64>() {
+                    Ok(s) if s.is_finite() && s != 0.0 => s,
+                    _ => {
+                        return Err(format!(
+                            "--scale: {value:?} is not allowed; allowed: a finite number, not 0"
+                        ))
+                    }
+                });
+                tail
+            }
+            [flag] if ["--map", "--unit", "--scale"].contains(&flag.as_str()) => {
+                return Err(format!("{flag} takes a value; {USAGE}"))
+            }
             [other, ..] => return Err(format!("unexpected argument {other:?}; {USAGE}")),
         }
     }
+    match &mut command.leds {
+        Some(Leds::Map(map)) => {
+            *map = map
+                .clone()
+                .unit(unit.unwrap_or_default())
+                .scale(scale.unwrap_or(1.0));
+        }
+        _ if unit.is_some() || scale.is_some() => {
+            return Err("--unit and --scale go with --map".into())
+        }
+        _ => {}
+    }
+    Ok(command)
 }
 
 /// The strip, if every pixel lies in the point format's range.
@@ -195,172 +248,6 @@ fn vector(what: &str, s: &str) -> Result<[f64; 3], String> {
         .map_err(|_| format!("--strip: expected three numbers {what}, not {s:?}"))
 }
 
-/// Serves Inline and EXTERNPROTO urls from disk, relative to the file that names them.
-///
-/// The loader asks again for every Inline of a file; each distinct file (or refused url) is read
-/// or refused once, keyed by what [`local_path`] makes of the url, so its note is printed once.
-#[derive(Default)]
-struct Files {
-    seen: HashMap<Result<String, String>, Option<Source<'static>>>,
-}
-
-impl Resolver<'static> for Files {
-    fn resolve(&mut self, base: &str, url: &str) -> Option<Source<'static>> {
-        *self
-            .seen
-            .entry(local_path(base, url))
-            .or_insert_with_key(|path| {
-                // On None the loader warns that the url was not resolved, with its position.
-                let read = path.clone().and_then(read_source);
-                read.map_err(|why| eprintln!("note: {why}")).ok()
-            })
-    }
-}
-
-/// The file `url` names, relative to the directory of the file `base`: a plain path or a `file:`
-/// url, percent-decoded, with `.` and `..` segments folded as a browser resolves a relative url
-/// (RFC 3986), so that one file has one name.
-fn local_path(base: &str, url: &str) -> Result<String, String> {
-    let path = match split_scheme(url) {
-        None => url,
-        Some((scheme, rest)) if scheme.eq_ignore_ascii_case("file") => file_url_path(url, rest)?,
-        Some(_) => return Err(format!("{url} is not a local file")),
-    };
-    let path = percent_decode(path)
-        .ok_or_else(|| format!("{url}: not UTF-8 once its %-escapes are decoded"))?;
-    let joined = Path::new(base).parent().unwrap_or(Path::new("")).join(path);
-    let mut folded = PathBuf::new();
-    for part in joined.components() {
-        match part {
-            Component::CurDir => {}
-            Component::ParentDir => match folded.components().next_back() {
-                Some(Component::Normal(_)) => {
-                    folded.pop();
-                }
-                // `/..` is `/`.
-                Some(Component::RootDir | Component::Prefix(_)) => {}
-                _ => folded.push(".."),
-            },
-            part => folded.push(part),
-        }
-    }
-    // Both parts are UTF-8, so their join is.
-    Ok(folded.to_string_lossy().into_owned())
-}
-
-/// The url's scheme (`http`, `file`, …) and what follows its colon, if it has one. A single
-/// letter before the colon is a Windows drive, not a scheme.
-fn split_scheme(url: &str) -> Option<(&str, &str)> {
-    let (scheme, rest) = url.split_once(':')?;
-    let mut chars = scheme.chars();
-    let is_scheme = scheme.len() > 1
-        && chars.next().is_some_and(|c| c.is_ascii_alphabetic())
-        && chars.all(|c| c.is_ascii_alphanumeric() || "+-.".contains(c));
-    is_scheme.then_some((scheme, rest))
-}
-
-/// The path of a `file:` url, given what follows `file:`: `///p` and `//localhost/p` are `/p`;
-/// `/p` is `/p` and `p` is relative. Another host is not this machine.
-fn file_url_path<'u>(url: &str, rest: &'u str) -> Result<&'u str, String> {
-    let Some(authority) = rest.strip_prefix("//") else {
-        return Ok(rest);
-    };
-    let (host, path) = authority.split_at(authority.find('/').unwrap_or(authority.len()));
-    if host.is_empty() || host.eq_ignore_ascii_case("localhost") {
-        Ok(path)
-    } else {
-        Err(format!("{url} names the host {host:?}, not this machine"))
-    }
-}
-
-/// `s` with its `%XX` escapes decoded (a `%` not followed by two hex digits is kept as written),
-/// if the result is UTF-8.
-fn percent_decode(s: &str) -> Option<String> {
-    let hex = |b: u8| char::from(b).to_digit(16).map(|d| d as u8);
-    let bytes = s.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        let escaped = match bytes[i..] {
-            [b'%', high, low, ..] => hex(high).zip(hex(low)).map(|(h, l)| h << 4 | l),
-            _ => None,
-        };
-        match escaped {
-            Some(byte) => {
-                out.push(byte);
-                i += 3;
-            }
-            None => {
-                out.push(bytes[i]);
-                i += 1;
-            }
-        }
-    }
-    String::from_utf8(out).ok()
-}
-
-/// The file at `path`, decompressed if it is gzip, named by its path.
-///
-/// Its name and bytes are leaked: the scene borrows them until it is printed, which is the rest
-/// of the run (a CLI program; the process's exit frees them).
-fn read_source(path: String) -> Result<Source<'static>, String> {
-    let file = File::open(&path).map_err(|e| format!("{path}: {e}"))?;
-    let limit = SIZE_LIMIT >> 20;
-    let mut bytes = read_limited(file)
-        .map_err(|e| format!("{path}: {e}"))?
-        .ok_or_else(|| format!("{path}: larger than the checker's limit of {limit} MiB"))?;
-    if bytes.starts_with(&GZIP_MAGIC) {
-        bytes = read_limited(MultiGzDecoder::new(&bytes[..]))
-            .map_err(|e| format!("{path}: not valid gzip: {e}"))?
-            .ok_or_else(|| {
-                format!("{path}: decompresses to more than the checker's limit of {limit} MiB")
-            })?;
-    }
-    let bytes = utf8(&path, bytes);
-    Ok(Source {
-        name: Box::leak(path.into_boxed_str()),
-        bytes: Box::leak(bytes.into_boxed_slice()),
-    })
-}
-
-/// `bytes` as UTF-8, which the loader reads: as they are if they are UTF-8, else decoded from
-/// UTF-16 (after its byte-order mark) or Latin-1 (ISO 8859-1, which older tools write), with a
-/// note on stderr.
-fn utf8(path: &str, bytes: Vec<u8>) -> Vec<u8> {
-    if std::str::from_utf8(&bytes).is_ok() {
-        return bytes;
-    }
-    let units = |be: bool| {
-        bytes[2..]
-            .chunks_exact(2)
-            .map(|c| u16::from_be_bytes(if be { [c[0], c[1]] } else { [c[1], c[0]] }))
-            .collect::<Vec<u16>>()
-    };
-    let utf16 = match bytes.get(..2) {
-        Some([0xff, 0xfe]) => String::from_utf16(&units(false)).ok(),
-        Some([0xfe, 0xff]) => String::from_utf16(&units(true)).ok(),
-        _ => None,
-    };
-    if let Some(text) = utf16 {
-        eprintln!("note: {path} is UTF-16; read as such");
-        return text.into_bytes();
-    }
-    eprintln!("note: {path} is not UTF-8; read as Latin-1 (ISO 8859-1)");
-    bytes
-        .iter()
-        .map(|&b| char::from(b))
-        .collect::<String>()
-        .into_bytes()
-}
-
-/// Everything `reader` holds, or `None` if that is more than [`SIZE_LIMIT`] bytes; it stops
-/// reading there, so an endless input (`/dev/zero`, a gzip bomb) costs no more.
-fn read_limited(reader: impl Read) -> io::Result<Option<Vec<u8>>> {
-    let mut bytes = Vec::new();
-    reader.take(SIZE_LIMIT + 1).read_to_end(&mut bytes)?;
-    Ok((bytes.len() as u64 <= SIZE_LIMIT).then_some(bytes))
-}
-
 /// The load's warnings on stderr, one a line, and how many were not kept.
 fn print_warnings(scene: &CheckedScene) {
     let warnings = scene.warnings();
@@ -395,15 +282,15 @@ fn describe(placed: &PlacedLight<'_>) -> String {
     }
 }
 
-/// `led,red,green,blue`: what each pixel of the strip shows, as raw levels.
-fn print_strip(
+/// `led,red,green,blue`: what each LED shows, as raw levels.
+fn print_leds(
     out: &mut impl Write,
     rig: &Rig<fast::Fast, LIGHTS>,
-    strip: &Strip,
+    points: impl Iterator<Item = Point>,
 ) -> io::Result<()> {
     writeln!(out, "led,red,green,blue")?;
-    for i in 0..strip.count {
-        let [r, g, b] = rig.color(point_from_f64(strip.pixel(i))).map(|c| c.raw());
+    for (i, point) in points.enumerate() {
+        let [r, g, b] = rig.color(point).map(|c| c.raw());
         writeln!(out, "{i},{r},{g},{b}")?;
     }
     Ok(())

@@ -1,6 +1,6 @@
 //! The scene checker (`examples/scene.rs`) end to end, on files written into a temporary
 //! directory: gzip-compressed Inlines, EXTERNPROTOs, unresolvable urls, `--strict`, near-miss
-//! fields, `--strip` validation and the size limit.
+//! fields, `--strip` and `--map` validation and the size limit.
 
 use flate2::write::GzEncoder;
 use flate2::Compression;
@@ -342,6 +342,60 @@ fn strip_lights_pixels_and_refuses_bad_numbers() {
     assert_eq!(run.code, Some(1), "{}", run.stdout);
     let message = format!("{far}:2:50: SpotLight Far: world location[0]");
     assert!(run.stderr.starts_with(&message), "{}", run.stderr);
+}
+
+#[test]
+fn map_lights_the_leds_of_a_map_as_a_strip_lights_the_same_points() {
+    let dir = Dir::new("map");
+    let stage = dir.write(
+        "stage.wrl",
+        format!("{HEAD}SpotLight {{ location 0 0 2 direction 0 0 -1 }}\n"),
+    );
+    let strip = checker(&[&stage, "--strip", "-2,0,0", "1,0,0", "5"]);
+    assert_eq!(strip.code, Some(0), "{}", strip.stderr);
+    // The same five points: JSON in millimetres, CSV in centimetres scaled by 10, with CRLF,
+    // a byte-order mark and an index column.
+    let json = dir.write(
+        "leds.json",
+        "[\n  [-2000, 0, 0],\n  [-1000, 0, 0],\n  [0, 0, 0],\n  [1000, 0, 0],\n  [2000, 0, 0]\n]\n",
+    );
+    let run = checker(&[&stage, "--map", &json, "--unit", "mm"]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert_eq!(run.stdout, strip.stdout);
+    let csv = dir.write(
+        "leds.csv",
+        "\u{feff}index,x,y,z\r\n0,-20,0,0\r\n1,-10,0,0\r\n2,0,0,0\r\n3,10,0,0\r\n4,20,0,0\r\n",
+    );
+    let run = checker(&[&stage, "--scale", "10", "--map", &csv, "--unit", "cm"]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert_eq!(run.stdout, strip.stdout);
+    // Bad maps and arguments: errors naming the LED and its line, nothing on stdout.
+    let ragged = dir.write("ragged.csv", "x,y,z\n0,0,0\n1,0\n");
+    let trailing = dir.write("trailing.json", "[[0, 0, 0],]");
+    let far = dir.write("far.json", "[[0, 0, 0], [0, 0, 40]]");
+    let refused: [(&[&str], String); 6] = [
+        (&["--map", &ragged], format!("{ragged}:3: LED 1: 2 fields")),
+        (&["--map", &trailing], format!("{trailing}:1:11: LED 0:")),
+        (
+            &["--map", &far, "--unit", "in", "--scale", "100000"],
+            format!("{far}:1:13: LED 1:"),
+        ),
+        (
+            &["--map", &json, "--unit", "ft"],
+            "allowed: m, cm, mm, in".into(),
+        ),
+        (
+            &["--map", &json, "--scale", "0"],
+            "allowed: a finite number, not 0".into(),
+        ),
+        (&["--unit", "mm"], "--unit and --scale go with --map".into()),
+    ];
+    for (args, message) in refused {
+        let run = checker(&[&[stage.as_str()], args].concat());
+        assert_eq!(run.code, Some(1), "{args:?}: {}", run.stdout);
+        assert!(run.stderr.contains(&message), "{args:?}: {}", run.stderr);
+        assert!(run.stdout.is_empty(), "{args:?}: {}", run.stdout);
+    }
 }
 
 #[test]
