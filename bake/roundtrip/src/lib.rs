@@ -1,0 +1,23 @@
+//! Scenes baked by this crate's build script with `spotlight-bake`, each in its own module, for
+//! the tests in `tests/` to compare with the same files loaded and compiled at run time.
+//!
+//! - [`stage`]: `examples/scenes/stage.wrl` in the `fast` tier, with a CSV LED map in
+//!   centimetres;
+//! - [`stage_precise`]: the same scene in the `precise` tier;
+//! - [`inline`]: an X3D (XML) scene that inlines a gzip-compressed copy of the stage under a
+//!   non-uniform scale, beside a light of its own, with a JSON map in millimetres scaled by 2.
+
+/// `examples/scenes/stage.wrl`, `fast`, with `stage.csv`.
+pub mod stage {
+    include!(concat!(env!("OUT_DIR"), "/stage.rs"));
+}
+
+/// `examples/scenes/stage.wrl`, `precise`.
+pub mod stage_precise {
+    include!(concat!(env!("OUT_DIR"), "/stage_precise.rs"));
+}
+
+/// `inline.x3d` (written by the build script), `fast`, with `inline.json`.
+pub mod inline {
+    include!(concat!(env!("OUT_DIR"), "/inline.rs"));
+}

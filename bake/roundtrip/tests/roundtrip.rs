@@ -1,0 +1,95 @@
+//! A baked light equals the light compiled at run time from the same file, and a baked point
+//! the point read from the same map: the source `spotlight-bake` writes, evaluated by rustc,
+//! against the loader, the tiers and the map reader run here.
+
+use spotlight::rig::Rig;
+use spotlight::scene::{Options, Scene, Workspace};
+use spotlight::{Point, Tier};
+use spotlight_bake::{Files, LedMap, Unit};
+use spotlight_bake_roundtrip::{inline, stage, stage_precise};
+
+/// The file's lights loaded and compiled at run time: each light's fields and ancestors as
+/// `Debug` text (which tells `-0.0` from `0.0`), its DEF name, and the rig.
+fn load<T: Tier>(path: &str, strict: bool) -> (Vec<String>, Vec<Option<String>>, Rig<T, 16>) {
+    let files = Files::new();
+    let source = files.read(path).unwrap();
+    let options = Options::new().strict(strict);
+    let mut workspace = Box::new(Workspace::<64, 64>::new());
+    let scene =
+        Scene::<16>::load_with(source, options, &mut files.resolver(), &mut *workspace).unwrap();
+    let placed = scene
+        .lights()
+        .iter()
+        .map(|l| format!("{:?}", (l.light, l.ancestors)))
+        .collect();
+    let names = scene
+        .lights()
+        .iter()
+        .map(|l| l.name.map(str::to_string))
+        .collect();
+    (placed, names, Rig::compile(&scene).unwrap())
+}
+
+/// What the baked module holds, in the same form as [`load`]'s.
+macro_rules! check {
+    ($module:ident, $path:expr, $strict:expr) => {{
+        let (placed, names, rig) = load::<$module::Tier>($path, $strict);
+        let baked: Vec<String> = $module::PLACED.iter().map(|p| format!("{p:?}")).collect();
+        assert_eq!(baked, placed, "the fields and transforms, bit for bit");
+        let baked_names: Vec<Option<String>> = $module::NAMES
+            .iter()
+            .map(|n| n.map(str::to_string))
+            .collect();
+        assert_eq!(baked_names, names);
+        assert_eq!(
+            $module::LIGHTS.as_slice(),
+            rig.lights(),
+            "the compiled lights"
+        );
+        assert_eq!($module::RIG.lights(), rig.lights());
+        rig
+    }};
+}
+
+const STAGE: &str = "../../examples/scenes/stage.wrl";
+
+#[test]
+fn the_baked_stage_equals_the_stage_compiled_at_run_time() {
+    let rig = check!(stage, STAGE, false);
+    assert_eq!(stage::LIGHTS.len(), 5);
+    assert_eq!(stage::NAMES[0], Some("Left"));
+    // The map's points, exactly as the map reader rounds them, and the rig lights them alike.
+    let map = LedMap::new(concat!(env!("OUT_DIR"), "/stage.csv")).unit(Unit::Centimetre);
+    let points: Vec<Point> = map.read().unwrap();
+    assert_eq!(stage::POINTS.as_slice(), points);
+    let mut baked = [[spotlight::fast::Level::ZERO; 3]; 16];
+    let mut loaded = baked;
+    stage::RIG.render(&stage::POINTS, &mut baked);
+    rig.render(&points, &mut loaded);
+    assert_eq!(baked, loaded);
+    assert!(baked
+        .iter()
+        .flatten()
+        .any(|l| *l > spotlight::fast::Level::ZERO));
+}
+
+#[test]
+fn the_precise_tier_bakes_too() {
+    check!(stage_precise, STAGE, false);
+}
+
+#[test]
+fn an_xml_scene_inlining_a_gzipped_one_bakes_as_it_loads() {
+    check!(inline, concat!(env!("OUT_DIR"), "/inline.x3d"), true);
+    // The stage's five lights under the Inline, then the scene's own.
+    assert_eq!(inline::NAMES.len(), 6);
+    assert_eq!(inline::NAMES[5], Some("Own"));
+    let map = LedMap::new(concat!(env!("OUT_DIR"), "/inline.json"))
+        .unit(Unit::Millimetre)
+        .scale(2.0);
+    assert_eq!(inline::POINTS.as_slice(), map.read().unwrap());
+    assert_eq!(
+        inline::POINTS[8],
+        spotlight::point_from_f64([1.0, 1.0, 0.001])
+    );
+}
