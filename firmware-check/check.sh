@@ -53,8 +53,8 @@ pick() { # pick NAME...: the first tool found, in the sysroot's llvm-tools, then
 [[ -n "${SIZE:-}" ]] || SIZE=$(pick llvm-size) || SIZE=
 echo "tools: $NM${OBJDUMP:+, $OBJDUMP}${SIZE:+, $SIZE}"
 
-# Soft-float routines (ARM EABI and libgcc names), Rust's float code, and the crate's f64 helpers.
-readonly FLOAT_RE='^__aeabi_[fd]|^__aeabi_u?[il]2[fd]$|^__[a-z]+[sdtxh]f[23]$|^__(extend|trunc)[sdtxh]f[sdtxh]f2$|^__fix(uns)?[sdtxh]f[sdt]i$|^__float(un)?[sdt]i[sdtxh]f$|compiler_builtins::float::|^libm::|core::num::(flt2dec|dec2flt)|[<( ]f(32|64)( as|>|\)|$)|spotlight::math::'
+# FLOAT_RE: soft-float routines, Rust's float code and the crate's f64 helpers.
+source patterns.sh
 # Integer division routines: the M0 has no divide instruction, and the per-point paths use a
 # table-seeded reciprocal instead.
 readonly DIVIDE_RE='^__aeabi_u?l?div|^__aeabi_u?idiv|^__u?divmod[sd]i4$|^__u?div[sd]i3$|^__u?mod[sd]i3$|::(u|i)(32|64|128)_div_rem'

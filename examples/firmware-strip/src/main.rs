@@ -1,10 +1,11 @@
-//! Cortex-M4F firmware: lights a 32-pixel LED strip from the demo stage scene.
+//! Cortex-M4F firmware: lights a 32-pixel LED strip from the demo stage scene, baked at build
+//! time.
 //!
-//! The scene `examples/scenes/stage.wrl` is embedded at build time, loaded with
-//! [`Scene::load`], compiled into a `fast` [`Rig`] and rendered on the strip whose pixel `i`
-//! sits at (−4 + 0.25·i, 0, 0). The firmware logs, with defmt over semihosting, the line
-//! `led,red,green,blue` and then one line `i,r,g,b` per pixel in raw `fast` levels (256 is full
-//! scale), then exits QEMU. On an error it logs `error: …` and exits with failure.
+//! `build.rs` bakes `examples/scenes/stage.wrl` with `spotlight-bake` into constants that rustc
+//! compiles (the `fast` rig of its five lights), so the image holds no loader, no decimal parser
+//! and no f64 code. The firmware renders the strip whose pixel `i` sits at (−4 + 0.25·i, 0, 0),
+//! logs, with defmt over semihosting, the line `led,red,green,blue` and then one line `i,r,g,b`
+//! per pixel in raw `fast` levels (256 is full scale), then exits QEMU.
 //!
 //! ```text
 //! bash examples/firmware-strip/run.sh
@@ -21,17 +22,18 @@ use core::panic::PanicInfo;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use defmt_semihosting as _;
-use spotlight::fast::{Fast, Level};
+use spotlight::fast::Level;
 use spotlight::format::I16F16;
 use spotlight::rig::Rig;
-use spotlight::scene::Scene;
 use spotlight::Point;
 
-/// The scene, embedded.
-const TEXT: &str = include_str!("../../scenes/stage.wrl");
+/// The stage's lights, baked by `build.rs`.
+mod stage {
+    include!(concat!(env!("OUT_DIR"), "/stage.rs"));
+}
 
-/// The most lights the firmware holds.
-const CAPACITY: usize = 8;
+/// The rig, in flash.
+static RIG: Rig<stage::Tier, { stage::LIGHTS.len() }> = stage::RIG;
 
 /// The strip's pixel count.
 const PIXELS: usize = 32;
@@ -44,17 +46,9 @@ fn pixel(i: usize) -> Point {
 
 #[entry]
 fn main() -> ! {
-    let scene = match Scene::<CAPACITY>::load(TEXT) {
-        Ok(scene) => scene,
-        Err(e) => fail(e),
-    };
-    let rig = match Rig::<Fast, CAPACITY>::compile(&scene) {
-        Ok(rig) => rig,
-        Err(e) => fail(e),
-    };
     let points: [Point; PIXELS] = core::array::from_fn(pixel);
     let mut out = [[Level::ZERO; 3]; PIXELS];
-    rig.render(&points, &mut out);
+    RIG.render(&points, &mut out);
 
     defmt::println!("led,red,green,blue");
     for (i, [r, g, b]) in out.iter().enumerate() {
@@ -62,12 +56,6 @@ fn main() -> ! {
         defmt::println!("{=usize},{=u32},{=u32},{=u32}", i, r, g, b);
     }
     exit(debug::EXIT_SUCCESS)
-}
-
-/// Logs `error` and exits QEMU with failure.
-fn fail(error: impl defmt::Format) -> ! {
-    defmt::println!("error: {}", error);
-    exit(debug::EXIT_FAILURE)
 }
 
 /// Ends the QEMU run with `status`; spins if no debugger answers (on real hardware).

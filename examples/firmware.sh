@@ -1,0 +1,93 @@
+# Shared by the firmware examples' run scripts (examples/firmware-*/run.sh), sourced from the
+# firmware's folder after setting TARGET (the Rust target), NAME (the binary) and MACHINE (QEMU's
+# -M): builds the firmware, runs it under QEMU, decodes its defmt log, checks what it links and
+# how much flash it takes.
+#
+# Needs rustup (the target and llvm-tools are added here), qemu-system-arm (installed here when
+# CI=true; otherwise apt-get install qemu-system-arm) and defmt-print (installed here with
+# `cargo install` when missing).
+
+# The flash a firmware with the baked five-light stage may take: 16 KiB.
+readonly FLASH_LIMIT=16384
+
+# RUSTFLAGS would replace the flags in .cargo/config.toml (the linker scripts among them).
+unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
+# The firmware's own target folder, whatever the caller's CARGO_TARGET_DIR says; the caller's is
+# kept for the host checker.
+readonly FIRMWARE_TARGET_DIR="$PWD/target"
+
+# FLOAT_RE
+source "$(dirname "${BASH_SOURCE[0]}")/../firmware-check/patterns.sh"
+
+firmware_tools() {
+    if ! rustup target list --installed | grep -qx "$TARGET"; then
+        rustup target add "$TARGET"
+    fi
+    rustup component add llvm-tools >/dev/null 2>&1 || echo "warning: rustup component add llvm-tools failed" >&2
+    if ! command -v qemu-system-arm >/dev/null; then
+        if [[ "${CI:-}" == true ]]; then
+            local sudo=()
+            [[ $(id -u) -eq 0 ]] || sudo=(sudo)
+            "${sudo[@]}" apt-get update
+            "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y qemu-system-arm
+        else
+            echo "needs qemu-system-arm (apt-get install qemu-system-arm)" >&2
+            exit 1
+        fi
+    fi
+    if ! command -v defmt-print >/dev/null; then
+        cargo install defmt-print --locked
+        # cargo installs into $CARGO_HOME/bin, which may not be on PATH.
+        command -v defmt-print >/dev/null || export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
+    fi
+    local host
+    host=$(rustc -vV | sed -n 's/^host: //p')
+    local tools
+    tools="$(rustc --print sysroot)/lib/rustlib/$host/bin"
+    SIZE="$tools/llvm-size"
+    NM="$tools/llvm-nm"
+    [[ -x "$SIZE" ]] || SIZE=$(command -v llvm-size) || { echo "needs llvm-size (rustup component add llvm-tools)" >&2; exit 1; }
+    [[ -x "$NM" ]] || NM=$(command -v llvm-nm) || { echo "needs llvm-nm (rustup component add llvm-tools)" >&2; exit 1; }
+}
+
+# firmware_build: builds the release firmware; sets ELF.
+firmware_build() {
+    CARGO_TARGET_DIR="$FIRMWARE_TARGET_DIR" cargo build --quiet --locked --release
+    ELF="$FIRMWARE_TARGET_DIR/$TARGET/release/$NAME"
+}
+
+# firmware_run OUT: runs ELF under QEMU and writes its decoded defmt log (one line a message).
+firmware_run() {
+    local out=$1 status=0
+    # QEMU's stdout is the firmware's semihosting stdout: the binary defmt stream.
+    timeout 120 qemu-system-arm -M "$MACHINE" -nographic \
+        -semihosting-config enable=on,target=native -kernel "$ELF" </dev/null |
+        defmt-print -e "$ELF" --log-format "{s}" >"$out" || status=$?
+    if [[ $status -ne 0 ]]; then
+        cat "$out" >&2
+        echo "$NAME: the firmware run failed (exit $status)" >&2
+        exit 1
+    fi
+}
+
+# firmware_check: fails if ELF links the scene loader, f64 or soft-float code, or takes more than
+# FLASH_LIMIT bytes of flash; sets TEXT and FLASH (bytes).
+firmware_check() {
+    local found
+    found=$("$NM" --demangle --defined-only "$ELF" | cut -d' ' -f3- |
+        grep -E "$FLOAT_RE|spotlight::scene::" | sort -u || true)
+    if [[ -n "$found" ]]; then
+        echo "$NAME: links the loader, f64 or soft-float code:" >&2
+        sed 's/^/    /' <<<"$found" >&2
+        exit 1
+    fi
+    read -r TEXT FLASH < <("$SIZE" -A "$ELF" | awk '
+        $1 ~ /^\.(vector_table|text|rodata|data)$/ { flash += $2 }
+        $1 == ".text" { text = $2 }
+        END { print text, flash }')
+    if ((FLASH > FLASH_LIMIT)); then
+        "$SIZE" -A "$ELF" >&2
+        echo "$NAME: $FLASH bytes of flash (vector table, text, rodata, data), more than $FLASH_LIMIT" >&2
+        exit 1
+    fi
+}
