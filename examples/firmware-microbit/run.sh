@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Runs the micro:bit firmware on a Cortex-M0 under QEMU (-M microbit) and checks that its 25 LEDs
+# match, level for level, what the host checker computes for the same map from the same scene
+# file, that it links no loader, f64 or soft-float code, and that it fits in 16 KiB of flash:
+#
+#   bash examples/firmware-microbit/run.sh
+#
+# Prints the image's .text and flash (vector table + text + rodata + data) in bytes. The
+# building, running and checking is examples/firmware.sh's.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+
+readonly TARGET=thumbv6m-none-eabi
+readonly NAME=spotlight-firmware-microbit
+readonly MACHINE=microbit
+readonly ROOT=../..
+source ../firmware.sh
+
+firmware_tools
+firmware_build
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+firmware_run "$work/firmware.csv"
+
+# The unit and scale build.rs bakes the map with.
+(cd "$ROOT" && cargo run --quiet --locked --release --example scene -- examples/scenes/stage.wrl \
+    --map examples/firmware-microbit/leds.json --unit mm --scale 400) >"$work/host.csv"
+
+if ! diff -u --label host "$work/host.csv" --label firmware "$work/firmware.csv"; then
+    echo "firmware micro:bit: the firmware differs from the host rig" >&2
+    exit 1
+fi
+firmware_check
+leds=$(($(wc -l <"$work/firmware.csv") - 1))
+echo "firmware micro:bit: $leds LEDs match the host rig (.text $TEXT bytes, flash $FLASH bytes)"
