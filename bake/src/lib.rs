@@ -26,7 +26,8 @@
 //! RIG.render(&stage::POINTS, &mut out);
 //! ```
 //!
-//! The scene is read as [`Files`] reads it — classic (`.wrl`, `.x3dv`) or XML (`.x3d`),
+//! The scene is read as [`Files`] reads it — classic (`.wrl`, `.x3dv`) or XML (`.x3d`, with the
+//! default `xml` feature),
 //! gzip-compressed or not (`.wrz`, `.x3dz`), its Inline and EXTERNPROTO files resolved relative
 //! to the file that names them — and its lights are compiled for the tier on the host, so a
 //! light that does not compile is an error naming it and where it is written. The source written
