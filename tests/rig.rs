@@ -136,6 +136,55 @@ fn render_line_is_color_per_point() {
     all::<precise::Precise>(&scene);
 }
 
+/// Scene (e): the panel's points are its rows' points, its rows run diagonally (no step
+/// component and no normal component is zero), and the rig of (d) lights each row by
+/// `render_line` as `color` lights each point, in both tiers.
+#[test]
+fn the_tilted_panel_is_lit_by_rows_as_by_points() {
+    use testkit::scenes::{rig, PANEL, PANEL_SIDE, PANEL_STARTS, PANEL_STEP};
+    for (r, start) in PANEL_STARTS.iter().enumerate() {
+        for k in 0..PANEL_SIDE {
+            assert_eq!(
+                PANEL[r * PANEL_SIDE + k],
+                point_on_line(*start, PANEL_STEP, k)
+            );
+        }
+    }
+    let step = spotlight::point_to_f64(PANEL_STEP);
+    let across: [f64; 3] = std::array::from_fn(|i| {
+        spotlight::point_to_f64(PANEL_STARTS[1])[i] - spotlight::point_to_f64(PANEL_STARTS[0])[i]
+    });
+    let normal = [
+        step[1] * across[2] - step[2] * across[1],
+        step[2] * across[0] - step[0] * across[2],
+        step[0] * across[1] - step[1] * across[0],
+    ];
+    assert!(
+        step.iter().chain(&normal).all(|c| c.abs() > 0.01),
+        "{step:?} {normal:?}"
+    );
+    fn rows<T: Tier>() {
+        let mut lit = Rig::<T, 8>::new();
+        for (light, ancestors) in rig() {
+            assert!(lit
+                .push(spotlight::Light::compile_placed(&light, &ancestors).unwrap())
+                .is_ok());
+        }
+        let mut any = false;
+        for (r, start) in PANEL_STARTS.iter().enumerate() {
+            let mut out = [[spotlight::Level::<T>::ZERO; 3]; PANEL_SIDE];
+            lit.render_line(*start, PANEL_STEP, &mut out);
+            for (k, o) in out.iter().enumerate() {
+                assert_eq!(*o, lit.color(PANEL[r * PANEL_SIDE + k]), "row {r}, LED {k}");
+                any |= o.iter().any(|c| *c > spotlight::Level::ZERO);
+            }
+        }
+        assert!(any, "{}: the rig lights none of the panel", T::NAME);
+    }
+    rows::<fast::Fast>();
+    rows::<precise::Precise>();
+}
+
 #[test]
 fn re_aiming_one_light_is_compiling_the_re_aimed_scene() {
     let scene = stage();

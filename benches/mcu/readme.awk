@@ -30,7 +30,7 @@ file == 1 {
     sub(/ lines$/, ", by rows", name)
     sub(/ color$/, ", in colour", name)
     scene = "(" $2 ")"
-    if ($2 == "d") scene = scene ", per light-point"
+    if ($2 == "d" || $2 == "e") scene = scene ", per light-point"
     text = ($6 == "" && $7 == "") ? "(as above)" : n($6) " / " n($7)
     table = table sprintf("| %s | %s | %s | %s | %s | %s |\n", name, scene, n($3), n($4), n($5), text)
     rows++

@@ -81,6 +81,108 @@ const fn ramp() -> [Point; POINTS] {
     points
 }
 
+/// LEDs per side of scene (e)'s panel.
+pub const PANEL_SIDE: usize = 30;
+
+/// LEDs of scene (e)'s panel.
+pub const PANEL_POINTS: usize = PANEL_SIDE * PANEL_SIDE;
+
+/// Scene (e): a 30 × 30 LED panel of pitch 0.25 centred at (0.4, −0.3, 0), its rows turned 20°
+/// from the x axis and the whole plane tilted 35° about the axis (1, 2, 0)/√5, so that no row,
+/// column or normal lies along a world axis; lit by the rig of (d). Row r starts at
+/// `PANEL_STARTS[r]` and steps by [`PANEL_STEP`]; `PANEL[r · 30 + k]` is its point k, exactly
+/// `start + k·step` (as [`point_on_line`](spotlight::format::point_on_line) gives it).
+pub static PANEL: [Point; PANEL_POINTS] = panel();
+
+/// The first LED of each row of [`PANEL`].
+pub static PANEL_STARTS: [Point; PANEL_SIDE] = panel_starts();
+
+/// The step from one LED of a [`PANEL`] row to the next.
+pub const PANEL_STEP: Point = panel_axes().0;
+
+/// The panel's row step and column step (pitch 0.25 along its in-plane axes), in the point
+/// format.
+const fn panel_axes() -> (Point, Point) {
+    const PITCH: f64 = 0.25;
+    let (turn, tilt) = (
+        20.0 * core::f64::consts::PI / 180.0,
+        35.0 * core::f64::consts::PI / 180.0,
+    );
+    let along = [cos(turn), sin(turn), 0.0];
+    let across = [-sin(turn), cos(turn), 0.0];
+    let root5 = 2.23606797749979;
+    let axis = [1.0 / root5, 2.0 / root5, 0.0];
+    let (along, across) = (rotate(along, axis, tilt), rotate(across, axis, tilt));
+    (
+        [
+            fixed(PITCH * along[0]),
+            fixed(PITCH * along[1]),
+            fixed(PITCH * along[2]),
+        ],
+        [
+            fixed(PITCH * across[0]),
+            fixed(PITCH * across[1]),
+            fixed(PITCH * across[2]),
+        ],
+    )
+}
+
+/// `v` turned by `angle` about the unit `axis` (Rodrigues).
+const fn rotate(v: [f64; 3], a: [f64; 3], angle: f64) -> [f64; 3] {
+    let (c, s) = (cos(angle), sin(angle));
+    let dot = a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
+    let cross = [
+        a[1] * v[2] - a[2] * v[1],
+        a[2] * v[0] - a[0] * v[2],
+        a[0] * v[1] - a[1] * v[0],
+    ];
+    let mut out = [0.0; 3];
+    let mut i = 0;
+    while i < 3 {
+        out[i] = v[i] * c + cross[i] * s + a[i] * dot * (1.0 - c);
+        i += 1;
+    }
+    out
+}
+
+const fn panel_starts() -> [Point; PANEL_SIDE] {
+    const CENTRE: [i32; 3] = [26214, -19661, 0];
+    let (along, across) = panel_axes();
+    let half = (PANEL_SIDE as i32 - 1) as i64;
+    let mut starts = [[I16F16::ZERO; 3]; PANEL_SIDE];
+    let mut r = 0;
+    while r < PANEL_SIDE {
+        let mut i = 0;
+        while i < 3 {
+            // centre − 14.5·along + (r − 14.5)·across, in units of 2^-17 (halves of the
+            // format's step), rounded to the format.
+            let twice = 2 * CENTRE[i] as i64 - half * along[i].to_bits() as i64
+                + (2 * r as i64 - half) * across[i].to_bits() as i64;
+            starts[r][i] = I16F16::from_bits(((twice + 1) >> 1) as i32);
+            i += 1;
+        }
+        r += 1;
+    }
+    starts
+}
+
+const fn panel() -> [Point; PANEL_POINTS] {
+    let starts = panel_starts();
+    let step = PANEL_STEP;
+    let mut points = [[I16F16::ZERO; 3]; PANEL_POINTS];
+    let mut n = 0;
+    while n < PANEL_POINTS {
+        let (r, k) = (n / PANEL_SIDE, n % PANEL_SIDE);
+        let mut i = 0;
+        while i < 3 {
+            points[n][i] = I16F16::from_bits(starts[r][i].to_bits() + k as i32 * step[i].to_bits());
+            i += 1;
+        }
+        n += 1;
+    }
+    points
+}
+
 /// `x` rounded to the nearest I16F16.
 const fn fixed(x: f64) -> I16F16 {
     let scaled = x * 65536.0;

@@ -17,7 +17,9 @@ use spotlight::{Level, Light, Point, Tier};
 
 use crate::backend::{Backend, Colored, Eval, Fixed, Frame};
 use crate::naive;
-use crate::scenes::{self, GRID, POINTS, RIG_LIGHTS, ROW, ROW_STEP};
+use crate::scenes::{
+    self, GRID, PANEL, PANEL_SIDE, PANEL_STARTS, PANEL_STEP, POINTS, RIG_LIGHTS, ROW, ROW_STEP,
+};
 
 /// Every row of the table, in order: one line per backend (a new backend's `.text` figure needs
 /// a size probe too: a feature here, in Cargo.toml, build.rs and run.sh).
@@ -167,6 +169,25 @@ fn frame<R: Frame>(rig: &R, points: &[Point; POINTS], out: &mut [R::Out; POINTS]
     rig.render(points, out);
 }
 
+/// One frame of a rig over the panel (e), a row's worth of points at a time into a row's
+/// buffer, as a firmware streaming to its LEDs would.
+#[inline(never)]
+fn panel<R: Frame>(rig: &R, out: &mut [R::Out; PANEL_SIDE]) {
+    for row in PANEL.chunks_exact(PANEL_SIDE) {
+        rig.render(row, out);
+        black_box(&*out);
+    }
+}
+
+/// One frame of a rig over the panel (e), a row at a time by `render_line`.
+#[inline(never)]
+fn panel_rows<T: Tier>(rig: &Rig<T, RIG_LIGHTS>, out: &mut [[spotlight::Level<T>; 3]; PANEL_SIDE]) {
+    for start in &PANEL_STARTS {
+        rig.render_line(*start, PANEL_STEP, out);
+        black_box(&*out);
+    }
+}
+
 pub struct Bench {
     next: u32,
 }
@@ -214,7 +235,7 @@ impl Bench {
         });
     }
 
-    /// Scenes (a), (b), (c) and (d) for backend `B`.
+    /// Scenes (a), (b), (c), (d) and (e) for backend `B`.
     // Not inlined: each backend's lights and output buffer live in its own frame, popped before
     // the next backend runs (inlined, they add up past the micro:bit's 16 KiB of RAM).
     #[inline(never)]
@@ -235,6 +256,10 @@ impl Bench {
             )
         });
         black_box(&out);
+        let mut row = [<B::Rig as Frame>::zero(); PANEL_SIDE];
+        self.region("frame", name, "(e)", RIG_LIGHTS * PANEL.len(), || {
+            panel(black_box(&rig), black_box(&mut row))
+        });
         Ok(())
     }
 
@@ -250,7 +275,7 @@ impl Bench {
         Ok(())
     }
 
-    /// Scenes (a), (b) and (d) for tier `T`, the grid lit a row at a time (`along`,
+    /// Scenes (a), (b), (d) and (e) for tier `T`, the grid and the panel lit a row at a time (`along`,
     /// `render_line`), as the table's `backend`.
     #[inline(never)]
     pub fn lines<T: Tier>(&mut self, backend: &str) -> Result<(), &'static str> {
@@ -269,6 +294,10 @@ impl Bench {
             rig_rows(black_box(&rig), black_box(&mut out))
         });
         black_box(&out);
+        let mut row = [[spotlight::Level::<T>::ZERO; 3]; PANEL_SIDE];
+        self.region("lines", backend, "(e)", RIG_LIGHTS * PANEL.len(), || {
+            panel_rows(black_box(&rig), black_box(&mut row))
+        });
         Ok(())
     }
 }
