@@ -5,6 +5,7 @@
 //! cargo run --example scene -- FILE [--strict]
 //! cargo run --example scene -- FILE [--strict] --strip X,Y,Z DX,DY,DZ COUNT
 //! cargo run --example scene -- FILE [--strict] --map MAP [--unit m|cm|mm|in] [--scale S]
+//! cargo run --example scene -- FILE … (--strip … | --map …) --rgb8
 //! ```
 //!
 //! FILE is a `.wrl`, `.x3dv` or `.x3d` file, gzip-compressed or not (`.wrz`, `.x3dz`), in
@@ -25,7 +26,8 @@
 //! exactly what firmware computes. With `--map`, it prints the same for the LEDs of an LED map
 //! (a JSON array of `[x, y, z]` or a CSV with columns `x,y,z`, read as `spotlight-bake` reads
 //! it: see `spotlight_bake::map`), in `--unit` (metres by default) times `--scale`, one row per
-//! LED in the map's order; a bad map is an error naming the LED and its line.
+//! LED in the map's order; a bad map is an error naming the LED and its line. `--rgb8` prints
+//! each channel as the byte a smart-leds driver receives (`Level::to_u8`: 1.0 is 255).
 //!
 //! Warnings go to stderr, one a line. An error prints one line, `FILE:line:column: message`
 //! where it has a position, and exits 1.
@@ -54,7 +56,7 @@ const NODES: usize = 8192;
 const STACK: usize = 256 << 20;
 
 const USAGE: &str = "usage: scene FILE [--strict] \
-    [--strip X,Y,Z DX,DY,DZ COUNT | --map MAP [--unit m|cm|mm|in] [--scale S]]";
+    [--strip X,Y,Z DX,DY,DZ COUNT | --map MAP [--unit m|cm|mm|in] [--scale S]] [--rgb8]";
 
 /// The scene as the checker loads it, borrowing its files.
 type CheckedScene<'a> = Scene<'a, LIGHTS, WARNINGS>;
@@ -64,6 +66,9 @@ struct Command {
     file: String,
     strict: bool,
     leds: Option<Leds>,
+    /// `--rgb8`: each channel as the byte a smart-leds driver receives (`Level::to_u8`, 1.0 →
+    /// 255) instead of the raw level.
+    rgb8: bool,
 }
 
 /// Which LEDs to light: a strip, or a map file.
@@ -118,12 +123,12 @@ fn run(args: &[String]) -> Result<(), String> {
         Some(Leds::Strip(strip)) => {
             let rig = compile_rig(&scene)?;
             let points = (0..strip.count).map(|i| point_from_f64(strip.pixel(i)));
-            print_leds(&mut out, &rig, points)
+            print_leds(&mut out, &rig, points, command.rgb8)
         }
         Some(Leds::Map(map)) => {
             let points = map.read().map_err(|e| e.to_string())?;
             let rig = compile_rig(&scene)?;
-            print_leds(&mut out, &rig, points.into_iter())
+            print_leds(&mut out, &rig, points.into_iter(), command.rgb8)
         }
     }
     .and_then(|()| out.flush())
@@ -142,6 +147,7 @@ fn parse_args(args: &[String]) -> Result<Command, String> {
         file: file.clone(),
         strict: false,
         leds: None,
+        rgb8: false,
     };
     let (mut unit, mut scale) = (None, None);
     loop {
@@ -149,6 +155,10 @@ fn parse_args(args: &[String]) -> Result<Command, String> {
             [] => break,
             [flag, tail @ ..] if flag == "--strict" => {
                 command.strict = true;
+                tail
+            }
+            [flag, tail @ ..] if flag == "--rgb8" => {
+                command.rgb8 = true;
                 tail
             }
             [flag, start, step, count, tail @ ..] if flag == "--strip" => {
@@ -199,6 +209,7 @@ fn parse_args(args: &[String]) -> Result<Command, String> {
         _ if unit.is_some() || scale.is_some() => {
             return Err("--unit and --scale go with --map".into())
         }
+        None if command.rgb8 => return Err("--rgb8 goes with --strip or --map".into()),
         _ => {}
     }
     Ok(command)
@@ -282,15 +293,18 @@ fn describe(placed: &PlacedLight<'_>) -> String {
     }
 }
 
-/// `led,red,green,blue`: what each LED shows, as raw levels.
+/// `led,red,green,blue`: what each LED shows, as raw levels or (`rgb8`) as bytes.
 fn print_leds(
     out: &mut impl Write,
     rig: &Rig<fast::Fast, LIGHTS>,
     points: impl Iterator<Item = Point>,
+    rgb8: bool,
 ) -> io::Result<()> {
     writeln!(out, "led,red,green,blue")?;
     for (i, point) in points.enumerate() {
-        let [r, g, b] = rig.color(point).map(|c| c.raw());
+        let [r, g, b] = rig
+            .color(point)
+            .map(|c| if rgb8 { c.to_u8().into() } else { c.raw() });
         writeln!(out, "{i},{r},{g},{b}")?;
     }
     Ok(())

@@ -369,11 +369,34 @@ fn map_lights_the_leds_of_a_map_as_a_strip_lights_the_same_points() {
     let run = checker(&[&stage, "--scale", "10", "--map", &csv, "--unit", "cm"]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert_eq!(run.stdout, strip.stdout);
+    // `--rgb8`: each raw level r (256 is full) as the byte round(r · 255 / 256).
+    let bytes = checker(&[&stage, "--map", &json, "--unit", "mm", "--rgb8"]);
+    assert_eq!(bytes.code, Some(0), "{}", bytes.stderr);
+    let expected: String = strip
+        .stdout
+        .lines()
+        .enumerate()
+        .map(|(i, line)| {
+            if i == 0 {
+                return format!("{line}\n");
+            }
+            let f: Vec<u32> = line.split(',').map(|x| x.parse().unwrap()).collect();
+            let byte = |raw: u32| (raw * 255 + 128) >> 8;
+            format!("{},{},{},{}\n", f[0], byte(f[1]), byte(f[2]), byte(f[3]))
+        })
+        .collect();
+    assert_eq!(bytes.stdout, expected);
+    assert!(bytes
+        .stdout
+        .lines()
+        .nth(3)
+        .unwrap()
+        .ends_with(",255,255,255"));
     // Bad maps and arguments: errors naming the LED and its line, nothing on stdout.
     let ragged = dir.write("ragged.csv", "x,y,z\n0,0,0\n1,0\n");
     let trailing = dir.write("trailing.json", "[[0, 0, 0],]");
     let far = dir.write("far.json", "[[0, 0, 0], [0, 0, 40]]");
-    let refused: [(&[&str], String); 6] = [
+    let refused: [(&[&str], String); 7] = [
         (&["--map", &ragged], format!("{ragged}:3: LED 1: 2 fields")),
         (&["--map", &trailing], format!("{trailing}:1:11: LED 0:")),
         (
@@ -389,6 +412,7 @@ fn map_lights_the_leds_of_a_map_as_a_strip_lights_the_same_points() {
             "allowed: a finite number, not 0".into(),
         ),
         (&["--unit", "mm"], "--unit and --scale go with --map".into()),
+        (&["--rgb8"], "--rgb8 goes with --strip or --map".into()),
     ];
     for (args, message) in refused {
         let run = checker(&[&[stage.as_str()], args].concat());

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs the micro:bit firmware on a Cortex-M0 under QEMU (-M microbit) and checks that its 25 LEDs
-# match, level for level, what the host checker computes for the same map from the same scene
+# Runs the micro:bit firmware on a Cortex-M0 under QEMU (-M microbit) and checks that the bytes
+# its 25 LEDs get through smart-leds match what the host checker computes (`--rgb8`) for the
+# same map from the same scene
 # file, that it links no loader, f64 or soft-float code, and that it fits in 16 KiB of flash:
 #
 #   bash examples/firmware-microbit/run.sh
@@ -24,7 +25,7 @@ firmware_run "$work/firmware.csv"
 
 # The unit and scale build.rs bakes the map with.
 (cd "$ROOT" && cargo run --quiet --locked --release --example scene -- examples/scenes/stage.wrl \
-    --map examples/firmware-microbit/leds.json --unit mm --scale 400) >"$work/host.csv"
+    --map examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8) >"$work/host.csv"
 
 if ! diff -u --label host "$work/host.csv" --label firmware "$work/firmware.csv"; then
     echo "firmware micro:bit: the firmware differs from the host rig" >&2
