@@ -1,5 +1,6 @@
-//! Puts the target's memory layout where cortex-m-rt's `link.x` finds it as `memory.x`, and sets
-//! `cfg(probe)` when a size-probe feature (`empty`, `only-*`) selects the minimal firmware.
+//! Puts the target's memory layout where the runtime's `link.x` (cortex-m-rt's or riscv-rt's)
+//! finds it as `memory.x`, and sets `cfg(probe)` when a size-probe feature (`empty`, `only-*`)
+//! selects the minimal firmware.
 
 use std::{env, fs, path::PathBuf};
 
@@ -10,7 +11,12 @@ fn main() {
         t if t.starts_with("thumbv6m") => "memory/microbit.x",
         // Arm MPS2 AN386 (Cortex-M4F), QEMU -M mps2-an386.
         t if t.starts_with("thumbv7em") => "memory/mps2-an386.x",
-        t => panic!("no memory layout for target {t}: thumbv6m-none-eabi or thumbv7em-none-eabihf"),
+        // QEMU virt (RV32IMC), -bios none.
+        t if t.starts_with("riscv32") => "memory/qemu-virt.x",
+        t => panic!(
+            "no memory layout for target {t}: thumbv6m-none-eabi, thumbv7em-none-eabihf or \
+             riscv32imc-unknown-none-elf"
+        ),
     };
     let out = PathBuf::from(env::var_os("OUT_DIR").unwrap());
     fs::write(out.join("memory.x"), fs::read(memory).unwrap()).unwrap();

@@ -1,7 +1,9 @@
-# Reads `llvm-objdump -d --demangle` of a Thumb ELF; writes, for every instruction,
+# Reads `llvm-objdump -d --demangle` of a Thumb or RISC-V ELF; writes, for every instruction,
 # "pc<TAB>M0 cycles<TAB>kind<TAB>fall-through pc<TAB>function<TAB>entry" (pc as 8 hex digits, as
 # QEMU's trace prints it). kind is "c" for a conditional branch (2 more cycles when taken), "-"
 # else; entry is 1 for a function's first instruction (its executions are the calls), 0 else.
+# Variable isa: "thumb" (the default) or "riscv"; RISC-V has no cycle model (every instruction
+# gets 1, which report.awk does not use), only its conditional branches are marked.
 #
 # Cortex-M0 timing (ARM DDI 0432C, table 3-1), zero wait states: loads and stores 2; LDM, STM,
 # PUSH, POP 1 + N (N registers); POP with PC 4 + N (N registers besides PC); B 3; B<cond> 1, or 3
@@ -38,7 +40,9 @@ function clean(name) {
     sub(/^_</, "<", name)
     return name
 }
-BEGIN { FS = "\t" }
+BEGIN { FS = "\t"; if (isa == "") isa = "thumb" }
+# Assembler-local labels (.Lpcrel_hi0 in riscv-rt's start) stay in the function they are in.
+/^[0-9a-f]+ <\.L.*>:$/ { next }
 /^[0-9a-f]+ <.*>:$/ {
     func_name = $0
     sub(/^[0-9a-f]+ </, "", func_name)
@@ -57,12 +61,21 @@ BEGIN { FS = "\t" }
     m = $2
     ops = $3
     if (m ~ /^\./) next    # data: .word, .short, .byte
-    # Thumb instructions print as halfwords of 4 hex digits.
-    size = 2 * split(bytes, hw, " ")
+    # Thumb instructions print as halfwords of 4 hex digits, RISC-V ones as one number of 4
+    # (compressed) or 8 hex digits: either way two digits a byte.
+    gsub(/ /, "", bytes)
+    size = length(bytes) / 2
     pc = sprintf("%08x", hex(addr))
     next_pc = sprintf("%08x", hex(addr) + size)
-    sub(/\.[nw]$/, "", m)
     kind = "-"
+    if (isa == "riscv") {
+        c = 1
+        if (m ~ /^(c\.)?b(eq|ne|lt|ge|ltu|geu|gt|le|gtu|leu)z?$/) kind = "c"
+        printf "%s\t%d\t%s\t%s\t%s\t%d\n", pc, c, kind, next_pc, func_name, entry
+        entry = 0
+        next
+    }
+    sub(/\.[nw]$/, "", m)
     if (m ~ /^(ldr|str)/) c = 2
     else if (m ~ /^(ldm|stm)/) c = 1 + registers(ops)
     else if (m == "push") c = 1 + registers(ops)

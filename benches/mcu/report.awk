@@ -1,28 +1,35 @@
 # Prints run.sh's table from its measurements. Arguments, in order: sizes (core, backend, .text,
-# .rodata),
-# then per core (m0, m4f) its instruction map (map.awk), its counts (count.awk) and its region
-# announcements (the firmware's REGION lines). Variables: profile, quick ("true" or "false"),
-# csv (a file to write the table to as CSV as well, or empty).
+# .rodata), then per core (m0, m4f, rv) its instruction map (map.awk), its counts (count.awk) and
+# its region announcements (the firmware's REGION lines). Variables: profile ("true" or "false"),
+# cores (the cores measured, e.g. "m0 rv"; all three if empty), csv (a file to write
+# the table to as CSV as well, or empty).
 #
 # Per region: instructions = the executions counted in it; M0 cycles = Σ executions × the
 # instruction's cycles + 2 per taken conditional branch. Scenes (a)–(c) are per evaluation, net
 # of the loop region (the same loop without the evaluation); the rig (d) is per light-point, the
 # whole frame (render call, loop and output) less the empty region (the harness alone); so are
 # regions of kind `lines` (the grid lit a row at a time: the calls, their loops and output).
+# The M0 is the reference: its run gives the rows; the other cores' cells are looked up by
+# backend and scene. Only the M0 has cycles (RV32IMC: instructions, as the M4F).
 BEGIN {
     FS = "\t"
-    core_of[3] = core_of[4] = core_of[2] = "m0"
+    core_of[2] = core_of[3] = core_of[4] = "m0"
     core_of[5] = core_of[6] = core_of[7] = "m4f"
+    core_of[8] = core_of[9] = core_of[10] = "rv"
     label["m0"] = "M0"
     label["m4f"] = "M4F"
+    label["rv"] = "RV32IMC"
+    if (cores == "") cores = "m0 m4f rv"
+    ncores = split(cores, core_list, " ")
+    for (i = 1; i <= ncores; i++) measured[core_list[i]] = 1
 }
 FNR == 1 {
     for (i = 1; i < ARGC; i++) if (ARGV[i] == FILENAME) file = i
     c = core_of[file]
 }
 file == 1 { size[$1, $2] = $3; rodata[$1, $2] = $4; next }
-file == 2 || file == 5 { cost[c, $1] = $2; fn[c, $1] = $5; entry[c, $1] = $6; next }
-file == 3 || file == 6 {
+file % 3 == 2 { cost[c, $1] = $2; fn[c, $1] = $5; entry[c, $1] = $6; next }
+file % 3 == 0 {
     r = $2
     if (!((c, $3) in cost)) unknown[c]++
     ins[c, r] += $4
@@ -34,7 +41,7 @@ file == 3 || file == 6 {
     if (entry[c, $3]) fcalls[c, r, f] += $4
     next
 }
-file == 4 || file == 7 {
+file % 3 == 1 {
     split($0, g, "|")
     r = g[2]
     kind[c, r] = g[3]; backend[c, r] = g[4]; scene[c, r] = g[5]; evals[c, r] = g[6]
@@ -59,15 +66,17 @@ function cell(c, b, s, what,    r) {
     r = region[c, b, s]
     return sprintf("%.1f", net(what, c, r))
 }
+function added(c, b) {
+    return ((c, b) in size) ? size[c, b] - size[c, "-"] : ""
+}
 function bytes(b) {
     if (!(("m0", b) in size)) return "—"
-    return sprintf("+%d M0, +%d M4F", size["m0", b] - size["m0", "-"], size["m4f", b] - size["m4f", "-"])
+    return sprintf("+%d M0, +%d M4F, +%d RV32IMC", added("m0", b), added("m4f", b), added("rv", b))
 }
 END {
     if (failed) exit 1
-    for (ci = 1; ci <= 2; ci++) {
-        c = ci == 1 ? "m0" : "m4f"
-        if (c == "m4f" && quick == "true") continue
+    for (ci = 1; ci <= ncores; ci++) {
+        c = core_list[ci]
         if (!((c, "calibrate") in special) || !((c, "empty") in special) || !((c, "loop") in special))
             fail(label[c] " run: the firmware announced no calibrate, empty or loop region")
         if (unknown[c]) fail(label[c] " run: " unknown[c] " executed addresses are not in the disassembly")
@@ -78,8 +87,8 @@ END {
         if (c == "m0" && ci_cyc != 48) fail("M0 calibration: " ci_cyc " cycles estimated, 48 expected")
         if (c == "m0") calibration = ci_cyc
     }
-    print "| tier or backend | scene | M0 instructions/eval | M0 cycles/eval (est.) | M4F instructions/eval | .text bytes |"
-    print "|---|---|---|---|---|---|"
+    print "| tier or backend | scene | M0 instructions/eval | M0 cycles/eval (est.) | M4F instructions/eval | RV32IMC instructions/eval | .text bytes |"
+    print "|---|---|---|---|---|---|---|"
     nb = 0
     for (r = 0; r < nr["m0"]; r++) {
         if (kind["m0", r] != "scene" && kind["m0", r] != "frame" && kind["m0", r] != "lines") continue
@@ -88,15 +97,15 @@ END {
         name = s
         if (kind["m0", r] == "frame" || s == "(d)") name = s " rig, per light-point"
         if (kind["m0", r] == "lines") name = name ", by rows"
-        printf "| %s | %s | %s | %s | %s | %s |\n", b, name, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
-            cell("m4f", b, s, ins), bytes(b)
+        printf "| %s | %s | %s | %s | %s | %s | %s |\n", b, name, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
+            cell("m4f", b, s, ins), cell("rv", b, s, ins), bytes(b)
         if (csv != "") {
-            if (!csv_header++) print "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f" > csv
+            # New columns go last: tests/readme.rs and tiers.awk read the first seven by position.
+            if (!csv_header++)
+                print "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f,rv32imc_instructions,text_rv32imc" > csv
             letter = substr(s, 2, 1)
-            tm0 = (("m0", b) in size) ? size["m0", b] - size["m0", "-"] : ""
-            tm4 = (("m4f", b) in size) ? size["m4f", b] - size["m4f", "-"] : ""
-            printf "%s,%s,%s,%s,%s,%s,%s\n", b, letter, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
-                cell("m4f", b, s, ins), tm0, tm4 > csv
+            printf "%s,%s,%s,%s,%s,%s,%s,%s,%s\n", b, letter, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
+                cell("m4f", b, s, ins), added("m0", b), added("m4f", b), cell("rv", b, s, ins), added("rv", b) > csv
         }
     }
     print ""
@@ -111,6 +120,10 @@ END {
             r = region["m4f", b, "(d)"]
             part = part sprintf(", %.0f instructions on the M4F", ins["m4f", r] - ins["m4f", special["m4f", "empty"]])
         }
+        if (("rv", b, "(d)") in region) {
+            r = region["rv", b, "(d)"]
+            part = part sprintf(", %.0f on RV32IMC", ins["rv", r] - ins["rv", special["rv", "empty"]])
+        }
         line = line (line == "" ? "" : "; ") part
     }
     if (line != "")
@@ -118,27 +131,32 @@ END {
     lr = special["m0", "loop"]
     printf "Scenes (a)–(c) are net of the loop alone (%.1f instructions, %.1f cycles per point on the M0", \
         ins["m0", lr] / evals["m0", lr], cyc["m0", lr] / evals["m0", lr]
-    if (quick != "true") {
+    if ("m4f" in measured) {
         lr = special["m4f", "loop"]
         printf "; %.1f instructions on the M4F", ins["m4f", lr] / evals["m4f", lr]
     }
+    if ("rv" in measured) {
+        lr = special["rv", "loop"]
+        printf "; %.1f on RV32IMC", ins["rv", lr] / evals["rv", lr]
+    }
     print "); the rig is net of the empty harness only."
     if (("m0", "-") in size) {
-        printf ".text: an empty firmware (the same points, no evaluation) has %d bytes on the M0 and %d on the M4F; the column is what a firmware evaluating only that backend over scene (b) adds to it", \
-            size["m0", "-"], size["m4f", "-"]
+        printf ".text: an empty firmware (the same points, no evaluation) has %d bytes on the M0, %d on the M4F and %d on RV32IMC; the column is what a firmware evaluating only that backend over scene (b) adds to it", \
+            size["m0", "-"], size["m4f", "-"], size["rv", "-"]
         sep = ". It adds .rodata (constants and the light): "
         for (i = 1; i <= nb; i++) {
             b = order[i]
             if (!(("m0", b) in rodata)) continue
-            printf "%s%s +%d M0, +%d M4F", sep, b, rodata["m0", b] - rodata["m0", "-"], rodata["m4f", b] - rodata["m4f", "-"]
+            printf "%s%s +%d M0, +%d M4F, +%d RV32IMC", sep, b, rodata["m0", b] - rodata["m0", "-"], \
+                rodata["m4f", b] - rodata["m4f", "-"], rodata["rv", b] - rodata["rv", "-"]
             sep = "; "
         }
         print "."
     }
     printf "M0 cycles: ARMv6-M timing table, zero wait states; the calibration sequence gave %d cycles, as expected.\n", calibration
     if (profile != "true") exit 0
-    for (ci = 1; ci <= 2; ci++) {
-        c = ci == 1 ? "m0" : "m4f"
+    for (ci = 1; ci <= ncores; ci++) {
+        c = core_list[ci]
         for (r = 0; r < nr[c]; r++) {
             if (kind[c, r] != "scene" && kind[c, r] != "frame" && kind[c, r] != "lines") continue
             unit = scene[c, r] == "(d)" ? "light-point" : "eval"

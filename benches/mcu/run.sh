@@ -1,25 +1,30 @@
 #!/usr/bin/env bash
-# Cost per evaluation of every tier and backend on a Cortex-M0 (QEMU -M microbit) and a
-# Cortex-M4F (QEMU -M mps2-an386), and the flash each adds to a firmware:
+# Cost per evaluation of every tier and backend on a Cortex-M0 (QEMU -M microbit), a Cortex-M4F
+# (QEMU -M mps2-an386) and an RV32IMC core (qemu-system-riscv32 -M virt), and the flash each adds
+# to a firmware:
 #
 #   bash benches/mcu/run.sh               # the table (markdown); writes results.csv and README.md
 #   bash benches/mcu/run.sh --report-only # only rewrites README.md from the committed results.csv
 #   bash benches/mcu/run.sh --profile     # and, per region and core, instructions per eval by function
-#   bash benches/mcu/run.sh --quick       # smoke test: fast over scene (b) on the M0 only
+#   bash benches/mcu/run.sh --quick       # smoke test: fast over scene (b) on the M0 and RV32IMC
 #
 # Instruction counts are exact: the firmware runs each region between calls of `bench_begin` and
 # `bench_end`, QEMU's single-step trace (-singlestep -d exec,nochain) logs every executed
 # instruction's address, and the trace is counted as it streams (never written to disk).
 # Cortex-M0 cycles are estimated from the ARMv6-M timing table (map.awk), each instruction's
 # mnemonic taken from llvm-objdump of the same ELF; a fixed calibration sequence in the firmware
-# checks the model on every run. .text (and .rodata) bytes come from minimal firmwares that
+# checks the model and, on every core, the instruction count on every run. RV32IMC (the
+# riscv32imc-unknown-none-elf build, machine mode under -bios none) is counted in instructions
+# only, as the M4F. .text (and .rodata) bytes come from minimal firmwares that
 # evaluate one backend over scene (b) (`--features only-*`), less an empty one (`--features empty`).
 #
 # README.md is written from results.csv and the template readme.md.in (readme.awk) after every full
 # run; --report-only does only that, without QEMU, rustup or a build.
 #
-# Needs qemu-system-arm (Debian: apt-get install qemu-system-arm) and rustup; the targets
-# thumbv6m-none-eabi and thumbv7em-none-eabihf and the llvm-tools component are added here.
+# Needs qemu-system-arm and qemu-system-riscv32 (Debian: apt-get install qemu-system-arm
+# qemu-system-misc; installed here when CI=true) and rustup; the targets thumbv6m-none-eabi,
+# thumbv7em-none-eabihf and riscv32imc-unknown-none-elf and the llvm-tools component are added
+# here.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -62,7 +67,8 @@ if $report_only; then
     exit 0
 fi
 
-readonly M0=thumbv6m-none-eabi M4F=thumbv7em-none-eabihf NAME=spotlight-mcu-bench
+readonly M0=thumbv6m-none-eabi M4F=thumbv7em-none-eabihf RV=riscv32imc-unknown-none-elf
+readonly NAME=spotlight-mcu-bench
 # Backends with a size probe: the table's name and the feature that builds its probe. A backend
 # without one gets no .text figure.
 readonly PROBES="fast=only-fast;precise=only-precise;libm=only-float-libm;micromath=only-float-micromath;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
@@ -71,11 +77,18 @@ readonly PROBES="fast=only-fast;precise=only-precise;libm=only-float-libm;microm
 unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
 export CARGO_TARGET_DIR="$PWD/target"
 
-command -v qemu-system-arm >/dev/null || {
-    echo "run.sh: needs qemu-system-arm (apt-get install qemu-system-arm)" >&2
-    exit 1
-}
-targets=("$M0")
+# The QEMU each core needs, and its Debian package.
+for need in qemu-system-arm:qemu-system-arm qemu-system-riscv32:qemu-system-misc; do
+    command -v "${need%%:*}" >/dev/null && continue
+    if [[ "${CI:-}" == true ]]; then
+        echo "run.sh: installing ${need#*:} for ${need%%:*}" >&2
+        { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need#*:}"; } >&2
+    else
+        echo "run.sh: needs ${need%%:*} (apt-get install ${need#*:})" >&2
+        exit 1
+    fi
+done
+targets=("$M0" "$RV")
 $quick || targets+=("$M4F")
 for target in "${targets[@]}"; do
     rustup target list --installed | grep -qx "$target" || rustup target add "$target" >&2
@@ -98,12 +111,23 @@ build() {
     cp "$CARGO_TARGET_DIR/$1/release/$NAME" "$3"
 }
 
-# measure CORE MACHINE ELF: runs ELF under QEMU, writes $work/CORE.map (per instruction: pc, M0
-# cycles, kind, fall-through, function), $work/CORE.counts (per region and pc: executions and
-# taken branches) and $work/CORE.regions (the firmware's region announcements).
+# measure CORE ELF: runs ELF under QEMU (CORE m0: -M microbit; m4f: -M mps2-an386; rv:
+# qemu-system-riscv32 -M virt -bios none, the hart starting in machine mode at the ELF's
+# 0x80000000), writes $work/CORE.map (per instruction: pc, M0 cycles, kind, fall-through,
+# function), $work/CORE.counts (per region and pc: executions and taken branches) and
+# $work/CORE.regions (the firmware's region announcements).
 measure() {
-    local core=$1 machine=$2 elf=$3
-    "$tools/llvm-objdump" -d --demangle "$elf" | awk -f map.awk >"$work/$core.map"
+    local core=$1 elf=$2 isa=thumb
+    local qemu=(qemu-system-arm)
+    case $core in
+    m0) qemu+=(-M microbit) ;;
+    m4f) qemu+=(-M mps2-an386) ;;
+    rv)
+        qemu=(qemu-system-riscv32 -M virt -bios none)
+        isa=riscv
+        ;;
+    esac
+    "$tools/llvm-objdump" -d --demangle "$elf" | awk -v isa="$isa" -f map.awk >"$work/$core.map"
     awk -F'\t' '$3 == "c" { print $1 "\t" $4 }' "$work/$core.map" >"$work/$core.branches"
     local begin end
     begin=$(awk -F'\t' '$5 ~ /::bench_begin$/ { print $1; exit }' "$work/$core.map")
@@ -117,7 +141,7 @@ measure() {
         <"$work/$core.trace" >"$work/$core.counts" &
     local counter=$!
     local status=0
-    timeout 600 qemu-system-arm -M "$machine" -nographic \
+    timeout 600 "${qemu[@]}" -nographic \
         -semihosting-config enable=on,target=native -kernel "$elf" \
         -singlestep -d exec,nochain -D "$work/$core.trace" </dev/null >"$work/$core.out" &
     qemu_pid=$!
@@ -137,21 +161,34 @@ sections() {
     "$tools/llvm-size" -A "$1" | awk '$1 == ".text" { t = $2 } $1 == ".rodata" { r = $2 } END { print t "\t" r }'
 }
 
+# core TARGET: the core's name in the work files and report.awk.
+core() {
+    case $1 in
+    "$M0") echo m0 ;;
+    "$M4F") echo m4f ;;
+    "$RV") echo rv ;;
+    esac
+}
+
 if $quick; then
+    cores="m0 rv"
     build "$M0" quick "$work/m0.elf"
-    measure m0 microbit "$work/m0.elf"
+    build "$RV" quick "$work/rv.elf"
+    measure m0 "$work/m0.elf"
+    measure rv "$work/rv.elf"
     : >"$work/m4f.map"
     : >"$work/m4f.counts"
     : >"$work/m4f.regions"
     : >"$work/sizes"
 else
+    cores="m0 m4f rv"
     build "$M0" "" "$work/m0.elf"
     build "$M4F" "" "$work/m4f.elf"
+    build "$RV" "" "$work/rv.elf"
     # Size probes first (quick builds), so the long runs come last.
     : >"$work/sizes"
-    for target in "$M0" "$M4F"; do
-        core=m0
-        [[ $target == "$M4F" ]] && core=m4f
+    for target in "$M0" "$M4F" "$RV"; do
+        core=$(core "$target")
         build "$target" empty "$work/probe.elf"
         printf '%s\t-\t%s\n' "$core" "$(sections "$work/probe.elf")" >>"$work/sizes"
         IFS=';' read -ra probes <<<"$PROBES"
@@ -160,15 +197,17 @@ else
             printf '%s\t%s\t%s\n' "$core" "${probe%%=*}" "$(sections "$work/probe.elf")" >>"$work/sizes"
         done
     done
-    measure m0 microbit "$work/m0.elf"
-    measure m4f mps2-an386 "$work/m4f.elf"
+    measure m0 "$work/m0.elf"
+    measure m4f "$work/m4f.elf"
+    measure rv "$work/rv.elf"
 fi
 
 # The full table is also kept as CSV (results.csv), which `cargo run --example accuracy` reads
 # for its error-against-cost plot.
 csv=""
 $quick || csv="$PWD/results.csv"
-awk -v profile="$profile" -v quick="$quick" -v csv="$csv" -f report.awk \
+awk -v profile="$profile" -v cores="$cores" -v csv="$csv" -f report.awk \
     "$work/sizes" "$work/m0.map" "$work/m0.counts" "$work/m0.regions" \
-    "$work/m4f.map" "$work/m4f.counts" "$work/m4f.regions"
+    "$work/m4f.map" "$work/m4f.counts" "$work/m4f.regions" \
+    "$work/rv.map" "$work/rv.counts" "$work/rv.regions"
 $quick || write_readme

@@ -8,8 +8,8 @@
 //! harness alone), `loop` (the per-point loop alone), `scene` (one light over 256 points) or
 //! `frame` (a rig rendering 256 points; evaluations = lights × points).
 
+use crate::semihosting::hprintln;
 use core::hint::black_box;
-use cortex_m_semihosting::hprintln;
 use spotlight::fast::Fast;
 use spotlight::precise::Precise;
 use spotlight::rig::Rig;
@@ -82,6 +82,7 @@ fn bench_end(region: u32) {
 }
 
 // SAFETY: a self-contained function in its own section, called only from `Bench::harness`.
+#[cfg(target_arch = "arm")]
 #[allow(unsafe_code)]
 mod calibrate {
     core::arch::global_asm!(
@@ -122,6 +123,53 @@ mod calibrate {
         ".thumb_func",
         "bench_calibrate_leaf:",
         "    bx lr", // 3
+        ".size bench_calibrate_leaf, . - bench_calibrate_leaf",
+    );
+
+    extern "C" {
+        pub fn bench_calibrate();
+    }
+}
+// SAFETY: a self-contained function in its own section, called only from `Bench::harness`.
+#[cfg(target_arch = "riscv32")]
+#[allow(unsafe_code)]
+mod calibrate {
+    core::arch::global_asm!(
+        // The same check for the RV32IMC trace (no cycle model there: run.sh expects 22
+        // instructions, as on the ARM cores): compressed and 32-bit encodings, stores and loads
+        // on the stack, a loop whose branch is taken twice and falls through once, MUL and DIVU,
+        // an unconditional jump, JAL and the leaf's return.
+        ".section .text.bench_calibrate,\"ax\",@progbits",
+        ".global bench_calibrate",
+        ".type bench_calibrate,@function",
+        ".p2align 1",
+        "bench_calibrate:",
+        "    addi sp, sp, -16",   // 1 (c.addi16sp)
+        "    sw ra, 12(sp)",      // 1 (c.swsp)
+        "    li a0, 3",           // 1 (c.li)
+        "1:  addi a0, a0, -1",    // 1 × 3 (c.addi)
+        "    bnez a0, 1b",        // 1 × 3 (c.bnez; taken twice)
+        "    sw a0, 4(sp)",       // 1
+        "    lw a1, 4(sp)",       // 1
+        "    lui a2, 0x12345",    // 1
+        "    addi a2, a2, 0x678", // 1
+        "    mul a1, a1, a2",     // 1
+        "    divu a1, a2, a2",    // 1
+        ".option push",
+        ".option norvc",
+        "    addi a3, a1, 1", // 1 (32-bit)
+        "    j 2f",           // 1 (32-bit jal x0)
+        ".option pop",
+        "    nop",                          // skipped
+        "2:  jal ra, bench_calibrate_leaf", // 1
+        "    lw ra, 12(sp)",                // 1 (c.lwsp)
+        "    addi sp, sp, 16",              // 1 (c.addi16sp)
+        "    ret",                          // 1 (c.jr)
+        ".size bench_calibrate, . - bench_calibrate",
+        ".global bench_calibrate_leaf",
+        ".type bench_calibrate_leaf,@function",
+        "bench_calibrate_leaf:",
+        "    ret", // 1
         ".size bench_calibrate_leaf, . - bench_calibrate_leaf",
     );
 
@@ -219,8 +267,9 @@ impl Bench {
 
     /// The calibration sequence, the harness alone and the loop alone.
     fn harness(&mut self) {
-        // SAFETY: `bench_calibrate` (above) follows the AAPCS: it restores r4, r5 and sp and
-        // touches only its own stack space.
+        // SAFETY: `bench_calibrate` (above) follows the AAPCS, or the RISC-V calling convention:
+        // it restores the callee-saved registers it uses (r4, r5; ra) and sp, and touches only
+        // its own stack space.
         #[allow(unsafe_code)]
         self.region("calibrate", "-", "-", 1, || unsafe { bench_calibrate() });
         self.region("empty", "-", "-", 1, || {});

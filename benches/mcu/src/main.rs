@@ -1,6 +1,8 @@
-//! Cortex-M firmware measuring the SpotLight evaluators under QEMU: the same source builds for
-//! thumbv6m-none-eabi (Cortex-M0, `-M microbit`) and thumbv7em-none-eabihf (Cortex-M4F,
-//! `-M mps2-an386`).
+//! Firmware measuring the SpotLight evaluators under QEMU: the same source builds for
+//! thumbv6m-none-eabi (Cortex-M0, `-M microbit`), thumbv7em-none-eabihf (Cortex-M4F,
+//! `-M mps2-an386`) and riscv32imc-unknown-none-elf (RV32IMC, `qemu-system-riscv32 -M virt
+//! -bios none`, machine mode). Only the runtime, the semihosting crate and the calibration
+//! sequence (bench.rs) differ per architecture.
 //!
 //! Without features it runs every backend over every scene of [`scenes`] (the test kit's), each in a region that
 //! run.sh measures in QEMU's single-step trace ([`bench`]); `quick` runs one region for a smoke
@@ -8,12 +10,25 @@
 //! through semihosting: success, or failure if a light does not compile or it panics.
 #![no_std]
 #![no_main]
-// `unsafe` only for the cycle-model calibration sequence (bench.rs).
+// `unsafe` only for the calibration sequence (bench.rs).
 #![deny(unsafe_code)]
 
 use core::panic::PanicInfo;
+#[cfg(target_arch = "arm")]
 use cortex_m_rt::entry;
-use cortex_m_semihosting::debug;
+#[cfg(target_arch = "riscv32")]
+use riscv_rt::entry;
+use semihosting::debug;
+
+// The console and the exit: ARM semihosting (BKPT 0xAB) or RISC-V's (EBREAK between the
+// SLLI/SRAI markers); the two crates have the same API.
+#[cfg(target_arch = "arm")]
+use cortex_m_semihosting as semihosting;
+#[cfg(target_arch = "riscv32")]
+use riscv_semihosting as semihosting;
+// Linked for its single-hart `critical-section` implementation, which riscv-semihosting takes.
+#[cfg(target_arch = "riscv32")]
+use riscv as _;
 
 // The measured scenes: the test kit's, shared with the host benches and the tests.
 use testkit::scenes;
