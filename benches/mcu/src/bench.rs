@@ -4,9 +4,10 @@
 //!
 //! `REGION|<index>|<kind>|<backend>|<scene>|<evaluations>`
 //!
-//! with kind `calibrate` (a fixed instruction sequence that checks the cycle model), `empty` (the
-//! harness alone), `loop` (the per-point loop alone), `scene` (one light over 256 points) or
-//! `frame` (a rig rendering 256 points; evaluations = lights × points).
+//! with kind `calibrate` (a fixed instruction sequence, one per architecture, that checks the
+//! trace's instruction count and the M0 cycle model), `empty` (the harness alone), `loop` (the
+//! per-point loop alone), `scene` (one light over 256 points) or `frame` (a rig rendering 256
+//! points; evaluations = lights × points).
 
 use crate::semihosting::hprintln;
 use core::hint::black_box;
@@ -149,19 +150,19 @@ mod calibrate {
         "    li a0, 3",           // 1 (c.li)
         "1:  addi a0, a0, -1",    // 1 × 3 (c.addi)
         "    bnez a0, 1b",        // 1 × 3 (c.bnez; taken twice)
-        "    sw a0, 4(sp)",       // 1
-        "    lw a1, 4(sp)",       // 1
-        "    lui a2, 0x12345",    // 1
-        "    addi a2, a2, 0x678", // 1
-        "    mul a1, a1, a2",     // 1
-        "    divu a1, a2, a2",    // 1
+        "    sw a0, 4(sp)",       // 1 (c.swsp)
+        "    lw a1, 4(sp)",       // 1 (c.lwsp)
+        "    lui a2, 0x12345",    // 1 (32-bit)
+        "    addi a2, a2, 0x678", // 1 (32-bit)
+        "    mul a1, a1, a2",     // 1 (32-bit)
+        "    divu a1, a2, a2",    // 1 (32-bit)
         ".option push",
         ".option norvc",
         "    addi a3, a1, 1", // 1 (32-bit)
         "    j 2f",           // 1 (32-bit jal x0)
         ".option pop",
         "    nop",                          // skipped
-        "2:  jal ra, bench_calibrate_leaf", // 1
+        "2:  jal ra, bench_calibrate_leaf", // 1 (32-bit)
         "    lw ra, 12(sp)",                // 1 (c.lwsp)
         "    addi sp, sp, 16",              // 1 (c.addi16sp)
         "    ret",                          // 1 (c.jr)
@@ -169,7 +170,7 @@ mod calibrate {
         ".global bench_calibrate_leaf",
         ".type bench_calibrate_leaf,@function",
         "bench_calibrate_leaf:",
-        "    ret", // 1
+        "    ret", // 1 (c.jr)
         ".size bench_calibrate_leaf, . - bench_calibrate_leaf",
     );
 
