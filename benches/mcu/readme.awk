@@ -18,7 +18,7 @@ function n(x,    s, out) {
 }
 FNR == 1 { file++ }
 file == 1 && FNR == 1 {
-    if ($0 != "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f") {
+    if ($0 != "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f,rv32imc_instructions,text_rv32imc") {
         print "readme.awk: unexpected header in " FILENAME ": " $0 > "/dev/stderr"
         failed = 1
         exit 1
@@ -31,8 +31,8 @@ file == 1 {
     sub(/ color$/, ", in colour", name)
     scene = "(" $2 ")"
     if ($2 == "d" || $2 == "e") scene = scene ", per light-point"
-    text = ($6 == "" && $7 == "") ? "(as above)" : n($6) " / " n($7)
-    table = table sprintf("| %s | %s | %s | %s | %s | %s |\n", name, scene, n($3), n($4), n($5), text)
+    text = ($6 == "" && $7 == "" && $9 == "") ? "(as above)" : n($6) " / " n($7) " / " n($9)
+    table = table sprintf("| %s | %s | %s | %s | %s | %s | %s |\n", name, scene, n($3), n($4), n($5), n($8), text)
     rows++
     next
 }
@@ -42,8 +42,8 @@ $0 == "@MCU_TABLE@" {
         failed = 1
         exit 1
     }
-    print "| tier or backend | scene | M0 instructions/eval | M0 cycles/eval (est.) | M4F instructions/eval | .text added, M0 / M4F |"
-    print "|---|---|---|---|---|---|"
+    print "| tier or backend | scene | M0 instructions/eval | M0 cycles/eval (est.) | M4F instructions/eval | RV32IMC instructions/eval | .text added, M0 / M4F / RV32IMC |"
+    print "|---|---|---|---|---|---|---|"
     printf "%s", table
     placed = 1
     next

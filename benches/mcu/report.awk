@@ -95,7 +95,7 @@ END {
         b = backend["m0", r]; s = scene["m0", r]
         if (!(b in seen)) { seen[b] = 1; order[++nb] = b }
         name = s
-        if (kind["m0", r] == "frame" || s == "(d)") name = s " rig, per light-point"
+        if (kind["m0", r] == "frame" || s == "(d)" || s == "(e)") name = s " rig, per light-point"
         if (kind["m0", r] == "lines") name = name ", by rows"
         printf "| %s | %s | %s | %s | %s | %s | %s |\n", b, name, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
             cell("m4f", b, s, ins), cell("rv", b, s, ins), bytes(b)
@@ -159,7 +159,7 @@ END {
         c = core_list[ci]
         for (r = 0; r < nr[c]; r++) {
             if (kind[c, r] != "scene" && kind[c, r] != "frame" && kind[c, r] != "lines") continue
-            unit = scene[c, r] == "(d)" ? "light-point" : "eval"
+            unit = (scene[c, r] == "(d)" || scene[c, r] == "(e)") ? "light-point" : "eval"
             printf "\n%s %s %s — per %s, loop included (instructions%s, calls, function):\n", label[c], \
                 backend[c, r], scene[c, r], unit, c == "m0" ? ", est. cycles" : ""
             # By instructions, most first (insertion sort: a few dozen functions).
