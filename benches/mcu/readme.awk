@@ -1,21 +1,10 @@
 # Writes benches/mcu/README.md: the template (readme.md.in) with its `@MCU_TABLE@` line replaced
 # by the MCU table built from results.csv. Arguments, in order: results.csv, readme.md.in.
 #
-#   awk -f readme.awk results.csv readme.md.in > README.md
+#   awk -f number.awk -f readme.awk results.csv readme.md.in > README.md
 #
 # run.sh does this after every full run, and alone with `bash benches/mcu/run.sh --report-only`.
 BEGIN { FS = "," }
-# 1234.5 -> "1 235" (rounded half up, thin groups of three as the tables elsewhere).
-function n(x,    s, out) {
-    if (x == "") return "—"
-    s = sprintf("%d", int(x + 0.5))
-    out = ""
-    while (length(s) > 3) {
-        out = " " substr(s, length(s) - 2) out
-        s = substr(s, 1, length(s) - 3)
-    }
-    return s out
-}
 FNR == 1 { file++ }
 file == 1 && FNR == 1 {
     if ($0 != "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f,rv32imc_instructions,text_rv32imc") {

@@ -49,13 +49,13 @@ done
 
 # write_readme: README.md from results.csv and readme.md.in (replaced only if that succeeds).
 write_readme() {
-    awk -f readme.awk results.csv readme.md.in >README.md.new || {
+    awk -f number.awk -f readme.awk results.csv readme.md.in >README.md.new || {
         rm -f README.md.new
         exit 1
     }
     mv README.md.new README.md
     echo "run.sh: wrote benches/mcu/README.md from results.csv" >&2
-    awk -f tiers.awk results.csv ../../README.md >README.md.new || {
+    awk -f number.awk -f tiers.awk results.csv ../../README.md >README.md.new || {
         rm -f README.md.new
         exit 1
     }

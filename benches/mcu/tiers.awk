@@ -2,7 +2,7 @@
 # from results.csv, scene (b): M0 cycles, M4F instructions, .text M0 / M4F. Arguments, in
 # order: results.csv, the crate's README.md.
 #
-#   awk -f tiers.awk results.csv ../../README.md > README.md.new
+#   awk -f number.awk -f tiers.awk results.csv ../../README.md > README.md.new
 BEGIN {
     FS = ","
     # The README's row names and the CSV's.
@@ -11,16 +11,6 @@ BEGIN {
     tier["`float::LibmLight`"] = "libm"
     tier["`float::MicromathLight`"] = "micromath"
     tier["naive f32 + libm (for comparison)"] = "naive f32 + libm"
-}
-# 1234.5 -> "1 235", as readme.awk writes the table.
-function n(x,    s, out) {
-    s = sprintf("%d", int(x + 0.5))
-    out = ""
-    while (length(s) > 3) {
-        out = " " substr(s, length(s) - 2) out
-        s = substr(s, 1, length(s) - 3)
-    }
-    return s out
 }
 FNR == 1 { file++ }
 file == 1 && FNR > 1 && $2 == "b" && $6 != "" {
