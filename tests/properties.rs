@@ -14,10 +14,11 @@ use spotlight::{
 };
 use std::f64::consts::PI;
 
-use testkit::contract::within_contract;
+use testkit::contract::{bracket_placed, within_bracket, within_contract};
 use testkit::geometry::point_at;
 use testkit::strategies::{
-    ancestors, light, light_and_point, line_near, log_uniform, unit_vector, wide_ramp,
+    ancestors, light, light_and_point, line_near, location, log_uniform, placed_light_and_point,
+    unit_vector, wide_ramp,
 };
 
 fn world_contract<E: Evaluate>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
@@ -32,8 +33,13 @@ fn placed_contract<E: Evaluate>(
 ) -> Result<(), TestCaseError> {
     let compiled = E::compile_placed(light, ancestors).expect("compiles");
     let world = ancestors.apply(local);
+    // Points that the transform carries out of the point format are skipped.
     prop_assume!(world.iter().all(|c| c.abs() < 32767.0));
-    within_contract(&compiled, light, ancestors, world).map_err(TestCaseError::fail)
+    // The bracket built apart from `Affine::to_local` and `Affine::inverse`.
+    let b = bracket_placed(&E::CONTRACT, light, ancestors, world);
+    within_bracket(&compiled, light, &b, point_from_f64(world))
+        .map(|_| ())
+        .map_err(TestCaseError::fail)
 }
 
 proptest! {
@@ -60,7 +66,7 @@ proptest! {
     }
 
     #[test]
-    fn placed_lights_within_contract((light, p) in light_and_point(3e3), a in ancestors()) {
+    fn placed_lights_within_contract((light, a, p) in placed_light_and_point()) {
         placed_contract::<Light<Fast>>(&light, &a, p)?;
         placed_contract::<Light<Precise>>(&light, &a, p)?;
         placed_contract::<F32>(&light, &a, p)?;
@@ -72,7 +78,7 @@ proptest! {
         light in light(),
         a in ancestors(),
         (d, _) in (unit_vector(), Just(())),
-        location in prop::array::uniform3(-100.0..100.0f32),
+        location in location(),
     ) {
         let direction = d.map(|c| c as f32);
         prop_assume!(spotlight::SpotLight { direction, ..light }.validate().is_ok());

@@ -128,3 +128,8 @@ pub fn local_point(ancestors: &Affine, world: [f64; 3]) -> [f64; 3] {
         [world[0] - t[0], world[1] - t[1], world[2] - t[2]],
     )
 }
+
+/// The Frobenius norm of `m`: at least its largest stretch ‖m‖₂.
+pub fn frobenius(m: [[f64; 3]; 3]) -> f64 {
+    m.iter().flatten().map(|x| x * x).sum::<f64>().sqrt()
+}

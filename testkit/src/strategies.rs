@@ -2,7 +2,7 @@
 //! one case count, from `PROPTEST_CASES` (default [`DEFAULT_CASES`]), and one place for the
 //! regression files, `proptest-regressions/` at the repository root.
 
-use crate::geometry::point_at;
+use crate::geometry::{frobenius, local_point, point_at, widen};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FailurePersistence, FileFailurePersistence, PersistedSeed};
 use spotlight::{point_from_f64, Affine, Point, SpotLight};
@@ -93,19 +93,53 @@ pub fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     (lo.ln()..hi.ln()).prop_map(f64::exp)
 }
 
-/// Cones from 1e-3 rad to π/2, penumbras from 1e-4 rad to the whole cone, and hard edges.
+/// Cut-off angles from 1e-7 rad (the narrowest cone the tiers resolve) to π/2: log-uniform over
+/// [1e-3, π/2] two times in three and over [1e-7, 1e-3] the third.
+pub fn cut_off() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        2 => log_uniform(1e-3, FRAC_PI_2),
+        1 => log_uniform(1e-7, 1e-3),
+    ]
+}
+
+/// Cones from [`cut_off`], penumbras from 1e-4 rad (or 1 % of a cone narrower than 1e-2 rad) to
+/// the whole cone, and hard edges.
 pub fn angles() -> impl Strategy<Value = (f32, f32)> {
     prop_oneof![
         // A ramp: beamWidth = cutOffAngle − penumbra.
-        log_uniform(1e-3, FRAC_PI_2).prop_flat_map(|cut| {
-            log_uniform(1e-4, 0.999 * cut).prop_map(move |pen| ((cut - pen) as f32, cut as f32))
+        cut_off().prop_flat_map(|cut| {
+            log_uniform(1e-4f64.min(0.01 * cut), 0.999 * cut)
+                .prop_map(move |pen| ((cut - pen) as f32, cut as f32))
         }),
         // A hard edge: beamWidth ≥ cutOffAngle.
-        (log_uniform(1e-3, FRAC_PI_2), 0.0..1.0f64).prop_map(|(cut, t)| {
+        (cut_off(), 0.0..1.0f64).prop_map(|(cut, t)| {
             let beam = cut + t * (FRAC_PI_2 - cut);
             (beam as f32, cut as f32)
         }),
         Just((spotlight::HALF_PI_F32, spotlight::HALF_PI_F32)),
+    ]
+}
+
+/// How far from the origin [`location`] reaches: 2¹⁴, half the point format's range.
+pub const LOCATION_REACH: f32 = 16384.0;
+
+/// A location near the origin (within ±100) seven times in eight, the eighth anywhere within
+/// ±[`LOCATION_REACH`].
+pub fn location() -> impl Strategy<Value = [f32; 3]> {
+    prop_oneof![
+        7 => prop::array::uniform3(-100.0..100.0f32),
+        1 => prop::array::uniform3(-LOCATION_REACH..=LOCATION_REACH),
+    ]
+}
+
+/// Radii from 1e-2 to 1e4 (log-uniform) most of the time, and the extremes: tiny (1e-6 to 1e-2),
+/// exactly 0 (only the apex is lit) and 1e30 (unbounded).
+pub fn radius() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        8 => log_uniform(1e-2, 1e4).prop_map(|r| r as f32),
+        1 => log_uniform(1e-6, 1e-2).prop_map(|r| r as f32),
+        1 => Just(0.0f32),
+        1 => Just(1e30f32),
     ]
 }
 
@@ -127,9 +161,9 @@ pub fn unit_vector() -> impl Strategy<Value = [f64; 3]> {
 pub fn light() -> impl Strategy<Value = SpotLight> {
     (
         angles(),
-        prop::array::uniform3(-100.0..100.0f32),
+        location(),
         (unit_vector(), -30i32..30),
-        prop_oneof![log_uniform(1e-2, 1e4).prop_map(|r| r as f32), Just(1e30f32)],
+        radius(),
         prop::array::uniform3(coefficient()),
         (
             0.0..=1.0f32,
@@ -157,31 +191,52 @@ pub fn light() -> impl Strategy<Value = SpotLight> {
         .prop_filter("direction rounds to zero", |l| l.validate().is_ok())
 }
 
-/// A point near `light`: at an angle from its axis drawn densest around the cone's edges, and at
-/// a distance from 1e-4 to beyond the radius (at most 1.5 × `reach`).
+/// A point near `light`: at an angle from its axis drawn densest around the cone's edges (in
+/// windows no wider than a narrow cone itself), and at a distance from 1e-6 (or a quarter of a
+/// smaller radius) to beyond the radius (at most 1.5 × `reach`), or exactly at the radius; in the
+/// light's frame, not clamped to the point format.
 pub fn point_near(light: SpotLight, reach: f64) -> impl Strategy<Value = [f64; 3]> {
     let (beam, cut) = (light.beam_width as f64, light.cut_off_angle as f64);
     let radius = (light.radius as f64).min(reach);
+    let window = |angle: f64, width: f64| {
+        let width = width.min(0.5 * angle);
+        (angle - width)..(angle + width)
+    };
+    let (near, far) = (1e-4f64.min(0.25 * radius).max(1e-6), 1.5 * radius.max(1e-3));
     (
         prop_oneof![
             0.0..PI,
-            (beam.min(cut) - 1e-3).max(0.0)..(cut + 1e-3),
-            (cut - 1e-5).max(0.0)..(cut + 1e-5),
-            (beam - 1e-5).max(0.0)..(beam + 1e-5),
+            // The ramp, and a little beyond its ends.
+            {
+                let inner = beam.min(cut);
+                let margin = 1e-3f64.min(0.5 * inner);
+                (inner - margin)..(cut + margin)
+            },
+            window(cut, 1e-5),
+            window(beam, 1e-5),
         ],
         0.0..2.0 * PI,
-        prop_oneof![log_uniform(1e-4, 1.5 * radius.max(1e-3)), Just(radius)],
+        prop_oneof![log_uniform(near, far), Just(radius)],
     )
-        .prop_map(move |(theta, phi, dist)| {
-            point_at(&light, theta, phi, dist).map(|c| c.clamp(-32767.0, 32767.0))
-        })
+        .prop_map(move |(theta, phi, dist)| point_at(&light, theta, phi, dist))
 }
 
+/// A light from [`light`] and a point near it from [`point_near`], clamped to the point format.
 pub fn light_and_point(reach: f64) -> impl Strategy<Value = (SpotLight, [f64; 3])> {
-    light().prop_flat_map(move |l| (Just(l), point_near(l, reach)))
+    light().prop_flat_map(move |l| {
+        let point = point_near(l, reach).prop_map(|p| p.map(|c| c.clamp(-32767.0, 32767.0)));
+        (Just(l), point)
+    })
 }
 
-/// A composed ancestor transform: translation · rotation · scale (uniform or not).
+/// A scale factor from 1e-3 to 1e3 (log-uniform), negative (a reflection) one time in four.
+pub fn scale_factor() -> impl Strategy<Value = f32> {
+    (log_uniform(1e-3, 1e3), prop::bool::weighted(0.25))
+        .prop_map(|(s, reflect)| if reflect { -s } else { s } as f32)
+}
+
+/// A composed ancestor transform: translation · rotation · scale, the scale uniform or not,
+/// mild (0.25 to 4) or extreme ([`scale_factor`]: 1e-3 to 1e3, with reflections).
 pub fn ancestors() -> impl Strategy<Value = Affine> {
     (
         prop::array::uniform3(-50.0..50.0f32),
@@ -189,6 +244,8 @@ pub fn ancestors() -> impl Strategy<Value = Affine> {
         prop_oneof![
             (0.25..4.0f32).prop_map(|s| [s, s, s]),
             prop::array::uniform3(0.25..4.0f32),
+            scale_factor().prop_map(|s| [s, s, s]),
+            prop::array::uniform3(scale_factor()),
         ],
     )
         .prop_map(|(t, (axis, angle), s)| {
@@ -196,6 +253,31 @@ pub fn ancestors() -> impl Strategy<Value = Affine> {
                 .then_apply(&Affine::rotation(axis, angle as f32))
                 .then_apply(&Affine::scale(s))
         })
+}
+
+/// How far from a placed light's apex, in world units, [`placed_light_and_point`] puts points:
+/// beyond the point format's width, so that the largest world offsets are reached.
+pub const PLACED_REACH: f64 = 40000.0;
+
+/// A light under [`ancestors`] and a point near it in its local frame ([`point_near`]). The
+/// light's location is drawn in the world ([`location`]) and carried into the local frame, so
+/// that it lies near the point format whatever the scale; the point's local distance is at most
+/// [`PLACED_REACH`] over the transform's largest stretch, so that few world points leave the
+/// format.
+pub fn placed_light_and_point() -> impl Strategy<Value = (SpotLight, Affine, [f64; 3])> {
+    (light(), ancestors(), location()).prop_flat_map(|(light, ancestors, world)| {
+        let local = local_point(&ancestors, widen(world)).map(|c| c as f32);
+        let light = SpotLight {
+            location: local,
+            ..light
+        };
+        let stretch = frobenius(ancestors.linear.map(widen));
+        (
+            Just(light),
+            Just(ancestors),
+            point_near(light, PLACED_REACH / stretch),
+        )
+    })
 }
 
 /// A line near `light`: from a point around it, with a step from tiny to beyond one world unit
