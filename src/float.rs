@@ -17,7 +17,7 @@
 use crate::contract::Contract;
 use crate::light::{check_direction, check_location, InvalidField};
 use crate::math::{self, HALF_PI};
-use crate::placement::{self, placement, q30_inverse, world_location, CompileError};
+use crate::placement::{self, placement, q62_inverse, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
 use core::marker::PhantomData;
@@ -98,10 +98,10 @@ impl FloatMath for Micromath {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light<M: FloatMath> {
     ancestors: Affine,
-    /// The inverse linear part in Q30 relative to its largest entry, when the light is evaluated
+    /// The inverse linear part in Q62 relative to its largest entry, when the light is evaluated
     /// in its local frame (integer, as the tiers keep it: f32 entries and products would lose
     /// the transform's condition number times 2⁻²⁴ in the angle).
-    to_local: Option<[[i32; 3]; 3]>,
+    to_local: Option<[[i64; 3]; 3]>,
     /// The apex in 2⁻³² world units.
     location: [i64; 3],
     /// The unit axis in the evaluation frame.
@@ -173,7 +173,7 @@ impl<M: FloatMath> Light<M> {
         let (to_local, s) = match shape {
             Shape::Uniform(s) => (None, s),
             Shape::General(inverse) => {
-                let (m, exp) = q30_inverse(inverse);
+                let (m, exp) = q62_inverse(inverse);
                 (Some(m), math::ldexp(1.0, -exp))
             }
         };
@@ -260,7 +260,7 @@ impl<M: FloatMath> Light<M> {
     }
 
     /// point − location in the light's frame: exact in integers, rounded once per component
-    /// (in the local frame, after a Q30 map with 64-bit products).
+    /// (in the local frame, after an exact map by the Q62 inverse in 128-bit arithmetic).
     fn offset(&self, point: Point) -> [f32; 3] {
         let mut raw = [0i64; 3];
         for (i, r) in raw.iter_mut().enumerate() {
@@ -269,21 +269,9 @@ impl<M: FloatMath> Light<M> {
         let Some(m) = self.to_local else {
             return raw.map(|r| to_f32(r, -32));
         };
-        // w = raw·2⁻ᵏ below 2³¹ in magnitude, so each product m·w stays below 2⁶¹.
-        let largest = raw.iter().fold(0u64, |a, r| a.max(r.unsigned_abs()));
-        let k = (64 - largest.leading_zeros()).saturating_sub(31);
-        let w = raw.map(|r| {
-            let magnitude = (r.unsigned_abs() >> k) as i64;
-            if r < 0 {
-                -magnitude
-            } else {
-                magnitude
-            }
-        });
-        m.map(|row| {
-            let l = row[0] as i64 * w[0] + row[1] as i64 * w[1] + row[2] as i64 * w[2];
-            to_f32(l, k as i32 - 62)
-        })
+        // The evaluation frame's offset is inverse · raw · 2^-exp in world units, that is
+        // m · raw · 2^(−62 − 32).
+        placement::map(&m, &raw).map(|l| to_f32_wide(l, -placement::MAP_BITS - 32))
     }
 
     fn spot_of(&self, v: [f32; 3], d2: f32) -> f32 {
@@ -326,7 +314,7 @@ impl<M: FloatMath> Light<M> {
 /// The unit axis in the evaluation frame: `direction` through the linear part (world frame) or
 /// as it is (local frame).
 const fn aim(
-    to_local: &Option<[[i32; 3]; 3]>,
+    to_local: &Option<[[i64; 3]; 3]>,
     ancestors: &Affine,
     direction: [f32; 3],
 ) -> [f32; 3] {
@@ -335,7 +323,7 @@ const fn aim(
 }
 
 /// x·2^e as f32, correctly rounded (so that doubling x doubles the result exactly), for
-/// −62 ≤ e ≤ −29: the magnitude's top 32 bits with a sticky bit, converted once.
+/// −95 ≤ e ≤ −29: the magnitude's top 32 bits with a sticky bit, converted once.
 fn to_f32(x: i64, e: i32) -> f32 {
     let m = x.unsigned_abs();
     if m == 0 {
@@ -347,6 +335,24 @@ fn to_f32(x: i64, e: i32) -> f32 {
     // 2^(32 − lz + e), within f32's normal range for the e above.
     let scale = f32::from_bits(((127 + 32 - lz as i32 + e) as u32) << 23);
     let magnitude = top as f32 * scale;
+    if x < 0 {
+        -magnitude
+    } else {
+        magnitude
+    }
+}
+
+/// x·2^e as f32, correctly rounded, for |x| < 2^127 and −94 ≤ e ≤ −29: [`to_f32`] of the
+/// magnitude's top 63 bits with a sticky bit.
+fn to_f32_wide(x: i128, e: i32) -> f32 {
+    let m = x.unsigned_abs();
+    if m >> 63 == 0 {
+        return to_f32(x as i64, e);
+    }
+    let length = 128 - m.leading_zeros();
+    let shift = length - 63;
+    let kept = (m >> shift) as u64 | (m & ((1u128 << shift) - 1) != 0) as u64;
+    let magnitude = to_f32(kept as i64, e + shift as i32);
     if x < 0 {
         -magnitude
     } else {

@@ -108,9 +108,16 @@ pub(crate) const fn axis(ancestors: &Affine, direction: [f32; 3], world: bool) -
     math::normalize(d)
 }
 
-/// The inverse linear part `inverse` as `(m, exp)`: entries in Q30 relative to the power of two
-/// 2^exp above its largest entry (so every entry of `m` is below 2^30), `inverse ≈ m · 2^(exp − 30)`.
-pub(crate) const fn q30_inverse(inverse: [[f64; 3]; 3]) -> ([[i32; 3]; 3], i32) {
+/// Fraction bits of the local map's entries ([`q62_inverse`]).
+pub(crate) const MAP_BITS: i32 = 62;
+
+/// The inverse linear part `inverse` as `(m, exp)`: entries in Q62 relative to the power of two
+/// 2^exp above its largest entry (so every entry of `m` is at most 2^62 in magnitude),
+/// `inverse ≈ m · 2^(exp − 62)`. Each entry keeps the f64 inverse's 53 significant bits, or is
+/// within 2^-63 of its largest entry: the map stays exact to far below the point format's
+/// resolution even where the transform's condition number lets the local offset be 10⁶ times
+/// shorter than the products it is summed from.
+pub(crate) const fn q62_inverse(inverse: [[f64; 3]; 3]) -> ([[i64; 3]; 3], i32) {
     let mut largest = 0.0f64;
     let mut r = 0;
     while r < 3 {
@@ -122,15 +129,27 @@ pub(crate) const fn q30_inverse(inverse: [[f64; 3]; 3]) -> ([[i32; 3]; 3], i32) 
         r += 1;
     }
     let exp = math::exponent(largest) + 1;
-    let mut m = [[0i32; 3]; 3];
+    let mut m = [[0i64; 3]; 3];
     let mut r = 0;
     while r < 3 {
         let mut c = 0;
         while c < 3 {
-            m[r][c] = math::round(math::ldexp(inverse[r][c], 30 - exp)) as i32;
+            m[r][c] = math::round(math::ldexp(inverse[r][c], MAP_BITS - exp));
             c += 1;
         }
         r += 1;
     }
     (m, exp)
+}
+
+/// `m · v`, exact: an offset `v` (raw units, |v_i| < 2^63) mapped by the Q62 inverse `m` of
+/// [`q62_inverse`]; the local offset in raw units is the result times 2^(exp − 62). Each product
+/// is below 2^125 in magnitude and their sum below 2^127, so nothing is rounded before the
+/// caller normalises the result.
+#[inline(always)]
+pub(crate) fn map(m: &[[i64; 3]; 3], v: &[i64; 3]) -> [i128; 3] {
+    let row = |r: &[i64; 3]| {
+        r[0] as i128 * v[0] as i128 + r[1] as i128 * v[1] as i128 + r[2] as i128 * v[2] as i128
+    };
+    [row(&m[0]), row(&m[1]), row(&m[2])]
 }

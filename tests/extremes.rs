@@ -10,9 +10,11 @@
 #![allow(clippy::approx_constant)]
 
 use spotlight::fast::Fast;
+use spotlight::float::{MicromathLight, F32};
 use spotlight::precise::Precise;
 use spotlight::{
-    point_from_f64, reference, Affine, Light, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
+    point_from_f64, reference, Affine, Evaluate, Light, SpotLight, Tier, HALF_PI_F32,
+    LOCATION_LIMIT,
 };
 
 use testkit::*;
@@ -656,4 +658,84 @@ fn lights_under_transforms() {
         placed::<Fast>(&ancestors, affine);
         placed::<Precise>(&ancestors, affine);
     }
+}
+
+/// Lights under transforms with condition numbers near 3·10⁵ and 6·10⁵ (scales 10⁵ to 10⁶ apart,
+/// rotated; the property tests' extremes), lit at world offsets out to the point format's edge,
+/// where the local offset is up to 600 times shorter than the products it is summed from.
+/// Holding the world offset and the inverse to 30 bits lost 2.1e-4 and 2.3e-4 rad at the two
+/// points the property tests found (the first and last points below), beyond `precise`'s
+/// bracket.
+fn ill_conditioned<E: Evaluate>() {
+    let cases = [
+        (
+            SpotLight {
+                cut_off_angle: 1.0,
+                beam_width: 0.001,
+                direction: [1.0, 0.0, 0.0],
+                radius: 1e30,
+                ..SpotLight::VRML97
+            },
+            Affine {
+                linear: [
+                    [-37.43, 0.001017, -0.06956],
+                    [157.8, 2.382e-5, -0.9191],
+                    [229.7, 0.0001494, 0.6202],
+                ],
+                translation: [11.70, 5.856, -2.460],
+            },
+            [104.338, 62.335, 18.718],
+        ),
+        (
+            SpotLight {
+                attenuation: [0.0; 3],
+                beam_width: 0.001,
+                cut_off_angle: 1.0,
+                direction: [1e10, 0.0, 0.0],
+                intensity: 0.2028689,
+                location: [-562.0049, -81745.85, -0.005523277],
+                radius: 1672.9135,
+                ..SpotLight::VRML97
+            },
+            Affine {
+                linear: [
+                    [0.011407063, 0.00018322801, -60.27811],
+                    [-0.0014747198, 0.001350759, 76.03173],
+                    [-0.000925186, 0.000106035324, -864.39026],
+                ],
+                translation: [30.288399, 33.152527, 30.383036],
+            },
+            [-528.3422818150873, -81721.67235599642, 19.918370230270046],
+        ),
+    ];
+    for (light, ancestors, found) in cases {
+        let compiled = E::compile_placed(&light, &ancestors).unwrap();
+        let apex = widen(light.location);
+        let towards = [0, 1, 2].map(|i| found[i] - apex[i]);
+        // Along the found point's ray from the apex (out to it and a little beyond), and at
+        // angles across the ramp around it.
+        for k in 0..=400 {
+            let t = 1e-3f64.powf(1.0 - k as f64 / 360.0);
+            for (axis, turn) in [(0, 0.0), (1, 0.2), (2, -0.2), (1, -0.6)] {
+                let mut offset = scale(towards, t);
+                offset[axis] += turn * t * towards[0].abs().max(towards[1].abs());
+                let world = ancestors.apply(add(apex, offset));
+                if world.iter().any(|c| c.abs() >= 32767.0) {
+                    continue;
+                }
+                let b = bracket_placed(&E::CONTRACT, &light, &ancestors, world);
+                within_bracket(&compiled, &light, &b, point_from_f64(world)).unwrap_or_else(|e| {
+                    panic!("{e}\nat {world:?}\nlight: {light:?}\nancestors: {ancestors:?}")
+                });
+            }
+        }
+    }
+}
+
+#[test]
+fn ill_conditioned_transforms() {
+    ill_conditioned::<Light<Fast>>();
+    ill_conditioned::<Light<Precise>>();
+    ill_conditioned::<F32>();
+    ill_conditioned::<MicromathLight>();
 }

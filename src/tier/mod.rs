@@ -16,8 +16,8 @@
 //!    takes its documented value;
 //! 4. the light's frame: for a world-frame light (no transform, or a rotation with uniform scale)
 //!    `v` is used as is, after a box test against the radius (a point beyond it on some axis
-//!    gives 0); under a non-uniform scale `v` is mapped into the light's local frame by the Q30
-//!    inverse of the ancestor transform;
+//!    gives 0); under a non-uniform scale the exact `v` is mapped into the light's local frame
+//!    by the Q62 inverse of the ancestor transform, exactly in 128-bit arithmetic;
 //! 5. `v` is normalised by a power of two to the tier's operand width, so angles keep their
 //!    relative precision from the apex to the format's limits;
 //! 6. behind the light (v·d ≤ 0) → 0;

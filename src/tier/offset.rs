@@ -5,8 +5,9 @@
 //! it is then scaled by a power of two so that its largest component has the tier's operand
 //! width ([`Normalised`]). A world-frame light whose location lies within 2¹⁵ world units has a
 //! faster path that gives the same result: the location split into `hi · 2¹⁶ + lo` ([`Near`]),
-//! so that the offset is assembled from 32-bit pieces. A light under a non-uniform scale maps `v`
-//! into its local frame by the Q30 inverse of its ancestors' linear part ([`Frame::Local`]).
+//! so that the offset is assembled from 32-bit pieces. A light under a non-uniform scale maps the
+//! exact `v` into its local frame by the Q62 inverse of its ancestors' linear part, in 128-bit
+//! arithmetic, before normalising ([`Frame::Local`]).
 
 use crate::fixmath;
 use crate::format::Point;
@@ -19,14 +20,14 @@ use crate::transform::Affine;
 pub(crate) enum Frame {
     /// Evaluate in world coordinates (the transform, if any, is folded into the light).
     World,
-    /// Map `v` into the local frame: `to_local · 2^(exp − 30)` is the inverse linear part.
-    Local { to_local: [[i32; 3]; 3], exp: i32 },
+    /// Map `v` into the local frame: `to_local · 2^(exp − 62)` is the inverse linear part.
+    Local { to_local: [[i64; 3]; 3], exp: i32 },
 }
 
 impl Frame {
     /// The local frame of a light whose ancestors' linear part has the inverse `inverse`.
     pub(crate) const fn local(inverse: [[f64; 3]; 3]) -> Frame {
-        let (to_local, exp) = placement::q30_inverse(inverse);
+        let (to_local, exp) = placement::q62_inverse(inverse);
         Frame::Local { to_local, exp }
     }
 
@@ -50,17 +51,15 @@ impl Frame {
                 Normalised { u, exp }
             }
             Frame::Local { to_local, exp } => {
-                let (w, exp_world) = normalise(v, largest, 30);
-                let mut l = [0i64; 3];
-                for (r, out) in l.iter_mut().enumerate() {
-                    *out = to_local[r][0] as i64 * w[0]
-                        + to_local[r][1] as i64 * w[1]
-                        + to_local[r][2] as i64 * w[2];
-                }
-                let (u, exp_local) = normalise(&l, max_abs(&l), bits);
+                // The exact offset, mapped exactly: an ill-conditioned transform can make the
+                // local offset far shorter than the world one, so nothing may be rounded before
+                // the sum (a world offset or an inverse held to 30 bits lost up to 2e-4 rad at
+                // a condition number of 3e5).
+                let l = placement::map(&to_local, v);
+                let (u, exp_local) = normalise_wide(&l, bits);
                 Normalised {
-                    u: narrow(&u),
-                    exp: exp_world + exp_local + exp - 30,
+                    u,
+                    exp: exp_local + exp - placement::MAP_BITS,
                 }
             }
         }
@@ -122,7 +121,7 @@ impl Near {
     }
 
     /// The world-frame offset of `point` in 32-bit pieces, normalised to `bits` (≤ 30) as
-    /// [`normalise`] would, exactly; `None` where this path does not apply (a far location, an
+    /// [`normalise32`] would, exactly; `None` where this path does not apply (a far location, an
     /// offset beyond an i32 in point units, or one below 2^-16 world units). With `bound` (the
     /// radius in raw units, rounded up), a point beyond it on some axis is
     /// [`Outside`](Located::Outside).
@@ -182,24 +181,9 @@ fn max_abs(v: &[i64; 3]) -> u64 {
         .max(v[2].unsigned_abs())
 }
 
-/// Scales `v` by a power of two so that `largest` = max|v_i| > 0 lands in [2^(bits−1), 2^bits):
-/// a left shift is exact, a right shift truncates magnitudes. Returns the scaled vector and the
-/// exponent e with v ≈ result · 2^e.
-fn normalise(v: &[i64; 3], largest: u64, bits: u32) -> ([i64; 3], i32) {
-    let exp = fixmath::bit_length64(largest) as i32 - bits as i32;
-    let scale = |c: i64| {
-        let m = c.unsigned_abs();
-        let m = if exp >= 0 { m >> exp } else { m << -exp } as i64;
-        if c < 0 {
-            -m
-        } else {
-            m
-        }
-    };
-    ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
-}
-
-/// [`normalise`] into i32 components, `bits` ≤ 30, on 32-bit halves: no 64-bit shift calls.
+/// Scales `v` by a power of two so that `largest` = max|v_i| > 0 lands in [2^(bits−1), 2^bits),
+/// `bits` ≤ 30: a left shift is exact, a right shift truncates magnitudes. Returns the scaled
+/// vector and the exponent e with v ≈ result · 2^e. On 32-bit halves: no 64-bit shift calls.
 #[inline(always)]
 fn normalise32(v: &[i64; 3], largest: u64, bits: u32) -> ([i32; 3], i32) {
     let exp = fixmath::bit_length64(largest) as i32 - bits as i32;
@@ -220,7 +204,28 @@ fn normalise32(v: &[i64; 3], largest: u64, bits: u32) -> ([i32; 3], i32) {
     ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
 }
 
-/// Normalised components (below 2^30 in magnitude, so exact) as i32.
-fn narrow(v: &[i64; 3]) -> [i32; 3] {
-    v.map(|c| c as i32)
+/// [`normalise32`] of a 128-bit vector (its largest magnitude found here); a zero vector stays
+/// zero.
+fn normalise_wide(v: &[i128; 3], bits: u32) -> ([i32; 3], i32) {
+    let largest = v[0]
+        .unsigned_abs()
+        .max(v[1].unsigned_abs())
+        .max(v[2].unsigned_abs());
+    let (hi, lo) = ((largest >> 64) as u64, largest as u64);
+    let length = if hi != 0 {
+        64 + fixmath::bit_length64(hi)
+    } else {
+        fixmath::bit_length64(lo)
+    };
+    let exp = length as i32 - bits as i32;
+    let scale = |c: i128| {
+        let m = c.unsigned_abs();
+        let m = if exp >= 0 { m >> exp } else { m << -exp } as i32;
+        if c < 0 {
+            -m
+        } else {
+            m
+        }
+    };
+    ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
 }

@@ -23,11 +23,16 @@ pub fn cases() -> u32 {
 }
 
 /// The one configuration of every property test: [`cases`] cases, failures kept in
-/// [`Regressions`] and replayed first.
+/// [`Regressions`] and replayed first, and up to one skipped case (`prop_assume`) in 20 (at
+/// least proptest's default 1 024), so that a deep run is not cut short by a rate a short one
+/// accepts. The strategies keep skips rare by construction: under 0.3 % of the placed cases
+/// leave the point format.
 pub fn config() -> Config {
+    let cases = cases();
     Config {
-        cases: cases(),
+        cases,
         failure_persistence: Some(Box::new(Regressions)),
+        max_global_rejects: (cases / 20).max(Config::default().max_global_rejects),
         ..Config::default()
     }
 }
