@@ -240,12 +240,22 @@ pub fn scale_factor() -> impl Strategy<Value = f32> {
         .prop_map(|(s, reflect)| if reflect { -s } else { s } as f32)
 }
 
-/// A composed ancestor transform: translation · rotation · scale, the scale uniform or not,
-/// mild (0.25 to 4) or extreme ([`scale_factor`]: 1e-3 to 1e3, with reflections).
+/// A rotation: about any axis by any angle.
+pub fn rotation() -> impl Strategy<Value = Affine> {
+    (prop::array::uniform3(-1.0..1.0f32), -PI..PI)
+        .prop_map(|(axis, angle)| Affine::rotation(axis, angle as f32))
+}
+
+/// A composed ancestor transform, as a VRML Transform composes one: translation · rotation ·
+/// scaleOrientation · scale · scaleOrientation⁻¹, the scale uniform or not, mild (0.25 to 4) or
+/// extreme ([`scale_factor`]: 1e-3 to 1e3, with reflections), its orientation the axes half
+/// the time (a scale along the axes) and any rotation the other half (so that the linear part's
+/// inverse sums terms of opposite signs).
 pub fn ancestors() -> impl Strategy<Value = Affine> {
     (
         prop::array::uniform3(-50.0..50.0f32),
-        (prop::array::uniform3(-1.0..1.0f32), -PI..PI),
+        rotation(),
+        prop_oneof![Just(Affine::IDENTITY), rotation()],
         prop_oneof![
             (0.25..4.0f32).prop_map(|s| [s, s, s]),
             prop::array::uniform3(0.25..4.0f32),
@@ -253,10 +263,17 @@ pub fn ancestors() -> impl Strategy<Value = Affine> {
             prop::array::uniform3(scale_factor()),
         ],
     )
-        .prop_map(|(t, (axis, angle), s)| {
+        .prop_map(|(t, rotation, orientation, s)| {
+            let undo = Affine {
+                // A rotation's inverse is its transpose.
+                linear: std::array::from_fn(|r| std::array::from_fn(|c| orientation.linear[c][r])),
+                ..Affine::IDENTITY
+            };
             Affine::translation(t)
-                .then_apply(&Affine::rotation(axis, angle as f32))
+                .then_apply(&rotation)
+                .then_apply(&orientation)
                 .then_apply(&Affine::scale(s))
+                .then_apply(&undo)
         })
 }
 
