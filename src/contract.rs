@@ -6,6 +6,12 @@
 //! (relative) and whose position is within `position` units of the true ones*. The spot factor is
 //! monotone in angle and the attenuation (with `on`) monotone in distance, so the exact values at
 //! the ends of the perturbation bracket every value in between.
+//!
+//! For a light under an ancestor transform A the angle and distance are the light's own (in its
+//! local frame) and the position tolerance is the world one carried into that frame by A⁻¹
+//! ([`Contract::bracket_placed`]). The contracts hold under every transform a light compiles
+//! under: a singular one, or one whose condition number ‖A‖_F·‖A⁻¹‖_F is above
+//! [`CONDITION_LIMIT`](crate::CONDITION_LIMIT) (2²⁴), is refused by compiling.
 
 use crate::reference::{self, Geometry};
 use crate::{Affine, SpotLight, TransformError};
@@ -107,8 +113,17 @@ impl Contract {
         ancestors: &Affine,
         point: [f64; 3],
     ) -> Result<Bracket, TransformError> {
-        let local = ancestors.to_local(point)?;
         let inv = ancestors.inverse()?;
+        // The offset from the light's world location (summed without losing its rounding), so
+        // that a location far out in the local frame that an ill-conditioned transform brings
+        // near the point costs nothing: mapping the whole point loses 2⁻⁵³ of the condition
+        // number times the local point's magnitude.
+        let at = crate::placement::apply_compensated(ancestors, light.location);
+        let offset: [f64; 3] = [0, 1, 2].map(|i| (point[i] - at[i].0) - at[i].1);
+        let location = crate::math::widen(light.location);
+        let local = [0, 1, 2].map(|r| {
+            location[r] + inv[r][0] * offset[0] + inv[r][1] * offset[1] + inv[r][2] * offset[2]
+        });
         // How far a world displacement can move the local point: ‖A⁻¹‖₂ ≤ √(‖A⁻¹‖₁·‖A⁻¹‖∞),
         // exact for the identity and for scales along the axes.
         let column = |c: usize| inv[0][c].abs() + inv[1][c].abs() + inv[2][c].abs();

@@ -110,6 +110,11 @@ impl Format for CompileError {
         match self {
             CompileError::Light(e) => e.format(f),
             CompileError::Transform(e) => e.format(f),
+            CompileError::IllConditioned { condition } => write!(
+                f,
+                "transform is ill-conditioned (condition number {=f64}); allowed: at most 2^24",
+                condition
+            ),
             CompileError::LocationOutOfRange { component, value } => write!(
                 f,
                 "world location[{=u8}] = {=f64} is out of range; allowed: [-2^30, 2^30]",

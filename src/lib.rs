@@ -57,6 +57,6 @@ pub use contract::{Bracket, Contract, Interval};
 pub use evaluate::Evaluate;
 pub use format::{point_from_f64, point_to_f64, try_point_from_f64, Point};
 pub use light::{Allowed, Field, InvalidField, SpotLight, HALF_PI_F32};
-pub use placement::{CompileError, LOCATION_LIMIT};
+pub use placement::{CompileError, CONDITION_LIMIT, LOCATION_LIMIT};
 pub use tier::{Kernel, Light, Sample, Tier};
 pub use transform::{Affine, TransformError};

@@ -12,6 +12,15 @@ use core::fmt;
 /// Location components (world units) a compiled light can hold: |x| ≤ 2^30.
 pub const LOCATION_LIMIT: f64 = 1073741824.0;
 
+/// The largest condition number ‖A‖_F·‖A⁻¹‖_F (Frobenius norms) of an ancestor transform's linear
+/// part A under which a light compiles: 2²⁴. Beyond it A lies within a relative distance 3·2⁻²⁴
+/// of a singular matrix (its 2-norm condition number is at least a third of this one), so a
+/// rounding of its f32 entries could make it singular: the light's local frame is not determined
+/// by the transform as written. Up to it every tier and backend holds its contract (the local
+/// frame's map is exact to 2⁻⁵² of the condition number, and the property tests draw transforms
+/// up to half the limit).
+pub const CONDITION_LIMIT: f64 = 16777216.0;
+
 /// Fraction bits of a light's world location, and of the raw offsets taken from it: raw units are
 /// 2⁻³² world units.
 pub(crate) const RAW_BITS: i32 = 32;
@@ -24,6 +33,13 @@ pub enum CompileError {
     Light(InvalidField),
     /// The ancestor transform is not finite or not invertible.
     Transform(TransformError),
+    /// The ancestor transform's linear part is so ill-conditioned (its condition number
+    /// ‖A‖_F·‖A⁻¹‖_F is above [`CONDITION_LIMIT`]) that it is singular to the precision of its
+    /// entries.
+    IllConditioned {
+        /// Its condition number ‖A‖_F·‖A⁻¹‖_F.
+        condition: f64,
+    },
     /// The light's world location has a component beyond ±[`LOCATION_LIMIT`].
     LocationOutOfRange {
         /// Which component (0, 1, 2).
@@ -38,6 +54,10 @@ impl fmt::Display for CompileError {
         match self {
             CompileError::Light(e) => e.fmt(f),
             CompileError::Transform(e) => e.fmt(f),
+            CompileError::IllConditioned { condition } => write!(
+                f,
+                "transform is ill-conditioned (condition number {condition}); allowed: at most 2^24"
+            ),
             CompileError::LocationOutOfRange { component, value } => write!(
                 f,
                 "world location[{component}] = {value} is out of range; allowed: [-2^30, 2^30]"
@@ -61,7 +81,8 @@ impl From<TransformError> for CompileError {
 }
 
 /// What every tier and backend checks and computes first when compiling: the light's fields, the
-/// shape of its ancestor transform and its world location in raw units (2⁻³²), in that order.
+/// shape of its ancestor transform (and, under a non-uniform one, its condition number) and its
+/// world location in raw units (2⁻³²), in that order.
 pub(crate) const fn placement(
     light: &SpotLight,
     ancestors: &Affine,
@@ -73,31 +94,86 @@ pub(crate) const fn placement(
         Ok(shape) => shape,
         Err(e) => return Err(CompileError::Transform(e)),
     };
+    if let Shape::General(inverse) = shape {
+        let m = ancestors.linear;
+        let linear = math::norm([
+            math::norm(math::widen(m[0])),
+            math::norm(math::widen(m[1])),
+            math::norm(math::widen(m[2])),
+        ]);
+        let inverse = math::norm([
+            math::norm(inverse[0]),
+            math::norm(inverse[1]),
+            math::norm(inverse[2]),
+        ]);
+        let condition = linear * inverse;
+        if condition.is_nan() || condition > CONDITION_LIMIT {
+            return Err(CompileError::IllConditioned { condition });
+        }
+    }
     match world_location(ancestors, light.location) {
         Ok(location) => Ok((shape, location)),
         Err(e) => Err(e),
     }
 }
 
-/// The light's world location in raw units (2⁻³²).
+/// The light's world location in raw units (2⁻³²), within one raw unit of the exact
+/// `linear · location + translation` ([`apply_compensated`]).
 pub(crate) const fn world_location(
     ancestors: &Affine,
     location: [f32; 3],
 ) -> Result<[i64; 3], CompileError> {
-    let w = ancestors.apply(math::widen(location));
+    let w = apply_compensated(ancestors, location);
     let mut raw = [0i64; 3];
     let mut i = 0;
     while i < 3 {
-        if w[i].is_nan() || w[i].abs() > LOCATION_LIMIT {
+        let (hi, lo) = w[i];
+        if hi.is_nan() || hi.abs() > LOCATION_LIMIT {
             return Err(CompileError::LocationOutOfRange {
                 component: i as u8,
-                value: w[i],
+                value: hi,
             });
         }
-        raw[i] = math::round(math::ldexp(w[i], RAW_BITS));
+        // hi·2³² rounded, then corrected by what that rounding and lo leave (hi·2³² minus its
+        // rounding is exact); an exact sum (lo = 0) rounds once, as hi alone.
+        let scaled = math::ldexp(hi, RAW_BITS);
+        let whole = math::round(scaled);
+        raw[i] = if lo == 0.0 {
+            whole
+        } else {
+            whole + math::round((scaled - whole as f64) + math::ldexp(lo, RAW_BITS))
+        };
         i += 1;
     }
     Ok(raw)
+}
+
+/// `linear · p + translation` for an f32 point, each component as `(hi, lo)`: hi the sum rounded
+/// to f64 and lo what that rounding left, to about 2⁻¹⁰⁴ of the largest term. Each product of
+/// two f32 values is exact in f64 and the four terms are summed without losing their rounding
+/// errors (Knuth's two-sum), so a location far out in the light's own frame that an
+/// ill-conditioned transform brings near the world's origin keeps its position: a plain f64 sum
+/// loses 2⁻⁵³ of the terms, which there can exceed the point format's resolution.
+pub(crate) const fn apply_compensated(a: &Affine, p: [f32; 3]) -> [(f64, f64); 3] {
+    let p = math::widen(p);
+    let mut out = [(0.0, 0.0); 3];
+    let mut r = 0;
+    while r < 3 {
+        let m = math::widen(a.linear[r]);
+        let (s, e1) = two_sum(m[0] * p[0], m[1] * p[1]);
+        let (s, e2) = two_sum(s, m[2] * p[2]);
+        let (s, e3) = two_sum(s, a.translation[r] as f64);
+        out[r] = two_sum(s, e1 + e2 + e3);
+        r += 1;
+    }
+    out
+}
+
+/// `a + b` as `(s, e)`: s rounded to f64 and e its exact rounding error (Knuth).
+const fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
 }
 
 /// The unit axis of a light aimed along `direction` (in its local frame): through the ancestors'

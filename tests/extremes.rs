@@ -739,3 +739,62 @@ fn ill_conditioned_transforms() {
     ill_conditioned::<F32>();
     ill_conditioned::<MicromathLight>();
 }
+
+/// A light just inside the condition limit (κ_F = 1.5·10⁷ of 1.7·10⁷, a squashed axis under
+/// two rotations) whose location, 2·10¹¹ out in its own frame, the transform brings to
+/// (3.1·10⁴, 1.8·10³, 1.1·10⁴) near the point format's edge (where a plain f64 sum of
+/// `linear · location` misplaces the apex by 2⁻¹⁶), lit across its ramp at distances from the
+/// local distances from 2⁻¹⁵ to 10⁶ times the position tolerance (world distances from 7·10⁻⁴
+/// to the format's edge), along several directions.
+fn at_the_condition_limit<E: Evaluate>() {
+    let ancestors = Affine {
+        linear: [
+            [0.35806665, 0.034871273, 0.09789872],
+            [-0.92395025, 0.14911745, -0.010829459],
+            [0.056577314, 0.6917312, 0.7094065],
+        ],
+        translation: [0.0; 3],
+    };
+    let condition = frobenius(ancestors.linear.map(widen)) * frobenius(inverse_linear(&ancestors));
+    assert!(
+        (1.5e7..spotlight::CONDITION_LIMIT).contains(&condition),
+        "{condition}"
+    );
+    let tolerance = frobenius(inverse_linear(&ancestors)) / 65536.0;
+    for direction in [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.3, -0.5, 0.8]] {
+        let light = SpotLight {
+            location: [36228264000.0, 209434080000.0, -207105210000.0],
+            direction,
+            cut_off_angle: 1.0,
+            beam_width: 0.001,
+            radius: 1e30,
+            ..SpotLight::VRML97
+        };
+        let compiled = E::compile_placed(&light, &ancestors).unwrap();
+        let apex = apply_exactly(&ancestors, light.location).map(|(hi, _)| hi);
+        for k in -90..120 {
+            let distance = tolerance * 2f64.powf(k as f64 / 6.0);
+            for j in 0..32 {
+                let angle = 0.3 + 0.01 * (j % 7) as f64;
+                let local = point_at(&light, angle, j as f64 * 0.196, distance);
+                let offset = [0, 1, 2].map(|i| local[i] - light.location[i] as f64);
+                let world = add(apex, mul3(&ancestors.linear.map(widen), offset));
+                if world.iter().any(|c| c.abs() >= 32767.0) {
+                    continue;
+                }
+                let b = bracket_placed(&E::CONTRACT, &light, &ancestors, world);
+                within_bracket(&compiled, &light, &b, point_from_f64(world)).unwrap_or_else(|e| {
+                    panic!("{e}\nat {world:?}\nlight: {light:?}\nancestors: {ancestors:?}")
+                });
+            }
+        }
+    }
+}
+
+#[test]
+fn lights_at_the_condition_limit() {
+    at_the_condition_limit::<Light<Fast>>();
+    at_the_condition_limit::<Light<Precise>>();
+    at_the_condition_limit::<F32>();
+    at_the_condition_limit::<MicromathLight>();
+}

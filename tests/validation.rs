@@ -8,9 +8,10 @@
 // The spec's literal default angles 1.570796 and 0.785398 are used on purpose.
 #![allow(clippy::approx_constant)]
 
+use spotlight::float::{MicromathLight, F32};
 use spotlight::{
-    fast, precise, Affine, Allowed, CompileError, Field, InvalidField, Light, SpotLight, Tier,
-    TransformError, HALF_PI_F32, LOCATION_LIMIT,
+    fast, precise, Affine, Allowed, CompileError, Evaluate, Field, InvalidField, Light, SpotLight,
+    Tier, TransformError, CONDITION_LIMIT, HALF_PI_F32, LOCATION_LIMIT,
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -803,6 +804,102 @@ fn location_limits<T: Tier>() {
 fn compile_rejects_locations_beyond_the_limit() {
     location_limits::<fast::Fast>();
     location_limits::<precise::Precise>();
+}
+
+/// ‖a‖_F·‖a⁻¹‖_F, from the entries (a diagonal matrix's inverse is exact).
+fn diagonal_condition(s: [f32; 3]) -> f64 {
+    let s = s.map(|x| x as f64);
+    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    norm(s) * norm(s.map(|x| 1.0 / x))
+}
+
+fn condition_limit<E: Evaluate>() {
+    assert_eq!(CONDITION_LIMIT, 16777216.0);
+    let light = SpotLight {
+        location: [1.0, -2.0, 3.0],
+        ..SpotLight::VRML97
+    };
+    // A squashed axis: κ_F = √(2 + ε²)·√(2 + ε⁻²) ≈ √2/ε, on both sides of 2^24.
+    let inside = [1.0, 1.0, 1.0 / 11_800_000.0];
+    let beyond = [1.0, 1.0, 1.0 / 11_900_000.0];
+    assert!(diagonal_condition(inside) < CONDITION_LIMIT);
+    assert!(diagonal_condition(beyond) > CONDITION_LIMIT);
+    // Under a rotation too, and under a stretch by the same ratio: the Frobenius norms do not
+    // see the orientation or the overall size.
+    let rotation = Affine::rotation([0.3, -0.5, 0.8], 1.1);
+    let orient = |s: [f32; 3]| {
+        Affine::translation([5.0, 0.0, -1.0])
+            .then_apply(&rotation)
+            .then_apply(&Affine::scale(s))
+    };
+    for (s, refused) in [
+        (inside, false),
+        (beyond, true),
+        (inside.map(|c| -1e3 * c), false),
+        (beyond.map(|c| 1e3 * c), true),
+    ] {
+        for a in [Affine::scale(s), orient(s)] {
+            let context = format!("{}: {a:?}", E::NAME);
+            match E::compile_placed(&light, &a) {
+                Err(CompileError::IllConditioned { condition }) => {
+                    assert!(refused, "{context}: refused at {condition}");
+                    assert!(condition > CONDITION_LIMIT, "{context}: {condition}");
+                    let expected = diagonal_condition(s);
+                    assert!(
+                        (condition / expected - 1.0).abs() < 1e-5,
+                        "{context}: condition {condition}, expected {expected}"
+                    );
+                    let text = CompileError::IllConditioned { condition }.to_string();
+                    assert!(text.contains("ill-conditioned"), "{context}: {text:?}");
+                    assert!(
+                        text.contains(&format!("{condition}")),
+                        "{context}: {text:?}"
+                    );
+                    assert!(text.contains("2^24"), "{context}: {text:?}");
+                }
+                Ok(_) => assert!(!refused, "{context}: compiled"),
+                Err(other) => panic!("{context}: {other:?}"),
+            }
+        }
+    }
+    // A uniform scale of any size, reflected or not, is perfectly conditioned.
+    for s in [1e-30f32, 1e30] {
+        let a = Affine::scale([s, -s, s]);
+        assert!(E::compile_placed(&SpotLight::VRML97, &a).is_ok(), "{s}");
+    }
+    // An invalid light is reported first, a singular transform as singular.
+    let invalid = SpotLight {
+        cut_off_angle: 0.0,
+        ..light
+    };
+    assert!(matches!(
+        E::compile_placed(&invalid, &Affine::scale(beyond)),
+        Err(CompileError::Light(_))
+    ));
+    assert!(matches!(
+        E::compile_placed(&light, &Affine::scale([1.0, 1.0, 0.0])),
+        Err(CompileError::Transform(TransformError::Singular { .. }))
+    ));
+    // The condition comes before the location: a light the transform puts out of range is
+    // ill-conditioned first.
+    assert!(matches!(
+        E::compile_placed(
+            &SpotLight {
+                location: [0.0, 0.0, 1e38],
+                ..light
+            },
+            &Affine::scale(beyond)
+        ),
+        Err(CompileError::IllConditioned { .. })
+    ));
+}
+
+#[test]
+fn compile_rejects_ill_conditioned_transforms() {
+    condition_limit::<fast::Light>();
+    condition_limit::<precise::Light>();
+    condition_limit::<F32>();
+    condition_limit::<MicromathLight>();
 }
 
 #[test]

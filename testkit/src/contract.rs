@@ -2,7 +2,7 @@
 //! against a bracket, and the brackets the tests, the property tests and the fuzz harness build
 //! for it.
 
-use crate::geometry::{inverse_linear, local_point, rounded, STEP};
+use crate::geometry::{add, inverse_linear, local_offset, rounded, widen, STEP};
 use spotlight::{
     point_from_f64, Affine, Bracket, Contract, Evaluate, Interval, Light, Point, SpotLight, Tier,
 };
@@ -103,8 +103,9 @@ pub fn bracket_centre(p: [f64; 3]) -> [f64; 3] {
 }
 
 /// The contract's bracket at a world point for a light placed by `ancestors`, built without
-/// `Affine::to_local` or `Affine::inverse`: the point is carried into the local frame by
-/// [`local_point`], and δp with it by √(‖A⁻¹‖₁·‖A⁻¹‖∞) ≥ ‖A⁻¹‖₂ (the bound the contract documents).
+/// `Affine::to_local` or `Affine::inverse`: the point's offset from the light is carried into the
+/// local frame by [`local_offset`], and δp with it by √(‖A⁻¹‖₁·‖A⁻¹‖∞) ≥ ‖A⁻¹‖₂ (the bound the
+/// contract documents).
 pub fn bracket_placed(
     contract: &Contract,
     light: &SpotLight,
@@ -120,7 +121,13 @@ pub fn bracket_placed(
         position: contract.position * (one * infinity).sqrt(),
         ..*contract
     }
-    .bracket(light, local_point(ancestors, world))
+    .bracket(
+        light,
+        add(
+            widen(light.location),
+            local_offset(ancestors, light.location, world),
+        ),
+    )
 }
 
 /// Evaluates `compiled` at `p` rounded to the point format and asserts the contract bracket

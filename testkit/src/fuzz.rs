@@ -771,7 +771,11 @@ fn error_inside(data: &[u8], e: &SceneError) {
 fn evaluates<E: Evaluate>(placed: &PlacedLight<'_>) {
     let compiled = match E::compile_placed(&placed.light, &placed.ancestors) {
         Ok(compiled) => compiled,
-        Err(CompileError::Transform(_) | CompileError::LocationOutOfRange { .. }) => return,
+        Err(
+            CompileError::Transform(_)
+            | CompileError::IllConditioned { .. }
+            | CompileError::LocationOutOfRange { .. },
+        ) => return,
         Err(e) => panic!("{}: a loaded light does not compile: {e}", E::NAME),
     };
     let apex = placed.world_location();

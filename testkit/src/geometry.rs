@@ -120,7 +120,9 @@ pub fn inverse_linear(ancestors: &Affine) -> [[f64; 3]; 3] {
     inverse3(ancestors.linear.map(|row| row.map(f64::from)))
 }
 
-/// A world point in the light's local frame, by [`inverse3`] (not `Affine::to_local`).
+/// A world point in the light's local frame, by [`inverse3`] (not `Affine::to_local`): within
+/// 2⁻⁵³ of the transform's condition number times the local point's magnitude. For a light's
+/// offset, [`local_offset`] is exact to the condition number times 2⁻⁵³ of the offset itself.
 pub fn local_point(ancestors: &Affine, world: [f64; 3]) -> [f64; 3] {
     let t = ancestors.translation.map(f64::from);
     mul3(
@@ -132,4 +134,43 @@ pub fn local_point(ancestors: &Affine, world: [f64; 3]) -> [f64; 3] {
 /// The Frobenius norm of `m`: at least its largest stretch ‖m‖₂.
 pub fn frobenius(m: [[f64; 3]; 3]) -> f64 {
     m.iter().flatten().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// `ancestors` applied to the f32 point `p`, each component as `(hi, lo)` with hi + lo within
+/// about 2⁻¹⁰⁴ of the largest term: the products of f32 values are exact in f64, and the terms are
+/// summed by Knuth's two-sum, keeping every rounding error.
+pub fn apply_exactly(ancestors: &Affine, p: [f32; 3]) -> [(f64, f64); 3] {
+    let two_sum = |a: f64, b: f64| {
+        let s = a + b;
+        let v = s - a;
+        (s, (a - (s - v)) + (b - v))
+    };
+    std::array::from_fn(|r| {
+        let row = ancestors.linear[r];
+        let terms = [
+            row[0] as f64 * p[0] as f64,
+            row[1] as f64 * p[1] as f64,
+            row[2] as f64 * p[2] as f64,
+            ancestors.translation[r] as f64,
+        ];
+        let (mut sum, mut error) = (0.0, 0.0);
+        for t in terms {
+            let (s, e) = two_sum(sum, t);
+            sum = s;
+            error += e;
+        }
+        two_sum(sum, error)
+    })
+}
+
+/// The offset of the world point `world` from the light at `location` (in its local frame),
+/// in the local frame: [`inverse3`] of the linear part applied to `world` minus the light's
+/// world location ([`apply_exactly`]), so that a location far out in the local frame costs
+/// nothing.
+pub fn local_offset(ancestors: &Affine, location: [f32; 3], world: [f64; 3]) -> [f64; 3] {
+    let at = apply_exactly(ancestors, location);
+    mul3(
+        &inverse_linear(ancestors),
+        std::array::from_fn(|i| (world[i] - at[i].0) - at[i].1),
+    )
 }

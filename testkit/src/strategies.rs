@@ -5,7 +5,7 @@
 use crate::geometry::{frobenius, local_point, point_at, widen};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FailurePersistence, FileFailurePersistence, PersistedSeed};
-use spotlight::{point_from_f64, Affine, Point, SpotLight};
+use spotlight::{point_from_f64, Affine, Point, SpotLight, CONDITION_LIMIT};
 use std::any::Any;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::fmt;
@@ -240,6 +240,31 @@ pub fn scale_factor() -> impl Strategy<Value = f32> {
         .prop_map(|(s, reflect)| if reflect { -s } else { s } as f32)
 }
 
+/// A scale whose condition number ‖S‖_F·‖S⁻¹‖_F (about √2·ρ) reaches up to half of
+/// [`CONDITION_LIMIT`]: one or two axes squashed by a ratio ρ from 2¹⁸ to that bound (log-uniform)
+/// against the others, at a magnitude from 1e-2 to 1e2, each axis reflected one time in four.
+pub fn near_limit_scale() -> impl Strategy<Value = [f32; 3]> {
+    let most = CONDITION_LIMIT / (2.0 * std::f64::consts::SQRT_2);
+    (
+        log_uniform(1e-2, 1e2),
+        log_uniform(262144.0, most),
+        0..3usize,
+        prop::bool::ANY,
+        prop::array::uniform3(prop::bool::weighted(0.25)),
+    )
+        .prop_map(|(s, ratio, axis, two, reflect)| {
+            std::array::from_fn(|i| {
+                let squashed = i == axis || (two && i == (axis + 1) % 3);
+                let c = if squashed { s / ratio } else { s };
+                if reflect[i] {
+                    -c as f32
+                } else {
+                    c as f32
+                }
+            })
+        })
+}
+
 /// A rotation: about any axis by any angle.
 pub fn rotation() -> impl Strategy<Value = Affine> {
     (prop::array::uniform3(-1.0..1.0f32), -PI..PI)
@@ -248,9 +273,10 @@ pub fn rotation() -> impl Strategy<Value = Affine> {
 
 /// A composed ancestor transform, as a VRML Transform composes one: translation · rotation ·
 /// scaleOrientation · scale · scaleOrientation⁻¹, the scale uniform or not, mild (0.25 to 4) or
-/// extreme ([`scale_factor`]: 1e-3 to 1e3, with reflections), its orientation the axes half
-/// the time (a scale along the axes) and any rotation the other half (so that the linear part's
-/// inverse sums terms of opposite signs).
+/// extreme ([`scale_factor`]: 1e-3 to 1e3, with reflections), or up to half the condition
+/// number a light compiles under ([`near_limit_scale`]), its orientation the axes half the time
+/// (a scale along the axes) and any rotation the other half (so that the linear part's inverse
+/// sums terms of opposite signs).
 pub fn ancestors() -> impl Strategy<Value = Affine> {
     (
         prop::array::uniform3(-50.0..50.0f32),
@@ -261,6 +287,7 @@ pub fn ancestors() -> impl Strategy<Value = Affine> {
             prop::array::uniform3(0.25..4.0f32),
             scale_factor().prop_map(|s| [s, s, s]),
             prop::array::uniform3(scale_factor()),
+            near_limit_scale(),
         ],
     )
         .prop_map(|(t, rotation, orientation, s)| {
