@@ -416,22 +416,28 @@ impl<T: Tier> Light<T> {
 
 #[cfg(test)]
 mod tests {
+    //! The screen against the kernel. The strategies are this file's own (they use the crate's
+    //! types and the screen's margin, which the test kit cannot see: it links another instance
+    //! of this crate); the point geometry ([`point_at_angle`]), `log_uniform` and the one
+    //! configuration ([`config`]: `PROPTEST_CASES` cases, 10 000 by default, failures kept in
+    //! `proptest-regressions/tier/mod.txt`) are the kit's.
+
+    extern crate std;
     use super::*;
     use crate::{fast::Fast, format, precise::Precise};
     use core::f64::consts::PI;
     use proptest::prelude::*;
+    use testkit::geometry::point_at_angle;
+    use testkit::strategies::{config, log_uniform};
 
     /// A light whose cone, radius and attenuation put every threshold of the screen in play.
     fn light() -> impl Strategy<Value = SpotLight> {
         (
-            (1e-3f64.ln()..HALF_PI.ln()).prop_map(f64::exp),
+            log_uniform(1e-3, HALF_PI),
             0.0..1.2f64,
             prop::array::uniform3(-200.0..200.0f32),
             prop::array::uniform3(-1.0..1.0f32),
-            prop_oneof![
-                (0.1f64.ln()..1e4f64.ln()).prop_map(|r| r.exp() as f32),
-                Just(1e30)
-            ],
+            prop_oneof![log_uniform(0.1, 1e4).prop_map(|r| r as f32), Just(1e30)],
             prop_oneof![
                 Just([1.0, 0.0, 0.0]),
                 Just([0.0, 0.0, 0.0]),
@@ -465,35 +471,18 @@ mod tests {
             ],
             0.0..2.0 * PI,
             prop_oneof![
-                (1e-3f64.ln()..(2.0 * radius).ln()).prop_map(f64::exp),
+                log_uniform(1e-3, 2.0 * radius),
                 radius * (1.0 - m)..radius * (1.0 + m),
             ],
         )
             .prop_map(move |(theta, phi, dist)| {
-                let d = math::normalize(math::widen(light.direction));
-                // Two unit vectors normal to d.
-                let a = if d[0].abs() < 0.9 {
-                    [1.0, 0.0, 0.0]
-                } else {
-                    [0.0, 1.0, 0.0]
-                };
-                let e1 = math::normalize([
-                    a[1] * d[2] - a[2] * d[1],
-                    a[2] * d[0] - a[0] * d[2],
-                    a[0] * d[1] - a[1] * d[0],
-                ]);
-                let e2 = [
-                    d[1] * e1[2] - d[2] * e1[1],
-                    d[2] * e1[0] - d[0] * e1[2],
-                    d[0] * e1[1] - d[1] * e1[0],
-                ];
-                let mut p = [0.0; 3];
-                for i in 0..3 {
-                    let across = phi.cos() * e1[i] + phi.sin() * e2[i];
-                    p[i] = light.location[i] as f64
-                        + dist * (theta.cos() * d[i] + theta.sin() * across);
-                }
-                format::point_from_f64(p)
+                format::point_from_f64(point_at_angle(
+                    math::widen(light.location),
+                    math::widen(light.direction),
+                    theta,
+                    phi,
+                    dist,
+                ))
             })
     }
 
@@ -505,7 +494,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(20_000))]
+        #![proptest_config(config())]
 
         #[test]
         fn fast_screen_equals_kernel((light, p) in light().prop_flat_map(|l| (Just(l), point(l)))) {
@@ -516,5 +505,45 @@ mod tests {
         fn precise_screen_equals_kernel((light, p) in light().prop_flat_map(|l| (Just(l), point(l)))) {
             screened_equals_kernel::<Precise>(&light, p)?;
         }
+    }
+
+    /// The two failures kept in `proptest-regressions/tier/mod.txt`, as they shrank: the seeds
+    /// replay first, but they were drawn before the azimuth's origin became the kit's.
+    #[test]
+    fn screen_regressions() {
+        for (beam_width, direction, p) in [
+            (
+                0.95626307,
+                [0.0, 0.0, 0.4220362],
+                [0.2179, -0.81276, 0.54031],
+            ),
+            (0.90919274, [0.0, 0.0, 0.247419], [0.0, -0.78902, 0.61438]),
+        ] {
+            let light = SpotLight {
+                beam_width,
+                cut_off_angle: 1.0,
+                direction,
+                radius: 1.0,
+                ..SpotLight::VRML97
+            };
+            let p = format::point_from_f64(p);
+            screened_equals_kernel::<Fast>(&light, p).unwrap();
+            screened_equals_kernel::<Precise>(&light, p).unwrap();
+        }
+    }
+
+    /// The kit's configuration keeps this file's failures where they have always been.
+    #[test]
+    fn regressions_are_found() {
+        let file = testkit::strategies::Regressions::file(file!());
+        assert!(
+            file.ends_with("proptest-regressions/tier/mod.txt"),
+            "{file}"
+        );
+        let text = std::fs::read_to_string(&file).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert!(
+            text.lines().any(|l| l.starts_with("cc ")),
+            "{file}: no seed"
+        );
     }
 }

@@ -1,5 +1,5 @@
 //! Points as the tiers see them, small f64 vector helpers, and the one point at an angle,
-//! azimuth and distance from a light ([`point_at`]).
+//! azimuth and distance from a light ([`point_at_angle`], and [`point_at`] for a `SpotLight`).
 
 use spotlight::format::I16F16;
 use spotlight::{point_from_f64, point_to_f64, Affine, SpotLight};
@@ -58,13 +58,33 @@ pub fn widen(v: [f32; 3]) -> [f64; 3] {
 }
 
 /// The point at `angle` from the light's axis, azimuth `phi` around it, `distance` from its apex
-/// (in the light's local frame, not yet rounded): the one home of this geometry.
+/// (in the light's local frame, not yet rounded), by [`point_at_angle`].
 pub fn point_at(light: &SpotLight, angle: f64, phi: f64, distance: f64) -> [f64; 3] {
-    let d = unit(widen(light.direction));
+    point_at_angle(
+        widen(light.location),
+        widen(light.direction),
+        angle,
+        phi,
+        distance,
+    )
+}
+
+/// The point at `angle` from the axis `direction` (any non-zero length) of a light at
+/// `location`, azimuth `phi` around the axis (from [`basis`]), `distance` from the apex: the one
+/// home of this geometry. It takes numbers only, so that the library's own unit tests (which
+/// see another instance of the `spotlight` crate) call it too.
+pub fn point_at_angle(
+    location: [f64; 3],
+    direction: [f64; 3],
+    angle: f64,
+    phi: f64,
+    distance: f64,
+) -> [f64; 3] {
+    let d = unit(direction);
     let (e1, e2) = basis(d);
     let radial = add(scale(e1, phi.cos()), scale(e2, phi.sin()));
     let offset = add(scale(d, angle.cos()), scale(radial, angle.sin()));
-    add(widen(light.location), scale(offset, distance))
+    add(location, scale(offset, distance))
 }
 
 /// A regular grid of points around `centre`.
