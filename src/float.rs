@@ -266,12 +266,10 @@ impl<M: FloatMath> Light<M> {
         for (i, r) in raw.iter_mut().enumerate() {
             *r = ((point[i].to_bits() as i64) << 16) - self.location[i];
         }
-        let Some(m) = self.to_local else {
-            return raw.map(|r| to_f32(r, -32));
-        };
-        // The evaluation frame's offset is inverse · raw · 2^-exp in world units, that is
-        // m · raw · 2^(−62 − 32).
-        placement::map(&m, &raw).map(|l| to_f32_wide(l, -placement::MAP_BITS - 32))
+        match &self.to_local {
+            None => raw.map(|r| to_f32(r, -32)),
+            Some(m) => local_offset(m, &raw),
+        }
     }
 
     fn spot_of(&self, v: [f32; 3], d2: f32) -> f32 {
@@ -342,16 +340,38 @@ fn to_f32(x: i64, e: i32) -> f32 {
     }
 }
 
+/// The offset `raw` (2⁻³² world units) in the evaluation frame of a light under a non-uniform
+/// scale, inverse · raw · 2^-exp in world units, that is m · raw · 2^(−62 − 32): mapped exactly,
+/// rounded once per component. Out of line and cold, as the tiers' local frame is.
+#[cold]
+#[inline(never)]
+fn local_offset(m: &[[i64; 3]; 3], raw: &[i64; 3]) -> [f32; 3] {
+    let l = placement::map(m, raw);
+    [
+        to_f32_wide(l[0], -placement::MAP_BITS - 32),
+        to_f32_wide(l[1], -placement::MAP_BITS - 32),
+        to_f32_wide(l[2], -placement::MAP_BITS - 32),
+    ]
+}
+
 /// x·2^e as f32, correctly rounded, for |x| < 2^127 and −94 ≤ e ≤ −29: [`to_f32`] of the
-/// magnitude's top 63 bits with a sticky bit.
+/// magnitude's top 63 bits with a sticky bit (on 64-bit halves: no 128-bit shift calls). One
+/// copy, not inlined three times.
+#[inline(never)]
 fn to_f32_wide(x: i128, e: i32) -> f32 {
     let m = x.unsigned_abs();
-    if m >> 63 == 0 {
-        return to_f32(x as i64, e);
-    }
-    let length = 128 - m.leading_zeros();
-    let shift = length - 63;
-    let kept = (m >> shift) as u64 | (m & ((1u128 << shift) - 1) != 0) as u64;
+    let (hi, lo) = ((m >> 64) as u64, m as u64);
+    // The bit length less 63, when above 63: in 1..=64.
+    let shift = if hi != 0 {
+        65 - hi.leading_zeros()
+    } else {
+        (lo >> 63) as u32
+    };
+    let kept = match shift {
+        0 => lo,
+        64 => hi | (lo != 0) as u64,
+        _ => (hi << (64 - shift)) | (lo >> shift) | (lo << (64 - shift) != 0) as u64,
+    };
     let magnitude = to_f32(kept as i64, e + shift as i32);
     if x < 0 {
         -magnitude
@@ -388,4 +408,32 @@ fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wide_conversion_is_correctly_rounded() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        for k in 0..20_000u32 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Magnitudes of every length up to 127 bits, ties and sticky bits included.
+            let m = ((x as u128) << 64 | x.rotate_left(k) as u128) >> (1 + k % 127);
+            let m = if k % 5 == 0 {
+                m & !((1 << (k % 90)) - 1)
+            } else {
+                m
+            } as i128;
+            for v in [m, -m] {
+                for e in [-94, -62, -29] {
+                    let expected = v as f32 * f32::from_bits(((127 + e) as u32) << 23);
+                    assert_eq!(to_f32_wide(v, e), expected, "{v} · 2^{e}");
+                }
+            }
+        }
+    }
 }

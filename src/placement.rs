@@ -3,6 +3,7 @@
 //! maps points into its local frame. Shared by the fixed-point tiers and the float backends;
 //! nothing here runs per point.
 
+use crate::fixmath;
 use crate::light::InvalidField;
 use crate::math;
 use crate::transform::{Affine, Shape, TransformError};
@@ -221,11 +222,113 @@ pub(crate) const fn q62_inverse(inverse: [[f64; 3]; 3]) -> ([[i64; 3]; 3], i32) 
 /// `m · v`, exact: an offset `v` (raw units, |v_i| < 2^63) mapped by the Q62 inverse `m` of
 /// [`q62_inverse`]; the local offset in raw units is the result times 2^(exp − 62). Each product
 /// is below 2^125 in magnitude and their sum below 2^127, so nothing is rounded before the
-/// caller normalises the result.
-#[inline(always)]
+/// caller normalises the result. Each row by [`dot_i64`] and each product by [`mul_i64`], none
+/// inlined: one small copy for every tier and backend (nine products of four 32 × 32-bit
+/// pieces, no 128-bit routine).
 pub(crate) fn map(m: &[[i64; 3]; 3], v: &[i64; 3]) -> [i128; 3] {
-    let row = |r: &[i64; 3]| {
-        r[0] as i128 * v[0] as i128 + r[1] as i128 * v[1] as i128 + r[2] as i128 * v[2] as i128
-    };
-    [row(&m[0]), row(&m[1]), row(&m[2])]
+    [dot_i64(&m[0], v), dot_i64(&m[1], v), dot_i64(&m[2], v)]
+}
+
+/// `a · b`, exactly (see [`map`]).
+#[inline(never)]
+fn dot_i64(a: &[i64; 3], b: &[i64; 3]) -> i128 {
+    mul_i64(a[0], b[0]) + mul_i64(a[1], b[1]) + mul_i64(a[2], b[2])
+}
+
+/// a·b exactly, for |a|, |b| < 2^63 (so that the product is below 2^126), from four
+/// 32 × 32 → 64-bit products of the magnitudes.
+#[inline(never)]
+fn mul_i64(a: i64, b: i64) -> i128 {
+    let (x, y) = (a.unsigned_abs(), b.unsigned_abs());
+    let (x1, x0, y1, y0) = ((x >> 32) as u32, x as u32, (y >> 32) as u32, y as u32);
+    let middle = mul_u32(x0, y1) as u128 + mul_u32(x1, y0) as u128;
+    let p = ((mul_u32(x1, y1) as u128) << 64) + (middle << 32) + mul_u32(x0, y0) as u128;
+    if (a ^ b) < 0 {
+        -(p as i128)
+    } else {
+        p as i128
+    }
+}
+
+/// [`fixmath::mul_wide`], out of line on ARMv6-M (where it is sixteen instructions of 16-bit
+/// pieces, four times in [`mul_i64`]), inline elsewhere (one long multiply).
+#[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
+#[cfg_attr(
+    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
+    inline(always)
+)]
+fn mul_u32(a: u32, b: u32) -> u64 {
+    fixmath::mul_wide(a, b)
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::vec::Vec;
+
+    /// Magnitudes from 0 to the largest each operand takes, both signs.
+    fn operands() -> impl Iterator<Item = i64> {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let edges = [
+            0,
+            1,
+            -1,
+            (1 << 62),
+            -(1 << 62),
+            i64::MAX,
+            -i64::MAX,
+            1 << 31,
+            u32::MAX as i64,
+        ];
+        edges.into_iter().chain((0..4000).map(move |k| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Every magnitude class: shift the draw down by 0..63 bits.
+            let m = (x >> 1) >> (k % 63);
+            if x & 1 == 0 {
+                m as i64
+            } else {
+                -(m as i64)
+            }
+        }))
+    }
+
+    #[test]
+    fn products_are_exact() {
+        let pairs: Vec<i64> = operands().collect();
+        for (i, &a) in pairs.iter().enumerate() {
+            let a = a.clamp(-(1 << 62), 1 << 62);
+            for &b in pairs.iter().skip(i % 7).step_by(97) {
+                assert_eq!(mul_i64(a, b), a as i128 * b as i128, "{a} · {b}");
+            }
+        }
+        let m = [
+            [1 << 62, -(1 << 62), 3],
+            [-5, 1 << 61, -(1 << 62)],
+            [7, 11, -13],
+        ];
+        let v = [i64::MAX, -i64::MAX, 12345];
+        let expected = m.map(|row| (0..3).map(|c| row[c] as i128 * v[c] as i128).sum::<i128>());
+        assert_eq!(map(&m, &v), expected);
+    }
+
+    #[test]
+    fn compensated_sums_are_exact_where_the_plain_one_is_not() {
+        // 2^40 + 2^-20 − 2^40: the plain sum loses the small term.
+        let a = Affine {
+            linear: [[1099511627776.0, 1.0, 0.0], [0.0; 3], [0.0; 3]],
+            translation: [0.0; 3],
+        };
+        let p = [1.0, 9.536743e-7, 0.0];
+        let t = Affine {
+            translation: [-1099511627776.0, 0.0, 0.0],
+            ..a
+        };
+        let (hi, lo) = apply_compensated(&t, p)[0];
+        assert_eq!(hi + lo, 9.536743e-7f32 as f64);
+        assert_eq!(t.apply(math::widen(p))[0], 0.0);
+        assert_eq!(world_location(&t, p).unwrap()[0], 4096);
+    }
 }

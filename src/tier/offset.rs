@@ -50,19 +50,25 @@ impl Frame {
                 let (u, exp) = normalise32(v, largest, bits);
                 Normalised { u, exp }
             }
-            Frame::Local { to_local, exp } => {
-                // The exact offset, mapped exactly: an ill-conditioned transform can make the
-                // local offset far shorter than the world one, so nothing may be rounded before
-                // the sum (a world offset or an inverse held to 30 bits lost up to 2e-4 rad at
-                // a condition number of 3e5).
-                let l = placement::map(&to_local, v);
-                let (u, exp_local) = normalise_wide(&l, bits);
-                Normalised {
-                    u,
-                    exp: exp_local + exp - placement::MAP_BITS,
-                }
-            }
+            Frame::Local { ref to_local, exp } => local(to_local, exp, v, bits),
         }
+    }
+}
+
+/// The offset `v` in the local frame of [`Frame::Local`] `{ to_local, exp }`, normalised to
+/// `bits`: the exact offset, mapped exactly, rounded once. An ill-conditioned transform can make
+/// the local offset far shorter than the world one, so nothing may be rounded before the sum (a
+/// world offset and an inverse held to 30 bits each lost up to 2e-4 rad at a condition number
+/// of 3e5). Out of line and cold: only lights under a non-uniform scale take it, and the rest
+/// should not pay for its code in their hot path.
+#[cold]
+#[inline(never)]
+fn local(to_local: &[[i64; 3]; 3], exp: i32, v: &[i64; 3], bits: u32) -> Normalised {
+    let l = placement::map(to_local, v);
+    let (u, exp_local) = normalise_wide(&l, bits);
+    Normalised {
+        u,
+        exp: exp_local + exp - placement::MAP_BITS,
     }
 }
 
@@ -204,28 +210,87 @@ fn normalise32(v: &[i64; 3], largest: u64, bits: u32) -> ([i32; 3], i32) {
     ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
 }
 
-/// [`normalise32`] of a 128-bit vector (its largest magnitude found here); a zero vector stays
+/// [`normalise32`] of a 128-bit vector, on 32- and 64-bit pieces (no 128-bit shift calls): the
+/// bit length of its largest magnitude is that of the three magnitudes or'd. A zero vector stays
 /// zero.
 fn normalise_wide(v: &[i128; 3], bits: u32) -> ([i32; 3], i32) {
-    let largest = v[0]
-        .unsigned_abs()
-        .max(v[1].unsigned_abs())
-        .max(v[2].unsigned_abs());
-    let (hi, lo) = ((largest >> 64) as u64, largest as u64);
-    let length = if hi != 0 {
-        64 + fixmath::bit_length64(hi)
-    } else {
-        fixmath::bit_length64(lo)
-    };
+    let m = [
+        v[0].unsigned_abs(),
+        v[1].unsigned_abs(),
+        v[2].unsigned_abs(),
+    ];
+    let top = m[0] | m[1] | m[2];
+    let mut length = 0;
+    let mut k = 4;
+    while k > 0 {
+        k -= 1;
+        let word = (top >> (32 * k)) as u32;
+        if word != 0 {
+            length = 32 * k + fixmath::bit_length(word);
+            break;
+        }
+    }
     let exp = length as i32 - bits as i32;
-    let scale = |c: i128| {
-        let m = c.unsigned_abs();
-        let m = if exp >= 0 { m >> exp } else { m << -exp } as i32;
-        if c < 0 {
-            -m
+    let signed = |i: usize| {
+        let u = shift_wide(&m[i], exp) as i32;
+        if v[i] < 0 {
+            -u
         } else {
-            m
+            u
         }
     };
-    ([scale(v[0]), scale(v[1]), scale(v[2])], exp)
+    ([signed(0), signed(1), signed(2)], exp)
+}
+
+/// `m · 2^-exp` truncated, for a result below 2^30 (one copy, not inlined three times).
+#[inline(never)]
+fn shift_wide(m: &u128, exp: i32) -> u32 {
+    let (hi, lo) = ((*m >> 64) as u64, *m as u64);
+    // For exp < 0 the magnitude is below 2^30 already; a non-zero hi needs exp > 34.
+    if exp < 0 {
+        (lo as u32) << -exp
+    } else if exp >= 64 {
+        fixmath::shr64(hi, exp as u32 - 64)
+    } else if hi == 0 {
+        fixmath::shr64(lo, exp as u32)
+    } else {
+        fixmath::shr64(lo, exp as u32) | (hi as u32) << (64 - exp)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wide_normalisation_truncates_as_a_shift() {
+        let mut x = 0x853c_49e6_748f_ea9bu64;
+        for k in 0..20_000u32 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let top = ((x as u128) << 64 | x.rotate_left(7) as u128) >> (1 + k % 127);
+            let v = [
+                top as i128,
+                -((top >> (k % 40)) as i128),
+                (top >> (k % 3)) as i128,
+            ];
+            for bits in [14, 30] {
+                let (u, exp) = normalise_wide(&v, bits);
+                let largest = v.iter().map(|c| c.unsigned_abs()).max().unwrap();
+                let length = 128 - largest.leading_zeros() as i32;
+                assert_eq!(exp, length - bits as i32);
+                for i in 0..3 {
+                    let m = v[i].unsigned_abs();
+                    let shifted = if exp >= 0 { m >> exp } else { m << -exp } as i32;
+                    assert_eq!(
+                        u[i],
+                        if v[i] < 0 { -shifted } else { shifted },
+                        "{v:?} {bits}"
+                    );
+                }
+            }
+        }
+        assert_eq!(normalise_wide(&[0; 3], 30).0, [0; 3]);
+    }
 }
