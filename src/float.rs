@@ -17,7 +17,7 @@
 use crate::contract::Contract;
 use crate::light::{check_direction, check_location};
 use crate::math;
-use crate::placement::{self, placement, q30_inverse, world_location, CompileError};
+use crate::placement::{self, placement, q62_inverse, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
 use core::marker::PhantomData;
@@ -100,10 +100,10 @@ impl FloatMath for Micromath {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light<M: FloatMath> {
     ancestors: Affine,
-    /// The inverse linear part in Q30 relative to its largest entry, when the light is evaluated
+    /// The inverse linear part in Q62 relative to its largest entry, when the light is evaluated
     /// in its local frame (integer, as the tiers keep it: f32 entries and products would lose
     /// the transform's condition number times 2⁻²⁴ in the angle).
-    to_local: Option<[[i32; 3]; 3]>,
+    to_local: Option<[[i64; 3]; 3]>,
     /// The apex in 2⁻³² world units.
     location: [i64; 3],
     /// The unit axis in the evaluation frame.
@@ -183,7 +183,7 @@ impl<M: FloatMath> Light<M> {
         let (to_local, s) = match shape {
             Shape::Uniform(s) => (None, s),
             Shape::General(inverse) => {
-                let (m, exp) = q30_inverse(inverse);
+                let (m, exp) = q62_inverse(inverse);
                 (Some(m), math::ldexp(1.0, -exp))
             }
         };
@@ -270,30 +270,16 @@ impl<M: FloatMath> Light<M> {
     }
 
     /// point − location in the light's frame: exact in integers, rounded once per component
-    /// (in the local frame, after a Q30 map with 64-bit products).
+    /// (in the local frame, after an exact map by the Q62 inverse in 128-bit arithmetic).
     fn offset(&self, point: Point) -> [f32; 3] {
         let mut raw = [0i64; 3];
         for (i, r) in raw.iter_mut().enumerate() {
             *r = ((point[i].to_bits() as i64) << 16) - self.location[i];
         }
-        let Some(m) = self.to_local else {
-            return raw.map(|r| to_f32(r, -32));
-        };
-        // w = raw·2⁻ᵏ below 2³¹ in magnitude, so each product m·w stays below 2⁶¹.
-        let largest = raw.iter().fold(0u64, |a, r| a.max(r.unsigned_abs()));
-        let k = (64 - largest.leading_zeros()).saturating_sub(31);
-        let w = raw.map(|r| {
-            let magnitude = (r.unsigned_abs() >> k) as i64;
-            if r < 0 {
-                -magnitude
-            } else {
-                magnitude
-            }
-        });
-        m.map(|row| {
-            let l = row[0] as i64 * w[0] + row[1] as i64 * w[1] + row[2] as i64 * w[2];
-            to_f32(l, k as i32 - 62)
-        })
+        match &self.to_local {
+            None => raw.map(|r| to_f32(r, -32)),
+            Some(m) => local_offset(m, &raw),
+        }
     }
 
     fn spot_of(&self, v: [f32; 3], d2: f32) -> f32 {
@@ -336,7 +322,7 @@ impl<M: FloatMath> Light<M> {
 /// The unit axis in the evaluation frame: `direction` through the linear part (world frame) or
 /// as it is (local frame).
 const fn aim(
-    to_local: &Option<[[i32; 3]; 3]>,
+    to_local: &Option<[[i64; 3]; 3]>,
     ancestors: &Affine,
     direction: [f32; 3],
 ) -> [f32; 3] {
@@ -345,7 +331,7 @@ const fn aim(
 }
 
 /// x·2^e as f32, correctly rounded (so that doubling x doubles the result exactly), for
-/// −62 ≤ e ≤ −29: the magnitude's top 32 bits with a sticky bit, converted once.
+/// −95 ≤ e ≤ −29: the magnitude's top 32 bits with a sticky bit, converted once.
 fn to_f32(x: i64, e: i32) -> f32 {
     let m = x.unsigned_abs();
     if m == 0 {
@@ -357,6 +343,46 @@ fn to_f32(x: i64, e: i32) -> f32 {
     // 2^(32 − lz + e), within f32's normal range for the e above.
     let scale = f32::from_bits(((127 + 32 - lz as i32 + e) as u32) << 23);
     let magnitude = top as f32 * scale;
+    if x < 0 {
+        -magnitude
+    } else {
+        magnitude
+    }
+}
+
+/// The offset `raw` (2⁻³² world units) in the evaluation frame of a light under a non-uniform
+/// scale, inverse · raw · 2^-exp in world units, that is m · raw · 2^(−62 − 32): mapped exactly,
+/// rounded once per component. Out of line and cold, as the tiers' local frame is.
+#[cold]
+#[inline(never)]
+fn local_offset(m: &[[i64; 3]; 3], raw: &[i64; 3]) -> [f32; 3] {
+    let l = placement::map(m, raw);
+    [
+        to_f32_wide(l[0], -placement::MAP_BITS - 32),
+        to_f32_wide(l[1], -placement::MAP_BITS - 32),
+        to_f32_wide(l[2], -placement::MAP_BITS - 32),
+    ]
+}
+
+/// x·2^e as f32, correctly rounded, for |x| < 2^127 and −94 ≤ e ≤ −29: [`to_f32`] of the
+/// magnitude's top 63 bits with a sticky bit (on 64-bit halves: no 128-bit shift calls). One
+/// copy, not inlined three times.
+#[inline(never)]
+fn to_f32_wide(x: i128, e: i32) -> f32 {
+    let m = x.unsigned_abs();
+    let (hi, lo) = ((m >> 64) as u64, m as u64);
+    // The bit length less 63, when above 63: in 1..=64.
+    let shift = if hi != 0 {
+        65 - hi.leading_zeros()
+    } else {
+        (lo >> 63) as u32
+    };
+    let kept = match shift {
+        0 => lo,
+        64 => hi | (lo != 0) as u64,
+        _ => (hi << (64 - shift)) | (lo >> shift) | (lo << (64 - shift) != 0) as u64,
+    };
+    let magnitude = to_f32(kept as i64, e + shift as i32);
     if x < 0 {
         -magnitude
     } else {
@@ -392,4 +418,32 @@ fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wide_conversion_is_correctly_rounded() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        for k in 0..20_000u32 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Magnitudes of every length up to 127 bits, ties and sticky bits included.
+            let m = ((x as u128) << 64 | x.rotate_left(k) as u128) >> (1 + k % 127);
+            let m = if k % 5 == 0 {
+                m & !((1 << (k % 90)) - 1)
+            } else {
+                m
+            } as i128;
+            for v in [m, -m] {
+                for e in [-94, -62, -29] {
+                    let expected = v as f32 * f32::from_bits(((127 + e) as u32) << 23);
+                    assert_eq!(to_f32_wide(v, e), expected, "{v} · 2^{e}");
+                }
+            }
+        }
+    }
 }

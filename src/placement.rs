@@ -3,6 +3,7 @@
 //! maps points into its local frame. Shared by the fixed-point tiers and the float backends;
 //! nothing here runs per point.
 
+use crate::fixmath;
 use crate::light::InvalidField;
 use crate::math;
 use crate::text::message;
@@ -11,6 +12,15 @@ use crate::SpotLight;
 
 /// Location components (world units) a compiled light can hold: |x| ≤ 2^30.
 pub const LOCATION_LIMIT: f64 = 1073741824.0;
+
+/// The largest condition number ‖A‖_F·‖A⁻¹‖_F (Frobenius norms) of an ancestor transform's linear
+/// part A under which a light compiles: 2²⁴. Beyond it A lies within a relative distance 3·2⁻²⁴
+/// of a singular matrix (its 2-norm condition number is at least a third of this one), so a
+/// rounding of its f32 entries could make it singular: the light's local frame is not determined
+/// by the transform as written. Up to it every tier and backend holds its contract (the local
+/// frame's map is exact to 2⁻⁵² of the condition number, and the property tests draw transforms
+/// up to half the limit).
+pub const CONDITION_LIMIT: f64 = 16777216.0;
 
 /// Fraction bits of a light's world location, and of the raw offsets taken from it: raw units are
 /// 2⁻³² world units.
@@ -24,6 +34,13 @@ pub enum CompileError {
     Light(InvalidField),
     /// The ancestor transform is not finite or not invertible.
     Transform(TransformError),
+    /// The ancestor transform's linear part is so ill-conditioned (its condition number
+    /// ‖A‖_F·‖A⁻¹‖_F is above [`CONDITION_LIMIT`]) that it is singular to the precision of its
+    /// entries.
+    IllConditioned {
+        /// Its condition number ‖A‖_F·‖A⁻¹‖_F.
+        condition: f64,
+    },
     /// The light's world location has a component beyond ±[`LOCATION_LIMIT`].
     LocationOutOfRange {
         /// Which component (0, 1, 2).
@@ -37,6 +54,11 @@ message!(CompileError, |e, f| {
     match *e {
         CompileError::Light(e) => out!(f, "{}", e),
         CompileError::Transform(e) => out!(f, "{}", e),
+        CompileError::IllConditioned { condition } => out!(
+            f,
+            "transform is ill-conditioned (condition number {}); allowed: at most 2^24",
+            condition
+        ),
         CompileError::LocationOutOfRange { component, value } => out!(
             f,
             "world location[{}] = {} is out of range; allowed: [-2^30, 2^30]",
@@ -61,7 +83,8 @@ impl From<TransformError> for CompileError {
 }
 
 /// What every tier and backend checks and computes first when compiling: the light's fields, the
-/// shape of its ancestor transform and its world location in raw units (2⁻³²), in that order.
+/// shape of its ancestor transform (and, under a non-uniform one, its condition number) and its
+/// world location in raw units (2⁻³²), in that order.
 pub(crate) const fn placement(
     light: &SpotLight,
     ancestors: &Affine,
@@ -73,31 +96,86 @@ pub(crate) const fn placement(
         Ok(shape) => shape,
         Err(e) => return Err(CompileError::Transform(e)),
     };
+    if let Shape::General(inverse) = shape {
+        let m = ancestors.linear;
+        let linear = math::norm([
+            math::norm(math::widen(m[0])),
+            math::norm(math::widen(m[1])),
+            math::norm(math::widen(m[2])),
+        ]);
+        let inverse = math::norm([
+            math::norm(inverse[0]),
+            math::norm(inverse[1]),
+            math::norm(inverse[2]),
+        ]);
+        let condition = linear * inverse;
+        if condition.is_nan() || condition > CONDITION_LIMIT {
+            return Err(CompileError::IllConditioned { condition });
+        }
+    }
     match world_location(ancestors, light.location) {
         Ok(location) => Ok((shape, location)),
         Err(e) => Err(e),
     }
 }
 
-/// The light's world location in raw units (2⁻³²).
+/// The light's world location in raw units (2⁻³²), within one raw unit of the exact
+/// `linear · location + translation` ([`apply_compensated`]).
 pub(crate) const fn world_location(
     ancestors: &Affine,
     location: [f32; 3],
 ) -> Result<[i64; 3], CompileError> {
-    let w = ancestors.apply(math::widen(location));
+    let w = apply_compensated(ancestors, location);
     let mut raw = [0i64; 3];
     let mut i = 0;
     while i < 3 {
-        if w[i].is_nan() || w[i].abs() > LOCATION_LIMIT {
+        let (hi, lo) = w[i];
+        if hi.is_nan() || hi.abs() > LOCATION_LIMIT {
             return Err(CompileError::LocationOutOfRange {
                 component: i as u8,
-                value: w[i],
+                value: hi,
             });
         }
-        raw[i] = math::round(math::ldexp(w[i], RAW_BITS));
+        // hi·2³² rounded, then corrected by what that rounding and lo leave (hi·2³² minus its
+        // rounding is exact); an exact sum (lo = 0) rounds once, as hi alone.
+        let scaled = math::ldexp(hi, RAW_BITS);
+        let whole = math::round(scaled);
+        raw[i] = if lo == 0.0 {
+            whole
+        } else {
+            whole + math::round((scaled - whole as f64) + math::ldexp(lo, RAW_BITS))
+        };
         i += 1;
     }
     Ok(raw)
+}
+
+/// `linear · p + translation` for an f32 point, each component as `(hi, lo)`: hi the sum rounded
+/// to f64 and lo what that rounding left, to about 2⁻¹⁰⁴ of the largest term. Each product of
+/// two f32 values is exact in f64 and the four terms are summed without losing their rounding
+/// errors (Knuth's two-sum), so a location far out in the light's own frame that an
+/// ill-conditioned transform brings near the world's origin keeps its position: a plain f64 sum
+/// loses 2⁻⁵³ of the terms, which there can exceed the point format's resolution.
+pub(crate) const fn apply_compensated(a: &Affine, p: [f32; 3]) -> [(f64, f64); 3] {
+    let p = math::widen(p);
+    let mut out = [(0.0, 0.0); 3];
+    let mut r = 0;
+    while r < 3 {
+        let m = math::widen(a.linear[r]);
+        let (s, e1) = two_sum(m[0] * p[0], m[1] * p[1]);
+        let (s, e2) = two_sum(s, m[2] * p[2]);
+        let (s, e3) = two_sum(s, a.translation[r] as f64);
+        out[r] = two_sum(s, e1 + e2 + e3);
+        r += 1;
+    }
+    out
+}
+
+/// `a + b` as `(s, e)`: s rounded to f64 and e its exact rounding error (Knuth).
+const fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
 }
 
 /// The unit axis of a light aimed along `direction` (in its local frame): through the ancestors'
@@ -108,9 +186,16 @@ pub(crate) const fn axis(ancestors: &Affine, direction: [f32; 3], world: bool) -
     math::normalise(d)
 }
 
-/// The inverse linear part `inverse` as `(m, exp)`: entries in Q30 relative to the power of two
-/// 2^exp above its largest entry (so every entry of `m` is below 2^30), `inverse ≈ m · 2^(exp − 30)`.
-pub(crate) const fn q30_inverse(inverse: [[f64; 3]; 3]) -> ([[i32; 3]; 3], i32) {
+/// Fraction bits of the local map's entries ([`q62_inverse`]).
+pub(crate) const MAP_BITS: i32 = 62;
+
+/// The inverse linear part `inverse` as `(m, exp)`: entries in Q62 relative to the power of two
+/// 2^exp above its largest entry (so every entry of `m` is at most 2^62 in magnitude),
+/// `inverse ≈ m · 2^(exp − 62)`. Each entry keeps the f64 inverse's 53 significant bits, or is
+/// within 2^-63 of its largest entry: the map stays exact to far below the point format's
+/// resolution even where the transform's condition number lets the local offset be 10⁶ times
+/// shorter than the products it is summed from.
+pub(crate) const fn q62_inverse(inverse: [[f64; 3]; 3]) -> ([[i64; 3]; 3], i32) {
     let mut largest = 0.0f64;
     let mut r = 0;
     while r < 3 {
@@ -122,15 +207,129 @@ pub(crate) const fn q30_inverse(inverse: [[f64; 3]; 3]) -> ([[i32; 3]; 3], i32) 
         r += 1;
     }
     let exp = math::exponent(largest) + 1;
-    let mut m = [[0i32; 3]; 3];
+    let mut m = [[0i64; 3]; 3];
     let mut r = 0;
     while r < 3 {
         let mut c = 0;
         while c < 3 {
-            m[r][c] = math::round(math::ldexp(inverse[r][c], 30 - exp)) as i32;
+            m[r][c] = math::round(math::ldexp(inverse[r][c], MAP_BITS - exp));
             c += 1;
         }
         r += 1;
     }
     (m, exp)
+}
+
+/// `m · v`, exact: an offset `v` (raw units, |v_i| < 2^63) mapped by the Q62 inverse `m` of
+/// [`q62_inverse`]; the local offset in raw units is the result times 2^(exp − 62). Each product
+/// is below 2^125 in magnitude and their sum below 2^127, so nothing is rounded before the
+/// caller normalises the result. Each row by [`dot_i64`] and each product by [`mul_i64`], none
+/// inlined: one small copy for every tier and backend (nine products of four 32 × 32-bit
+/// pieces, no 128-bit routine).
+pub(crate) fn map(m: &[[i64; 3]; 3], v: &[i64; 3]) -> [i128; 3] {
+    [dot_i64(&m[0], v), dot_i64(&m[1], v), dot_i64(&m[2], v)]
+}
+
+/// `a · b`, exactly (see [`map`]).
+#[inline(never)]
+fn dot_i64(a: &[i64; 3], b: &[i64; 3]) -> i128 {
+    mul_i64(a[0], b[0]) + mul_i64(a[1], b[1]) + mul_i64(a[2], b[2])
+}
+
+/// a·b exactly, for |a|, |b| < 2^63 (so that the product is below 2^126), from four
+/// 32 × 32 → 64-bit products of the magnitudes.
+#[inline(never)]
+fn mul_i64(a: i64, b: i64) -> i128 {
+    let (x, y) = (a.unsigned_abs(), b.unsigned_abs());
+    let (x1, x0, y1, y0) = ((x >> 32) as u32, x as u32, (y >> 32) as u32, y as u32);
+    let middle = mul_u32(x0, y1) as u128 + mul_u32(x1, y0) as u128;
+    let p = ((mul_u32(x1, y1) as u128) << 64) + (middle << 32) + mul_u32(x0, y0) as u128;
+    if (a ^ b) < 0 {
+        -(p as i128)
+    } else {
+        p as i128
+    }
+}
+
+/// [`fixmath::mul_wide`], out of line on ARMv6-M (where it is sixteen instructions of 16-bit
+/// pieces, four times in [`mul_i64`]), inline elsewhere (one long multiply).
+#[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
+#[cfg_attr(
+    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
+    inline(always)
+)]
+fn mul_u32(a: u32, b: u32) -> u64 {
+    fixmath::mul_wide(a, b)
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+    use std::vec::Vec;
+
+    /// Magnitudes from 0 to the largest each operand takes, both signs.
+    fn operands() -> impl Iterator<Item = i64> {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let edges = [
+            0,
+            1,
+            -1,
+            (1 << 62),
+            -(1 << 62),
+            i64::MAX,
+            -i64::MAX,
+            1 << 31,
+            u32::MAX as i64,
+        ];
+        edges.into_iter().chain((0..4000).map(move |k| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            // Every magnitude class: shift the draw down by 0..63 bits.
+            let m = (x >> 1) >> (k % 63);
+            if x & 1 == 0 {
+                m as i64
+            } else {
+                -(m as i64)
+            }
+        }))
+    }
+
+    #[test]
+    fn products_are_exact() {
+        let pairs: Vec<i64> = operands().collect();
+        for (i, &a) in pairs.iter().enumerate() {
+            let a = a.clamp(-(1 << 62), 1 << 62);
+            for &b in pairs.iter().skip(i % 7).step_by(97) {
+                assert_eq!(mul_i64(a, b), a as i128 * b as i128, "{a} · {b}");
+            }
+        }
+        let m = [
+            [1 << 62, -(1 << 62), 3],
+            [-5, 1 << 61, -(1 << 62)],
+            [7, 11, -13],
+        ];
+        let v = [i64::MAX, -i64::MAX, 12345];
+        let expected = m.map(|row| (0..3).map(|c| row[c] as i128 * v[c] as i128).sum::<i128>());
+        assert_eq!(map(&m, &v), expected);
+    }
+
+    #[test]
+    fn compensated_sums_are_exact_where_the_plain_one_is_not() {
+        // 2^40 + 2^-20 − 2^40: the plain sum loses the small term.
+        let a = Affine {
+            linear: [[1099511627776.0, 1.0, 0.0], [0.0; 3], [0.0; 3]],
+            translation: [0.0; 3],
+        };
+        let p = [1.0, 9.536743e-7, 0.0];
+        let t = Affine {
+            translation: [-1099511627776.0, 0.0, 0.0],
+            ..a
+        };
+        let (hi, lo) = apply_compensated(&t, p)[0];
+        assert_eq!(hi + lo, 9.536743e-7f32 as f64);
+        assert_eq!(t.apply(math::widen(p))[0], 0.0);
+        assert_eq!(world_location(&t, p).unwrap()[0], 4096);
+    }
 }

@@ -1,5 +1,5 @@
 //! Points as the tiers see them, small f64 vector helpers, and the one point at an angle,
-//! azimuth and distance from a light ([`point_at`]).
+//! azimuth and distance from a light ([`point_at_angle`], and [`point_at`] for a `SpotLight`).
 
 use spotlight::format::I16F16;
 use spotlight::{point_from_f64, point_to_f64, Affine, SpotLight};
@@ -58,13 +58,33 @@ pub fn widen(v: [f32; 3]) -> [f64; 3] {
 }
 
 /// The point at `angle` from the light's axis, azimuth `phi` around it, `distance` from its apex
-/// (in the light's local frame, not yet rounded): the one home of this geometry.
+/// (in the light's local frame, not yet rounded), by [`point_at_angle`].
 pub fn point_at(light: &SpotLight, angle: f64, phi: f64, distance: f64) -> [f64; 3] {
-    let d = unit(widen(light.direction));
+    point_at_angle(
+        widen(light.location),
+        widen(light.direction),
+        angle,
+        phi,
+        distance,
+    )
+}
+
+/// The point at `angle` from the axis `direction` (any non-zero length) of a light at
+/// `location`, azimuth `phi` around the axis (from [`basis`]), `distance` from the apex: the one
+/// home of this geometry. It takes numbers only, so that the library's own unit tests (which
+/// see another instance of the `spotlight` crate) call it too.
+pub fn point_at_angle(
+    location: [f64; 3],
+    direction: [f64; 3],
+    angle: f64,
+    phi: f64,
+    distance: f64,
+) -> [f64; 3] {
+    let d = unit(direction);
     let (e1, e2) = basis(d);
     let radial = add(scale(e1, phi.cos()), scale(e2, phi.sin()));
     let offset = add(scale(d, angle.cos()), scale(radial, angle.sin()));
-    add(widen(light.location), scale(offset, distance))
+    add(location, scale(offset, distance))
 }
 
 /// A regular grid of points around `centre`.
@@ -120,11 +140,57 @@ pub fn inverse_linear(ancestors: &Affine) -> [[f64; 3]; 3] {
     inverse3(ancestors.linear.map(|row| row.map(f64::from)))
 }
 
-/// A world point in the light's local frame, by [`inverse3`] (not `Affine::to_local`).
+/// A world point in the light's local frame, by [`inverse3`] (not `Affine::to_local`): within
+/// 2⁻⁵³ of the transform's condition number times the local point's magnitude. For a light's
+/// offset, [`local_offset`] is exact to the condition number times 2⁻⁵³ of the offset itself.
 pub fn local_point(ancestors: &Affine, world: [f64; 3]) -> [f64; 3] {
     let t = ancestors.translation.map(f64::from);
     mul3(
         &inverse_linear(ancestors),
         [world[0] - t[0], world[1] - t[1], world[2] - t[2]],
+    )
+}
+
+/// The Frobenius norm of `m`: at least its largest stretch ‖m‖₂.
+pub fn frobenius(m: [[f64; 3]; 3]) -> f64 {
+    m.iter().flatten().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// `ancestors` applied to the f32 point `p`, each component as `(hi, lo)` with hi + lo within
+/// about 2⁻¹⁰⁴ of the largest term: the products of f32 values are exact in f64, and the terms are
+/// summed by Knuth's two-sum, keeping every rounding error.
+pub fn apply_exactly(ancestors: &Affine, p: [f32; 3]) -> [(f64, f64); 3] {
+    let two_sum = |a: f64, b: f64| {
+        let s = a + b;
+        let v = s - a;
+        (s, (a - (s - v)) + (b - v))
+    };
+    std::array::from_fn(|r| {
+        let row = ancestors.linear[r];
+        let terms = [
+            row[0] as f64 * p[0] as f64,
+            row[1] as f64 * p[1] as f64,
+            row[2] as f64 * p[2] as f64,
+            ancestors.translation[r] as f64,
+        ];
+        let (mut sum, mut error) = (0.0, 0.0);
+        for t in terms {
+            let (s, e) = two_sum(sum, t);
+            sum = s;
+            error += e;
+        }
+        two_sum(sum, error)
+    })
+}
+
+/// The offset of the world point `world` from the light at `location` (in its local frame),
+/// in the local frame: [`inverse3`] of the linear part applied to `world` minus the light's
+/// world location ([`apply_exactly`]), so that a location far out in the local frame costs
+/// nothing.
+pub fn local_offset(ancestors: &Affine, location: [f32; 3], world: [f64; 3]) -> [f64; 3] {
+    let at = apply_exactly(ancestors, location);
+    mul3(
+        &inverse_linear(ancestors),
+        std::array::from_fn(|i| (world[i] - at[i].0) - at[i].1),
     )
 }
