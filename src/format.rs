@@ -80,3 +80,30 @@ pub fn point_on_line(start: Point, step: Point, t: usize) -> Point {
     }
     p
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `point` takes integers, floats and fixed-point numbers alike, rounds to nearest,
+    /// saturates at the format's limits and reads NaN as 0, as `point_from_f64` does.
+    #[test]
+    fn point_takes_any_numbers() {
+        let half = I16F16::from_bits(1 << 15);
+        assert_eq!(
+            point(1, 0.5f32, -2.25),
+            [I16F16::ONE, half, I16F16::from_num(-2.25)]
+        );
+        assert_eq!(point(3u8, -7i64, half), point_from_f64([3.0, -7.0, 0.5]));
+        assert_eq!(
+            point(f64::NAN, 1e9, -1e9f32),
+            [I16F16::ZERO, I16F16::MAX, I16F16::MIN]
+        );
+        // Nearest: a quarter of a step rounds down, three quarters up.
+        let step = POINT_RESOLUTION;
+        assert_eq!(
+            point(step * 0.25, step * 0.75, 0)[..2],
+            [I16F16::ZERO, I16F16::DELTA]
+        );
+    }
+}
