@@ -135,16 +135,24 @@ impl<T: Tier> fmt::Display for Level<T> {
 #[cfg(feature = "defmt")]
 impl<T: Tier> defmt::Format for Level<T> {
     fn format(&self, f: defmt::Formatter<'_>) {
-        let (raw, bits) = (self.raw(), T::LEVEL_BITS);
-        // The fraction is below 2^16, so its product with 10 000 stays below 2^32.
-        let decimals = ((raw & ((1 << bits) - 1)) * 10_000) >> bits;
+        let (whole, decimals) = self.decimal();
         defmt::write!(
             f,
             "{=u32}.{=u32:04} ({=u32} raw)",
-            raw >> bits,
+            whole,
             decimals,
-            raw
+            self.raw()
         )
+    }
+}
+
+impl<T: Tier> Level<T> {
+    /// The whole part and the first four decimals (truncated), in integer arithmetic.
+    #[cfg(any(test, feature = "defmt"))]
+    fn decimal(self) -> (u32, u32) {
+        let (raw, bits) = (self.raw(), T::LEVEL_BITS);
+        // The fraction is below 2^16, so its product with 10 000 stays below 2^32.
+        (raw >> bits, ((raw & ((1 << bits) - 1)) * 10_000) >> bits)
     }
 }
 
@@ -174,9 +182,31 @@ mod tests {
             );
         }
         assert_eq!(Level::<T>::from_raw(one + 1), None);
+        // The decimal defmt prints: the first four decimals, truncated.
+        for raw in [0, 1, one / 3, one / 2, one - 1, one] {
+            let x = f64::from(raw) / f64::from(one);
+            let (whole, decimals) = Level::<T>::from_raw(raw).unwrap().decimal();
+            assert_eq!(f64::from(whole), libm::floor(x));
+            assert_eq!(
+                f64::from(decimals),
+                libm::floor((x - libm::floor(x)) * 10_000.0)
+            );
+        }
         assert_eq!(Level::<T>::ONE.saturating_add(Level::ONE), Level::ONE);
         assert_eq!(Level::<T>::default(), Level::ZERO);
         assert!(Level::<T>::ZERO < Level::ONE);
+    }
+
+    /// `Debug` and `Display` print the value.
+    #[test]
+    fn levels_print_their_value() {
+        extern crate std;
+        use std::format;
+        let half = Level::<Fast>::from_raw(128).unwrap();
+        assert_eq!(
+            format!("{half:?} {half} {}", Level::<Precise>::ONE),
+            "0.5 0.5 1"
+        );
     }
 
     #[test]
