@@ -44,6 +44,7 @@ pub(crate) mod narrow;
 mod offset;
 mod radius;
 pub(crate) mod screen;
+mod span;
 pub(crate) mod wide;
 
 pub use arith::Tier;
@@ -312,11 +313,22 @@ impl<T: Tier> Light<T> {
             (0..n).for_each(|t| f(t, 0));
             return;
         }
-        match (&self.screen, self.near.usable) {
-            (Some(screen), true) => screen.line(start, step, n, |t, verdict, p| {
-                f(t, self.settle(verdict, p))
-            }),
-            _ => (0..n).for_each(|t| f(t, self.kernel_light_frac(point_on_line(start, step, t)))),
+        let (Some(screen), true) = (&self.screen, self.near.usable) else {
+            (0..n).for_each(|t| f(t, self.kernel_light_frac(point_on_line(start, step, t))));
+            return;
+        };
+        let Some(row) = screen.row(start, step, n) else {
+            (0..n).for_each(|t| f(t, self.light_frac(point_on_line(start, step, t))));
+            return;
+        };
+        let look = |t| {
+            let (verdict, p) = screen.look(&row, t);
+            (verdict, self.settle(verdict, p))
+        };
+        match screen.plan(&row, n) {
+            span::Plan::Walk(spans) => span::walk(n, spans, self.intensity, look, f),
+            span::Plan::Dark => (0..n).for_each(|t| f(t, 0)),
+            span::Plan::Each => (0..n).for_each(|t| f(t, look(t).1)),
         }
     }
 
@@ -548,6 +560,58 @@ mod tests {
         }
     }
 
+    /// A row through a point near one of `light`'s edges (or anywhere), in any direction, with
+    /// the point at any index: every point of the row visited once, with its per-point value.
+    fn row_equals_points<T: Tier>(
+        light: &SpotLight,
+        p: Point,
+        direction: [f64; 3],
+        length: f64,
+        (n, at): (usize, usize),
+    ) -> Result<(), TestCaseError> {
+        let compiled = Light::<T>::compile(light).expect("a valid light compiles");
+        let step = format::point_from_f64(direction.map(|c| c * length));
+        let start = format::point_from_f64(
+            [0, 1, 2]
+                .map(|i| format::point_to_f64(p)[i] - (at as f64) * format::point_to_f64(step)[i]),
+        );
+        let mut seen = std::vec![0u32; n];
+        compiled.line_frac(start, step, n, |t, x| {
+            seen[t] += 1;
+            assert_eq!(
+                x,
+                compiled.light_frac(point_on_line(start, step, t)),
+                "t = {t}"
+            );
+        });
+        prop_assert!(seen.iter().all(|&c| c == 1), "{:?}", seen);
+        Ok(())
+    }
+
+    fn row_strategy() -> impl Strategy<Value = (SpotLight, Point, [f64; 3], f64, (usize, usize))> {
+        light().prop_flat_map(|l| {
+            (
+                Just(l),
+                point(l),
+                prop::array::uniform3(-1.0..1.0f64).prop_filter("a direction", |d| {
+                    d.iter().map(|c| c * c).sum::<f64>() > 1e-3
+                }),
+                log_uniform(1e-4, 0.9),
+                (1usize..400).prop_flat_map(|n| (Just(n), 0..n)),
+            )
+        })
+    }
+
+    proptest! {
+        #![proptest_config(config())]
+
+        #[test]
+        fn rows_through_edges_equal_points((light, p, d, length, n) in row_strategy()) {
+            row_equals_points::<Fast>(&light, p, d, length, n)?;
+            row_equals_points::<Precise>(&light, p, d, length, n)?;
+        }
+    }
+
     /// The two failures kept in `proptest-regressions/tier/mod.txt`, as they shrank: the seeds
     /// replay first, but they were drawn before the azimuth's origin became the kit's.
     #[test]
@@ -586,5 +650,78 @@ mod tests {
             text.lines().any(|l| l.starts_with("cc ")),
             "{file}: no seed"
         );
+    }
+}
+
+#[cfg(test)]
+mod row_tests {
+    //! The row path's bookkeeping: every point of a row visited once with its per-point value,
+    //! and the looks the spans save.
+
+    extern crate std;
+    use super::*;
+    use crate::{fast::Fast, format, precise::Precise};
+    use std::vec;
+
+    fn grid_row(y: f64) -> (Point, Point) {
+        (
+            format::point_from_f64([-4.0, y, 0.0]),
+            format::point_from_f64([0.5, 0.0, 0.0]),
+        )
+    }
+
+    /// Looks per row over the 16 rows of the bench grid.
+    fn looks<T: Tier>(light: &SpotLight) -> usize {
+        let compiled = Light::<T>::compile(light).unwrap();
+        let screen = compiled.screen.as_ref().unwrap();
+        let mut total = 0;
+        for j in 0..16 {
+            let (start, step) = grid_row(-4.0 + 0.5 * j as f64);
+            let row = screen.row(start, step, 16).unwrap();
+            let mut count = 0;
+            let look = |t| {
+                count += 1;
+                let (v, p) = screen.look(&row, t);
+                (v, compiled.settle(v, p))
+            };
+            let mut seen = [0u8; 16];
+            match screen.plan(&row, 16) {
+                span::Plan::Walk(spans) => {
+                    span::walk(16, spans, compiled.intensity, look, |t, x| {
+                        seen[t] += 1;
+                        assert_eq!(x, compiled.light_frac(point_on_line(start, step, t)));
+                    })
+                }
+                span::Plan::Dark => {
+                    for t in 0..16 {
+                        assert_eq!(compiled.light_frac(point_on_line(start, step, t)), 0);
+                    }
+                }
+                span::Plan::Each => count += 16,
+            }
+            std::println!("row {j}: {count} looks");
+            total += count;
+        }
+        total
+    }
+
+    #[test]
+    fn grid_looks() {
+        let hard = SpotLight {
+            location: [0.0, 0.0, 3.0],
+            ..SpotLight::VRML97
+        };
+        let soft = SpotLight {
+            location: [0.0, 0.0, 3.0],
+            beam_width: 0.3,
+            cut_off_angle: 0.6,
+            attenuation: [1.0, 0.1, 0.01],
+            radius: 10.0,
+            ..SpotLight::VRML97
+        };
+        std::println!("fast hard {}", looks::<Fast>(&hard));
+        std::println!("fast soft {}", looks::<Fast>(&soft));
+        std::println!("precise hard {}", looks::<Precise>(&hard));
+        let _ = vec![0];
     }
 }

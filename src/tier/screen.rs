@@ -16,8 +16,9 @@
 //! is more than twice the two together.
 
 use super::cone::{tan2, Tan2};
+use super::span::{self, Guide, Plan};
 use crate::fixmath;
-use crate::format::{point_on_line, Point, I16F16};
+use crate::format::{Point, I16F16};
 use crate::math::{self, HALF_PI};
 
 /// The margin in angle (radians) and in relative distance by which a settled point is clear of
@@ -63,6 +64,19 @@ pub(crate) struct Screen {
     lit: Option<Edge>,
     /// The radius, for a bounded light.
     radius: Option<RadiusBand>,
+    /// The edges for guessing a row's spans (`None` when the cone reaches π/2).
+    guide: Option<Guide>,
+}
+
+/// A line of points as the screen looks at it: its first offset from the floor, its step (both
+/// in point units), the scale 2^-k of every look and the radius's squares at that scale.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Row {
+    start: Point,
+    first: [i32; 3],
+    step: [i32; 3],
+    k: u32,
+    limits: (u32, u32),
 }
 
 /// An angle α to compare θ with, in the better conditioned of two forms.
@@ -185,6 +199,22 @@ impl Screen {
                 Some(r) => Some(RadiusBand::new(r / crate::format::POINT_RESOLUTION)),
                 None => None,
             },
+            guide: if cut_off + MARGIN < HALF_PI {
+                Some(Guide {
+                    dark: cos2_q30(cut_off + MARGIN),
+                    miss: {
+                        let (sin, _) = math::sin_cos(cut_off + MARGIN / 2.0 + 1.0 / 8192.0);
+                        math::ceil(math::ldexp(sin * sin, 32)) as u32
+                    },
+                    lit: if !attenuates && lit - MARGIN > 0.0 {
+                        Some(cos2_q30(lit - MARGIN))
+                    } else {
+                        None
+                    },
+                })
+            } else {
+                None
+            },
         }
     }
 
@@ -207,53 +237,48 @@ impl Screen {
         self.decide(&d.map(|x| x >> k), self.limits(k))
     }
 
-    /// Looks at the points `start + t·step` for t < `n` in turn (each coordinate saturating at
-    /// the point format's limits), calling `f(t, verdict, point)`: the verdicts [`classify`]
-    /// gives, or [`Verdict::Unknown`] where the look at a whole line is too coarse. `point` is
-    /// the point itself where the verdict is unknown, and `start` otherwise.
+    /// A line of points `start + t·step`, t < `n`, for [`look`](Self::look): `None` for one
+    /// of more than 2^15 points, one with a step of a world unit or more, or one whose points or
+    /// offsets leave an i32 (look at those point by point).
     ///
-    /// A line of at most 2^15 points with steps below one world unit that stays inside the point
-    /// format is scaled once, by its ends (where each |dᵢ| is largest), and stepped in 32-bit
-    /// adds; any other line is looked at point by point.
-    ///
-    /// [`classify`]: Self::classify
-    #[inline(never)]
-    pub(crate) fn line(
-        &self,
-        start: Point,
-        step: Point,
-        n: usize,
-        mut f: impl FnMut(usize, Verdict, Point),
-    ) {
-        let Some((mut d, m)) = line_offsets(&self.floor, start, step, n) else {
-            for t in 0..n {
-                let p = point_on_line(start, step, t);
-                f(t, self.classify(p), p);
-            }
-            return;
-        };
+    /// The line is scaled once, by its ends (where each |dᵢ| is largest), so its looks are those
+    /// of [`classify`](Self::classify) at one scale for all its points.
+    #[inline(always)]
+    pub(crate) fn row(&self, start: Point, step: Point, n: usize) -> Option<Row> {
+        let (first, m) = line_offsets(&self.floor, start, step, n)?;
         let k = scale(m);
-        let limits = self.limits(k);
-        let delta = step.map(|c| c.to_bits());
-        for t in 0..n {
-            if t > 0 {
-                // Between the line's ends, which are inside an i32.
-                for i in 0..3 {
-                    d[i] += delta[i];
-                }
-            }
-            match self.decide(&d.map(|x| x >> k), limits) {
-                Verdict::Unknown => {
-                    // t·|step_i| < 2^31, and the point is inside the format.
-                    let mut p = start;
-                    for (c, delta) in p.iter_mut().zip(delta) {
-                        *c = I16F16::from_bits(c.to_bits() + t as i32 * delta);
-                    }
-                    f(t, Verdict::Unknown, p)
-                }
-                settled => f(t, settled, start),
-            }
+        Some(Row {
+            start,
+            first,
+            step: step.map(|c| c.to_bits()),
+            k,
+            limits: self.limits(k),
+        })
+    }
+
+    /// The verdict on point `t` of `row` and the point itself.
+    #[inline(always)]
+    pub(crate) fn look(&self, row: &Row, t: usize) -> (Verdict, Point) {
+        // t·|step_i| < 2^31 and the point and its offset are inside an i32 (`row`).
+        let mut d = row.first;
+        let mut p = row.start;
+        for i in 0..3 {
+            let run = t as i32 * row.step[i];
+            d[i] += run;
+            p[i] = I16F16::from_bits(p[i].to_bits() + run);
         }
+        (self.decide(&d.map(|x| x >> row.k), row.limits), p)
+    }
+
+    /// What [`span::walk`](super::span::walk) starts from on `row` of `n` points.
+    pub(crate) fn plan(&self, row: &Row, n: usize) -> Plan {
+        let Some(guide) = self.guide.filter(|_| n >= span::MIN_POINTS) else {
+            return Plan::Each;
+        };
+        // The last point's offset is inside an i32 (`row`).
+        let last = (n - 1) as i32;
+        let end = [0, 1, 2].map(|i| row.first[i] + last * row.step[i]);
+        guide.plan(&row.first, &end, row.k, &self.direction, n)
     }
 
     /// The radius's outer and inner squares at scale 2^-k (`u32::MAX` for an unbounded light).
@@ -298,6 +323,12 @@ impl Screen {
             _ => Verdict::Unknown,
         }
     }
+}
+
+/// cos²α in Q30.
+const fn cos2_q30(angle: f64) -> i32 {
+    let (_, c) = math::sin_cos(angle);
+    math::round(math::ldexp(c * c, 30)) as i32
 }
 
 /// The shift k (even) that brings an OR of magnitudes `m` < 2^32 below 2^15: then, for k > 0,

@@ -1,0 +1,413 @@
+//! Spans of a row: the runs of a line of points that are certainly dark or certainly fully lit,
+//! settled without a look at each of their points.
+//!
+//! Along a line of points v(t) = v₀ + t·s (offsets from the light), the points inside a convex
+//! set form one interval of t. Two convex sets decide a row:
+//! - K, the cone of angle cutOffAngle + margin/2 cut by the ball of radius r·(1 + margin/2)
+//!   (the screen's [`MARGIN`](super::screen::MARGIN)): every point the light reaches is inside,
+//!   and every point the screen calls [`Dark`](Verdict::Dark) is outside (its look errs by less
+//!   than margin/2);
+//! - L, the cone of angle (beamWidth or the hard edge) − margin/2 cut by the ball of radius
+//!   r·(1 − margin/2), for a light that does not attenuate inside its radius: every point the
+//!   screen calls [`Lit`](Verdict::Lit) is inside, and every point inside gets on × intensity.
+//!
+//! So a row's looks certify whole runs:
+//! - a point `a` the screen calls dark and a point m > a that gets light (a *witness*: m is in
+//!   K) make every t ≤ a dark: K's interval holds m and not a, so it lies beyond a; a dark `b`
+//!   after a witness makes every t ≥ b dark;
+//! - two points the screen calls lit make every point between them lit.
+//!
+//! Where to look is guessed per row ([`Guide::guess`]): the cone's edges are where a quadratic
+//! in t changes sign, and its roots are taken in 32-bit pieces with a table square root and a
+//! table reciprocal, to a few parts in 2¹⁵. The guess decides only which points are looked at:
+//! a wrong one costs looks (the walk moves point by point until a look certifies), never a
+//! value, so every point gets exactly what its own look and the kernel give it.
+
+use super::screen::Verdict;
+use crate::fixmath;
+
+/// cos² of the screen's edges in Q30, to guess where a row crosses them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Guide {
+    /// cutOffAngle + margin: beyond it the screen calls a point dark.
+    pub dark: i32,
+    /// (beamWidth or the hard edge) − margin: within it (and the radius) the screen calls a
+    /// point lit; `None` when it never does.
+    pub lit: Option<i32>,
+    /// sin² of K's angle, cutOffAngle + margin/2 + 2^-13 (covering the axis's rounding to
+    /// Q14), in Q32 rounded up: for [`Guide::misses`].
+    pub miss: u32,
+}
+
+/// The runs of a row a guess expects: `outer` the points not dark (first, last), `lit` those
+/// fully lit, within `outer`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Spans {
+    pub outer: (usize, usize),
+    pub lit: Option<(usize, usize)>,
+}
+
+/// Rows shorter than this are looked at point by point: a guess costs more than their looks.
+pub(crate) const MIN_POINTS: usize = 6;
+
+/// What a row's walk starts from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Plan {
+    /// Walk from these spans.
+    Walk(Spans),
+    /// The row's line misses the cone K: every point is dark.
+    Dark,
+    /// Look at every point.
+    Each,
+}
+
+impl Guide {
+    /// The plan for the row from `first` to `last` (offsets from the light's floor in point
+    /// units, both ends, each component below 2^(15 + k) in magnitude) of `n` points, the
+    /// light's axis being `u` (Q14, unit length).
+    pub(crate) fn plan(
+        &self,
+        first: &[i32; 3],
+        last: &[i32; 3],
+        k: u32,
+        u: &[i32; 3],
+        n: usize,
+    ) -> Plan {
+        // The ends scaled below 2^14: the row is v(τ) = p + τ·q for τ in [0, 1].
+        let p = first.map(|c| c >> (k + 1));
+        let e = last.map(|c| c >> (k + 1));
+        let q = [e[0] - p[0], e[1] - p[1], e[2] - p[2]];
+        let line = Line {
+            a: fixmath::dot32(&p, u),
+            b: fixmath::dot32(&q, u),
+            np: fixmath::norm2_32(&p),
+            pq: fixmath::dot32(&p, &q),
+            nq: fixmath::norm2_32(&q),
+        };
+        let last_t = n as i32 - 1;
+        let Some(outer) = line.inside(self.dark).and_then(|t| clamp(t, last_t)) else {
+            return if self.misses(&p, &e, u) {
+                Plan::Dark
+            } else {
+                Plan::Each
+            };
+        };
+        let lit = self
+            .lit
+            .and_then(|cos2| line.inside(cos2))
+            .and_then(|t| clamp(t, last_t))
+            .and_then(|(a, b)| {
+                let (a, b) = (a.max(outer.0), b.min(outer.1));
+                (a <= b).then_some((a, b))
+            });
+        Plan::Walk(Spans { outer, lit })
+    }
+
+    /// Whether the plane through the apex and the row misses the cone K (so the row does): the
+    /// axis is further than K's angle from the plane, |ν·û| > sin α·|ν| for its normal ν.
+    ///
+    /// `p` and `e` are the row's ends as offsets from the floor scaled by 2^-g and floored, so
+    /// each is within √3 of the exact offset from the light scaled alike (the floor and the
+    /// location's fraction each move it by less than one unit per axis): ν = p × e is within
+    /// Δ = √3·(|p| + |e|) + 3 of the exact normal. `u` is within 2^-14·√3/2 rad of the exact
+    /// axis, which [`miss`](Guide::miss)'s angle covers. Every bound is taken on the safe side:
+    /// a row that is not certain to miss is not called dark.
+    fn misses(&self, p: &[i32; 3], e: &[i32; 3], u: &[i32; 3]) -> bool {
+        // |p_i|, |e_i| ≤ 2^14: each component of ν is within 2^29.
+        let nu = [
+            p[1] * e[2] - p[2] * e[1],
+            p[2] * e[0] - p[0] * e[2],
+            p[0] * e[1] - p[1] * e[0],
+        ];
+        let l1 = |v: &[i32; 3]| v.iter().map(|c| c.unsigned_abs() as u64).sum::<u64>();
+        // Δ ≤ 2·(|p|₁ + |e|₁) + 3 < 2^18; |ν| ≤ |ν|₁.
+        let delta = 2 * (l1(p) + l1(e)) + 3;
+        // |ν·u| / 2^14 within |ν| < 2^30, less its rounding and |u|'s excess over 2^14
+        // (|u| ≤ 2^14·(1 + 2^-13)).
+        let dot = (0..3)
+            .map(|i| fixmath::mul_wide_signed(nu[i], u[i]))
+            .sum::<i64>()
+            .unsigned_abs();
+        let along = (dot >> 14).saturating_sub((dot >> 27) + 1);
+        let Some(gap) = along.checked_sub(delta).filter(|&g| g > 0) else {
+            return false;
+        };
+        // (|ν| + Δ)² ≤ |ν|² + 2Δ·|ν|₁ + Δ², below 2^62.
+        let norm2 = (0..3)
+            .map(|i| fixmath::mul_wide_signed(nu[i], nu[i]) as u64)
+            .sum::<u64>();
+        let reach = norm2 + 2 * delta * l1(&nu) + delta * delta;
+        // sin²α·reach, rounded up: sin²α is `miss` in Q32.
+        let (hi, lo) = ((reach >> 32) as u32, reach as u32);
+        let bound = fixmath::mul_wide(hi, self.miss) + (fixmath::mul_wide(lo, self.miss) >> 32) + 1;
+        // gap < 2^30.
+        fixmath::mul_wide(gap as u32, gap as u32) > bound
+    }
+}
+
+/// A row as p + τ·q, τ in [0, 1]: a = p·u, b = q·u (Q14 axis), and the squares and product of
+/// p and q.
+struct Line {
+    a: i32,
+    b: i32,
+    np: u32,
+    pq: i32,
+    nq: u32,
+}
+
+/// τ = ±∞ for the half-lines of a forward cone, in Q16.
+const UNBOUNDED: i64 = 1 << 40;
+
+impl Line {
+    /// The interval of τ (Q16) where the row is inside the forward cone of cos²α = `cos2`
+    /// (Q30): h(τ) = cos²α·|v|²·|u|² − (v·u)² < 0 with v·u > 0. `None` where the row misses it,
+    /// or crosses only the cone behind the light.
+    fn inside(&self, cos2: i32) -> Option<(i64, i64)> {
+        // h / 2^30 = A·τ² + 2B·τ + C, each term within 3·2^30; scaled by 4 so that B² and A·C
+        // fit an i64.
+        let kappa = |x: u32| (fixmath::mul_wide(x, cos2 as u32) >> 30) as i64;
+        let square = |x: i32, y: i32| fixmath::mul_wide_signed(x, y) >> 28;
+        let a2 = ((kappa(self.nq) - square(self.b, self.b)) >> 2) as i32;
+        let b2 = (((fixmath::mul_wide_signed(self.pq, cos2) >> 30) - square(self.a, self.b)) >> 2)
+            as i32;
+        let c2 = ((kappa(self.np) - square(self.a, self.a)) >> 2) as i32;
+        let disc = fixmath::mul_wide_signed(b2, b2) - fixmath::mul_wide_signed(a2, c2);
+        if disc < 0 || a2 == 0 {
+            return None;
+        }
+        let r = isqrt_approx(disc as u64) as i64;
+        let (low, high) = (-(b2 as i64) - r, -(b2 as i64) + r);
+        if a2 > 0 {
+            // Inside between the roots: in front of the light if the middle is.
+            let (t1, t2) = (ratio_q16(low, a2), ratio_q16(high, a2));
+            let middle = ((t1 + t2) >> 1).clamp(-(2 << 16), 2 << 16) as i32;
+            let s = self.a as i64 + (fixmath::mul_wide_signed(self.b, middle) >> 16);
+            (s > 0).then_some((t1, t2))
+        } else if self.b > 0 {
+            // Inside beyond the larger root (A < 0 divides the order).
+            Some((ratio_q16(low, a2), UNBOUNDED))
+        } else {
+            Some((-UNBOUNDED, ratio_q16(high, a2)))
+        }
+    }
+}
+
+/// The points t = τ·(n − 1) strictly inside (τ1, τ2) (Q16), within [0, `last`], as (first,
+/// last); `None` for none.
+fn clamp((t1, t2): (i64, i64), last: i32) -> Option<(usize, usize)> {
+    let at = |tau: i64| {
+        let tau = tau.clamp(-(2 << 16), 2 << 16) as i32;
+        fixmath::mul_wide_signed(tau, last) >> 16
+    };
+    let first = (at(t1) + 1).max(0);
+    let end = at(t2).min(last as i64);
+    (first <= end).then_some((first as usize, end as usize))
+}
+
+/// ≈ num / den in Q16 for |num| < 2^40, den ≠ 0 (to about 2^-14 relative), saturating at
+/// ±[`UNBOUNDED`]: 16-bit operands and [`fixmath::recip16`], no division.
+fn ratio_q16(num: i64, den: i32) -> i64 {
+    let (n, d) = (num.unsigned_abs(), den.unsigned_abs());
+    if n == 0 {
+        return 0;
+    }
+    let (jn, jd) = (fixmath::bit_length64(n), fixmath::bit_length(d));
+    let n16 = to16(n, jn);
+    let d16 = to16(d as u64, jd);
+    // n/d = n16·2^(jn−16) / (d16·2^(jd−16)), and recip16 is 2^31 / d16.
+    let q = (n16 * fixmath::recip16(d16)) >> 16;
+    // q·2^(jn − jd − 15) in Q16: shift by jn − jd + 1.
+    let shift = jn as i32 - jd as i32 + 1;
+    let m = if shift >= 24 {
+        UNBOUNDED
+    } else if shift >= 0 {
+        ((q as i64) << shift).min(UNBOUNDED)
+    } else if shift > -32 {
+        (q >> -shift) as i64
+    } else {
+        0
+    };
+    if (num < 0) != (den < 0) {
+        -m
+    } else {
+        m
+    }
+}
+
+/// `x` (of bit length `j` > 0) scaled to 16 significant bits.
+fn to16(x: u64, j: u32) -> u32 {
+    if j > 16 {
+        fixmath::shr64(x, j - 16)
+    } else {
+        (x as u32) << (16 - j)
+    }
+}
+
+/// ≈ √x for x < 2^62, within 2^-12 relative (a guess needs no more).
+fn isqrt_approx(x: u64) -> u32 {
+    if x == 0 {
+        return 0;
+    }
+    // x / 4^j < 2^32.
+    let j = fixmath::bit_length64(x).saturating_sub(32).div_ceil(2);
+    let x32 = fixmath::shr64(x, 2 * j).max(1);
+    let (y, k) = fixmath::sqrt32(x32);
+    // √x ≈ y·2^(j − k), k ≥ 0.
+    if j >= k {
+        y << (j - k)
+    } else {
+        y >> (k - j)
+    }
+}
+
+/// Lights the points 0..n of a row through `look(t)` (the screen's verdict on point t and the
+/// light it gets, as the per-point path gives them), calling `f(t, light)` once for each: from
+/// the guessed `spans`, the runs certified dark or lit (see the module) get 0 or `lit` without a
+/// look; every other point gets its look.
+#[inline(always)]
+pub(crate) fn walk(
+    n: usize,
+    spans: Spans,
+    lit: u64,
+    mut look: impl FnMut(usize) -> (Verdict, u64),
+    mut f: impl FnMut(usize, u64),
+) {
+    // Whether some point looked at so far gets light (it is inside K).
+    let mut witness = false;
+    let mut see = |t: usize, witness: &mut bool| {
+        let (verdict, x) = look(t);
+        *witness |= x != 0;
+        (verdict, x)
+    };
+    let (first, last) = spans.outer;
+    let mut t = first;
+    if let Some((_, l2)) = spans.lit {
+        // Point by point up to the first lit look at or after l1, then down from l2 to the
+        // last; every point between the two is lit.
+        let mut low = None;
+        while t <= l2 {
+            let (verdict, x) = see(t, &mut witness);
+            f(t, x);
+            t += 1;
+            if verdict == Verdict::Lit {
+                low = Some(t);
+                break;
+            }
+        }
+        if let Some(low) = low {
+            let mut high = l2;
+            while high >= low {
+                let (verdict, x) = see(high, &mut witness);
+                f(high, x);
+                if verdict == Verdict::Lit {
+                    break;
+                }
+                high -= 1;
+            }
+            (low..high).for_each(|t| f(t, lit));
+            t = l2 + 1;
+        }
+    }
+    while t <= last {
+        let (_, x) = see(t, &mut witness);
+        f(t, x);
+        t += 1;
+    }
+    // Before the middle: down to the first dark look that a witness after it certifies.
+    let mut a = first;
+    while a > 0 {
+        a -= 1;
+        let (verdict, x) = see(a, &mut witness);
+        if verdict == Verdict::Dark && witness {
+            (0..=a).for_each(|t| f(t, 0));
+            break;
+        }
+        f(a, x);
+    }
+    // After it: up to the first dark look after a witness.
+    let mut b = last + 1;
+    while b < n {
+        let (verdict, x) = see(b, &mut witness);
+        if verdict == Verdict::Dark && witness {
+            (b..n).for_each(|t| f(t, 0));
+            break;
+        }
+        f(b, x);
+        b += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The walk against a model row, for any guess: a convex run K of points the screen does not
+    //! call dark (those that get light inside it), a convex lit run L inside, and spans from
+    //! anywhere.
+
+    extern crate std;
+    use super::*;
+    use proptest::prelude::*;
+    use std::vec::Vec;
+
+    /// The model: K = [k0, k1] not dark, L = [l0, l1] lit (empty when l0 > l1), and inside K
+    /// but outside L a point gets light unless `t % holes == 0`.
+    #[derive(Clone, Copy, Debug)]
+    struct Model {
+        k: (usize, usize),
+        l: (usize, usize),
+        holes: usize,
+    }
+
+    const LIT: u64 = 1000;
+
+    impl Model {
+        fn look(&self, t: usize) -> (Verdict, u64) {
+            if t < self.k.0 || t > self.k.1 {
+                (Verdict::Dark, 0)
+            } else if t >= self.l.0 && t <= self.l.1 {
+                (Verdict::Lit, LIT)
+            } else if t.is_multiple_of(self.holes) {
+                (Verdict::Unknown, 0)
+            } else {
+                (Verdict::Unknown, 1 + t as u64)
+            }
+        }
+    }
+
+    fn case() -> impl Strategy<Value = (usize, Model, Spans)> {
+        (2usize..60).prop_flat_map(|n| {
+            let at = 0..n;
+            (
+                Just(n),
+                (at.clone(), at.clone(), at.clone(), at.clone(), 1usize..5),
+                (at.clone(), at.clone(), prop::option::of((at.clone(), at))),
+            )
+                .prop_map(|(n, (k0, k1, l0, l1, holes), (a, b, lit))| {
+                    let k = (k0.min(k1), k0.max(k1));
+                    let l = (l0.max(k.0), l1.min(k.1));
+                    let outer = (a.min(b), a.max(b));
+                    let lit = lit.and_then(|(c, d)| {
+                        let (c, d) = (c.min(d).max(outer.0), c.max(d).min(outer.1));
+                        (c <= d).then_some((c, d))
+                    });
+                    (n, Model { k, l, holes }, Spans { outer, lit })
+                })
+        })
+    }
+
+    proptest! {
+        #![proptest_config(testkit::strategies::config())]
+
+        /// Every point once, with the value its own look gives, whatever the guess.
+        #[test]
+        fn walk_gives_every_point_its_look((n, model, spans) in case()) {
+            let mut got: Vec<Option<u64>> = std::vec![None; n];
+            walk(n, spans, LIT, |t| model.look(t), |t, x| {
+                assert!(got[t].is_none(), "point {t} twice");
+                got[t] = Some(x);
+            });
+            for (t, x) in got.iter().enumerate() {
+                prop_assert_eq!(*x, Some(model.look(t).1), "t = {}", t);
+            }
+        }
+    }
+}
