@@ -253,10 +253,32 @@ pub(crate) fn atan2_first_quadrant(y: u64, x: u64, coeffs: &[i64], frac: u32, ha
     }
 }
 
-/// The number of significant bits of `x` (0 for 0), by a binary search: ARMv6-M has no CLZ, and
-/// `leading_zeros` calls the library's `__clzsi2`.
+/// Whether the target counts leading zeros in one instruction (`CLZ` on ARMv7-M and the hosts).
+/// ARMv6-M and RV32IMC have none: there `leading_zeros` calls the library's `__clzsi2`.
+const CLZ: bool = cfg!(any(
+    all(target_arch = "arm", target_has_atomic = "32"),
+    target_arch = "x86_64",
+    target_arch = "aarch64"
+));
+
+/// Whether the target divides in one instruction: everything but ARMv6-M (`UDIV` on ARMv7-M,
+/// `DIVU` on RV32M, the hosts'), where a division is a library routine.
+const DIVIDE: bool = !ARMV6M;
+
+/// The number of significant bits of `x` (0 for 0): `CLZ` where the target has it, else
+/// [`bit_length_search`].
 #[inline(always)]
 pub(crate) fn bit_length(x: u32) -> u32 {
+    if CLZ {
+        32 - x.leading_zeros()
+    } else {
+        bit_length_search(x)
+    }
+}
+
+/// [`bit_length`] by a binary search and a nibble table.
+#[inline(always)]
+fn bit_length_search(x: u32) -> u32 {
     let (mut x, mut n) = (x, 0);
     if x >> 16 != 0 {
         x >>= 16;
@@ -348,6 +370,17 @@ const SQRT_TABLE: [u16; 65] = {
 /// shows. Non-increasing in d.
 #[inline(always)]
 pub(crate) fn recip16(d: u32) -> u32 {
+    if DIVIDE {
+        // d ≥ 2^15, said so that no zero check (and panic path) is compiled in.
+        (1 << 31) / d.max(1 << 15)
+    } else {
+        recip16_newton(d)
+    }
+}
+
+/// [`recip16`] without a division, for ARMv6-M.
+#[inline(always)]
+fn recip16_newton(d: u32) -> u32 {
     const TWO31: u32 = 1 << 31;
     let r = RECIP16_SEED[((d >> 8) & 127) as usize] as u32;
     // |2^31 − d·r| ≤ 2^31 · 2^-8, so the correction term stays far below 2^32.
@@ -612,6 +645,7 @@ mod tests {
             .chain([u32::MAX])
         {
             assert_eq!(bit_length(x), 32 - x.leading_zeros(), "{x}");
+            assert_eq!(bit_length_search(x), 32 - x.leading_zeros(), "{x}");
         }
         for e in 0..64 {
             for x in [1u64 << e, (1u64 << e) - 1, (1u64 << e) | 1, u64::MAX >> e] {
@@ -643,6 +677,7 @@ mod tests {
     fn recip16_is_exact() {
         for d in 1u32 << 15..1 << 16 {
             assert_eq!(recip16(d), (1u32 << 31) / d, "{d}");
+            assert_eq!(recip16_newton(d), (1u32 << 31) / d, "{d}");
         }
     }
 

@@ -33,6 +33,10 @@ fn main() {
         "ONLY_FLOAT_MICROMATH",
         "ONLY_LIBM",
         "ONLY_MICROMATH",
+        "KIND_HARD",
+        "KIND_SOFT",
+        "KIND_ATTENUATED",
+        "KIND_AFFINE",
     ];
     let chosen = probes
         .iter()

@@ -1,7 +1,8 @@
 # Writes benches/mcu/README.md: the template (readme.md.in) with its `@MCU_TABLE@` line replaced
-# by the MCU table built from results.csv. Arguments, in order: results.csv, readme.md.in.
+# by the MCU table built from results.csv and its `@KIND_TABLE@` line by the `fast` .text per
+# light kind from kinds.csv. Arguments, in order: results.csv, kinds.csv, readme.md.in.
 #
-#   awk -f number.awk -f readme.awk results.csv readme.md.in > README.md
+#   awk -f number.awk -f readme.awk results.csv kinds.csv readme.md.in > README.md
 #
 # run.sh does this after every full run, and alone with `bash benches/mcu/run.sh --report-only`.
 BEGIN { FS = "," }
@@ -23,6 +24,29 @@ file == 1 {
     text = ($6 == "" && $7 == "" && $9 == "") ? "(as above)" : n($6) " / " n($7) " / " n($9)
     table = table sprintf("| %s | %s | %s | %s | %s | %s | %s |\n", name, scene, n($3), n($4), n($5), n($8), text)
     rows++
+    next
+}
+file == 2 && FNR == 1 {
+    if ($0 != "kind,text_m0,text_m4f,text_rv32imc") {
+        print "readme.awk: unexpected header in " FILENAME ": " $0 > "/dev/stderr"
+        failed = 1
+        exit 1
+    }
+    next
+}
+file == 2 {
+    kinds = kinds sprintf("| %s | %s | %s | %s |\n", $1, n($2), n($3), n($4))
+    next
+}
+$0 == "@KIND_TABLE@" {
+    if (kinds == "") {
+        print "readme.awk: no rows in kinds.csv" > "/dev/stderr"
+        failed = 1
+        exit 1
+    }
+    print "| `fast` light kind | .text added, M0 | M4F | RV32IMC |"
+    print "|---|---|---|---|"
+    printf "%s", kinds
     next
 }
 $0 == "@MCU_TABLE@" {

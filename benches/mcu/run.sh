@@ -49,7 +49,7 @@ done
 
 # write_readme: README.md from results.csv and readme.md.in (replaced only if that succeeds).
 write_readme() {
-    awk -f number.awk -f readme.awk results.csv readme.md.in >README.md.new || {
+    awk -f number.awk -f readme.awk results.csv kinds.csv readme.md.in >README.md.new || {
         rm -f README.md.new
         exit 1
     }
@@ -72,6 +72,8 @@ readonly NAME=spotlight-mcu-bench
 # Backends with a size probe: the table's name and the feature that builds its probe. A backend
 # without one gets no .text figure.
 readonly PROBES="fast=only-fast;precise=only-precise;libm=only-float-libm;micromath=only-float-micromath;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
+# `fast` probes per light kind, each light known at build time (kinds.csv, the README's kind table).
+readonly KINDS="hard cone=kind-hard;soft edge=kind-soft;soft and attenuated=kind-attenuated;under a non-uniform scale=kind-affine"
 
 # RUSTFLAGS would replace the flags in .cargo/config.toml (the linker script among them).
 unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
@@ -187,6 +189,7 @@ else
     build "$RV" "" "$work/rv.elf"
     # Size probes first (quick builds), so the long runs come last.
     : >"$work/sizes"
+    : >"$work/kinds"
     for target in "$M0" "$M4F" "$RV"; do
         core=$(core "$target")
         build "$target" empty "$work/probe.elf"
@@ -195,6 +198,11 @@ else
         for probe in "${probes[@]}"; do
             build "$target" "${probe#*=}" "$work/probe.elf"
             printf '%s\t%s\t%s\n' "$core" "${probe%%=*}" "$(sections "$work/probe.elf")" >>"$work/sizes"
+        done
+        IFS=';' read -ra kinds <<<"$KINDS"
+        for kind in "${kinds[@]}"; do
+            build "$target" "${kind#*=}" "$work/probe.elf"
+            printf '%s\tkind:%s\t%s\n' "$core" "${kind%%=*}" "$(sections "$work/probe.elf")" >>"$work/kinds"
         done
     done
     measure m0 "$work/m0.elf"
@@ -210,4 +218,14 @@ awk -v profile="$profile" -v cores="$cores" -v csv="$csv" -f report.awk \
     "$work/sizes" "$work/m0.map" "$work/m0.counts" "$work/m0.regions" \
     "$work/m4f.map" "$work/m4f.counts" "$work/m4f.regions" \
     "$work/rv.map" "$work/rv.counts" "$work/rv.regions"
+# kinds.csv: the .text each kind's probe adds to the empty firmware, per core.
+if ! $quick; then
+    awk -F '\t' '
+        NR == FNR { if ($2 == "-") empty[$1] = $3; next }
+        { sub(/^kind:/, "", $2); if (!($2 in seen)) { seen[$2] = 1; order[++n] = $2 } text[$1, $2] = $3 - empty[$1] }
+        END {
+            print "kind,text_m0,text_m4f,text_rv32imc"
+            for (i = 1; i <= n; i++) printf "%s,%d,%d,%d\n", order[i], text["m0", order[i]], text["m4f", order[i]], text["rv", order[i]]
+        }' "$work/sizes" "$work/kinds" >kinds.csv
+fi
 $quick || write_readme

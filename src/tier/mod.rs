@@ -30,9 +30,15 @@
 //! 9. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
 //!
-//! [`Light::along`] and [`Light::color`] take the same steps (the screen stepping a line's
-//! offsets with additions); [`Light::spot`] and [`Light::attenuation`] take steps 3–7 and 3–5
-//! with 9 alone, without the box test, whatever the radius and `on`.
+//! [`Light::color`] takes the same steps. [`Light::along`] (and [`Rig::render_line`]) takes them
+//! for a row's points at one scale, and settles whole runs of the row without looking at their
+//! points: a row's quadratics in t guess where it crosses the cone, and the screen's looks at the
+//! runs' ends certify them (a dark look with a lit point beyond it, or two lit looks, by the
+//! convexity of the cone and the ball; a row whose plane through the apex misses the cone is
+//! dark whole); see `span.rs`. [`Light::spot`] and [`Light::attenuation`] take steps 3–7 and
+//! 3–5 with 9 alone, without the box test, whatever the radius and `on`.
+//!
+//! [`Rig::render_line`]: crate::rig::Rig::render_line
 //!
 //! What a light does not need is not in its compiled form: [`Kernel`] reports which parts it has.
 
@@ -289,9 +295,10 @@ impl<T: Tier> Light<T> {
     /// [`point_from_f64`](crate::point_from_f64) does). `step` is a displacement in the point
     /// format.
     ///
-    /// Exactly the values of `light` point by point, in less time: a line of at most 2^15 points
-    /// with steps below one world unit (an LED strip, a row of a pixel map) that stays inside the
-    /// format shares one scaling of its offsets and steps them with additions.
+    /// Exactly the values of [`at`](Self::at) point by point, in less time: on a line of at most
+    /// 2^15 points with steps below one world unit (an LED strip, a row of a pixel map) that
+    /// stays inside the format, the runs certainly outside the cone or certainly fully lit get
+    /// their value without a look at each point, and the rest are looked at as `at` does.
     pub fn along(&self, start: Point, step: Point, out: &mut [Level<T>]) {
         self.line_frac(start, step, out.len(), |t, x| {
             if let Some(o) = out.get_mut(t) {
@@ -655,73 +662,64 @@ mod tests {
 
 #[cfg(test)]
 mod row_tests {
-    //! The row path's bookkeeping: every point of a row visited once with its per-point value,
-    //! and the looks the spans save.
+    //! What the spans save: looks per row over the bench grid (scenes (a) and (b)), each point
+    //! of each row visited once with its per-point value.
 
-    extern crate std;
     use super::*;
     use crate::{fast::Fast, format, precise::Precise};
-    use std::vec;
 
-    fn grid_row(y: f64) -> (Point, Point) {
-        (
-            format::point_from_f64([-4.0, y, 0.0]),
-            format::point_from_f64([0.5, 0.0, 0.0]),
-        )
-    }
-
-    /// Looks per row over the 16 rows of the bench grid.
-    fn looks<T: Tier>(light: &SpotLight) -> usize {
+    /// Looks over the 16 rows of 16 points of the bench grid (x, y ∈ {−4, −3.5, …, 3.5}, z = 0).
+    fn grid_looks<T: Tier>(light: &SpotLight) -> usize {
         let compiled = Light::<T>::compile(light).unwrap();
         let screen = compiled.screen.as_ref().unwrap();
+        let step = format::point_from_f64([0.5, 0.0, 0.0]);
         let mut total = 0;
         for j in 0..16 {
-            let (start, step) = grid_row(-4.0 + 0.5 * j as f64);
+            let start = format::point_from_f64([-4.0, -4.0 + 0.5 * j as f64, 0.0]);
             let row = screen.row(start, step, 16).unwrap();
-            let mut count = 0;
+            let mut seen = [0u8; 16];
             let look = |t| {
-                count += 1;
+                total += 1;
                 let (v, p) = screen.look(&row, t);
                 (v, compiled.settle(v, p))
             };
-            let mut seen = [0u8; 16];
+            let mut visit = |t: usize, x: u64| {
+                seen[t] += 1;
+                assert_eq!(x, compiled.light_frac(point_on_line(start, step, t)));
+            };
             match screen.plan(&row, 16) {
-                span::Plan::Walk(spans) => {
-                    span::walk(16, spans, compiled.intensity, look, |t, x| {
-                        seen[t] += 1;
-                        assert_eq!(x, compiled.light_frac(point_on_line(start, step, t)));
-                    })
+                span::Plan::Walk(spans) => span::walk(16, spans, compiled.intensity, look, visit),
+                span::Plan::Dark => (0..16).for_each(|t| visit(t, 0)),
+                span::Plan::Each => {
+                    total += 16;
+                    (0..16)
+                        .for_each(|t| visit(t, compiled.light_frac(point_on_line(start, step, t))));
                 }
-                span::Plan::Dark => {
-                    for t in 0..16 {
-                        assert_eq!(compiled.light_frac(point_on_line(start, step, t)), 0);
-                    }
-                }
-                span::Plan::Each => count += 16,
             }
-            std::println!("row {j}: {count} looks");
-            total += count;
+            assert_eq!(seen, [1; 16], "row {j}");
         }
         total
     }
 
+    /// Of the grid's 256 points the hard cone (a) looks at 78 and the soft spot (b) at 75 (its
+    /// ramp, where each point needs the kernel anyway, and the rows' edges); the rows that miss
+    /// the cone are certified dark whole.
     #[test]
-    fn grid_looks() {
+    fn spans_look_at_a_third_of_the_grid() {
         let hard = SpotLight {
             location: [0.0, 0.0, 3.0],
             ..SpotLight::VRML97
         };
         let soft = SpotLight {
-            location: [0.0, 0.0, 3.0],
             beam_width: 0.3,
             cut_off_angle: 0.6,
             attenuation: [1.0, 0.1, 0.01],
             radius: 10.0,
-            ..SpotLight::VRML97
+            ..hard
         };
-        std::println!("fast hard {}", looks::<Fast>(&hard));
-        std::println!("fast soft {}", looks::<Fast>(&soft));
-        std::println!("precise hard {}", looks::<Precise>(&hard));
-        let _ = vec![0];
+        assert_eq!(grid_looks::<Fast>(&hard), 78);
+        assert_eq!(grid_looks::<Precise>(&hard), 78);
+        assert_eq!(grid_looks::<Fast>(&soft), 75);
+        assert_eq!(grid_looks::<Precise>(&soft), 75);
     }
 }

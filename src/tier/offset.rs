@@ -43,7 +43,8 @@ impl Frame {
     }
 
     /// The non-zero offset `v` (raw units, largest magnitude `largest`) in this frame, normalised
-    /// to `bits`.
+    /// to `bits`. Inline, so that a light known at build time keeps only its own frame's path.
+    #[inline(always)]
     pub(crate) fn normalised(&self, v: &[i64; 3], largest: u64, bits: u32) -> Normalised {
         match *self {
             Frame::World => {

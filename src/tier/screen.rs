@@ -334,13 +334,9 @@ const fn cos2_q30(angle: f64) -> i32 {
 /// The shift k (even) that brings an OR of magnitudes `m` < 2^32 below 2^15: then, for k > 0,
 /// the largest magnitude is at least 2^13 after it.
 #[inline(always)]
-fn scale(mut m: u32) -> u32 {
-    let mut k = 0;
-    while m >= 1 << OPERAND_BITS {
-        m >>= 2;
-        k += 2;
-    }
-    k
+fn scale(m: u32) -> u32 {
+    // The least even k with bit_length(m) − k ≤ 15.
+    (fixmath::bit_length(m).saturating_sub(OPERAND_BITS) + 1) & !1
 }
 
 /// For a line the look can step: its first offset from `floor` and the OR of the magnitudes of
@@ -366,4 +362,27 @@ fn line_offsets(floor: &[i32; 3], start: Point, step: Point, n: usize) -> Option
         m |= d[i].unsigned_abs() | d[i].checked_add(run)?.unsigned_abs();
     }
     Some((d, m))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`scale`] is the least even shift that brings `m` below 2^15, for every bit length.
+    #[test]
+    fn scale_is_the_least_even_shift() {
+        for e in 0..32 {
+            for m in [
+                1u32 << e,
+                (1u32 << e) - 1,
+                (1u32 << e) | 1,
+                u32::MAX >> (31 - e),
+            ] {
+                let k = scale(m);
+                assert_eq!(k % 2, 0, "{m}");
+                assert!(m >> k < 1 << OPERAND_BITS, "{m}");
+                assert!(k == 0 || m >> (k - 2) >= 1 << OPERAND_BITS, "{m}");
+            }
+        }
+    }
 }

@@ -62,6 +62,56 @@ pub fn run() -> Result<(), &'static str> {
     Ok(())
 }
 
+/// The `fast` light of one kind, known when the firmware is built (a `const`, not hidden behind
+/// `black_box`), so that the compiler keeps only the parts of the evaluator the light needs:
+/// what a firmware whose lights are all of that kind links.
+#[cfg(any(
+    feature = "kind-hard",
+    feature = "kind-soft",
+    feature = "kind-attenuated",
+    feature = "kind-affine"
+))]
+const KIND: spotlight::fast::Light = {
+    use spotlight::{Affine, SpotLight};
+    let soft = SpotLight {
+        attenuation: [1.0, 0.0, 0.0],
+        ..scenes::SOFT
+    };
+    let (light, ancestors) = if cfg!(feature = "kind-hard") {
+        (scenes::DEFAULT, Affine::IDENTITY)
+    } else if cfg!(feature = "kind-soft") {
+        (soft, Affine::IDENTITY)
+    } else if cfg!(feature = "kind-attenuated") {
+        (scenes::SOFT, Affine::IDENTITY)
+    } else {
+        // Scale (1, 1, 2): a non-uniform scale, evaluated in the light's local frame.
+        (
+            scenes::SOFT,
+            Affine {
+                linear: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2.0]],
+                translation: [0.0; 3],
+            },
+        )
+    };
+    match spotlight::fast::Light::compile_placed(&light, &ancestors) {
+        Ok(light) => light,
+        Err(_) => panic!("invalid light"),
+    }
+};
+
+#[cfg(any(
+    feature = "kind-hard",
+    feature = "kind-soft",
+    feature = "kind-attenuated",
+    feature = "kind-affine"
+))]
+pub fn run() -> Result<(), &'static str> {
+    for p in black_box(&scenes::GRID) {
+        black_box(KIND.at(*p));
+    }
+    Ok(())
+}
+
 /// Evaluates nothing, but keeps the points (.rodata) that the other probes read.
 #[cfg(feature = "empty")]
 pub fn run() -> Result<(), &'static str> {
