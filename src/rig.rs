@@ -94,10 +94,25 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     }
 
     /// Lights a batch of points (an LED map): `out[i]` = [`color`](Self::color)`(points[i])`,
-    /// for as many points as both slices hold.
+    /// exactly, for as many points as both slices hold.
+    ///
+    /// A run of equally spaced points (a strip, a row of a matrix, either way of a serpentine)
+    /// is lit as a row by [`render_line`](Self::render_line): the map's order is its rows.
     pub fn render(&self, points: &[Point], out: &mut [[Level<T>; 3]]) {
-        for (p, o) in points.iter().zip(out) {
-            *o = self.color(*p);
+        let n = points.len().min(out.len());
+        let (points, out) = (&points[..n], &mut out[..n]);
+        let mut i = 0;
+        while i < n {
+            let (run, step) = run(&points[i..]);
+            match step.filter(|_| run >= ROW_POINTS) {
+                Some(step) => self.render_line(points[i], step, &mut out[i..i + run]),
+                None => {
+                    for (o, p) in out[i..i + run].iter_mut().zip(&points[i..]) {
+                        *o = self.color(*p);
+                    }
+                }
+            }
+            i += run;
         }
     }
 
@@ -118,6 +133,30 @@ impl<T: Tier, const N: usize> Rig<T, N> {
             });
         }
     }
+}
+
+/// Runs shorter than this are lit point by point: a row's plan costs more than their looks.
+const ROW_POINTS: usize = 6;
+
+/// The run of equally spaced points at the start of `points` (at least one, for a non-empty
+/// slice): its length and, for two points or more, its step.
+fn run(points: &[Point]) -> (usize, Option<Point>) {
+    let difference = |a: &Point, b: &Point| -> Option<Point> {
+        let mut d = *b;
+        for i in 0..3 {
+            d[i] = b[i].checked_sub(a[i])?;
+        }
+        Some(d)
+    };
+    let Some(step) = points.get(..2).and_then(|p| difference(&p[0], &p[1])) else {
+        return (points.len().min(1), None);
+    };
+    let more = points
+        .windows(2)
+        .skip(1)
+        .take_while(|w| difference(&w[0], &w[1]) == Some(step))
+        .count();
+    (2 + more, Some(step))
 }
 
 impl<T: Tier, const N: usize> Default for Rig<T, N> {

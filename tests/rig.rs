@@ -5,7 +5,7 @@ use proptest::prelude::*;
 use spotlight::format::point_on_line;
 use spotlight::rig::{Rig, RigError};
 use spotlight::scene::Scene;
-use spotlight::{fast, point_from_f64, precise, CompileError, Tier};
+use spotlight::{fast, point_from_f64, precise, CompileError, Point, Tier};
 
 const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
 
@@ -100,6 +100,48 @@ fn render_is_color_per_point() {
     let mut short = [[fast::Level::ONE; 3]; 3];
     rig.render(&points, &mut short);
     assert_eq!(short, [out[0], out[1], out[2]]);
+}
+
+/// An LED map as firmware holds one: a serpentine matrix (rows of equally spaced points, every
+/// other one reversed), then a strip with a gap, a repeated point and scattered points. `render`
+/// lights the rows as rows and gives each point exactly `color`, in both tiers.
+#[test]
+fn render_is_color_per_point_on_a_serpentine_map() {
+    fn check<T: Tier>(scene: &Scene<'_, 8>, points: &[Point]) {
+        let rig = Rig::<T, 8>::compile(scene).unwrap();
+        let mut out = vec![[spotlight::Level::<T>::ZERO; 3]; points.len()];
+        rig.render(points, &mut out);
+        for (i, (p, o)) in points.iter().zip(&out).enumerate() {
+            assert_eq!(*o, rig.color(*p), "point {i}");
+        }
+    }
+    let mut points = Vec::new();
+    for row in 0..24 {
+        for column in 0..40 {
+            let c = if row % 2 == 0 { column } else { 39 - column };
+            points.push(point_from_f64([
+                -6.0 + 0.3 * c as f64,
+                -4.0 + 0.35 * row as f64,
+                0.0,
+            ]));
+        }
+    }
+    for t in 0..30 {
+        let x = if t < 12 { t as f64 } else { t as f64 + 3.0 };
+        points.push(point_from_f64([-3.0 + 0.25 * x, 1.5, 0.2]));
+    }
+    points.push(points[points.len() - 1]);
+    for k in 0..20u32 {
+        let h = k.wrapping_mul(2654435761);
+        points.push(point_from_f64([
+            (h % 1000) as f64 / 100.0 - 5.0,
+            (h / 1000 % 1000) as f64 / 100.0 - 5.0,
+            (h / 1_000_000 % 100) as f64 / 50.0,
+        ]));
+    }
+    let scene = stage();
+    check::<fast::Fast>(&scene, &points);
+    check::<precise::Precise>(&scene, &points);
 }
 
 /// Rows of the stage floor (the stepped path), a row through a light's apex, a row that leaves

@@ -334,9 +334,15 @@ const fn cos2_q30(angle: f64) -> i32 {
 /// The shift k (even) that brings an OR of magnitudes `m` < 2^32 below 2^15: then, for k > 0,
 /// the largest magnitude is at least 2^13 after it.
 #[inline(always)]
-fn scale(m: u32) -> u32 {
-    // The least even k with bit_length(m) − k ≤ 15.
-    (fixmath::bit_length(m).saturating_sub(OPERAND_BITS) + 1) & !1
+fn scale(mut m: u32) -> u32 {
+    // A loop: one or two rounds for the offsets of a scene a few units across, cheaper than a
+    // bit length on the M0.
+    let mut k = 0;
+    while m >= 1 << OPERAND_BITS {
+        m >>= 2;
+        k += 2;
+    }
+    k
 }
 
 /// For a line the look can step: its first offset from `floor` and the OR of the magnitudes of

@@ -60,8 +60,12 @@ impl<T: Tier> Frame for Rig<T, RIG_LIGHTS> {
     fn zero() -> Self::Out {
         [spotlight::Level::<T>::ZERO; 3]
     }
+    /// Point by point (`Rig::color`): a map in no order. `Rig::render` finds the rows of an
+    /// ordered map and lights them as the rows rows ("by rows") do.
     fn render(&self, points: &[Point], out: &mut [Self::Out]) {
-        Rig::render(self, points, out)
+        for (p, o) in points.iter().zip(out) {
+            *o = self.color(*p);
+        }
     }
 }
 
