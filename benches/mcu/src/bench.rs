@@ -30,6 +30,12 @@ pub fn run() -> Result<(), &'static str> {
     if cfg!(feature = "quick") {
         let light = <Fixed<Fast>>::light(&scenes::SOFT).ok_or("fast: (b) does not compile")?;
         bench.scene("fast", "(b)", &light, &scenes::GRID);
+        // And the row path: its spans, guesses and certificates.
+        let mut out = [spotlight::Level::<Fast>::ZERO; POINTS];
+        bench.region("lines", "fast lines", "(b)", POINTS, || {
+            rows(black_box(&light), black_box(&mut out))
+        });
+        black_box(&out);
         return Ok(());
     }
     check_ramp::<Fast>()?;
