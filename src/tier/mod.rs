@@ -663,8 +663,9 @@ mod tests {
 #[cfg(test)]
 mod row_tests {
     //! What the spans save: looks per row over the bench grid (scenes (a) and (b)), each point
-    //! of each row visited once with its per-point value.
+    //! of each row visited once with its per-point value; the half-space certificates.
 
+    extern crate std;
     use super::*;
     use crate::{fast::Fast, format, precise::Precise};
 
@@ -699,6 +700,63 @@ mod row_tests {
             assert_eq!(seen, [1; 16], "row {j}");
         }
         total
+    }
+
+    /// Rows one point unit in front of and behind the plane of a cone that opens almost to
+    /// π/2, next to its apex, and rows beyond its radius on one axis: `along` is `at` point
+    /// by point, and the rows behind the plane and beyond the radius are certified dark whole.
+    #[test]
+    fn rows_at_the_half_spaces() {
+        let light = SpotLight {
+            location: [0.0; 3],
+            direction: [0.0, 0.0, 1.0],
+            cut_off_angle: 1.56,
+            beam_width: 1.56,
+            radius: 2.0,
+            ..SpotLight::VRML97
+        };
+        let unit = crate::format::POINT_RESOLUTION;
+        let check = |z: f64, y: f64, dark: bool| {
+            for_each_tier(&light, |start, step, n, along, at, plan| {
+                let _ = (start, step, n);
+                assert_eq!(along, at, "z = {z}, y = {y}");
+                assert_eq!(plan == span::Plan::Dark, dark, "z = {z}, y = {y}");
+            }, [-8.0 * unit, y, z], [unit, 0.0, 0.0], 17);
+        };
+        check(unit, 0.0, false);
+        check(-3.0 * unit, 0.0, true);
+        check(0.5, 0.0, false);
+        check(0.5, 2.01, true);
+    }
+
+    /// For each tier: the row's levels by `along` and by `at`, and the plan.
+    fn for_each_tier(
+        light: &SpotLight,
+        check: impl Fn(Point, Point, usize, std::vec::Vec<u64>, std::vec::Vec<u64>, span::Plan),
+        start: [f64; 3],
+        step: [f64; 3],
+        n: usize,
+    ) {
+        fn one<T: Tier>(
+            light: &SpotLight,
+            check: &impl Fn(Point, Point, usize, std::vec::Vec<u64>, std::vec::Vec<u64>, span::Plan),
+            start: Point,
+            step: Point,
+            n: usize,
+        ) {
+            let compiled = Light::<T>::compile(light).unwrap();
+            let mut along = std::vec![0; n];
+            compiled.line_frac(start, step, n, |t, x| along[t] = x);
+            let at = (0..n)
+                .map(|t| compiled.light_frac(point_on_line(start, step, t)))
+                .collect();
+            let screen = compiled.screen.as_ref().unwrap();
+            let plan = screen.plan(&screen.row(start, step, n).unwrap(), n);
+            check(start, step, n, along, at, plan);
+        }
+        let (start, step) = (format::point_from_f64(start), format::point_from_f64(step));
+        one::<Fast>(light, &check, start, step, n);
+        one::<Precise>(light, &check, start, step, n);
     }
 
     /// Of the grid's 256 points the hard cone (a) looks at 78 and the soft spot (b) at 75 (its

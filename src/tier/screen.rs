@@ -202,6 +202,19 @@ impl Screen {
             guide: if cut_off + MARGIN < HALF_PI {
                 Some(Guide {
                     dark: cos2_q30(cut_off + MARGIN),
+                    reach: match radius {
+                        Some(r) => {
+                            let reach = math::ceil(
+                                r * (1.0 + MARGIN / 2.0) / crate::format::POINT_RESOLUTION,
+                            ) + 1.0;
+                            if reach < 2147483647.0 {
+                                Some(reach as i32)
+                            } else {
+                                None
+                            }
+                        }
+                        None => None,
+                    },
                     miss: {
                         let (sin, _) = math::sin_cos(cut_off + MARGIN / 2.0 + 1.0 / 8192.0);
                         math::ceil(math::ldexp(sin * sin, 32)) as u32

@@ -37,6 +37,9 @@ pub(crate) struct Guide {
     /// sin² of K's angle, cutOffAngle + margin/2 + 2^-13 (covering the axis's rounding to
     /// Q14), in Q32 rounded up: for [`Guide::misses`].
     pub miss: u32,
+    /// K's radius r·(1 + margin/2) in point units, rounded up, plus one (`None` for a light
+    /// without a radius test, or one whose radius leaves an i32): for [`Guide::outside`].
+    pub reach: Option<i32>,
 }
 
 /// The runs of a row a guess expects: `outer` the points not dark (first, last), `lit` those
@@ -84,6 +87,9 @@ impl Guide {
             pq: fixmath::dot32(&p, &q),
             nq: fixmath::norm2_32(&q),
         };
+        if self.outside(first, last, u) {
+            return Plan::Dark;
+        }
         let last_t = n as i32 - 1;
         let Some(outer) = line.inside(self.dark).and_then(|t| clamp(t, last_t)) else {
             return if self.misses(&p, &e, u) {
@@ -101,6 +107,31 @@ impl Guide {
                 (a <= b).then_some((a, b))
             });
         Plan::Walk(Spans { outer, lit })
+    }
+
+    /// Whether the row, from `first` to `last` (offsets from the floor in point units), lies
+    /// outside K by a half-space: behind the light (v·u < 0 at both ends, so along the row, and
+    /// K is within π/2 − margin/2 of the axis, far more than `u`'s rounding), or beyond K's
+    /// radius on one axis at both ends (|vᵢ| > r·(1 + margin/2)). The offset from the light is
+    /// the offset from the floor less the location's fraction, below one unit per axis.
+    fn outside(&self, first: &[i32; 3], last: &[i32; 3], u: &[i32; 3]) -> bool {
+        // v·u ≤ d·u + |f|·|u| < d·u + √3·(2^14 + 1) < d·u + 2^15.
+        let behind = |d: &[i32; 3]| {
+            (0..3)
+                .map(|i| fixmath::mul_wide_signed(d[i], u[i]))
+                .sum::<i64>()
+                + (1 << 15)
+                <= 0
+        };
+        if behind(first) && behind(last) {
+            return true;
+        }
+        // vᵢ is in (dᵢ − 1, dᵢ].
+        self.reach.is_some_and(|reach| {
+            (0..3).any(|i| {
+                (first[i] > reach && last[i] > reach) || (first[i] < -reach && last[i] < -reach)
+            })
+        })
     }
 
     /// Whether the plane through the apex and the row misses the cone K (so the row does): the
