@@ -717,11 +717,17 @@ mod row_tests {
         };
         let unit = crate::format::POINT_RESOLUTION;
         let check = |z: f64, y: f64, dark: bool| {
-            for_each_tier(&light, |start, step, n, along, at, plan| {
-                let _ = (start, step, n);
-                assert_eq!(along, at, "z = {z}, y = {y}");
-                assert_eq!(plan == span::Plan::Dark, dark, "z = {z}, y = {y}");
-            }, [-8.0 * unit, y, z], [unit, 0.0, 0.0], 17);
+            for_each_tier(
+                &light,
+                |start, step, n, along, at, plan| {
+                    let _ = (start, step, n);
+                    assert_eq!(along, at, "z = {z}, y = {y}");
+                    assert_eq!(plan == span::Plan::Dark, dark, "z = {z}, y = {y}");
+                },
+                [-8.0 * unit, y, z],
+                [unit, 0.0, 0.0],
+                17,
+            );
         };
         check(unit, 0.0, false);
         check(-3.0 * unit, 0.0, true);

@@ -201,7 +201,7 @@ impl Screen {
             },
             guide: if cut_off + MARGIN < HALF_PI {
                 Some(Guide {
-                    dark: cos2_q30(cut_off + MARGIN),
+                    dark: cos2_q16(cut_off + MARGIN),
                     reach: match radius {
                         Some(r) => {
                             let reach = math::ceil(
@@ -220,7 +220,7 @@ impl Screen {
                         math::ceil(math::ldexp(sin * sin, 32)) as u32
                     },
                     lit: if !attenuates && lit - MARGIN > 0.0 {
-                        Some(cos2_q30(lit - MARGIN))
+                        Some(cos2_q16(lit - MARGIN))
                     } else {
                         None
                     },
@@ -338,10 +338,10 @@ impl Screen {
     }
 }
 
-/// cos²α in Q30.
-const fn cos2_q30(angle: f64) -> i32 {
+/// cos²α in Q16.
+const fn cos2_q16(angle: f64) -> u32 {
     let (_, c) = math::sin_cos(angle);
-    math::round(math::ldexp(c * c, 30)) as i32
+    math::round(math::ldexp(c * c, 16)) as u32
 }
 
 /// The shift k (even) that brings an OR of magnitudes `m` < 2^32 below 2^15: then, for k > 0,

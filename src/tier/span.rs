@@ -26,14 +26,15 @@
 use super::screen::Verdict;
 use crate::fixmath;
 
-/// cos² of the screen's edges in Q30, to guess where a row crosses them.
+/// cos² of the screen's edges in Q16, to guess where a row crosses them, and K's bounds, to
+/// certify the rows that miss it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Guide {
     /// cutOffAngle + margin: beyond it the screen calls a point dark.
-    pub dark: i32,
+    pub dark: u32,
     /// (beamWidth or the hard edge) − margin: within it (and the radius) the screen calls a
     /// point lit; `None` when it never does.
-    pub lit: Option<i32>,
+    pub lit: Option<u32>,
     /// sin² of K's angle, cutOffAngle + margin/2 + 2^-13 (covering the axis's rounding to
     /// Q14), in Q32 rounded up: for [`Guide::misses`].
     pub miss: u32,
@@ -87,7 +88,7 @@ impl Guide {
             pq: fixmath::dot32(&p, &q),
             nq: fixmath::norm2_32(&q),
         };
-        if self.outside(first, last, u) {
+        if self.outside(&line, first, last) {
             return Plan::Dark;
         }
         let last_t = n as i32 - 1;
@@ -109,21 +110,18 @@ impl Guide {
         Plan::Walk(Spans { outer, lit })
     }
 
-    /// Whether the row, from `first` to `last` (offsets from the floor in point units), lies
-    /// outside K by a half-space: behind the light (v·u < 0 at both ends, so along the row, and
-    /// K is within π/2 − margin/2 of the axis, far more than `u`'s rounding), or beyond K's
-    /// radius on one axis at both ends (|vᵢ| > r·(1 + margin/2)). The offset from the light is
-    /// the offset from the floor less the location's fraction, below one unit per axis.
-    fn outside(&self, first: &[i32; 3], last: &[i32; 3], u: &[i32; 3]) -> bool {
-        // v·u ≤ d·u + |f|·|u| < d·u + √3·(2^14 + 1) < d·u + 2^15.
-        let behind = |d: &[i32; 3]| {
-            (0..3)
-                .map(|i| fixmath::mul_wide_signed(d[i], u[i]))
-                .sum::<i64>()
-                + (1 << 15)
-                <= 0
-        };
-        if behind(first) && behind(last) {
+    /// Whether the row, from `first` to `last` (offsets from the floor in point units, `line`
+    /// its ends scaled by 2^-g), lies outside K by a half-space: behind the light (v·u < 0 at
+    /// both ends, so along the row, and K is within π/2 − margin/2 of the axis, far more than
+    /// `u`'s rounding), or beyond K's radius on one axis at both ends (|vᵢ| > r·(1 + margin/2)).
+    ///
+    /// The offset from the light is the offset from the floor less the location's fraction,
+    /// below one unit per axis, so each scaled end p is within √3 of the exact offset scaled
+    /// alike (each component of the difference is in (−1/2, 1)).
+    fn outside(&self, line: &Line, first: &[i32; 3], last: &[i32; 3]) -> bool {
+        // v·u / 2^g < p·u + √3·(2^14 + 1) < p·u + 2^15, and the far end's is a + b.
+        let behind = |s: i32| s + (1 << 15) <= 0;
+        if behind(line.a) && behind(line.a + line.b) {
             return true;
         }
         // vᵢ is in (dᵢ − 1, dᵢ].
@@ -137,42 +135,34 @@ impl Guide {
     /// Whether the plane through the apex and the row misses the cone K (so the row does): the
     /// axis is further than K's angle from the plane, |ν·û| > sin α·|ν| for its normal ν.
     ///
-    /// `p` and `e` are the row's ends as offsets from the floor scaled by 2^-g and floored, so
-    /// each is within √3 of the exact offset from the light scaled alike (the floor and the
-    /// location's fraction each move it by less than one unit per axis): ν = p × e is within
-    /// Δ = √3·(|p| + |e|) + 3 of the exact normal. `u` is within 2^-14·√3/2 rad of the exact
-    /// axis, which [`miss`](Guide::miss)'s angle covers. Every bound is taken on the safe side:
-    /// a row that is not certain to miss is not called dark.
+    /// `p` and `e` are the row's ends scaled by 2^-g, each within √3 of the exact offset from the
+    /// light scaled alike (see [`outside`](Self::outside)): ν = p × e is within
+    /// √3·(|p| + |e|) + 3 of the exact normal, and ν / 2^14, floored to ν', within that / 2^14
+    /// plus √3 of the exact normal / 2^14. `u` is within 2^-14·√3/2 rad of the exact axis, which
+    /// [`miss`](Guide::miss)'s angle covers. Every bound is taken on the safe side: a row that
+    /// is not certain to miss is not called dark.
     fn misses(&self, p: &[i32; 3], e: &[i32; 3], u: &[i32; 3]) -> bool {
-        // |p_i|, |e_i| ≤ 2^14: each component of ν is within 2^29.
+        // |p_i|, |e_i| ≤ 2^14: each component of ν is within 2^29, of ν' within 2^15.
         let nu = [
-            p[1] * e[2] - p[2] * e[1],
-            p[2] * e[0] - p[0] * e[2],
-            p[0] * e[1] - p[1] * e[0],
+            (p[1] * e[2] - p[2] * e[1]) >> 14,
+            (p[2] * e[0] - p[0] * e[2]) >> 14,
+            (p[0] * e[1] - p[1] * e[0]) >> 14,
         ];
-        let l1 = |v: &[i32; 3]| v.iter().map(|c| c.unsigned_abs() as u64).sum::<u64>();
-        // Δ ≤ 2·(|p|₁ + |e|₁) + 3 < 2^18; |ν| ≤ |ν|₁.
-        let delta = 2 * (l1(p) + l1(e)) + 3;
-        // |ν·u| / 2^14 within |ν| < 2^30, less its rounding and |u|'s excess over 2^14
-        // (|u| ≤ 2^14·(1 + 2^-13)).
-        let dot = (0..3)
-            .map(|i| fixmath::mul_wide_signed(nu[i], u[i]))
-            .sum::<i64>()
-            .unsigned_abs();
-        let along = (dot >> 14).saturating_sub((dot >> 27) + 1);
+        let l1 = |v: &[i32; 3]| v.iter().map(|c| c.unsigned_abs()).sum::<u32>();
+        // Δ' ≥ (2·(|p|₁ + |e|₁) + 3) / 2^14 + √3, below 2^5; |ν'| ≤ |ν'|₁.
+        let delta = ((2 * (l1(p) + l1(e)) + 3) >> 14) + 3;
+        // |ν'·u| / |u| ≥ |ν'·u|·2^-14·(1 − 2^-14), |u| ≤ 2^14 + 1; below 2^16.
+        let dot = fixmath::dot32(&nu, u).unsigned_abs();
+        let along = (dot >> 14).saturating_sub((dot >> 28) + 1);
         let Some(gap) = along.checked_sub(delta).filter(|&g| g > 0) else {
             return false;
         };
-        // (|ν| + Δ)² ≤ |ν|² + 2Δ·|ν|₁ + Δ², below 2^62.
-        let norm2 = (0..3)
-            .map(|i| fixmath::mul_wide_signed(nu[i], nu[i]) as u64)
-            .sum::<u64>();
-        let reach = norm2 + 2 * delta * l1(&nu) + delta * delta;
+        // (|ν'| + Δ')² ≤ |ν'|² + 2Δ'·|ν'|₁ + Δ'², below 3·2^30 + 2^23.
+        let reach = fixmath::norm2_32(&nu) + 2 * delta * l1(&nu) + delta * delta;
         // sin²α·reach, rounded up: sin²α is `miss` in Q32.
-        let (hi, lo) = ((reach >> 32) as u32, reach as u32);
-        let bound = fixmath::mul_wide(hi, self.miss) + (fixmath::mul_wide(lo, self.miss) >> 32) + 1;
-        // gap < 2^30.
-        fixmath::mul_wide(gap as u32, gap as u32) > bound
+        let bound = (fixmath::mul_wide(reach, self.miss) >> 32) as u32 + 1;
+        // gap ≤ |ν'|: gap² < 3·2^30.
+        gap * gap > bound
     }
 }
 
@@ -191,34 +181,63 @@ const UNBOUNDED: i64 = 1 << 40;
 
 impl Line {
     /// The interval of τ (Q16) where the row is inside the forward cone of cos²α = `cos2`
-    /// (Q30): h(τ) = cos²α·|v|²·|u|² − (v·u)² < 0 with v·u > 0. `None` where the row misses it,
-    /// or crosses only the cone behind the light.
-    fn inside(&self, cos2: i32) -> Option<(i64, i64)> {
-        // h / 2^30 = A·τ² + 2B·τ + C, each term within 3·2^30; scaled by 4 so that B² and A·C
-        // fit an i64.
-        let kappa = |x: u32| (fixmath::mul_wide(x, cos2 as u32) >> 30) as i64;
-        let square = |x: i32, y: i32| fixmath::mul_wide_signed(x, y) >> 28;
-        let a2 = ((kappa(self.nq) - square(self.b, self.b)) >> 2) as i32;
-        let b2 = (((fixmath::mul_wide_signed(self.pq, cos2) >> 30) - square(self.a, self.b)) >> 2)
-            as i32;
-        let c2 = ((kappa(self.np) - square(self.a, self.a)) >> 2) as i32;
-        let disc = fixmath::mul_wide_signed(b2, b2) - fixmath::mul_wide_signed(a2, c2);
-        if disc < 0 || a2 == 0 {
+    /// (Q16): h(τ) = cos²α·|v|²·|u|² − (v·u)² < 0 with v·u > 0. `None` where the row misses it,
+    /// crosses only the cone behind the light, or the guess cannot tell.
+    ///
+    /// A guess: 32-bit products, the quadratic's coefficients to 14 bits, a table square root
+    /// and reciprocal.
+    fn inside(&self, cos2: u32) -> Option<(i64, i64)> {
+        // s/|u| for each end and the step: within 2^15.8.
+        let (alpha, beta) = (self.a >> 14, self.b >> 14);
+        // h / 2^30 = A·τ² + 2B·τ + C, each term within 3·2^28 after the shift by 2.
+        let kappa = |x: u32| (fixmath::mul_hi16(x, cos2) >> 2) as i32;
+        let a4 = kappa(self.nq) - ((beta.unsigned_abs() * beta.unsigned_abs()) >> 2) as i32;
+        let pq = kappa(self.pq.unsigned_abs());
+        let b4 = if self.pq < 0 { -pq } else { pq } - ((alpha * beta) >> 2);
+        let c4 = kappa(self.np) - ((alpha * alpha) >> 2);
+        // To 14 bits, so that B² − A·C fits an i32.
+        let top = a4.unsigned_abs() | b4.unsigned_abs() | c4.unsigned_abs();
+        let sh = fixmath::bit_length(top).saturating_sub(14);
+        let (a, b, c) = (a4 >> sh, b4 >> sh, c4 >> sh);
+        let disc = b * b - a * c;
+        if disc < 0 || a == 0 {
             return None;
         }
-        let r = isqrt_approx(disc as u64) as i64;
-        let (low, high) = (-(b2 as i64) - r, -(b2 as i64) + r);
-        if a2 > 0 {
+        let r = if disc == 0 {
+            0
+        } else {
+            let (y, k) = fixmath::sqrt32(disc as u32);
+            (y >> k) as i32
+        };
+        let (low, high) = (-b - r, -b + r);
+        // 1 / |a| ≈ rr·2^(16 − bl) / 2^31.
+        let bl = fixmath::bit_length(a.unsigned_abs());
+        let rr = fixmath::recip16(a.unsigned_abs() << (16 - bl)) as i32;
+        let tau = |num: i32| {
+            // num/2 · rr < 2^14.1 · 2^16; τ = num/a in Q16 = (num/2)·rr·2^(2 − bl).
+            let m = (num >> 1) * rr;
+            let m = if bl >= 2 {
+                (m >> (bl - 2)) as i64
+            } else {
+                (m as i64) << 1
+            };
+            if a < 0 {
+                -m
+            } else {
+                m
+            }
+        };
+        if a > 0 {
             // Inside between the roots: in front of the light if the middle is.
-            let (t1, t2) = (ratio_q16(low, a2), ratio_q16(high, a2));
+            let (t1, t2) = (tau(low), tau(high));
             let middle = ((t1 + t2) >> 1).clamp(-(2 << 16), 2 << 16) as i32;
             let s = self.a as i64 + (fixmath::mul_wide_signed(self.b, middle) >> 16);
             (s > 0).then_some((t1, t2))
         } else if self.b > 0 {
             // Inside beyond the larger root (A < 0 divides the order).
-            Some((ratio_q16(low, a2), UNBOUNDED))
+            Some((tau(low), UNBOUNDED))
         } else {
-            Some((-UNBOUNDED, ratio_q16(high, a2)))
+            Some((-UNBOUNDED, tau(high)))
         }
     }
 }
@@ -226,69 +245,11 @@ impl Line {
 /// The points t = τ·(n − 1) strictly inside (τ1, τ2) (Q16), within [0, `last`], as (first,
 /// last); `None` for none.
 fn clamp((t1, t2): (i64, i64), last: i32) -> Option<(usize, usize)> {
-    let at = |tau: i64| {
-        let tau = tau.clamp(-(2 << 16), 2 << 16) as i32;
-        fixmath::mul_wide_signed(tau, last) >> 16
-    };
+    // τ within [−1, 1] decides the same points of [0, 1], and τ·last fits an i32 (last < 2^15).
+    let at = |tau: i64| (tau.clamp(-(1 << 16), 1 << 16) as i32 * last) >> 16;
     let first = (at(t1) + 1).max(0);
-    let end = at(t2).min(last as i64);
+    let end = at(t2).min(last);
     (first <= end).then_some((first as usize, end as usize))
-}
-
-/// ≈ num / den in Q16 for |num| < 2^40, den ≠ 0 (to about 2^-14 relative), saturating at
-/// ±[`UNBOUNDED`]: 16-bit operands and [`fixmath::recip16`], no division.
-fn ratio_q16(num: i64, den: i32) -> i64 {
-    let (n, d) = (num.unsigned_abs(), den.unsigned_abs());
-    if n == 0 {
-        return 0;
-    }
-    let (jn, jd) = (fixmath::bit_length64(n), fixmath::bit_length(d));
-    let n16 = to16(n, jn);
-    let d16 = to16(d as u64, jd);
-    // n/d = n16·2^(jn−16) / (d16·2^(jd−16)), and recip16 is 2^31 / d16.
-    let q = (n16 * fixmath::recip16(d16)) >> 16;
-    // q·2^(jn − jd − 15) in Q16: shift by jn − jd + 1.
-    let shift = jn as i32 - jd as i32 + 1;
-    let m = if shift >= 24 {
-        UNBOUNDED
-    } else if shift >= 0 {
-        ((q as i64) << shift).min(UNBOUNDED)
-    } else if shift > -32 {
-        (q >> -shift) as i64
-    } else {
-        0
-    };
-    if (num < 0) != (den < 0) {
-        -m
-    } else {
-        m
-    }
-}
-
-/// `x` (of bit length `j` > 0) scaled to 16 significant bits.
-fn to16(x: u64, j: u32) -> u32 {
-    if j > 16 {
-        fixmath::shr64(x, j - 16)
-    } else {
-        (x as u32) << (16 - j)
-    }
-}
-
-/// ≈ √x for x < 2^62, within 2^-12 relative (a guess needs no more).
-fn isqrt_approx(x: u64) -> u32 {
-    if x == 0 {
-        return 0;
-    }
-    // x / 4^j < 2^32.
-    let j = fixmath::bit_length64(x).saturating_sub(32).div_ceil(2);
-    let x32 = fixmath::shr64(x, 2 * j).max(1);
-    let (y, k) = fixmath::sqrt32(x32);
-    // √x ≈ y·2^(j − k), k ≥ 0.
-    if j >= k {
-        y << (j - k)
-    } else {
-        y >> (k - j)
-    }
 }
 
 /// Lights the points 0..n of a row through `look(t)` (the screen's verdict on point t and the
