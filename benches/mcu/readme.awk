@@ -7,12 +7,16 @@
 # run.sh does this after every full run, and alone with `bash benches/mcu/run.sh --report-only`.
 BEGIN { FS = "," }
 FNR == 1 { file++ }
-file == 1 && FNR == 1 {
-    if ($0 != "tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f,rv32imc_instructions,text_rv32imc") {
+# Fails unless the current line is the CSV header `expected`.
+function header(expected) {
+    if ($0 != expected) {
         print "readme.awk: unexpected header in " FILENAME ": " $0 > "/dev/stderr"
         failed = 1
         exit 1
     }
+}
+file == 1 && FNR == 1 {
+    header("tier,scene,m0_instructions,m0_cycles,m4f_instructions,text_m0,text_m4f,rv32imc_instructions,text_rv32imc")
     next
 }
 file == 1 {
@@ -27,11 +31,7 @@ file == 1 {
     next
 }
 file == 2 && FNR == 1 {
-    if ($0 != "kind,text_m0,text_m4f,text_rv32imc") {
-        print "readme.awk: unexpected header in " FILENAME ": " $0 > "/dev/stderr"
-        failed = 1
-        exit 1
-    }
+    header("kind,text_m0,text_m4f,text_rv32imc")
     next
 }
 file == 2 {
