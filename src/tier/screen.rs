@@ -283,7 +283,7 @@ impl Screen {
         (self.decide(&d.map(|x| x >> row.k), row.limits), p)
     }
 
-    /// What [`span::walk`](super::span::walk) starts from on `row` of `n` points.
+    /// What [`span::walk`] starts from on `row` of `n` points.
     pub(crate) fn plan(&self, row: &Row, n: usize) -> Plan {
         let Some(guide) = self.guide.filter(|_| n >= span::MIN_POINTS) else {
             return Plan::Each;

@@ -17,11 +17,13 @@
 //!   after a witness makes every t ≥ b dark;
 //! - two points the screen calls lit make every point between them lit.
 //!
-//! Where to look is guessed per row ([`Guide::guess`]): the cone's edges are where a quadratic
-//! in t changes sign, and its roots are taken in 32-bit pieces with a table square root and a
-//! table reciprocal, to a few parts in 2¹⁵. The guess decides only which points are looked at:
-//! a wrong one costs looks (the walk moves point by point until a look certifies), never a
-//! value, so every point gets exactly what its own look and the kernel give it.
+//! A row that misses K by a half-space (behind the light, beyond the radius on one axis) or by
+//! the plane through the apex is dark whole, with no look. Elsewhere, where to look is guessed
+//! per row ([`Guide::plan`]): the cone's edges are where a quadratic in t changes sign, and its
+//! roots are taken in 32-bit products with the coefficients to 14 bits, a table square root and
+//! a table reciprocal. The guess decides only which points are looked at: a wrong one costs
+//! looks (the walk moves point by point until a look certifies), never a value, so every point
+//! gets exactly what its own look and the kernel give it.
 
 use super::screen::Verdict;
 use crate::fixmath;

@@ -14,7 +14,7 @@
 //! encoding does. Every position is a byte offset into the file's text.
 //!
 //! Not supported: a PROTO of the other encoding (an `ExternProtoDeclare` naming a classic file,
-//! or an EXTERNPROTO naming an XML one) is skipped with [`WarningKind::OtherEncoding`]; entities
+//! or an EXTERNPROTO naming an XML one) is skipped with [`WarningKind::OtherEncoding`](crate::scene::WarningKind::OtherEncoding); entities
 //! declared in a DOCTYPE are not expanded (XML's five and character references are, in urls).
 //!
 //! [`Lexer::xml`]: super::lex::Lexer::xml
