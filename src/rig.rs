@@ -99,20 +99,26 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     /// A run of equally spaced points (a strip, a row of a matrix, either way of a serpentine)
     /// is lit as a row by [`render_line`](Self::render_line): the map's order is its rows.
     pub fn render(&self, points: &[Point], out: &mut [[Level<T>; 3]]) {
-        let n = points.len().min(out.len());
-        let (points, out) = (&points[..n], &mut out[..n]);
-        let mut i = 0;
-        while i < n {
-            let (run, step) = run(&points[i..]);
+        let (mut points, mut out) = (points, out);
+        while let Some(&start) = points.first() {
+            let (run, step) = run(points);
+            // Slices taken with `split_at_checked`: no panic path, whatever the lengths.
+            let (Some((now, rest)), Some((lit, more))) = (
+                points.split_at_checked(run),
+                core::mem::take(&mut out).split_at_mut_checked(run),
+            ) else {
+                // The last points, past the end of `out`: as many as it holds.
+                break;
+            };
             match step.filter(|_| run >= ROW_POINTS) {
-                Some(step) => self.render_line(points[i], step, &mut out[i..i + run]),
+                Some(step) => self.render_line(start, step, lit),
                 None => {
-                    for (o, p) in out[i..i + run].iter_mut().zip(&points[i..]) {
+                    for (o, p) in lit.iter_mut().zip(now) {
                         *o = self.color(*p);
                     }
                 }
             }
-            i += run;
+            (points, out) = (rest, more);
         }
     }
 
@@ -120,7 +126,12 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     /// [`color`](Self::color)`(start + t·step)` for every `t < out.len()`, exactly, by
     /// [`Light::along`]'s stepping, one light at a time.
     pub fn render_line(&self, start: Point, step: Point, out: &mut [[Level<T>; 3]]) {
-        out.fill([Level::ZERO; 3]);
+        // By index: a fill's trip count is a division by the element size at opt-level "s".
+        for t in 0..out.len() {
+            if let Some(o) = out.get_mut(t) {
+                *o = [Level::ZERO; 3];
+            }
+        }
         for light in &self.lights {
             light.line_frac(start, step, out.len(), |t, x| {
                 let Some(o) = out.get_mut(t).filter(|_| x != 0) else {

@@ -42,7 +42,7 @@ impl<T: Tier> Ahead<T> {
             self.len = fill(&mut self.colors);
             self.at = 0;
         }
-        let color = *self.colors[..self.len].get(self.at)?;
+        let color = *self.colors.get(..self.len)?.get(self.at)?;
         self.at += 1;
         Some(color)
     }
@@ -163,7 +163,7 @@ where
                 *slot = *point.borrow();
                 len += 1;
             }
-            rig.render(&chunk[..len], colors);
+            rig.render(chunk.get(..len).unwrap_or_default(), colors);
             len
         })
     }
@@ -199,7 +199,10 @@ impl<T: Tier, const N: usize> Iterator for Line<'_, T, N> {
         } = self;
         ahead.next(|colors| {
             let len = (*left).min(CHUNK);
-            rig.render_line(*next, *step, &mut colors[..len]);
+            let Some(colors) = colors.get_mut(..len) else {
+                return 0;
+            };
+            rig.render_line(*next, *step, colors);
             // Saturating steps reach start + t·step saturated: each coordinate moves one way.
             *next = crate::format::point_on_line(*next, *step, len);
             *left -= len;

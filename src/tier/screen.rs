@@ -290,7 +290,8 @@ impl Screen {
         };
         // The last point's offset is inside an i32 (`row`).
         let last = (n - 1) as i32;
-        let end = [0, 1, 2].map(|i| row.first[i] + last * row.step[i]);
+        let (d, s) = (row.first, row.step);
+        let end = [d[0] + last * s[0], d[1] + last * s[1], d[2] + last * s[2]];
         guide.plan(&row.first, &end, row.k, &self.direction, n)
     }
 
