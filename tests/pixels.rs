@@ -207,8 +207,8 @@ fn a_short_carry_rounds_the_rest() {
     }
 }
 
-/// A driver pulls pixels one at a time: the map is read at most 16 points ahead of it (a chunk,
-/// lit as rows by `render`), and no frame buffer stands between them.
+/// A driver pulls pixels one at a time and each is lit when pulled: the map is read point by
+/// point, in step with the driver, and no frame buffer stands between them.
 #[test]
 fn pixels_are_computed_as_pulled() {
     let rig = rig::<fast::Fast>();
@@ -219,29 +219,18 @@ fn pixels_are_computed_as_pulled() {
     assert_eq!(read.get(), 0);
     for pulled in 1..=map.len() {
         let pixel = pixels.next().unwrap();
-        assert!(read.get() >= pulled, "pixel {pulled} before its point");
-        assert_eq!(
-            read.get(),
-            map.len().min(pulled.div_ceil(16) * 16),
-            "pixel {pulled}"
-        );
-        assert_eq!(
-            pixels.size_hint(),
-            (map.len() - pulled, Some(map.len() - pulled))
-        );
+        assert_eq!(read.get(), pulled);
         let want = GAMMA_2_8
             .apply_color(rig.color(map[pulled - 1]))
             .map(nearest_u8);
         assert_eq!(pixel, rgb8(want));
     }
     assert_eq!(pixels.next(), None);
-    // The iterators hold a reference to the rig, the points' iterator, the curve and 16 colours
-    // lit ahead: their size does not grow with the strip.
-    let ahead = 16 * core::mem::size_of::<[fast::Level; 3]>();
+    // The iterators hold a reference to the rig, the points' iterator and the curve: their size
+    // does not grow with the strip.
     let size = core::mem::size_of_val(&rig.pixels(&map).gamma(&SRGB));
-    assert!(size <= 6 * core::mem::size_of::<usize>() + ahead, "{size}");
-    let size = core::mem::size_of_val(&rig.pixels_line(map[0], map[1], 1 << 20));
-    assert!(size <= 64 + ahead, "{size}");
+    assert!(size <= 4 * core::mem::size_of::<usize>(), "{size}");
+    assert!(core::mem::size_of_val(&rig.pixels_line(map[0], map[1], 1 << 20)) <= 48);
 }
 
 /// `Pixels::new` takes any levels: a single light's, point by point.

@@ -12,52 +12,11 @@ use core::iter::FusedIterator;
 use core::slice;
 use rgb::{RGB16, RGB8};
 
-/// Pixels lit ahead of the driver, so that a run of them is lit as a row: 16 colours (96 bytes
-/// for `fast`, 192 for `precise`).
-const CHUNK: usize = 16;
-
-/// The colours lit ahead, `colors[at..len]` not yet pulled.
-#[derive(Clone, Debug)]
-struct Ahead<T: Tier> {
-    colors: [[Level<T>; 3]; CHUNK],
-    at: usize,
-    len: usize,
-}
-
-impl<T: Tier> Ahead<T> {
-    const EMPTY: Self = Ahead {
-        colors: [[Level::ZERO; 3]; CHUNK],
-        at: 0,
-        len: 0,
-    };
-
-    /// The next colour, lighting the next chunk by `fill` (which gives how many it lit) when
-    /// none is left.
-    #[inline]
-    fn next(
-        &mut self,
-        fill: impl FnOnce(&mut [[Level<T>; 3]; CHUNK]) -> usize,
-    ) -> Option<[Level<T>; 3]> {
-        if self.at == self.len {
-            self.len = fill(&mut self.colors);
-            self.at = 0;
-        }
-        let color = *self.colors.get(..self.len)?.get(self.at)?;
-        self.at += 1;
-        Some(color)
-    }
-
-    fn left(&self) -> usize {
-        self.len - self.at
-    }
-}
-
 /// A rig's colour at each point of an iterator ([`Rig::pixels`]).
 #[derive(Clone, Debug)]
 pub struct Points<'r, T: Tier, const N: usize, I> {
     rig: &'r Rig<T, N>,
     points: I,
-    ahead: Ahead<T>,
 }
 
 /// A rig's colour along a line of points ([`Rig::pixels_line`]).
@@ -67,7 +26,6 @@ pub struct Line<'r, T: Tier, const N: usize> {
     next: Point,
     step: Point,
     left: usize,
-    ahead: Ahead<T>,
 }
 
 /// An LED strip's pixels through the output stage: each item is one pixel's colour as 8-bit
@@ -102,8 +60,7 @@ pub struct Dithered<'c, S, C = Linear> {
 impl<T: Tier, const N: usize> Rig<T, N> {
     /// The rig's colour at each of `points` (a slice, an array, any iterator of points), as
     /// 8-bit `RGB8` pixels for `SmartLedsWrite::write`: pixel `i` is
-    /// [`color`](Self::color)`(points[i])` mapped by [`Level::to_u8`], lit 16 pixels ahead of
-    /// the driver by [`render`](Self::render) (so that a map's rows are lit as rows).
+    /// [`color`](Self::color)`(points[i])` mapped by [`Level::to_u8`], computed when pulled.
     /// Add the output stage with [`gamma`](Pixels::gamma), [`dither`](Pixels::dither) or
     /// [`rgb16`](Pixels::rgb16).
     ///
@@ -128,20 +85,19 @@ impl<T: Tier, const N: usize> Rig<T, N> {
         Pixels::new(Points {
             rig: self,
             points: points.into_iter(),
-            ahead: Ahead::EMPTY,
         })
     }
 
     /// [`pixels`](Self::pixels) of the line of `count` points `start + t·step`, each
     /// coordinate saturating at the point format's limits: the colours
-    /// [`render_line`](Self::render_line) gives, lit 16 at a time by it.
+    /// [`render_line`](Self::render_line) gives, one pixel at a time (each by
+    /// [`color`](Self::color), without `render_line`'s stepping).
     pub fn pixels_line(&self, start: Point, step: Point, count: usize) -> Pixels<Line<'_, T, N>> {
         Pixels::new(Line {
             rig: self,
             next: start,
             step,
             left: count,
-            ahead: Ahead::EMPTY,
         })
     }
 }
@@ -155,26 +111,12 @@ where
 
     #[inline]
     fn next(&mut self) -> Option<[Level<T>; 3]> {
-        let (rig, points) = (self.rig, &mut self.points);
-        self.ahead.next(|colors| {
-            let mut chunk = [[crate::format::I16F16::ZERO; 3]; CHUNK];
-            let mut len = 0;
-            for (slot, point) in chunk.iter_mut().zip(points) {
-                *slot = *point.borrow();
-                len += 1;
-            }
-            rig.render(chunk.get(..len).unwrap_or_default(), colors);
-            len
-        })
+        let point = self.points.next()?;
+        Some(self.rig.color(*point.borrow()))
     }
 
     fn size_hint(&self) -> (usize, Option<usize>) {
-        let (low, high) = self.points.size_hint();
-        let left = self.ahead.left();
-        (
-            low.saturating_add(left),
-            high.and_then(|h| h.checked_add(left)),
-        )
+        self.points.size_hint()
     }
 }
 
@@ -190,29 +132,17 @@ impl<T: Tier, const N: usize> Iterator for Line<'_, T, N> {
 
     #[inline]
     fn next(&mut self) -> Option<[Level<T>; 3]> {
-        let Line {
-            rig,
-            next,
-            step,
-            left,
-            ahead,
-        } = self;
-        ahead.next(|colors| {
-            let len = (*left).min(CHUNK);
-            let Some(colors) = colors.get_mut(..len) else {
-                return 0;
-            };
-            rig.render_line(*next, *step, colors);
-            // Saturating steps reach start + t·step saturated: each coordinate moves one way.
-            *next = crate::format::point_on_line(*next, *step, len);
-            *left -= len;
-            len
-        })
+        self.left = self.left.checked_sub(1)?;
+        let color = self.rig.color(self.next);
+        // Saturating steps reach start + t·step saturated: each coordinate moves one way.
+        for (c, s) in self.next.iter_mut().zip(self.step) {
+            *c = c.saturating_add(s);
+        }
+        Some(color)
     }
 
     fn size_hint(&self) -> (usize, Option<usize>) {
-        let left = self.left + self.ahead.left();
-        (left, Some(left))
+        (self.left, Some(self.left))
     }
 }
 
