@@ -48,9 +48,10 @@ impl Arithmetic for Fast {
     const OPERAND_BITS: u32 = 14;
     const FRAC_BITS: u32 = 15;
     const LEVEL_BITS: u32 = 8;
-    // Fitted (iteratively reweighted least squares, near-minimax on [0, 1], 8.2e-5 rad); the
-    // exhaustive test over all Q15 arguments measures at most 9.7e-5 rad with the final rounding.
-    const ATAN: &'static [i64] = &[1072897723, -344859641, 157051857, -41862524];
+    // asin(t) = t·P(t²), fitted (iteratively reweighted least squares, near-minimax on
+    // [0, 0.7085], 1.9e-5 rad); the exhaustive test over the Q15 arguments measures at most
+    // 7.3e-5 rad with the coefficients and the evaluation in Q15.
+    const ARC: &'static [i64] = &[1073490029, 184983505, 42740484, 127485735];
 
     type Cone = Narrow;
     type Falloff = Narrow;
@@ -72,43 +73,20 @@ impl Arithmetic for Fast {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fixmath::{atan2_first_quadrant, atan_unit};
+    use crate::fixmath::{series15, series_q15};
 
-    /// Every Q15 argument of the polynomial: the documented 9.7e-5 rad bound, and monotone; the
-    /// coefficients meet [`atan_unit`]'s bound.
+    /// Every Q15 argument up to 0.7085: the documented 7.3e-5 rad bound, and monotone.
     #[test]
-    fn atan_exhaustive() {
-        assert!(Fast::ATAN.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
-        let frac = Fast::FRAC_BITS;
+    fn asin_exhaustive() {
+        let coeffs = series_q15(Fast::ARC);
         let (mut worst, mut previous) = (0.0f64, 0);
-        for t in 0..=1i64 << frac {
-            let x = t as f64 / (1 << frac) as f64;
-            let raw = atan_unit(t, Fast::ATAN, frac);
-            assert!(raw >= previous, "atan decreased at {t}");
-            previous = raw;
-            worst = worst.max((raw as f64 / (1 << frac) as f64 - libm::atan(x)).abs());
-        }
-        assert!(worst <= 9.7e-5, "{worst}");
-    }
-
-    /// Every 16-bit (x, y) on the border of the first quadrant's square: the folded atan2 is
-    /// within the polynomial's bound and never decreases as the angle grows.
-    #[test]
-    fn atan2_exhaustive_on_the_square() {
-        let frac = Fast::FRAC_BITS;
-        let half_pi = libm::round(core::f64::consts::FRAC_PI_2 * (1 << frac) as f64) as i64;
-        let side = 1u64 << 15;
-        let mut previous = -1;
-        let border = (0..=side)
-            .map(|y| (y, side))
-            .chain((0..side).rev().map(|x| (side, x)));
-        for (y, x) in border.filter(|&(_, x)| x > 0) {
-            let got = atan2_first_quadrant(y, x, Fast::ATAN, frac, half_pi);
-            let exact = libm::atan2(y as f64, x as f64);
-            // The polynomial's bound plus the quotient's truncation to Q15.
-            assert!((got as f64 / (1 << frac) as f64 - exact).abs() <= 9.7e-5 + 3.1e-5);
-            assert!(got >= previous, "atan2 decreased at ({y}, {x})");
+        for t in 0..=23216u32 {
+            let got = series15(t, &coeffs);
+            assert!(got >= previous, "asin decreased at {t}");
             previous = got;
+            let exact = libm::asin(t as f64 / 32768.0);
+            worst = worst.max((got as f64 / 32768.0 - exact).abs());
         }
+        assert!(worst <= 7.3e-5, "{worst}");
     }
 }

@@ -421,17 +421,8 @@ pub(crate) fn recip_q15(x: u32) -> u32 {
     recip16(x >> j) >> j
 }
 
-/// num · 2^15 / den in Q15 for 0 ≤ num ≤ den, 2^15 ≤ den < 2^32, within 2^-14 relative plus one
-/// unit: both scaled to 16 bits, then [`recip16`].
-#[inline(always)]
-pub(crate) fn ratio_q15(num: u32, den: u32) -> u32 {
-    let j = bit_length(den) - 16;
-    let (n, d) = (num >> j, den >> j);
-    ((n * recip16(d)) >> 16).min(1 << 15)
-}
-
-/// The Q15 coefficients of an atan polynomial given in Q30 (its first four terms).
-pub(crate) const fn atan_q15(coeffs: &[i64]) -> [i32; 4] {
+/// The Q15 coefficients of an odd series t·P(t²) given in Q30 (its first four terms).
+pub(crate) const fn series_q15(coeffs: &[i64]) -> [i32; 4] {
     let mut out = [0i32; 4];
     let mut i = 0;
     while i < 4 && i < coeffs.len() {
@@ -441,9 +432,10 @@ pub(crate) const fn atan_q15(coeffs: &[i64]) -> [i32; 4] {
     out
 }
 
-/// atan(t) for t in [0, 2^15] (that is [0, 1]) in Q15, as t·P(t²) evaluated in 32-bit Q15.
+/// t·P(t²) for t in [0, 2^15] (that is [0, 1]) in Q15, evaluated in 32-bit Q15 and rounded
+/// once: P's coefficients in Q15 from [`series_q15`], each below 2^16.
 #[inline(always)]
-pub(crate) fn atan_unit15(t: u32, coeffs: &[i32; 4]) -> i32 {
+pub(crate) fn series15(t: u32, coeffs: &[i32; 4]) -> i32 {
     let t = t as i32;
     let t2 = (t * t) >> 15;
     let mut acc = coeffs[3];
@@ -452,6 +444,37 @@ pub(crate) fn atan_unit15(t: u32, coeffs: &[i32; 4]) -> i32 {
     acc = ((acc * t2) >> 15) + coeffs[0];
     (acc * t + (1 << 14)) >> 15
 }
+
+/// 1/√x for x in [2^26, 2^30) (the squared length of an offset normalised to 14 bits) as
+/// `(r, j)`: 1/√x ≈ r · 2^(j − 30), r in [2^15, 2^16], j in {0, 1}. x is scaled by 4^j into
+/// [2^28, 2^30) and 1/√ read from a 97-point table with linear interpolation: within 1.1e-4
+/// relative. Outside that range the result is not meaningful (but there is no panic).
+#[inline(always)]
+pub(crate) fn rsqrt30(x: u32) -> (u32, u32) {
+    let j = (x < 1 << 28) as u32;
+    let m = x << (2 * j);
+    // m in [2^28, 2^30): its top 7 bits are the interval, the next 16 the fraction.
+    let i = ((m >> 23) as usize).saturating_sub(32).min(95);
+    let f = (m >> 7) & 0xffff;
+    let (a, b) = (RSQRT_TABLE[i] as u32, RSQRT_TABLE[i + 1] as u32);
+    // The table falls: a ≥ b.
+    (RSQRT_BASE + a - (((a - b) * f) >> 16), j)
+}
+
+const RSQRT_BASE: u32 = 1 << 15;
+
+/// 2^30 / √(t · 2^23) − 2^15, rounded, for t in [32, 128] (at index t − 32).
+const RSQRT_TABLE: [u16; 97] = {
+    let mut table = [0u16; 97];
+    let mut i = 0;
+    while i < 97 {
+        let t = (i + 32) as f64;
+        let r = 1073741824.0 / math::sqrt(t * 8388608.0);
+        table[i] = (math::round(r) as u32 - RSQRT_BASE) as u16;
+        i += 1;
+    }
+    table
+};
 
 /// u·d for |u_i| ≤ 2^15, |d_i| ≤ 2^14 and |u|·|d| < 2^31.
 #[inline(always)]
@@ -479,22 +502,6 @@ pub(crate) fn cone_squares(u: &[i32; 3], d: &[i32; 3], s: i32, shift: u32) -> (u
         + sq(u[2] * d[0] - u[0] * d[2])
         + sq(u[0] * d[1] - u[1] * d[0]);
     (w2, sq(s))
-}
-
-/// atan2(√w2, x) in Q15 radians for x ≥ 0, w2 < 2^32 and x below 2^16 (not both 0), folded through
-/// π/2 − atan(x/y) so the polynomial only sees [0, 1]. `half_pi` is π/2 in Q15.
-pub(crate) fn atan2_q15(w2: u32, x: u32, coeffs: &[i32; 4], half_pi: i32) -> i32 {
-    if w2 == 0 {
-        return 0;
-    }
-    // √w2 ≈ y·2^-k: compare y with x·2^k (below 2^31).
-    let (y, k) = sqrt32(w2);
-    let x = x << k;
-    if y <= x {
-        atan_unit15(ratio_q15(y, x), coeffs)
-    } else {
-        half_pi - atan_unit15(ratio_q15(x, y), coeffs)
-    }
 }
 
 #[cfg(test)]
@@ -722,12 +729,22 @@ mod tests {
             assert!(r <= previous, "{x}");
             previous = r;
         }
-        for den in [1u32 << 15, 40000, 65535, 1 << 20, 123456789, u32::MAX] {
-            for num in [0, 1, den / 3, den / 2, den - 1, den] {
-                let exact = (num as f64) * 32768.0 / den as f64;
-                let got = ratio_q15(num, den) as f64;
-                assert!((got - exact).abs() <= 1.0 + exact * 6.2e-5, "{num}/{den}");
+    }
+
+    /// Every interval and fraction of the table, at both ends of the bits below it, for both
+    /// scales: within the bound.
+    #[test]
+    fn rsqrt30_is_close() {
+        let mut worst = 0.0f64;
+        for m in (1u32 << 28..1 << 30).step_by(1 << 7) {
+            for x in [m, m + 127, m >> 2, (m >> 2) + 31] {
+                let (r, j) = rsqrt30(x);
+                assert!((1 << 15..=1 << 16).contains(&r), "{x}");
+                assert_eq!(j, (x < 1 << 28) as u32);
+                let got = r as f64 * libm::pow(2.0, j as f64 - 30.0);
+                worst = worst.max((got * (x as f64).sqrt() - 1.0).abs());
             }
         }
+        assert!(worst <= 1.1e-4, "{worst}");
     }
 }

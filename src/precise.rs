@@ -48,7 +48,7 @@ impl Arithmetic for Precise {
     const LEVEL_BITS: u32 = 16;
     // Fitted (iteratively reweighted least squares, near-minimax on [0, 1]); the dense test
     // measures at most 2.6e-7 rad of error.
-    const ATAN: &'static [i64] = &[
+    const ARC: &'static [i64] = &[
         1073737649, -357742511, 212684758, -142091763, 85494953, -36081974, 7314010,
     ];
 
@@ -77,13 +77,13 @@ mod tests {
     /// meet [`atan_unit`]'s bound.
     #[test]
     fn atan_dense() {
-        assert!(Precise::ATAN.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
+        assert!(Precise::ARC.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
         let frac = Precise::FRAC_BITS;
         let mut worst = 0.0f64;
         for i in 0..=1i64 << 20 {
             let t = i << (frac - 20);
             let x = t as f64 / (1u64 << frac) as f64;
-            let got = atan_unit(t, Precise::ATAN, frac) as f64 / (1u64 << frac) as f64;
+            let got = atan_unit(t, Precise::ARC, frac) as f64 / (1u64 << frac) as f64;
             worst = worst.max((got - libm::atan(x)).abs());
         }
         assert!(worst <= 2.6e-7, "{worst}");

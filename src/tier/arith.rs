@@ -2,8 +2,8 @@
 //!
 //! [`Tier`] is public: a tier's name and contract. Its sealed supertrait
 //! [`Arithmetic`] holds the numeric parameters of the kernel (the operand width, the fraction
-//! bits of angles and factors, Q`FRAC_BITS`, and of the output level, and the arctangent
-//! polynomial), the tier's products, and, as associated types, the implementations of the cone,
+//! bits of angles and factors, Q`FRAC_BITS`, and of the output level, and the ramp's angle
+//! series), the tier's products, and, as associated types, the implementations of the cone,
 //! the falloff and the radius for its operand width ([`ConeWidth`], [`FalloffWidth`],
 //! [`RadiusWidth`]): `narrow::Narrow` (16-bit operands, 32-bit products) or `wide::Wide`
 //! (30-bit operands, 64-bit products). Each is one algorithm for its width, with no branch on the
@@ -42,8 +42,10 @@ pub trait Arithmetic: Copy + Ord + core::hash::Hash + core::fmt::Debug {
     const FRAC_BITS: u32;
     /// Fraction bits of the output level.
     const LEVEL_BITS: u32;
-    /// atan(t) = t·P(t²) on [0, 1]: P's coefficients in Q30, lowest order first.
-    const ATAN: &'static [i64];
+    /// The ramp's angle as an odd series θ = t·P(t²): P's coefficients in Q30, lowest order
+    /// first. For the wide width t = tan θ on [0, 1] (atan), for the narrow one t = sin θ on
+    /// [0, 0.708] (asin).
+    const ARC: &'static [i64];
     /// The cone at this tier's operand width.
     type Cone: ConeWidth;
     /// The attenuation at this tier's operand width.
@@ -60,9 +62,9 @@ pub trait Arithmetic: Copy + Ord + core::hash::Hash + core::fmt::Debug {
 pub trait ConeWidth {
     /// The form of the edges this width compares with.
     const FORM: cone::Form;
-    /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0, `u` the normalised
+    /// The spot factor in Q`FRAC_BITS` for a point with v·d = `s` > 0, `n` the normalised
     /// offset and `d` the unit direction.
-    fn spot<A: Arithmetic>(cone: &Cone, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64;
+    fn spot<A: Arithmetic>(cone: &Cone, n: &Normalised, d: &[i32; 3], s: i64) -> u64;
 }
 
 /// An attenuation's per-point evaluation at one operand width.

@@ -377,7 +377,7 @@ impl<T: Tier> Light<T> {
                 if s <= 0 {
                     0
                 } else {
-                    T::Cone::spot::<T>(&self.cone, &n.u, &self.direction, s)
+                    T::Cone::spot::<T>(&self.cone, &n, &self.direction, s)
                 }
             }
         };
@@ -430,7 +430,7 @@ impl<T: Tier> Light<T> {
             return 0;
         }
         // The cone first: it rejects more points than the radius in most scenes.
-        let spot = T::Cone::spot::<T>(&self.cone, &n.u, &self.direction, s);
+        let spot = T::Cone::spot::<T>(&self.cone, &n, &self.direction, s);
         if spot == 0 || !T::Radius::contains(&self.radius, &n) {
             return 0;
         }

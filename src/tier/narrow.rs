@@ -1,7 +1,9 @@
 //! The narrow width (the `fast` tier): normalised operands and unit directions within 2¹⁴ in
 //! magnitude, so that every dot- and cross-product term is one 32-bit multiply (a single `MULS`
 //! on a Cortex-M0) and every sum of three fits an i32. Angles and factors are Q15; edges
-//! are in the tangent form, the attenuation sum in Q16.
+//! are in the tangent form, the attenuation sum in Q16. Inside the ramp and for the attenuation's
+//! distance, one reciprocal square root of |u|² serves both: θ is the arcsine of the smaller of
+//! sin θ and cos θ, each one product with 1/|u|, and |u| is |u|² times it.
 
 use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
 use super::cone::{self, Cone};
@@ -19,23 +21,71 @@ pub enum Narrow {}
 /// |v|·|d| < √3·2^28, so the sum of the squares stays below 3·2^30.
 const PRODUCT_SHIFT: u32 = 13;
 
+/// 1/|u| ≈ r · 2^(j − 30) as `(r, j)` ([`fixmath::rsqrt30`] of |u|², which lies in
+/// [2^26, 3·2^28) for an offset normalised to 14 bits): shared by the ramp's angle and the
+/// attenuation's distance, found at most once per point.
+#[inline(always)]
+fn inverse_length(n: &Normalised) -> (u32, u32) {
+    match n.inverse_length.get() {
+        Some(inverse) => inverse,
+        None => {
+            let inverse = fixmath::rsqrt30(fixmath::norm2_32(&n.u));
+            n.inverse_length.set(Some(inverse));
+            inverse
+        }
+    }
+}
+
+/// 2|u| in [2^14, 2^16) from |u|² = `n2` and 1/|u| ≈ r · 2^(j − 30) (`inverse`): n2·r·2^(j − 29),
+/// within 1.2e-4 relative. It can fall by one unit of r (2^-15 relative) where r steps down by
+/// one as n2 grows by one, so it is non-decreasing only at steps of n2 above 2^-14 relative.
+#[inline(always)]
+fn twice_length(n2: u32, (r, j): (u32, u32)) -> u32 {
+    fixmath::mul_hi16(n2, r) >> (13 - j)
+}
+
+/// θ in Q15 for a point inside the ramp, from the cone's squares `w2` = (|u × d| ≫ 13)² and
+/// `s2` = x², x = (u·d) ≫ 13 (both 2|u| times the sine and the cosine, |d| being 2^14): the
+/// arcsine of the smaller of sin θ and cos θ, each one product with 1/|u|. `coeffs` are asin's
+/// series on [0, 0.708] in Q15, `half_pi` is π/2 in Q15. Within 3e-4 rad of the angle between u
+/// and the unrounded direction (the square root, the reciprocal, d's rounding to Q14 and the
+/// series together; the cone's edges are decided before, in the tangent form).
+#[inline(always)]
+fn ramp_angle(w2: u32, s2: u32, x: u32, n: &Normalised, coeffs: &[i32; 4], half_pi: i32) -> i32 {
+    let (r, j) = inverse_length(n);
+    if w2 <= s2 {
+        // θ ≤ π/4, up to the squares' truncation. √w2 ≈ y·2^-k with y < 2^16, so y·r < 2^32;
+        // sin θ = y·2^-k · r·2^(j − 30) / 2.
+        if w2 == 0 {
+            return 0;
+        }
+        let (y, k) = fixmath::sqrt32(w2);
+        fixmath::series15((y * r) >> (16 + k - j), coeffs)
+    } else {
+        // θ > π/4: cos θ = x · r·2^(j − 30) / 2, with x·r ≤ 2^31 (1 + 2e-4).
+        half_pi - fixmath::series15((x * r) >> (16 - j), coeffs)
+    }
+}
+
 impl ConeWidth for Narrow {
     const FORM: cone::Form = cone::Form::Tangent;
 
     /// For |u_i|, |d_i| ≤ 2^14 and s = u·d > 0.
-    fn spot<A: Arithmetic>(cone: &Cone, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64 {
+    fn spot<A: Arithmetic>(cone: &Cone, n: &Normalised, d: &[i32; 3], s: i64) -> u64 {
         // Compiling for this width gives the tangent form.
         let Cone::Tangent(beam) = cone else {
             return 0;
         };
         let s = s as i32;
-        let (w2, s2) = fixmath::cone_squares(u, d, s, PRODUCT_SHIFT);
+        let (w2, s2) = fixmath::cone_squares(&n.u, d, s, PRODUCT_SHIFT);
         let x = s as u32 >> PRODUCT_SHIFT;
         beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
-            let angle = fixmath::atan2_q15(
+            let angle = ramp_angle(
                 w2,
+                s2,
                 x,
-                const { &fixmath::atan_q15(A::ATAN) },
+                n,
+                const { &fixmath::series_q15(A::ARC) },
                 const { half_pi::<A>() as i32 },
             );
             let below_cut_off = (cut_off_angle - angle).max(0) as u32;
@@ -61,9 +111,9 @@ impl FalloffWidth for Narrow {
         let mut sum = falloff.c1 as u32;
         let (c2, c3) = (falloff.c2, falloff.c3);
         if c2.mant != 0 {
-            // dL = √n2 · 2^(exp − RAW_BITS) world units, √n2 ≈ y·2^-k (n2 > 0: u ≠ 0).
-            let (y, k) = fixmath::sqrt32(n2);
-            let shift = c2.exp + n.exp - k as i32 - RAW_BITS + SUM_BITS as i32;
+            // dL = |u| · 2^(exp − RAW_BITS) world units, |u| ≈ y / 2.
+            let y = twice_length(n2, inverse_length(n));
+            let shift = c2.exp + n.exp - 1 - RAW_BITS + SUM_BITS as i32;
             sum = sum.saturating_add(fixmath::shift_saturating32(c2.mant * y, shift, cap));
         }
         if c3.mant != 0 {
@@ -94,5 +144,81 @@ impl RadiusWidth for Narrow {
                 fixmath::norm2_32(&n.u) <= limit
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fast::Fast;
+
+    /// Across the whole range of |u|² (every interval of the reciprocal's table at a dense
+    /// stride): 2|u| within its bound, and never lower 2^-14 (relative) further on.
+    #[test]
+    fn twice_length_is_close_and_rises() {
+        let mut worst = 0.0f64;
+        for n2 in (1u32 << 26..3 << 28).step_by(997) {
+            let y = twice_length(n2, fixmath::rsqrt30(n2));
+            assert!((1 << 14..1 << 16).contains(&y), "{n2}");
+            worst = worst.max((y as f64 / (2.0 * (n2 as f64).sqrt()) - 1.0).abs());
+            let further = n2 + (n2 >> 14);
+            assert!(
+                twice_length(further, fixmath::rsqrt30(further)) >= y,
+                "{n2}"
+            );
+        }
+        assert!(worst <= 1.2e-4, "{worst}");
+    }
+
+    /// Offsets at every angle of the first quadrant (a dense sweep), lengths across the
+    /// operand range and directions off every axis: the ramp's angle is within its bound of
+    /// the exact angle between the offset and the unrounded direction.
+    #[test]
+    fn ramp_angle_is_close() {
+        let coeffs = fixmath::series_q15(Fast::ARC);
+        let half_pi = half_pi::<Fast>() as i32;
+        let mut worst = 0.0f64;
+        for axis in [
+            [0.0, 0.0, 1.0],
+            [0.3, -0.5, 0.81],
+            [0.577, 0.577, -0.577f64],
+        ] {
+            let len = libm::sqrt(axis.iter().map(|a| a * a).sum::<f64>());
+            let a = axis.map(|c| c / len);
+            let d = a.map(|c| libm::round(c * 16384.0) as i32);
+            // A unit vector perpendicular to the axis.
+            let p = if a[2].abs() < 0.9 {
+                [0.0, 0.0, 1.0]
+            } else {
+                [1.0, 0.0, 0.0]
+            };
+            let dot = a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
+            let e = [0, 1, 2].map(|i| p[i] - dot * a[i]);
+            let el = libm::sqrt(e.iter().map(|c| c * c).sum::<f64>());
+            let e = e.map(|c| c / el);
+            for step in 1..20_000 {
+                let theta = step as f64 * core::f64::consts::FRAC_PI_2 / 20_000.0;
+                let (sin, cos) = (libm::sin(theta), libm::cos(theta));
+                for length in [8200.0, 11000.0, 16300.0] {
+                    let v = [0, 1, 2].map(|i| length * (cos * a[i] + sin * e[i]));
+                    let largest = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+                    let scale = 16383.0 / largest;
+                    let u = v.map(|c| libm::round(c * scale.min(1.0)) as i32);
+                    let s = fixmath::dot32(&u, &d);
+                    if s <= 0 {
+                        continue;
+                    }
+                    let (w2, s2) = fixmath::cone_squares(&u, &d, s, PRODUCT_SHIFT);
+                    let n = Normalised::new(u, 0);
+                    let got = ramp_angle(w2, s2, s as u32 >> PRODUCT_SHIFT, &n, &coeffs, half_pi);
+                    let uf = u.map(|c| c as f64);
+                    let ul = libm::sqrt(uf.iter().map(|c| c * c).sum::<f64>());
+                    let c = (uf[0] * a[0] + uf[1] * a[1] + uf[2] * a[2]) / ul;
+                    let exact = libm::acos(c.min(1.0));
+                    worst = worst.max((got as f64 / 32768.0 - exact).abs());
+                }
+            }
+        }
+        assert!(worst <= 3e-4, "{worst}");
     }
 }

@@ -14,6 +14,7 @@ use crate::format::Point;
 use crate::math;
 use crate::placement::{self, RAW_BITS};
 use crate::transform::Affine;
+use core::cell::Cell;
 
 /// The frame a light evaluates its points in.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,7 +50,7 @@ impl Frame {
         match *self {
             Frame::World => {
                 let (u, exp) = normalise32(v, largest, bits);
-                Normalised { u, exp }
+                Normalised::new(u, exp)
             }
             Frame::Local { ref to_local, exp } => local(to_local, exp, v, bits),
         }
@@ -67,16 +68,26 @@ impl Frame {
 fn local(to_local: &[[i64; 3]; 3], exp: i32, v: &[i64; 3], bits: u32) -> Normalised {
     let l = placement::map(to_local, v);
     let (u, exp_local) = normalise_wide(&l, bits);
-    Normalised {
-        u,
-        exp: exp_local + exp - placement::MAP_BITS,
-    }
+    Normalised::new(u, exp_local + exp - placement::MAP_BITS)
 }
 
 /// `v` in the light's frame, normalised: v (raw units) ≈ `u · 2^exp`, |u_i| < 2^OPERAND_BITS.
 pub struct Normalised {
     pub u: [i32; 3],
     pub exp: i32,
+    /// 1/|u| as a width holds it, for a width that shares it between the angle and the
+    /// distance: found at most once per point, by whichever needs it first.
+    pub inverse_length: Cell<Option<(u32, u32)>>,
+}
+
+impl Normalised {
+    pub(crate) const fn new(u: [i32; 3], exp: i32) -> Normalised {
+        Normalised {
+            u,
+            exp,
+            inverse_length: Cell::new(None),
+        }
+    }
 }
 
 /// Where a point lies, for the per-point paths.
@@ -178,7 +189,7 @@ impl Near {
             } as i32;
             u[i] = if neg[i] { -m } else { m };
         }
-        Some(Located::At(Normalised { u, exp }))
+        Some(Located::At(Normalised::new(u, exp)))
     }
 }
 

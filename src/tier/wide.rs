@@ -46,7 +46,7 @@ fn cross_norm2<A: Arithmetic>(u: &[i32; 3], d: &[i32; 3]) -> u64 {
 impl ConeWidth for Wide {
     const FORM: cone::Form = cone::Form::Squares;
 
-    fn spot<A: Arithmetic>(cone: &Cone, u: &[i32; 3], d: &[i32; 3], s: i64) -> u64 {
+    fn spot<A: Arithmetic>(cone: &Cone, n: &Normalised, d: &[i32; 3], s: i64) -> u64 {
         // Compiling for this width gives the squares form.
         let Cone::Squares(beam) = cone else {
             return 0;
@@ -54,12 +54,12 @@ impl ConeWidth for Wide {
         // v·d and v × d are scaled by 2^-OPERAND_BITS before they are squared.
         let x = (s >> A::OPERAND_BITS) as u64;
         let s2 = fixmath::mul_wide(x as u32, x as u32);
-        let w2 = cross_norm2::<A>(u, d);
+        let w2 = cross_norm2::<A>(&n.u, d);
         beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
             let angle = fixmath::atan2_first_quadrant(
                 fixmath::isqrt(w2),
                 x,
-                A::ATAN,
+                A::ARC,
                 A::FRAC_BITS,
                 const { half_pi::<A>() },
             );

@@ -30,6 +30,8 @@ pub fn run() -> Result<(), &'static str> {
     if cfg!(feature = "quick") {
         let light = <Fixed<Fast>>::light(&scenes::SOFT).ok_or("fast: (b) does not compile")?;
         bench.scene("fast", "(b)", &light, &scenes::GRID);
+        // Scene (c): every point in the ramp and attenuated, the lit-point kernel alone.
+        bench.scene("fast", "(c)", &light, &scenes::RAMP);
         // And the row path: its spans, guesses and certificates.
         let mut out = [spotlight::Level::<Fast>::ZERO; POINTS];
         bench.region("lines", "fast lines", "(b)", POINTS, || {
