@@ -156,21 +156,33 @@ shift_saturating!(
     u32
 );
 
-/// ⌊√n⌋, by the digit-by-digit method (no division).
-pub(crate) fn isqrt(n: u64) -> u64 {
-    let mut rest = n;
-    let mut root = 0u64;
-    let mut bit = 1u64 << (62 - (n.leading_zeros() & !1).min(62));
-    while bit != 0 {
-        if rest >= root + bit {
-            rest -= root + bit;
-            root = (root >> 1) + bit;
-        } else {
-            root >>= 1;
-        }
-        bit >>= 2;
+/// √n for n < 2^64, truncated, within 3e-8 relative or one unit (whichever is larger), with
+/// no division and no loop: n is scaled by 4^s into [2^62, 2^64), 1/√ of its top 32 bits `a`
+/// read from [`rsqrt30`] (1.1e-4) and refined by one Newton step (to about 2e-8), then
+/// multiplied by `a`.
+pub(crate) fn sqrt64(n: u64) -> u64 {
+    if n == 0 {
+        return 0;
     }
-    root
+    let s = (64 - bit_length64(n)) / 2;
+    // The top 32 bits of n·4^s, in [2^30, 2^32).
+    let a = if 2 * s <= 32 {
+        shr64(n, 32 - 2 * s)
+    } else {
+        (n as u32) << (2 * s - 32)
+    };
+    // 1/√a ≈ r·2^-31, r in [2^15, 2^16].
+    let (r, _) = rsqrt30(a >> 2);
+    // p = a·r² ≈ 2^62, from a·r (below 2^48) in two 32-bit pieces.
+    let q = mul_wide(a, r);
+    let p = ((((q >> 32) as u32 * r) as u64) << 32) + mul_wide(q as u32, r);
+    // Newton: r·(3 − a·r²/2^62)/2 = r + r·e/2^63, e = 2^62 − p (|e| < 2^51), held as
+    // 1/√a ≈ refined·2^-47.
+    let e = ((1u64 << 62) as i64 - p as i64) >> 20;
+    let refined = ((r as i64) << 16) + (mul_wide_signed(r as i32, e as i32) >> 27);
+    // √(n·4^s) ≈ a·2^16/√a = a·refined·2^-31, below 2^32.
+    let root = (mul_wide(a, refined.min(u32::MAX as i64) as u32) >> 31) as u32;
+    (root >> s) as u64
 }
 
 /// Fraction bits of the atan polynomial's coefficients and of its evaluation.
@@ -200,24 +212,34 @@ pub(crate) fn atan_unit(t: i64, coeffs: &[i64], frac: u32) -> i64 {
 /// ⌊2^63 / d⌋ for d in [2^31, 2^32), exactly, without dividing: a 256-entry seed (9 bits),
 /// two Newton steps (about 2^-30 relative) and a final correction to the exact floor.
 fn reciprocal(d: u64) -> u64 {
+    let d = d as u32;
     let mut y = (RECIPROCAL_SEED[((d >> 23) & 0xff) as usize] as u64) << 16;
     for _ in 0..2 {
         // y ← y·(2 − d·y / 2^63); d·y stays within 2^63 ± 2^55, so e fits comfortably.
-        let e = (1i64 << 62) - ((d * y) >> 1) as i64;
-        y = (y as i64 + ((y as i64 * (e >> 30)) >> 32)) as u64;
+        let e = (1i64 << 62) - (mul_33(d, y) >> 1) as i64;
+        let step = mul_33((e >> 30).unsigned_abs() as u32, y) >> 32;
+        y = if e < 0 { y - step } else { y + step };
     }
     // Newton lands within one or two units; a fixed number of steps (not a loop to a fixed
     // point, which the compiler would turn back into a division) corrects it, as the
     // exhaustive test shows.
     for _ in 0..2 {
-        if d * y > 1 << 63 {
+        if mul_33(d, y) > 1 << 63 {
             y -= 1;
         }
-        if d * (y + 1) <= 1 << 63 {
+        if mul_33(d, y + 1) <= 1 << 63 {
             y += 1;
         }
     }
     y
+}
+
+/// a·b for b < 2^33 and a product below 2^64: [`mul_wide`] and one shifted add (no 64 × 64-bit
+/// product, which the M0 takes from a library call).
+#[inline(always)]
+fn mul_33(a: u32, b: u64) -> u64 {
+    let high = if b >> 32 != 0 { (a as u64) << 32 } else { 0 };
+    mul_wide(a, b as u32) + high
 }
 
 /// 2^63 / d at the middle of each of the 256 intervals of d in [2^31, 2^32), in units of 2^16.
@@ -236,11 +258,11 @@ const RECIPROCAL_SEED: [u16; 256] = {
 /// the exact quotient: normalised operands and [`reciprocal`], no division. Non-decreasing in
 /// `num` and non-increasing in `den`.
 pub(crate) fn quotient(num: u64, den: u64, frac: u32) -> u64 {
-    let s = den.leading_zeros();
+    let s = 64 - bit_length64(den);
     let d = (den << s) >> 32;
     let n = (num << s) >> 32;
     // n ≤ d and d·⌊2^63/d⌋ ≤ 2^63, so the product cannot overflow.
-    (n * reciprocal(d.max(1 << 31))) >> (63 - frac)
+    mul_33(n as u32, reciprocal(d.max(1 << 31))) >> (63 - frac)
 }
 
 /// atan2(y, x) for x > 0, y ≥ 0, in Q`frac` radians, folded through
@@ -254,7 +276,9 @@ pub(crate) fn atan2_first_quadrant(y: u64, x: u64, coeffs: &[i64], frac: u32, ha
 }
 
 /// Whether the target counts leading zeros in one instruction (`CLZ` on ARMv7-M and the hosts).
-/// ARMv6-M and RV32IMC have none: there `leading_zeros` calls the library's `__clzsi2`.
+/// ARMv6-M and RV32IMC have none: there `leading_zeros` calls the library's `__clzsi2` (about
+/// 35 instructions a call), so the per-point paths count bits with [`bit_length`] and
+/// [`bit_length64`] only.
 const CLZ: bool = cfg!(any(
     all(target_arch = "arm", target_has_atomic = "32"),
     target_arch = "x86_64",
@@ -546,20 +570,29 @@ mod tests {
         }
     }
 
+    /// Every n below 2^20, each power of two and its neighbours, and a dense geometric sweep to
+    /// 2^64: within the bound.
     #[test]
-    fn isqrt_is_floor_sqrt() {
-        for n in (0..1u64 << 16).chain([u64::MAX, u64::MAX - 1, 1 << 62, (1 << 62) - 1]) {
-            let r = isqrt(n);
-            assert!(r * r <= n, "{n}");
-            assert!((r + 1).checked_mul(r + 1).is_none_or(|s| s > n), "{n}");
+    fn sqrt64_is_close() {
+        let check = |n: u64| {
+            let got = sqrt64(n) as f64;
+            let exact = libm::sqrt(n as f64);
+            assert!(
+                got <= exact + 1e-9 * exact && got >= exact * (1.0 - 3e-8) - 1.0,
+                "{n}: {got} {exact}"
+            );
+        };
+        (0..1u64 << 20).for_each(check);
+        for e in 0..64 {
+            let p = 1u64 << e;
+            [p - 1, p, p + 1, p | (p >> 1), u64::MAX >> (63 - e)]
+                .into_iter()
+                .for_each(check);
         }
-        let mut n = 1u64;
-        while n < u64::MAX / 3 {
-            for m in [n - 1, n, n + 1] {
-                let r = isqrt(m);
-                assert!(r * r <= m && (r + 1).checked_mul(r + 1).is_none_or(|s| s > m));
-            }
-            n = n * 3 + 7;
+        let mut n = 1u64 << 20;
+        while let Some(next) = n.checked_add(n / 1_000_003 + 1) {
+            check(n);
+            n = next;
         }
     }
 

@@ -304,7 +304,7 @@ pub(crate) const fn tan2(angle: f64) -> Tan2 {
 
 /// `x` as `(m, e)` with `m < 2^32` and x ≈ m·2^e (truncated).
 fn top_bits(x: u64) -> (u64, u32) {
-    let e = (64 - x.leading_zeros()).saturating_sub(32);
+    let e = fixmath::bit_length64(x).saturating_sub(32);
     (x >> e, e)
 }
 

@@ -57,7 +57,7 @@ impl ConeWidth for Wide {
         let w2 = cross_norm2::<A>(&n.u, d);
         beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
             let angle = fixmath::atan2_first_quadrant(
-                fixmath::isqrt(w2),
+                fixmath::sqrt64(w2),
                 x,
                 A::ARC,
                 A::FRAC_BITS,
@@ -87,12 +87,12 @@ impl FalloffWidth for Wide {
         if c2.mant != 0 {
             // dL = √n2 · 2^(exp − RAW_BITS) world units.
             let shift = n.exp - RAW_BITS + SUM_BITS as i32;
-            let t = c2.mul_shifted(fixmath::isqrt(n2), shift, cap);
+            let t = c2.mul_shifted(fixmath::sqrt64(n2), shift, cap);
             sum = sum.saturating_add(t);
         }
         if c3.mant != 0 {
             // dL² = n2 · 2^(2·exp − 2·RAW_BITS); keep n2's top 32 bits.
-            let j = (64 - n2.leading_zeros()).saturating_sub(32);
+            let j = fixmath::bit_length64(n2).saturating_sub(32);
             let shift = j as i32 + 2 * (n.exp - RAW_BITS) + SUM_BITS as i32;
             let t = c3.mul_shifted(n2 >> j, shift, cap);
             sum = sum.saturating_add(t);

@@ -28,10 +28,15 @@ pub fn run() -> Result<(), &'static str> {
     let mut bench = Bench { next: 0 };
     bench.harness();
     if cfg!(feature = "quick") {
+        // Scenes (b) and (c) per point in both tiers ((c): every point in the ramp and
+        // attenuated, the lit-point kernel alone).
         let light = <Fixed<Fast>>::light(&scenes::SOFT).ok_or("fast: (b) does not compile")?;
         bench.scene("fast", "(b)", &light, &scenes::GRID);
-        // Scene (c): every point in the ramp and attenuated, the lit-point kernel alone.
         bench.scene("fast", "(c)", &light, &scenes::RAMP);
+        let precise =
+            <Fixed<Precise>>::light(&scenes::SOFT).ok_or("precise: (b) does not compile")?;
+        bench.scene("precise", "(b)", &precise, &scenes::GRID);
+        bench.scene("precise", "(c)", &precise, &scenes::RAMP);
         // And the row path: its spans, guesses and certificates.
         let mut out = [spotlight::Level::<Fast>::ZERO; POINTS];
         bench.region("lines", "fast lines", "(b)", POINTS, || {
