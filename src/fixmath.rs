@@ -156,52 +156,65 @@ shift_saturating!(
     u32
 );
 
-/// √n for n < 2^64, truncated, within 3e-8 relative or one unit (whichever is larger), with
-/// no division and no loop: n is scaled by 4^s into [2^62, 2^64), 1/√ of its top 32 bits `a`
-/// read from [`rsqrt30`] (1.1e-4) and refined by one Newton step (to about 2e-8), then
-/// multiplied by `a`.
-pub(crate) fn sqrt64(n: u64) -> u64 {
-    if n == 0 {
-        return 0;
-    }
+/// 1/√n for n in [1, 2^64) as `(r, s)`: 1/√n ≈ r · 2^(s − 63), r in [2^31, 2^32), within 3e-8
+/// relative, never above, with no division and no loop: n is scaled by 4^s into [2^62, 2^64),
+/// 1/√ of its top 32 bits `a` read from [`rsqrt30`] (1.1e-4) and refined by one Newton step.
+#[inline(always)]
+pub(crate) fn rsqrt64(n: u64) -> (u32, u32) {
     let s = (64 - bit_length64(n)) / 2;
-    // The top 32 bits of n·4^s, in [2^30, 2^32).
-    let a = if 2 * s <= 32 {
-        shr64(n, 32 - 2 * s)
-    } else {
-        (n as u32) << (2 * s - 32)
-    };
+    let a = top_word(n, s);
     // 1/√a ≈ r·2^-31, r in [2^15, 2^16].
     let (r, _) = rsqrt30(a >> 2);
     // p = a·r² ≈ 2^62, from a·r (below 2^48) in two 32-bit pieces.
     let q = mul_wide(a, r);
     let p = ((((q >> 32) as u32 * r) as u64) << 32) + mul_wide(q as u32, r);
     // Newton: r·(3 − a·r²/2^62)/2 = r + r·e/2^63, e = 2^62 − p (|e| < 2^51), held as
-    // 1/√a ≈ refined·2^-47.
+    // 1/√a ≈ refined·2^-47 (from below: Newton's step for 1/√ never overshoots).
     let e = ((1u64 << 62) as i64 - p as i64) >> 20;
     let refined = ((r as i64) << 16) + (mul_wide_signed(r as i32, e as i32) >> 27);
-    // √(n·4^s) ≈ a·2^16/√a = a·refined·2^-31, below 2^32.
-    let root = (mul_wide(a, refined.min(u32::MAX as i64) as u32) >> 31) as u32;
+    // 1/√n = 2^s/√(a·2^32) up to a's truncation.
+    (refined.min(u32::MAX as i64) as u32, s)
+}
+
+/// The top 32 bits of n·4^s for the s of [`rsqrt64`] (in [2^30, 2^32)).
+#[inline(always)]
+fn top_word(n: u64, s: u32) -> u32 {
+    if 2 * s <= 32 {
+        shr64(n, 32 - 2 * s)
+    } else {
+        (n as u32) << (2 * s - 32)
+    }
+}
+
+/// √n for n < 2^64, truncated, within 3e-8 relative or one unit (whichever is larger): the top
+/// 32 bits of n·4^s times [`rsqrt64`].
+pub(crate) fn sqrt64(n: u64) -> u64 {
+    if n == 0 {
+        return 0;
+    }
+    let (r, s) = rsqrt64(n);
+    // √(n·4^s) ≈ a·2^16/√a = a·r·2^-31, below 2^32.
+    let root = (mul_wide(top_word(n, s), r) >> 31) as u32;
     (root >> s) as u64
 }
 
-/// Fraction bits of the atan polynomial's coefficients and of its evaluation.
-pub(crate) const ATAN_BITS: u32 = 30;
+/// Fraction bits of an odd series' coefficients and of its evaluation.
+pub(crate) const SERIES_BITS: u32 = 30;
 
-/// atan(t) for t in [0, 2^frac] (that is [0, 1]) in Q`frac`, `frac` ≤ 30, as t·P(t²) with
-/// coefficients `coeffs` in Q30 (lowest order first, their magnitudes summing below 2^31 so that
-/// every partial sum fits an i32), evaluated in Q30 and rounded once, so the result never
-/// decreases as t grows.
-pub(crate) fn atan_unit(t: i64, coeffs: &[i64], frac: u32) -> i64 {
-    let sh = ATAN_BITS - frac;
+/// t·P(t²) for t in [0, 2^frac] (that is [0, 1]) in Q`frac`, `frac` ≤ 30, with P's coefficients
+/// `coeffs` in Q30 (lowest order first, their magnitudes summing below 2^31 so that every
+/// partial sum fits an i32), evaluated in Q30 and rounded once: an arc function's odd series
+/// (the ramp's angle), which never decreases as t grows where its coefficients make it so.
+pub(crate) fn series(t: i64, coeffs: &[i64], frac: u32) -> i64 {
+    let sh = SERIES_BITS - frac;
     // t ≤ 2^30.
     let t = (t << sh) as i32;
-    let t2 = (mul_wide_signed(t, t) >> ATAN_BITS) as i32;
+    let t2 = (mul_wide_signed(t, t) >> SERIES_BITS) as i32;
     let mut acc = 0i64;
     for &c in coeffs.iter().rev() {
-        acc = (mul_wide_signed(acc as i32, t2) >> ATAN_BITS) + c;
+        acc = (mul_wide_signed(acc as i32, t2) >> SERIES_BITS) + c;
     }
-    let r = mul_wide_signed(acc as i32, t) >> ATAN_BITS;
+    let r = mul_wide_signed(acc as i32, t) >> SERIES_BITS;
     if sh == 0 {
         r
     } else {
@@ -263,16 +276,6 @@ pub(crate) fn quotient(num: u64, den: u64, frac: u32) -> u64 {
     let n = (num << s) >> 32;
     // n ≤ d and d·⌊2^63/d⌋ ≤ 2^63, so the product cannot overflow.
     mul_33(n as u32, reciprocal(d.max(1 << 31))) >> (63 - frac)
-}
-
-/// atan2(y, x) for x > 0, y ≥ 0, in Q`frac` radians, folded through
-/// π/2 − atan(x/y) so the polynomial only sees [0, 1]. `half_pi` is π/2 in Q`frac`.
-pub(crate) fn atan2_first_quadrant(y: u64, x: u64, coeffs: &[i64], frac: u32, half_pi: i64) -> i64 {
-    if y <= x {
-        atan_unit(quotient(y, x.max(1), frac) as i64, coeffs, frac)
-    } else {
-        half_pi - atan_unit(quotient(x, y, frac) as i64, coeffs, frac)
-    }
 }
 
 /// Whether the target counts leading zeros in one instruction (`CLZ` on ARMv7-M and the hosts).

@@ -46,10 +46,10 @@ impl Arithmetic for Precise {
     const OPERAND_BITS: u32 = 30;
     const FRAC_BITS: u32 = 30;
     const LEVEL_BITS: u32 = 16;
-    // Fitted (iteratively reweighted least squares, near-minimax on [0, 1]); the dense test
-    // measures at most 2.6e-7 rad of error.
+    // asin(t) = t·P(t²), fitted (iteratively reweighted least squares, near-minimax on
+    // [0, 0.7072], 3.2e-7 rad); the dense test measures at most 3.3e-7 rad in Q30.
     const ARC: &'static [i64] = &[
-        1073737649, -357742511, 212684758, -142091763, 85494953, -36081974, 7314010,
+        1073735771, 179271007, 75920198, 76276522, -47803171, 119316296,
     ];
 
     type Cone = Wide;
@@ -71,21 +71,24 @@ impl Arithmetic for Precise {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fixmath::atan_unit;
+    use crate::fixmath::series;
 
-    /// 2^20 + 1 arguments evenly over [0, 1]: the documented 2.6e-7 rad bound; the coefficients
-    /// meet [`atan_unit`]'s bound.
+    /// 2^20 + 1 arguments evenly over [0, 0.7072]: the documented 3.3e-7 rad bound, and
+    /// monotone; the coefficients meet [`series`]' bound.
     #[test]
-    fn atan_dense() {
+    fn asin_dense() {
         assert!(Precise::ARC.iter().map(|c| c.abs()).sum::<i64>() < 1 << 31);
         let frac = Precise::FRAC_BITS;
-        let mut worst = 0.0f64;
+        let top = 0.7072 * (1u64 << frac) as f64;
+        let (mut worst, mut previous) = (0.0f64, 0);
         for i in 0..=1i64 << 20 {
-            let t = i << (frac - 20);
+            let t = (top * i as f64 / (1u64 << 20) as f64) as i64;
+            let got = series(t, Precise::ARC, frac);
+            assert!(got >= previous, "asin decreased at {t}");
+            previous = got;
             let x = t as f64 / (1u64 << frac) as f64;
-            let got = atan_unit(t, Precise::ARC, frac) as f64 / (1u64 << frac) as f64;
-            worst = worst.max((got - libm::atan(x)).abs());
+            worst = worst.max((got as f64 / (1u64 << frac) as f64 - libm::asin(x)).abs());
         }
-        assert!(worst <= 2.6e-7, "{worst}");
+        assert!(worst <= 3.3e-7, "{worst}");
     }
 }

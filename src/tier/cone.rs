@@ -326,3 +326,42 @@ fn compare_shifted(a: u64, b: u64, k: u32) -> Ordering {
         Ordering::Equal
     }
 }
+
+/// Offsets at every angle of the first quadrant from three axes, for the widths' ramp tests:
+/// `(u, d, axis, exact)` with `u` of largest magnitude in [2^(bits − 1), 2^bits), `d` the axis
+/// rounded to Q`bits` and `exact` the angle between `u` and the unrounded `axis`, radians.
+#[cfg(test)]
+pub(crate) fn offsets_at_angles(bits: u32) -> impl Iterator<Item = ([i32; 3], [i32; 3], f64)> {
+    let one = (1u64 << bits) as f64;
+    let axes = [
+        [0.0, 0.0, 1.0],
+        [0.3, -0.5, 0.81],
+        [0.577, 0.577, -0.577f64],
+    ];
+    axes.into_iter().flat_map(move |axis| {
+        let norm = |v: [f64; 3]| libm::sqrt(v.iter().map(|c| c * c).sum::<f64>());
+        let a = axis.map(|c| c / norm(axis));
+        let d = a.map(|c| libm::round(c * one) as i32);
+        // A unit vector perpendicular to the axis.
+        let p = if a[2].abs() < 0.9 {
+            [0.0, 0.0, 1.0]
+        } else {
+            [1.0, 0.0, 0.0]
+        };
+        let along = a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
+        let e = [0, 1, 2].map(|i| p[i] - along * a[i]);
+        let e = e.map(|c| c / norm(e));
+        (1..20_000).flat_map(move |step| {
+            let theta = step as f64 * core::f64::consts::FRAC_PI_2 / 20_000.0;
+            let (sin, cos) = (libm::sin(theta), libm::cos(theta));
+            [0.501, 0.55, 0.7, 0.85, 0.999].map(move |length| {
+                let v = [0, 1, 2].map(|i| cos * a[i] + sin * e[i]);
+                let largest = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+                let u = v.map(|c| libm::round(c / largest * length * (one - 1.0)) as i32);
+                let uf = u.map(|c| c as f64);
+                let cos_exact = (uf[0] * a[0] + uf[1] * a[1] + uf[2] * a[2]) / norm(uf);
+                (u, d, libm::acos(cos_exact.min(1.0)))
+            })
+        })
+    })
+}

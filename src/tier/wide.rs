@@ -1,6 +1,8 @@
 //! The wide width (the `precise` tier): normalised operands and unit directions within 2³⁰ in
 //! magnitude, with 64-bit products. Angles and factors are Q`FRAC_BITS` (Q30); edges are in
-//! the squares form, the attenuation sum in Q32.
+//! the squares form, the attenuation sum in Q32. As in the narrow width, one reciprocal square
+//! root of |u|² serves the ramp's angle (the arcsine of the smaller of sin θ and cos θ) and the
+//! attenuation's distance.
 
 use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
 use super::cone::{self, Cone};
@@ -43,6 +45,53 @@ fn cross_norm2<A: Arithmetic>(u: &[i32; 3], d: &[i32; 3]) -> u64 {
         + sq(mul(u[0], d[1]) - mul(u[1], d[0]))
 }
 
+/// 1/|u| ≈ r · 2^(j − 63) as `(r, j)` ([`fixmath::rsqrt64`] of |u|², which lies in
+/// [2^58, 3·2^60) for an offset normalised to 30 bits, so j is 1 or 2): shared by the ramp's
+/// angle and the attenuation's distance, found at most once per point.
+#[inline(always)]
+fn inverse_length(n: &Normalised) -> (u32, u32) {
+    match n.inverse_length.get() {
+        Some(inverse) => inverse,
+        None => {
+            let inverse = fixmath::rsqrt64(norm2(&n.u));
+            n.inverse_length.set(Some(inverse));
+            inverse
+        }
+    }
+}
+
+/// |u| (below 2^31) from |u|² = `n2` (below 3·2^60) and 1/|u| ≈ r · 2^(j − 63): n2's top 32
+/// bits times r, within 3e-8 relative.
+#[inline(always)]
+fn length(n2: u64, (r, j): (u32, u32)) -> u64 {
+    fixmath::mul_wide((n2 >> 30) as u32, r) >> (33 - j)
+}
+
+/// `x` · 1/|u| in Q`FRAC_BITS` for `x` < 2^32 in the units of u (at most |u| for a sine or a
+/// cosine times |u|): one 32 × 32-bit product.
+#[inline(always)]
+fn per_length<A: Arithmetic>(x: u32, (r, j): (u32, u32)) -> i64 {
+    (fixmath::mul_wide(x, r) >> (63 - A::FRAC_BITS - j)) as i64
+}
+
+/// θ in Q`FRAC_BITS` for a point inside the ramp, from the cone's squares `w2` = |u × d|² and
+/// `s2` = x², x = u·d, both with |d| taken off (2^-OPERAND_BITS): the arcsine of the smaller of
+/// sin θ = √w2 / |u| and cos θ = x / |u|, each one product with 1/|u|. Within 4e-7 rad (the
+/// series' 3.3e-7 and the roots' 3e-8).
+#[inline(always)]
+fn ramp_angle<A: Arithmetic>(w2: u64, s2: u64, x: u64, n: &Normalised) -> i64 {
+    let inverse = inverse_length(n);
+    if w2 <= s2 {
+        // θ ≤ π/4; √w2 ≤ |u| < 2^31.
+        let sin = per_length::<A>(fixmath::sqrt64(w2) as u32, inverse);
+        fixmath::series(sin, A::ARC, A::FRAC_BITS)
+    } else {
+        let cos = per_length::<A>(x as u32, inverse);
+        let half_pi = const { half_pi::<A>() };
+        half_pi - fixmath::series(cos, A::ARC, A::FRAC_BITS)
+    }
+}
+
 impl ConeWidth for Wide {
     const FORM: cone::Form = cone::Form::Squares;
 
@@ -56,13 +105,7 @@ impl ConeWidth for Wide {
         let s2 = fixmath::mul_wide(x as u32, x as u32);
         let w2 = cross_norm2::<A>(&n.u, d);
         beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
-            let angle = fixmath::atan2_first_quadrant(
-                fixmath::sqrt64(w2),
-                x,
-                A::ARC,
-                A::FRAC_BITS,
-                const { half_pi::<A>() },
-            );
+            let angle = ramp_angle::<A>(w2, s2, x, n);
             let below_cut_off = (cut_off_angle as i64 - angle).max(0) as u64;
             inverse_penumbra
                 .mul_shifted(below_cut_off, 0, one::<A>())
@@ -85,9 +128,9 @@ impl FalloffWidth for Wide {
         let n2 = norm2(&n.u);
         let mut sum = c1;
         if c2.mant != 0 {
-            // dL = √n2 · 2^(exp − RAW_BITS) world units.
+            // dL = |u| · 2^(exp − RAW_BITS) world units.
             let shift = n.exp - RAW_BITS + SUM_BITS as i32;
-            let t = c2.mul_shifted(fixmath::sqrt64(n2), shift, cap);
+            let t = c2.mul_shifted(length(n2, inverse_length(n)), shift, cap);
             sum = sum.saturating_add(t);
         }
         if c3.mant != 0 {
@@ -118,5 +161,36 @@ impl RadiusWidth for Wide {
                 norm2(&n.u) <= limit
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::precise::Precise;
+    use crate::tier::cone::offsets_at_angles;
+
+    /// Offsets at every angle of the first quadrant from three axes: the ramp's angle is within
+    /// its bound of the exact angle between the offset and the unrounded direction, and |u| from
+    /// the shared reciprocal within 3e-8 relative.
+    #[test]
+    fn ramp_angle_and_length_are_close() {
+        let frac = Precise::FRAC_BITS;
+        let (mut angle, mut error) = (0.0f64, 0.0f64);
+        for (u, d, exact) in offsets_at_angles(Precise::OPERAND_BITS) {
+            let s = dot(&u, &d);
+            if s <= 0 {
+                continue;
+            }
+            let x = (s >> Precise::OPERAND_BITS) as u64;
+            let w2 = cross_norm2::<Precise>(&u, &d);
+            let n = Normalised::new(u, 0);
+            let got = ramp_angle::<Precise>(w2, x * x, x, &n);
+            angle = angle.max((got as f64 / (1u64 << frac) as f64 - exact).abs());
+            let got = length(norm2(&u), inverse_length(&n)) as f64;
+            error = error.max((got / libm::sqrt(norm2(&u) as f64) - 1.0).abs());
+        }
+        assert!(angle <= 4e-7, "{angle}");
+        assert!(error <= 3e-8, "{error}");
     }
 }
