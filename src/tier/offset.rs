@@ -273,6 +273,63 @@ fn shift_wide(m: &u128, exp: i32) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::format::I16F16;
+
+    /// Locations with and without a fraction below the point unit, each sign, and points from
+    /// the apex's neighbourhood (where the 32-bit path hands over) to far away: the 32-bit
+    /// path's offset is the exact one normalised, and its box test never cuts a point inside
+    /// the bound.
+    #[test]
+    fn near_is_the_exact_offset() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut checked = 0;
+        for _ in 0..20_000 {
+            let location = [0, 1, 2].map(|_| {
+                let r = next();
+                let whole = (r >> 40) as i64 % (1 << 23) - (1 << 22);
+                let fraction = if r & 1 == 0 {
+                    0
+                } else {
+                    (r >> 8) as i64 & 0xffff
+                };
+                (whole << 16) | fraction
+            });
+            let near = Near::new(&location);
+            let r = next();
+            let reach = 1i64 << (r % 31);
+            let point = [0, 1, 2].map(|i| {
+                let offset = (next() as i64).rem_euclid(2 * reach + 1) - reach;
+                I16F16::from_bits(
+                    ((location[i] >> 16) + offset).clamp(i32::MIN as i64, i32::MAX as i64) as i32,
+                )
+            });
+            let (v, largest) = offset(point, &location);
+            let bound = if r & 2 == 0 {
+                u64::MAX
+            } else {
+                (r >> 8) % (1 << 48)
+            };
+            for bits in [14, 30] {
+                match near.locate(point, Some(bound), bits) {
+                    Some(Located::At(n)) => {
+                        let exact = Frame::World.normalised(&v, largest, bits);
+                        assert_eq!((n.u, n.exp), (exact.u, exact.exp), "{location:?} {point:?}");
+                        checked += 1;
+                    }
+                    Some(Located::Outside) => assert!(largest > bound, "{location:?} {point:?}"),
+                    Some(Located::Apex) => assert_eq!(largest, 0),
+                    None => {}
+                }
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
+    }
 
     #[test]
     fn wide_normalisation_truncates_as_a_shift() {
