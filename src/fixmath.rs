@@ -159,7 +159,8 @@ shift_saturating!(
 /// 1/√n for n in [1, 2^64) as `(r, s)`: 1/√n ≈ r · 2^(s − 63), r in [2^31, 2^32), within 3e-8
 /// relative, never above, with no division and no loop: n is scaled by 4^s into [2^62, 2^64),
 /// 1/√ of its top 32 bits `a` read from [`rsqrt30`] (1.1e-4) and refined by one Newton step.
-#[inline(always)]
+/// Out of line: [`sqrt64`] and the wide kernel share one copy.
+#[inline(never)]
 pub(crate) fn rsqrt64(n: u64) -> (u32, u32) {
     let s = (64 - bit_length64(n)) / 2;
     let a = top_word(n, s);
@@ -248,8 +249,9 @@ fn reciprocal(d: u64) -> u64 {
 }
 
 /// a·b for b < 2^33 and a product below 2^64: [`mul_wide`] and one shifted add (no 64 × 64-bit
-/// product, which the M0 takes from a library call).
-#[inline(always)]
+/// product, which the M0 takes from a library call). Out of line: [`reciprocal`]'s eight
+/// products share one copy.
+#[inline(never)]
 fn mul_33(a: u32, b: u64) -> u64 {
     let high = if b >> 32 != 0 { (a as u64) << 32 } else { 0 };
     mul_wide(a, b as u32) + high

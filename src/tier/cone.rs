@@ -2,9 +2,9 @@
 //!
 //! θ ≥ cutOffAngle and θ ≤ beamWidth are decided without any angle, by comparing squares: a wide
 //! width compares |v × d|²·cos²α with (v·d)²·sin²α ([`Squares`], 64-bit products), a narrow one
-//! |v × d|² with (v·d)²·tan²α ([`Tan2`], 32-bit products). Only inside the ramp is
-//! θ = atan2(|v × d|, v·d) computed, and the factor is (cutOffAngle − θ) / (cutOffAngle −
-//! beamWidth). A light's [`Cone`] holds its edges in the one form its width compares with
+//! |v × d|² with (v·d)²·tan²α ([`Tan2`], 32-bit products). Only inside the ramp is θ computed
+//! (by each width: the arcsine of the smaller of its sine and cosine), and the factor is
+//! (cutOffAngle − θ) / (cutOffAngle − beamWidth). A light's [`Cone`] holds its edges in the one form its width compares with
 //! (its [`Form`]); the per-point evaluations are the widths' (`narrow`, `wide`).
 //!
 //! The form is a variant rather than a type chosen by the tier because `Light::compile` is a
@@ -182,16 +182,14 @@ impl Squares {
         }
     }
 
-    /// θ compared with this edge's angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0.
+    /// θ compared with this edge's angle, from a point's [`Tops`] (v·d > 0).
     ///
     /// Compares w2·cos²α with s2·sin²α exactly up to the 32-bit truncation of each of w2 and s2
     /// (each keeps its own exponent, so neither loses its bits to the other).
-    fn compare(&self, w2: u64, s2: u64) -> Ordering {
-        let (w, w_exp) = top_bits(w2);
-        let (s, s_exp) = top_bits(s2);
+    fn compare(&self, Tops { w, w_exp, s, s_exp }: Tops) -> Ordering {
         let (a, b) = (
-            fixmath::mul_wide(w as u32, self.cos2),
-            fixmath::mul_wide(s as u32, self.sin2),
+            fixmath::mul_wide(w, self.cos2),
+            fixmath::mul_wide(s, self.sin2),
         );
         // Compare a·2^(w_exp + shift) with b·2^s_exp: sin²α is sin2·2^−shift in Q32.
         let w_exp = w_exp + self.shift;
@@ -203,18 +201,37 @@ impl Squares {
     }
 }
 
-/// (w2, s2) = (|v × d|², (v·d)²), each below 2^64.
+/// A point's squares w2 = |v × d|² and s2 = (v·d)² (each below 2^64) as the squares form
+/// compares them: each to its top 32 bits, `w2 ≈ w·2^w_exp` and `s2 ≈ s·2^s_exp`, found once
+/// for both edges.
+#[derive(Clone, Copy, Debug)]
+pub struct Tops {
+    w: u32,
+    w_exp: u32,
+    s: u32,
+    s_exp: u32,
+}
+
+impl Tops {
+    #[inline(always)]
+    pub(crate) fn new(w2: u64, s2: u64) -> Tops {
+        let (w, w_exp) = top_bits(w2);
+        let (s, s_exp) = top_bits(s2);
+        Tops { w, w_exp, s, s_exp }
+    }
+}
+
 impl Edge for Squares {
-    type Point = (u64, u64);
+    type Point = Tops;
 
     #[inline(always)]
-    fn inside(&self, (w2, s2): (u64, u64)) -> bool {
-        self.compare(w2, s2) == Ordering::Less
+    fn inside(&self, p: Tops) -> bool {
+        self.compare(p) == Ordering::Less
     }
 
     #[inline(always)]
-    fn lit(&self, (w2, s2): (u64, u64)) -> bool {
-        self.compare(w2, s2) != Ordering::Greater
+    fn lit(&self, p: Tops) -> bool {
+        self.compare(p) != Ordering::Greater
     }
 }
 
@@ -303,9 +320,10 @@ pub(crate) const fn tan2(angle: f64) -> Tan2 {
 }
 
 /// `x` as `(m, e)` with `m < 2^32` and x ≈ m·2^e (truncated).
-fn top_bits(x: u64) -> (u64, u32) {
+#[inline(always)]
+fn top_bits(x: u64) -> (u32, u32) {
     let e = fixmath::bit_length64(x).saturating_sub(32);
-    (x >> e, e)
+    (fixmath::shr64(x, e), e)
 }
 
 /// `a·2^k` compared with `b`, exactly.

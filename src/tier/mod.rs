@@ -23,11 +23,14 @@
 //! 6. behind the light (v·d ≤ 0) → 0;
 //! 7. the cone: θ ≥ cutOffAngle → 0 and θ ≤ beamWidth → 1 are decided without any angle, by
 //!    comparing |v × d|²·cos² against (v·d)²·sin² (in the 32-bit kernel, |v × d|² against
-//!    (v·d)²·tan²); only inside the ramp is θ = atan2(|v × d|, v·d) computed. A cutOffAngle
+//!    (v·d)²·tan²); only inside the ramp is θ computed, as the arcsine of the smaller of
+//!    sin θ = |v × d| / |v| and cos θ = v·d / |v|, with 1/|v| from one reciprocal square root
+//!    that the attenuation's distance (step 9) shares. A cutOffAngle
 //!    below half the tier's angle tolerance is evaluated as that half, so that the axis of a
 //!    cone narrower than the arithmetic resolves stays lit (the contract allows it);
 //! 8. beyond the radius (|v|² > r², inclusive) → 0;
-//! 9. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1;
+//! 9. the attenuation 1 / max(c1 + c2·dL + c3·dL², 1), only for lights where it can be below 1,
+//!    dL = |v|² · 1/|v|;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
 //!
 //! [`Light::color`] takes the same steps. [`Light::along`] (and [`Rig::render_line`]) takes them

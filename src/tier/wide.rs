@@ -5,7 +5,7 @@
 //! attenuation's distance.
 
 use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
-use super::cone::{self, Cone};
+use super::cone::{self, Cone, Tops};
 use super::falloff::{self, Falloff};
 use super::offset::Normalised;
 use super::radius::Radius;
@@ -104,13 +104,17 @@ impl ConeWidth for Wide {
         let x = (s >> A::OPERAND_BITS) as u64;
         let s2 = fixmath::mul_wide(x as u32, x as u32);
         let w2 = cross_norm2::<A>(&n.u, d);
-        beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
-            let angle = ramp_angle::<A>(w2, s2, x, n);
-            let below_cut_off = (cut_off_angle as i64 - angle).max(0) as u64;
-            inverse_penumbra
-                .mul_shifted(below_cut_off, 0, one::<A>())
-                .min(one::<A>())
-        })
+        beam.spot(
+            Tops::new(w2, s2),
+            one::<A>(),
+            |cut_off_angle, inverse_penumbra| {
+                let angle = ramp_angle::<A>(w2, s2, x, n);
+                let below_cut_off = (cut_off_angle as i64 - angle).max(0) as u64;
+                inverse_penumbra
+                    .mul_shifted(below_cut_off, 0, one::<A>())
+                    .min(one::<A>())
+            },
+        )
     }
 }
 
