@@ -156,12 +156,14 @@ shift_saturating!(
     u32
 );
 
-/// 1/√n for n in [1, 2^64) as `(r, s)`: 1/√n ≈ r · 2^(s − 63), r in [2^31, 2^32), within 3e-8
-/// relative, never above, with no division and no loop: n is scaled by 4^s into [2^62, 2^64),
+/// 1/√n for n in [1, 2^64) (0 is taken as 1) as `(r, s)`: 1/√n ≈ r · 2^(s − 63), r in
+/// [2^31, 2^32), within 3e-8 relative, with no division and no loop: n is scaled
+/// by 4^s into [2^62, 2^64),
 /// 1/√ of its top 32 bits `a` read from [`rsqrt30`] (1.1e-4) and refined by one Newton step.
 /// Out of line: [`sqrt64`] and the wide kernel share one copy.
 #[inline(never)]
 pub(crate) fn rsqrt64(n: u64) -> (u32, u32) {
+    let n = n.max(1);
     let s = (64 - bit_length64(n)) / 2;
     let a = top_word(n, s);
     // 1/√a ≈ r·2^-31, r in [2^15, 2^16].
@@ -170,7 +172,8 @@ pub(crate) fn rsqrt64(n: u64) -> (u32, u32) {
     let q = mul_wide(a, r);
     let p = ((((q >> 32) as u32 * r) as u64) << 32) + mul_wide(q as u32, r);
     // Newton: r·(3 − a·r²/2^62)/2 = r + r·e/2^63, e = 2^62 − p (|e| < 2^51), held as
-    // 1/√a ≈ refined·2^-47 (from below: Newton's step for 1/√ never overshoots).
+    // 1/√a ≈ refined·2^-47 (from below: Newton's step for 1/√ never overshoots; a itself is
+    // n's truncation, so 1/√n may be exceeded by 2^-31 relative).
     let e = ((1u64 << 62) as i64 - p as i64) >> 20;
     let refined = ((r as i64) << 16) + (mul_wide_signed(r as i32, e as i32) >> 27);
     // 1/√n = 2^s/√(a·2^32) up to a's truncation.
@@ -576,7 +579,7 @@ mod tests {
     }
 
     /// Every n below 2^20, each power of two and its neighbours, and a dense geometric sweep to
-    /// 2^64: within the bound.
+    /// 2^64 (there [`rsqrt64`] too): within the bounds.
     #[test]
     fn sqrt64_is_close() {
         let check = |n: u64| {
@@ -597,8 +600,13 @@ mod tests {
         let mut n = 1u64 << 20;
         while let Some(next) = n.checked_add(n / 1_000_003 + 1) {
             check(n);
+            // The reciprocal itself.
+            let (r, k) = rsqrt64(n);
+            let product = r as f64 * libm::pow(2.0, k as f64 - 63.0) * libm::sqrt(n as f64);
+            assert!((product - 1.0).abs() <= 3e-8, "{n}: {product}");
             n = next;
         }
+        assert_eq!(rsqrt64(0), rsqrt64(1));
     }
 
     /// Every 16-bit prefix of the divisor (and both ends of each): the reciprocal is exact.
