@@ -252,9 +252,11 @@ fn reciprocal(d: u64) -> u64 {
 }
 
 /// a·b for b < 2^33 and a product below 2^64: [`mul_wide`] and one shifted add (no 64 × 64-bit
-/// product, which the M0 takes from a library call). Out of line: [`reciprocal`]'s eight
-/// products share one copy.
-#[inline(never)]
+/// product, which the M0 takes from a library call). Out of line on ARMv6-M, where
+/// [`reciprocal`]'s eight products would each inline four multiplies; a few instructions inline
+/// elsewhere.
+#[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
+#[cfg_attr(not(all(target_arch = "arm", not(target_has_atomic = "32"))), inline(always))]
 fn mul_33(a: u32, b: u64) -> u64 {
     let high = if b >> 32 != 0 { (a as u64) << 32 } else { 0 };
     mul_wide(a, b as u32) + high
