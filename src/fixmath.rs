@@ -256,7 +256,10 @@ fn reciprocal(d: u64) -> u64 {
 /// [`reciprocal`]'s eight products would each inline four multiplies; a few instructions inline
 /// elsewhere.
 #[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
-#[cfg_attr(not(all(target_arch = "arm", not(target_has_atomic = "32"))), inline(always))]
+#[cfg_attr(
+    not(all(target_arch = "arm", not(target_has_atomic = "32"))),
+    inline(always)
+)]
 fn mul_33(a: u32, b: u64) -> u64 {
     let high = if b >> 32 != 0 { (a as u64) << 32 } else { 0 };
     mul_wide(a, b as u32) + high
