@@ -26,14 +26,7 @@ const PRODUCT_SHIFT: u32 = 13;
 /// attenuation's distance, found at most once per point.
 #[inline(always)]
 fn inverse_length(n: &Normalised) -> (u32, u32) {
-    match n.inverse_length.get() {
-        Some(inverse) => inverse,
-        None => {
-            let inverse = fixmath::rsqrt30(fixmath::norm2_32(&n.u));
-            n.inverse_length.set(Some(inverse));
-            inverse
-        }
-    }
+    n.inverse_length(|u| fixmath::rsqrt30(fixmath::norm2_32(u)))
 }
 
 /// 2|u| in [2^14, 2^16) from |u|² = `n2` and 1/|u| ≈ r · 2^(j − 30) (`inverse`): n2·r·2^(j − 29),

@@ -77,7 +77,7 @@ pub struct Normalised {
     pub exp: i32,
     /// 1/|u| as a width holds it, for a width that shares it between the angle and the
     /// distance: found at most once per point, by whichever needs it first.
-    pub inverse_length: Cell<Option<(u32, u32)>>,
+    inverse_length: Cell<Option<(u32, u32)>>,
 }
 
 impl Normalised {
@@ -86,6 +86,19 @@ impl Normalised {
             u,
             exp,
             inverse_length: Cell::new(None),
+        }
+    }
+
+    /// 1/|u| in the width's form, found by `find` from u the first time it is asked for.
+    #[inline(always)]
+    pub(crate) fn inverse_length(&self, find: impl FnOnce(&[i32; 3]) -> (u32, u32)) -> (u32, u32) {
+        match self.inverse_length.get() {
+            Some(inverse) => inverse,
+            None => {
+                let inverse = find(&self.u);
+                self.inverse_length.set(Some(inverse));
+                inverse
+            }
         }
     }
 }

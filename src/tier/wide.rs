@@ -50,14 +50,7 @@ fn cross_norm2<A: Arithmetic>(u: &[i32; 3], d: &[i32; 3]) -> u64 {
 /// angle and the attenuation's distance, found at most once per point.
 #[inline(always)]
 fn inverse_length(n: &Normalised) -> (u32, u32) {
-    match n.inverse_length.get() {
-        Some(inverse) => inverse,
-        None => {
-            let inverse = fixmath::rsqrt64(norm2(&n.u));
-            n.inverse_length.set(Some(inverse));
-            inverse
-        }
-    }
+    n.inverse_length(|u| fixmath::rsqrt64(norm2(u)))
 }
 
 /// |u| (below 2^31) from |u|² = `n2` (below 3·2^60) and 1/|u| ≈ r · 2^(j − 63): n2's top 32
