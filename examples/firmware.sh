@@ -3,8 +3,8 @@
 # -M): builds the firmware, runs it under QEMU, decodes its defmt log, checks what it links and
 # how much flash it takes.
 #
-# Needs rustup (the target and llvm-tools are added here), qemu-system-arm (installed here when
-# CI=true; otherwise apt-get install qemu-system-arm) and defmt-print (installed here with
+# Needs rustup (the target and llvm-tools are added here), qemu-system-arm (installed here by
+# .ci/install-qemu.sh when CI=true) and defmt-print (installed here with
 # `cargo install` when missing).
 
 # The flash a firmware with the baked five-light stage may take: 16 KiB.
@@ -26,12 +26,9 @@ firmware_tools() {
     rustup component add llvm-tools >/dev/null 2>&1 || echo "warning: rustup component add llvm-tools failed" >&2
     if ! command -v qemu-system-arm >/dev/null; then
         if [[ "${CI:-}" == true ]]; then
-            local sudo=()
-            [[ $(id -u) -eq 0 ]] || sudo=(sudo)
-            "${sudo[@]}" apt-get update
-            "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y qemu-system-arm
+            bash "$(dirname "${BASH_SOURCE[0]}")/../.ci/install-qemu.sh" qemu-system-arm
         else
-            echo "needs qemu-system-arm (apt-get install qemu-system-arm)" >&2
+            echo "needs qemu-system-arm (bash .ci/install-qemu.sh qemu-system-arm installs it)" >&2
             exit 1
         fi
     fi

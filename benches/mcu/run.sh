@@ -21,8 +21,8 @@
 # README.md is written from results.csv and the template readme.md.in (readme.awk) after every full
 # run; --report-only does only that, without QEMU, rustup or a build.
 #
-# Needs qemu-system-arm and qemu-system-riscv32 (Debian: apt-get install qemu-system-arm
-# qemu-system-misc; installed here when CI=true) and rustup; the targets thumbv6m-none-eabi,
+# Needs qemu-system-arm and qemu-system-riscv32 (installed by .ci/install-qemu.sh, here when
+# CI=true) and rustup; the targets thumbv6m-none-eabi,
 # thumbv7em-none-eabihf and riscv32imc-unknown-none-elf and the llvm-tools component are added
 # here.
 set -euo pipefail
@@ -79,14 +79,14 @@ readonly KINDS="hard cone=kind-hard;soft edge=kind-soft;soft and attenuated=kind
 unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
 export CARGO_TARGET_DIR="$PWD/target"
 
-# The QEMU each core needs, and its Debian package.
-for need in qemu-system-arm:qemu-system-arm qemu-system-riscv32:qemu-system-misc; do
-    command -v "${need%%:*}" >/dev/null && continue
+# The QEMU each core needs.
+for need in qemu-system-arm qemu-system-riscv32; do
+    command -v "$need" >/dev/null && continue
     if [[ "${CI:-}" == true ]]; then
-        echo "run.sh: installing ${need#*:} for ${need%%:*}" >&2
-        { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need#*:}"; } >&2
+        bash ../../.ci/install-qemu.sh qemu-system-arm qemu-system-riscv32
+        break
     else
-        echo "run.sh: needs ${need%%:*} (apt-get install ${need#*:})" >&2
+        echo "run.sh: needs $need (bash .ci/install-qemu.sh $need installs it)" >&2
         exit 1
     fi
 done
