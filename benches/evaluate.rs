@@ -7,7 +7,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use spotlight::float::{LibmLight, MicromathLight};
-use spotlight::rig::Rig;
+use spotlight::Rig;
 use spotlight::{fast, point_to_f64, precise, reference, Affine, Evaluate, Point, SpotLight, Tier};
 use std::hint::black_box;
 

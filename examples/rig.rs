@@ -12,9 +12,9 @@
 //! allows a whole step), and `rig.png`, all of them side by side. Prints each tier's error and
 //! time per light-point.
 
-use spotlight::rig::Rig;
-use spotlight::scene::Scene;
 use spotlight::{fast, point_from_f64, precise, Contract, Tier};
+use spotlight::{Placed, Rig};
+use spotlight_scene::Scene;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -97,7 +97,7 @@ fn render<T: Tier>(
     reference: &Image,
     out: &Path,
 ) -> Result<(Image, Image), Box<dyn std::error::Error>> {
-    let rig = Rig::<T, LIGHTS>::compile(scene)?;
+    let rig = Rig::<T, LIGHTS>::compile(scene.lights())?;
     let points: Vec<_> = floor.iter().map(|&p| point_from_f64(p)).collect();
     let mut levels = vec![[spotlight::Level::<T>::ZERO; 3]; points.len()];
     let repeats = 5;

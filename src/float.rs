@@ -37,6 +37,7 @@ pub trait FloatMath: Copy + core::fmt::Debug + PartialEq + private::Sealed {
 mod private {
     pub trait Sealed {}
     impl Sealed for super::Libm {}
+    #[cfg(feature = "micromath")]
     impl Sealed for super::Micromath {}
 }
 
@@ -45,7 +46,8 @@ mod private {
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Libm;
 
-/// `f32` with micromath's fast approximations.
+/// `f32` with micromath's fast approximations (feature `micromath`).
+#[cfg(feature = "micromath")]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Micromath;
@@ -56,17 +58,18 @@ pub const LIBM: Contract = Contract {
     output_step: 1.0 / 1048576.0,
     angle: 1.0 / 1048576.0,
     distance: 1.0 / 1048576.0,
-    position: crate::format::POINT_RESOLUTION,
+    position: crate::POINT_RESOLUTION,
 };
 
 /// The micromath backend's contract: output within 2⁻²⁰ of the exact value at a point within
 /// 0.035 rad in angle (micromath's atan2, 0.002, and its square root's 6 % in |v × d|, up to
 /// 0.03 at 45°), 7 % relative in distance (its square root) and 2⁻¹⁶ in position.
+#[cfg(feature = "micromath")]
 pub const MICROMATH: Contract = Contract {
     output_step: 1.0 / 1048576.0,
     angle: 0.035,
     distance: 0.07,
-    position: crate::format::POINT_RESOLUTION,
+    position: crate::POINT_RESOLUTION,
 };
 
 impl FloatMath for Libm {
@@ -82,6 +85,7 @@ impl FloatMath for Libm {
     }
 }
 
+#[cfg(feature = "micromath")]
 impl FloatMath for Micromath {
     const NAME: &'static str = "micromath";
     const CONTRACT: Contract = MICROMATH;
@@ -125,7 +129,8 @@ pub struct Light<M: FloatMath> {
 /// The `f32` + libm backend's light.
 pub type LibmLight = Light<Libm>;
 
-/// The micromath backend's light.
+/// The micromath backend's light (feature `micromath`).
+#[cfg(feature = "micromath")]
 pub type MicromathLight = Light<Micromath>;
 
 /// The backend, not the light's internals.

@@ -70,7 +70,7 @@ pub fn point_to_f64(p: Point) -> [f64; 3] {
 
 /// Point `t` of the line from `start` in steps of `step` (a displacement in the format), as
 /// [`Light::along`](crate::Light::along) and
-/// [`Rig::render_line`](crate::rig::Rig::render_line) light it: `start + t·step`, each coordinate
+/// [`Rig::render_line`](crate::Rig::render_line) light it: `start + t·step`, each coordinate
 /// saturating at the format's limits.
 pub fn point_on_line(start: Point, step: Point, t: usize) -> Point {
     let t = i32::try_from(t).unwrap_or(i32::MAX);

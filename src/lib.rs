@@ -8,8 +8,8 @@
 //! - [`float`]: `f32` backends for parts with an FPU (libm and micromath), behind the same
 //!   [`Evaluate`] interface as the tiers.
 //! - [`Contract`]: what each tier promises, and the bracket that checks it.
-//! - [`scene`] and [`rig`]: the SpotLights of a VRML97 file, compiled into one tier to light
-//!   LED maps.
+//! - [`Rig`]: [`Placed`] lights (a scene's, from `spotlight-scene`, or your own) compiled into
+//!   one tier to light points, rows and LED maps.
 //! - [`output`]: gamma tables and temporal dithering from levels to LED duties; with the
 //!   `smart-leds` feature, a rig's pixels as the iterator `SmartLedsWrite::write` takes.
 //!
@@ -32,20 +32,20 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod contract;
+mod contract;
 mod evaluate;
 pub mod fast;
 mod fixmath;
 pub mod float;
-pub mod format;
+mod format;
 mod light;
 mod math;
 pub mod output;
+mod placed;
 mod placement;
 pub mod precise;
 pub mod reference;
-pub mod rig;
-pub mod scene;
+mod rig;
 mod text;
 mod tier;
 mod transform;
@@ -57,9 +57,14 @@ pub struct ReadmeDoctests;
 
 pub use contract::{Bracket, Contract, Interval};
 pub use evaluate::Evaluate;
-pub use format::{point, point_from_f64, point_to_f64, try_point_from_f64, Point};
-pub use light::{Allowed, Field, InvalidField, SpotLight, HALF_PI_F32};
+pub use format::{
+    point, point_from_f64, point_on_line, point_to_f64, try_point_from_f64, Point, I16F16,
+    POINT_MAX, POINT_MIN, POINT_RESOLUTION,
+};
+pub use light::{Allowed, Field, InvalidField, SpotLight};
+pub use placed::Placed;
 pub use placement::{CompileError, CONDITION_LIMIT, LOCATION_LIMIT};
+pub use rig::{Rig, RigError};
 pub use tier::{Kernel, Level, Light, Sample, Tier};
 pub use transform::{Affine, TransformError};
 
@@ -67,7 +72,6 @@ pub use transform::{Affine, TransformError};
 #[cfg(feature = "defmt")]
 const _: fn() = || {
     fn format<T: defmt::Format>() {}
-    use scene::*;
     format::<SpotLight>();
     format::<Field>();
     format::<Allowed>();
@@ -85,40 +89,18 @@ const _: fn() = || {
     format::<fast::Light>();
     format::<precise::Light>();
     format::<float::Libm>();
+    #[cfg(feature = "micromath")]
     format::<float::Micromath>();
     format::<float::LibmLight>();
+    #[cfg(feature = "micromath")]
     format::<float::MicromathLight>();
     format::<Contract>();
     format::<Interval>();
     format::<Bracket>();
     format::<reference::Geometry>();
-    format::<rig::Rig<fast::Fast, 1>>();
-    format::<rig::RigError>();
+    format::<Rig<fast::Fast, 1>>();
+    format::<RigError>();
     format::<output::Gamma>();
     format::<output::Carry>();
     format::<output::Linear>();
-    format::<Scene<'static, 1>>();
-    format::<PlacedLight<'static>>();
-    format::<Version>();
-    format::<Options>();
-    format::<Workspace<'static>>();
-    format::<Source<'static>>();
-    format::<NoResolver>();
-    format::<Origin<'static>>();
-    format::<Step<'static>>();
-    format::<StepKind>();
-    format::<Chain<'static>>();
-    format::<SceneError>();
-    format::<SceneErrorKind>();
-    format::<XmlError>();
-    format::<XmlConstruct>();
-    format::<XmlProblem>();
-    format::<Expected>();
-    format::<FieldType>();
-    format::<Found>();
-    format::<Excerpt>();
-    format::<FileName>();
-    format::<Warning<'static>>();
-    format::<WarningKind<'static>>();
-    format::<Warnings<'static, 1>>();
 };

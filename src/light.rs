@@ -2,12 +2,7 @@
 
 use crate::math::HALF_PI;
 use crate::text::message;
-
-/// π/2 as the nearest `f32` (1.5707964), the largest angle validation accepts.
-///
-/// It is slightly above the real π/2; every evaluation takes an angle as `min(angle, π/2)`, so this
-/// value means exactly π/2.
-pub const HALF_PI_F32: f32 = core::f32::consts::FRAC_PI_2;
+use core::f32::consts::FRAC_PI_2;
 
 /// A VRML97 SpotLight with its ten fields as authored.
 ///
@@ -221,7 +216,7 @@ impl Allowed {
         match self {
             Allowed::UnitInterval => value >= 0.0 && value <= 1.0,
             Allowed::NonNegative => value >= 0.0,
-            Allowed::Angle => value > 0.0 && value <= HALF_PI_F32,
+            Allowed::Angle => value > 0.0 && value <= FRAC_PI_2,
             Allowed::Finite => true,
             Allowed::NonZero => value != 0.0,
         }

@@ -1,11 +1,11 @@
-//! Rigs: a scene's lights compiled into one tier, lighting points and LED maps.
+//! Rigs: placed lights compiled into one tier, lighting points and LED maps.
 //!
 //! A rig's output for a point is the sum over its lights of each light's colour output, per
 //! channel, saturating at full scale. Each term is within its tier's contract, so a channel is
 //! within `N·q` of the sum of the lights' brackets (before saturation).
 
+use crate::placed::Placed;
 use crate::placement::CompileError;
-use crate::scene::Scene;
 use crate::text::message;
 use crate::tier::{Level, Light, Tier};
 use crate::Point;
@@ -17,14 +17,22 @@ pub struct Rig<T: Tier, const N: usize> {
     lights: Vec<Light<T>, N>,
 }
 
-/// A scene light that does not compile: its index in the scene and why.
+/// Why a rig cannot be compiled from a sequence of placed lights.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
-pub struct RigError {
-    /// The light's index in [`Scene::lights`].
-    pub index: usize,
-    /// Why it does not compile.
-    pub error: CompileError,
+pub enum RigError {
+    /// The light at `index` (counted from 0 in the sequence) does not compile.
+    Light {
+        /// The light's index in the sequence.
+        index: usize,
+        /// Why it does not compile.
+        error: CompileError,
+    },
+    /// The sequence holds more lights than the rig's capacity.
+    Full {
+        /// The rig's capacity `N`.
+        capacity: usize,
+    },
 }
 
 impl<T: Tier, const N: usize> Rig<T, N> {
@@ -38,7 +46,7 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     /// when it is compiled.
     ///
     /// ```
-    /// use spotlight::{fast, rig::Rig, SpotLight};
+    /// use spotlight::{fast, Rig, SpotLight};
     ///
     /// const WASH: fast::Light = match fast::Light::compile(&SpotLight::VRML97) {
     ///     Ok(light) => light,
@@ -53,14 +61,19 @@ impl<T: Tier, const N: usize> Rig<T, N> {
         }
     }
 
-    /// Compiles every light of `scene` under its ancestors.
-    pub fn compile<const W: usize>(scene: &Scene<'_, N, W>) -> Result<Self, RigError> {
+    /// Compiles each light of `lights` under its ancestors, in order: a scene's lights
+    /// (`Rig::compile(scene.lights())`), or any sequence of [`Placed`] lights.
+    ///
+    /// An error names the first light that does not compile, or says the sequence holds more
+    /// than `N` lights.
+    pub fn compile<P: Placed>(lights: impl IntoIterator<Item = P>) -> Result<Self, RigError> {
         let mut rig = Self::new();
-        for (index, placed) in scene.lights().iter().enumerate() {
-            let light = Light::compile_placed(&placed.light, &placed.ancestors)
-                .map_err(|error| RigError { index, error })?;
-            // The scene holds at most N lights.
-            let _ = rig.lights.push(light);
+        for (index, placed) in lights.into_iter().enumerate() {
+            let light = Light::compile_placed(placed.light(), placed.ancestors())
+                .map_err(|error| RigError::Light { index, error })?;
+            rig.lights
+                .push(light)
+                .map_err(|_| RigError::Full { capacity: N })?;
         }
         Ok(rig)
     }
@@ -185,7 +198,12 @@ impl<T: Tier, const N: usize> defmt::Format for Rig<T, N> {
 }
 
 message!(RigError, |e, f| {
-    out!(f, "scene light {}: {}", e.index, e.error);
+    match e {
+        RigError::Light { index, error } => out!(f, "light {}: {}", index, error),
+        RigError::Full { capacity } => {
+            out!(f, "more lights than the rig holds (at most {})", capacity)
+        }
+    }
 });
 
 impl core::error::Error for RigError {}

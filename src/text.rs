@@ -9,12 +9,17 @@
 
 /// Implements `Display` and (feature `defmt`) `defmt::Format` for `$ty` from one body, in which
 /// `$this` is the value, `$f` the formatter and `out!($f, "…", args…)` writes a piece.
-macro_rules! message {
+///
+/// Exported for the workspace's other no_std crates (`spotlight-scene`), not a public API: the
+/// `defmt` feature it tests is the expanding crate's.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __message {
     ($ty:ty, |$this:ident, $f:ident| $body:block) => {
         impl core::fmt::Display for $ty {
             fn fmt(&self, $f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
                 #[allow(unused_imports)]
-                use $crate::text::to_core as out;
+                use $crate::__to_core as out;
                 let $this = self;
                 $body
                 Ok(())
@@ -25,7 +30,7 @@ macro_rules! message {
         impl defmt::Format for $ty {
             fn format(&self, $f: defmt::Formatter<'_>) {
                 #[allow(unused_imports)]
-                use $crate::text::to_defmt as out;
+                use $crate::__to_defmt as out;
                 let $this = self;
                 $body
             }
@@ -34,21 +39,21 @@ macro_rules! message {
 }
 
 /// `out!` for `Display`: the piece, or the formatter's error.
-macro_rules! to_core {
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __to_core {
     ($f:expr, $($arg:tt)*) => {
         core::write!($f, $($arg)*)?
     };
 }
 
 /// `out!` for `defmt::Format`.
-#[cfg(feature = "defmt")]
-macro_rules! to_defmt {
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __to_defmt {
     ($f:expr, $($arg:tt)*) => {
         defmt::write!($f, $($arg)*)
     };
 }
 
-pub(crate) use {message, to_core};
-
-#[cfg(feature = "defmt")]
-pub(crate) use to_defmt;
+pub(crate) use __message as message;

@@ -7,9 +7,10 @@
 // The spec's literal default angles 1.570796 and 0.785398 are used on purpose.
 #![allow(clippy::approx_constant)]
 
+use core::f32::consts::FRAC_PI_2 as HALF_PI_F32;
 use spotlight::fast::Fast;
 use spotlight::precise::Precise;
-use spotlight::{point_from_f64, reference, SpotLight, Tier, HALF_PI_F32};
+use spotlight::{point_from_f64, reference, SpotLight, Tier};
 
 use testkit::*;
 

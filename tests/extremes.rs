@@ -9,12 +9,12 @@
 // The spec's literal default angles 1.570796 and 0.785398 are used on purpose.
 #![allow(clippy::approx_constant)]
 
+use core::f32::consts::FRAC_PI_2;
 use spotlight::fast::Fast;
 use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::precise::Precise;
 use spotlight::{
-    point_from_f64, reference, Affine, Evaluate, Light, SpotLight, Tier, HALF_PI_F32,
-    LOCATION_LIMIT,
+    point_from_f64, reference, Affine, Evaluate, Light, SpotLight, Tier, LOCATION_LIMIT,
 };
 
 use testkit::*;
@@ -75,7 +75,7 @@ fn narrow_cone<T: Tier>(beam_width: f32) {
 
 #[test]
 fn narrow_cone_hard() {
-    for bw in [1e-3, HALF_PI_F32] {
+    for bw in [1e-3, FRAC_PI_2] {
         narrow_cone::<Fast>(bw);
         narrow_cone::<Precise>(bw);
     }
@@ -124,7 +124,7 @@ fn sweep_hard_edge<T: Tier>() {
     for (beam_width, cut_off_angle) in [
         (0.5, 0.5),
         (1.0, 0.5),
-        (HALF_PI_F32, 1e-3),
+        (FRAC_PI_2, 1e-3),
         (1.570796, 0.785398),
         (1.2, 1.2),
     ] {
@@ -211,7 +211,7 @@ fn format_limits<T: Tier>() {
         SpotLight {
             direction: [1.0, 1.0, 1.0],
             beam_width: 0.5,
-            cut_off_angle: HALF_PI_F32,
+            cut_off_angle: FRAC_PI_2,
             attenuation: [1.0, 1e-3, 1e-7],
             radius: 1e6,
             ..SpotLight::VRML97
@@ -246,8 +246,8 @@ fn format_limits<T: Tier>() {
         },
         SpotLight {
             direction: [0.0, 0.0, 1.0],
-            beam_width: HALF_PI_F32,
-            cut_off_angle: HALF_PI_F32,
+            beam_width: FRAC_PI_2,
+            cut_off_angle: FRAC_PI_2,
             radius: 32768.0,
             ..SpotLight::VRML97
         },
@@ -324,8 +324,8 @@ fn location_limit<T: Tier>() {
         SpotLight {
             location: [0.0, 0.0, -l],
             direction: [0.0, 0.0, 1.0],
-            beam_width: HALF_PI_F32,
-            cut_off_angle: HALF_PI_F32,
+            beam_width: FRAC_PI_2,
+            cut_off_angle: FRAC_PI_2,
             attenuation: [1.0, 1e-9, 0.0],
             radius: 1e30,
             ..SpotLight::VRML97

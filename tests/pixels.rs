@@ -3,9 +3,9 @@
 
 use smart_leds_trait::{SmartLedsWrite, RGB16, RGB8};
 use spotlight::output::{nearest_u8, Carry, Gamma, Pixels, GAMMA_2_2, GAMMA_2_8, SRGB};
-use spotlight::rig::Rig;
-use spotlight::scene::Scene;
+use spotlight::Rig;
 use spotlight::{fast, point, point_from_f64, precise, Level, Point, Tier};
+use spotlight_scene::Scene;
 use std::cell::Cell;
 
 const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
@@ -55,7 +55,7 @@ fn floor() -> Vec<Point> {
 }
 
 fn rig<T: Tier>() -> Rig<T, 8> {
-    Rig::compile(&Scene::<8>::load(STAGE).unwrap()).unwrap()
+    Rig::compile(Scene::<8>::load(STAGE).unwrap().lights()).unwrap()
 }
 
 fn pixels_are_the_colours<T: Tier>() {

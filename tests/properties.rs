@@ -7,7 +7,7 @@
 
 use proptest::prelude::*;
 use spotlight::float::{LibmLight, MicromathLight};
-use spotlight::format::point_on_line;
+use spotlight::point_on_line;
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, Evaluate, Light,
     Point, SpotLight, Tier,

@@ -2,10 +2,10 @@
 //! batches, capacity and re-aiming.
 
 use proptest::prelude::*;
-use spotlight::format::point_on_line;
-use spotlight::rig::{Rig, RigError};
-use spotlight::scene::Scene;
+use spotlight::point_on_line;
 use spotlight::{fast, point_from_f64, precise, CompileError, Point, Tier};
+use spotlight::{Placed, Rig, RigError};
+use spotlight_scene::Scene;
 
 const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
 
@@ -44,8 +44,8 @@ fn stage() -> Scene<'static, 8> {
 #[test]
 fn the_stage_floor_is_within_the_summed_contracts() {
     let scene = stage();
-    let fast = Rig::<fast::Fast, 8>::compile(&scene).unwrap();
-    let precise = Rig::<precise::Precise, 8>::compile(&scene).unwrap();
+    let fast = Rig::<fast::Fast, 8>::compile(scene.lights()).unwrap();
+    let precise = Rig::<precise::Precise, 8>::compile(scene.lights()).unwrap();
     for i in -100..=100 {
         for j in -100..=100 {
             let p = [i as f64 * 0.05, j as f64 * 0.05, 0.0];
@@ -63,8 +63,8 @@ proptest! {
         x in -12.0..12.0f64, y in -12.0..12.0f64, z in -2.0..8.0f64,
     ) {
         let scene = stage();
-        check(&scene, &Rig::<fast::Fast, 8>::compile(&scene).unwrap(), [x, y, z]);
-        check(&scene, &Rig::<precise::Precise, 8>::compile(&scene).unwrap(), [x, y, z]);
+        check(&scene, &Rig::<fast::Fast, 8>::compile(scene.lights()).unwrap(), [x, y, z]);
+        check(&scene, &Rig::<precise::Precise, 8>::compile(scene.lights()).unwrap(), [x, y, z]);
     }
 }
 
@@ -72,7 +72,7 @@ proptest! {
 fn channels_saturate_at_full_scale() {
     let text = "#VRML V2.0 utf8\nSpotLight { }\nSpotLight { }\nSpotLight { color 0 0.25 0 }";
     let scene = Scene::<4>::load(text).unwrap();
-    let rig = Rig::<fast::Fast, 4>::compile(&scene).unwrap();
+    let rig = Rig::<fast::Fast, 4>::compile(scene.lights()).unwrap();
     let below = point_from_f64([0.0, 0.0, -1.0]);
     assert_eq!(rig.color(below), [fast::Level::ONE; 3]);
     assert_eq!(rig.color(below).map(|c| c.raw()), [256; 3]);
@@ -87,7 +87,7 @@ fn channels_saturate_at_full_scale() {
 #[test]
 fn render_is_color_per_point() {
     let scene = stage();
-    let rig = Rig::<fast::Fast, 8>::compile(&scene).unwrap();
+    let rig = Rig::<fast::Fast, 8>::compile(scene.lights()).unwrap();
     let points: Vec<_> = (0..40)
         .map(|i| point_from_f64([-4.0 + 0.2 * i as f64, 1.0, 0.0]))
         .collect();
@@ -108,7 +108,7 @@ fn render_is_color_per_point() {
 #[test]
 fn render_is_color_per_point_on_a_serpentine_map() {
     fn check<T: Tier>(scene: &Scene<'_, 8>, points: &[Point]) {
-        let rig = Rig::<T, 8>::compile(scene).unwrap();
+        let rig = Rig::<T, 8>::compile(scene.lights()).unwrap();
         let mut out = vec![[spotlight::Level::<T>::ZERO; 3]; points.len()];
         rig.render(points, &mut out);
         for (i, (p, o)) in points.iter().zip(&out).enumerate() {
@@ -158,7 +158,7 @@ fn render_line_is_color_per_point() {
         }
     }
     fn all<T: Tier>(scene: &Scene<'_, 8>) {
-        let rig = Rig::<T, 8>::compile(scene).unwrap();
+        let rig = Rig::<T, 8>::compile(scene.lights()).unwrap();
         let apex = scene.lights()[0].world_location();
         for y in -20..20 {
             check(&rig, [-6.0, 0.3 * y as f64, 0.0], [0.05, 0.0, 0.0], 240);
@@ -230,7 +230,7 @@ fn the_tilted_panel_is_lit_by_rows_as_by_points() {
 #[test]
 fn re_aiming_one_light_is_compiling_the_re_aimed_scene() {
     let scene = stage();
-    let mut rig = Rig::<fast::Fast, 8>::compile(&scene).unwrap();
+    let mut rig = Rig::<fast::Fast, 8>::compile(scene.lights()).unwrap();
     let follow = scene
         .lights()
         .iter()
@@ -248,7 +248,8 @@ fn re_aiming_one_light_is_compiling_the_re_aimed_scene() {
         "beamWidth 0.08 cutOffAngle 0.16",
         "beamWidth 0.08 cutOffAngle 0.16 direction 0.2 0.1 -1 location 0 0.5 0",
     );
-    let moved = Rig::<fast::Fast, 8>::compile(&Scene::<8>::load(&moved_text).unwrap()).unwrap();
+    let moved =
+        Rig::<fast::Fast, 8>::compile(Scene::<8>::load(&moved_text).unwrap().lights()).unwrap();
     assert_eq!(rig, moved);
     assert!(rig.light_mut(8).is_none());
 }
@@ -257,19 +258,31 @@ fn re_aiming_one_light_is_compiling_the_re_aimed_scene() {
 fn a_light_that_does_not_compile_is_named_by_its_index() {
     let text = "#VRML V2.0 utf8\nSpotLight { }\nTransform { scale 1 0 1 children SpotLight { } }";
     let scene = Scene::<4>::load(text).unwrap();
-    let e = Rig::<fast::Fast, 4>::compile(&scene).unwrap_err();
+    let e = Rig::<fast::Fast, 4>::compile(scene.lights()).unwrap_err();
     assert!(
         matches!(
             e,
-            RigError {
+            RigError::Light {
                 index: 1,
                 error: CompileError::Transform(_),
-                ..
             }
         ),
         "{e:?}"
     );
-    assert!(e.to_string().starts_with("scene light 1: "), "{e}");
+    assert!(e.to_string().starts_with("light 1: "), "{e}");
+}
+
+#[test]
+fn more_lights_than_the_rig_holds_are_an_error() {
+    let text = "#VRML V2.0 utf8\nSpotLight { }\nSpotLight { }\nSpotLight { }";
+    let scene = Scene::<4>::load(text).unwrap();
+    let e = Rig::<fast::Fast, 2>::compile(scene.lights()).unwrap_err();
+    assert_eq!(e, RigError::Full { capacity: 2 });
+    assert_eq!(e.to_string(), "more lights than the rig holds (at most 2)");
+    // A scene's lights, or any placed lights: here pairs of a light and its transform.
+    let pairs = scene.lights().iter().map(|p| (p.light, p.ancestors));
+    let rig = Rig::<fast::Fast, 4>::compile(pairs).unwrap();
+    assert_eq!(rig, Rig::<fast::Fast, 4>::compile(scene.lights()).unwrap());
 }
 
 #[test]

@@ -8,10 +8,11 @@
 // The spec's literal default angles 1.570796 and 0.785398 are used on purpose.
 #![allow(clippy::approx_constant)]
 
+use core::f32::consts::FRAC_PI_2 as HALF_PI_F32;
 use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::{
     fast, precise, Affine, Allowed, CompileError, Evaluate, Field, InvalidField, Light, SpotLight,
-    Tier, TransformError, CONDITION_LIMIT, HALF_PI_F32, LOCATION_LIMIT,
+    Tier, TransformError, CONDITION_LIMIT, LOCATION_LIMIT,
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -260,7 +261,6 @@ fn angle(field: Field) {
 
 #[test]
 fn half_pi_f32_is_the_nearest_f32_to_half_pi() {
-    assert_eq!(HALF_PI_F32, core::f32::consts::FRAC_PI_2);
     assert_eq!(HALF_PI_F32.to_bits(), 0x3fc9_0fdb);
     // It is the f32 nearest π/2, which lies slightly above the real π/2.
     let half_pi = core::f64::consts::FRAC_PI_2;

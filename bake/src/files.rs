@@ -2,7 +2,7 @@
 //! Inline and EXTERNPROTO urls resolved relative to the file that names them.
 
 use flate2::read::MultiGzDecoder;
-use spotlight::scene::{Resolver, Source};
+use spotlight_scene::{Resolver, Source};
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::fs::File;
@@ -25,7 +25,7 @@ const GZIP_MAGIC: [u8; 2] = [0x1f, 0x8b];
 /// or decompressing to more, are refused.
 ///
 /// ```no_run
-/// use spotlight::scene::{Options, Scene, Workspace};
+/// use spotlight_scene::{Options, Scene, Workspace};
 /// use spotlight_bake::Files;
 ///
 /// let files = Files::new();

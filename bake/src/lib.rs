@@ -21,7 +21,7 @@
 //!     include!(concat!(env!("OUT_DIR"), "/stage.rs"));
 //! }
 //!
-//! static RIG: spotlight::rig::Rig<stage::Tier, { stage::LIGHTS.len() }> = stage::RIG;
+//! static RIG: spotlight::Rig<stage::Tier, { stage::LIGHTS.len() }> = stage::RIG;
 //! let mut out = [[spotlight::fast::Level::ZERO; 3]; stage::POINTS.len()];
 //! RIG.render(&stage::POINTS, &mut out);
 //! ```
@@ -40,7 +40,7 @@
 //!   rustc evaluates it while building the firmware: the result equals the light compiled at
 //!   run time from the same file;
 //! - `NAMES: [Option<&str>; N]`: the lights' DEF names;
-//! - `RIG: Rig<Tier, N>`: the lights as a rig ([`Rig::from_lights`](spotlight::rig::Rig::from_lights));
+//! - `RIG: Rig<Tier, N>`: the lights as a rig ([`Rig::from_lights`](spotlight::Rig::from_lights));
 //! - with a map, `POINTS: [Point; M]`: the LEDs' positions (see [`map`] for the forms read, the
 //!   units and the errors), exactly as `try_point_from_f64` rounds them.
 //!
@@ -55,8 +55,8 @@ pub mod map;
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
 
-use spotlight::scene::{Options, PlacedLight, Scene, SceneError, Workspace};
 use spotlight::{fast, precise, CompileError, Point};
+use spotlight_scene::{Options, PlacedLight, Scene, SceneError, Workspace};
 use std::fmt::{self, Write as _};
 use std::path::{Path, PathBuf};
 
@@ -419,7 +419,7 @@ fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String 
     let _ = writeln!(
         s,
         "\n/// The lights as a rig.\n#[allow(dead_code)]\n\
-         pub const RIG: ::spotlight::rig::Rig<Tier, {n}> = ::spotlight::rig::Rig::from_lights(LIGHTS);"
+         pub const RIG: ::spotlight::Rig<Tier, {n}> = ::spotlight::Rig::from_lights(LIGHTS);"
     );
     s
 }
@@ -436,7 +436,7 @@ fn write_points(s: &mut String, points: &[Point], map: &LedMap) {
         points.len()
     );
     for (i, p) in points.iter().enumerate() {
-        let bits = p.map(|c| format!("::spotlight::format::I16F16::from_bits({})", c.to_bits()));
+        let bits = p.map(|c| format!("::spotlight::I16F16::from_bits({})", c.to_bits()));
         let _ = writeln!(
             s,
             "    // {i}: ({}, {}, {})\n    [{}, {}, {}],",
@@ -465,7 +465,7 @@ mod tests {
             -f32::MAX,
             1e-7,
             123456789.0,
-            spotlight::HALF_PI_F32,
+            core::f32::consts::FRAC_PI_2,
         ];
         for x in values {
             let s = literal(x);

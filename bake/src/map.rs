@@ -20,8 +20,8 @@
 //! error names the LED and where it is written (line and column for JSON, line for CSV).
 
 use crate::files::read_limited;
-use spotlight::format::{POINT_MAX, POINT_MIN};
 use spotlight::{try_point_from_f64, Point};
+use spotlight::{POINT_MAX, POINT_MIN};
 use std::fmt;
 use std::fs::File;
 use std::path::{Path, PathBuf};

@@ -2,7 +2,7 @@
 //! CSV with CRLF, a byte-order mark, quoted headers and extra columns; and the bad ones, each an
 //! error naming the LED and where it is written.
 
-use spotlight::format::I16F16;
+use spotlight::I16F16;
 use spotlight::{point_from_f64, Point};
 use spotlight_bake::map::{parse, At, MapErrorKind};
 use spotlight_bake::{LedMap, MapError, Unit};

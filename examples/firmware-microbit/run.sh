@@ -24,8 +24,8 @@ trap 'rm -rf "$work"' EXIT
 firmware_run "$work/firmware.csv"
 
 # The unit and scale build.rs bakes the map with.
-(cd "$ROOT" && cargo run --quiet --locked --release --example scene -- examples/scenes/stage.wrl \
-    --map examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8) >"$work/host.csv"
+(cd "$ROOT" && cargo run --quiet --locked --release -p spotlight-cli -- map examples/scenes/stage.wrl \
+    examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8) >"$work/host.csv"
 
 if ! diff -u --label host "$work/host.csv" --label firmware "$work/firmware.csv"; then
     echo "firmware micro:bit: the firmware differs from the host rig" >&2

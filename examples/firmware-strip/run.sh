@@ -23,8 +23,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 firmware_run "$work/firmware.csv"
 
-(cd "$ROOT" && cargo run --quiet --locked --release --example scene -- \
-    examples/scenes/stage.wrl --strip -4,0,0 0.25,0,0 32) >"$work/host.csv"
+(cd "$ROOT" && cargo run --quiet --locked --release -p spotlight-cli -- \
+    strip examples/scenes/stage.wrl -4,0,0 0.25,0,0 32) >"$work/host.csv"
 
 if ! diff -u --label host "$work/host.csv" --label firmware "$work/firmware.csv"; then
     echo "firmware strip: the firmware differs from the host rig" >&2

@@ -35,11 +35,11 @@
 //! # }
 //! # let mut ws2812 = Ws2812;
 //! use spotlight::output::{Carry, SRGB};
-//! use spotlight::{point, precise, rig::Rig};
+//! use spotlight::{point, precise, Rig};
 //!
 //! const LEDS: usize = 60;
 //! let map: [spotlight::Point; LEDS] = core::array::from_fn(|i| point(i as i32 / 8, 0, 0));
-//! let rig = Rig::<precise::Precise, 4>::new(); // Rig::compile(&scene), or baked lights
+//! let rig = Rig::<precise::Precise, 4>::new(); // Rig::compile(scene.lights()), or baked lights
 //! let mut carry = [Carry::START; LEDS]; // once; then per frame:
 //! ws2812.write(rig.pixels(&map).gamma(&SRGB).dither(&mut carry))?;
 //! # }

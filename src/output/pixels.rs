@@ -66,7 +66,7 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     ///
     /// ```
     /// use spotlight::output::{Carry, SRGB, RGB8};
-    /// use spotlight::{point, precise, rig::Rig, SpotLight};
+    /// use spotlight::{point, precise, Rig, SpotLight};
     ///
     /// let mut rig = Rig::<precise::Precise, 1>::new();
     /// rig.push(precise::Light::compile(&SpotLight::VRML97)?).ok();

@@ -41,7 +41,7 @@
 //! dark whole); see `span.rs`. [`Light::spot`] and [`Light::attenuation`] take steps 3–7 and
 //! 3–5 with 9 alone, without the box test, whatever the radius and `on`.
 //!
-//! [`Rig::render_line`]: crate::rig::Rig::render_line
+//! [`Rig::render_line`]: crate::Rig::render_line
 //!
 //! What a light does not need is not in its compiled form: [`Kernel`] reports which parts it has.
 

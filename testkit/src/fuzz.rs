@@ -10,12 +10,14 @@ use crate::contract::within_contract;
 use crate::geometry::{point_at, unit};
 use crate::scenes::SOFT;
 use arbitrary::{Arbitrary, Unstructured};
+use core::f32::consts::FRAC_PI_2;
 use spotlight::float::{LibmLight, MicromathLight};
-use spotlight::scene::{Options, PlacedLight, Resolver, Scene, SceneError, Source, Workspace};
+use spotlight::Placed;
 use spotlight::{
     fast::Fast, point_from_f64, point_to_f64, precise::Precise, reference, Affine, CompileError,
-    Evaluate, Field, Light, Point, SpotLight, Tier, HALF_PI_F32, LOCATION_LIMIT,
+    Evaluate, Field, Light, Point, SpotLight, Tier, LOCATION_LIMIT,
 };
+use spotlight_scene::{Options, PlacedLight, Resolver, Scene, SceneError, Source, Workspace};
 
 /// The ten SpotLight fields, any bit pattern.
 #[derive(Arbitrary, Clone, Copy, Debug, PartialEq)]
@@ -106,7 +108,7 @@ pub fn light(data: &[u8]) {
 fn first_invalid(l: &SpotLight) -> Option<(Field, Option<u8>)> {
     let unit = |x: f32| (0.0..=1.0).contains(&x);
     let non_negative = |x: f32| x >= 0.0 && x.is_finite();
-    let angle = |x: f32| x > 0.0 && x <= HALF_PI_F32;
+    let angle = |x: f32| x > 0.0 && x <= FRAC_PI_2;
     let finite = |x: f32| x.is_finite();
     let scalar = |field, ok: bool| (!ok).then_some((field, None));
     let vector = |field, v: [f32; 3], ok: &dyn Fn(f32) -> bool| {
@@ -162,7 +164,7 @@ impl Fields {
     /// location within the point format and, below 256, on its 2⁻¹⁶ grid.
     pub fn valid(&self) -> SpotLight {
         let unit = |x: f32| fold(x, 0.0, 1.0);
-        let angle = |x: f32| fold(x, f32::MIN_POSITIVE, HALF_PI_F32);
+        let angle = |x: f32| fold(x, f32::MIN_POSITIVE, FRAC_PI_2);
         let on_grid = |x: f32| {
             let x = fold(x, -30000.0, 30000.0);
             if x.abs() < 256.0 {
@@ -283,7 +285,7 @@ fn line_equals_points<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [f6
     let mut out = [spotlight::Level::<T>::ZERO; 48];
     compiled.along(start, step, &mut out);
     for (t, got) in out.iter().enumerate() {
-        let p = spotlight::format::point_on_line(start, step, t);
+        let p = spotlight::point_on_line(start, step, t);
         assert_eq!(
             *got,
             compiled.at(p),
@@ -298,9 +300,7 @@ impl Where {
     /// The world point, or `None` when it falls outside the point format.
     fn point(&self, light: &SpotLight, ancestors: &Affine) -> Option<[f64; 3]> {
         if !self.near {
-            return Some(point_to_f64(
-                self.bits.map(spotlight::format::I16F16::from_bits),
-            ));
+            return Some(point_to_f64(self.bits.map(spotlight::I16F16::from_bits)));
         }
         let angle = fold(self.angle, 0.0, core::f32::consts::PI) as f64;
         let azimuth = fold(self.azimuth, 0.0, 7.0) as f64;
@@ -345,9 +345,7 @@ fn doubling_never_brightens<E: Evaluate>(
         .map(|i| {
             let apex = (location[i] * 65536.0) as i64;
             let p = 2 * point[i].to_bits() as i64 - apex;
-            i32::try_from(p)
-                .ok()
-                .map(spotlight::format::I16F16::from_bits)
+            i32::try_from(p).ok().map(spotlight::I16F16::from_bits)
         })
         .collect();
     let Some(far) = far else { return };
@@ -641,7 +639,7 @@ fn edge_lights() -> Vec<(&'static str, SpotLight)> {
             "half-pi",
             SpotLight {
                 beam_width: 0.5,
-                cut_off_angle: HALF_PI_F32,
+                cut_off_angle: FRAC_PI_2,
                 ..SOFT
             },
         ),
@@ -827,7 +825,7 @@ pub fn seeds() -> Vec<Seed> {
         (
             "above-half-pi",
             SpotLight {
-                cut_off_angle: HALF_PI_F32.next_up(),
+                cut_off_angle: FRAC_PI_2.next_up(),
                 ..SpotLight::VRML97
             },
         ),

@@ -1,7 +1,7 @@
 //! Points as the tiers see them, small f64 vector helpers, and the one point at an angle,
 //! azimuth and distance from a light ([`point_at_angle`], and [`point_at`] for a `SpotLight`).
 
-use spotlight::format::I16F16;
+use spotlight::I16F16;
 use spotlight::{point_from_f64, point_to_f64, Affine, SpotLight};
 
 /// 2^-16, the point format's resolution.

@@ -7,7 +7,7 @@
 //!   term active, inside the radius — the most work per point;
 //! - (d) [`rig`], 8 varied lights over [`GRID`], one of them under a rotation.
 
-use spotlight::format::I16F16;
+use spotlight::I16F16;
 use spotlight::{Affine, Point, SpotLight};
 
 /// Points per scene.
@@ -91,7 +91,7 @@ pub const PANEL_POINTS: usize = PANEL_SIDE * PANEL_SIDE;
 /// from the x axis and the whole plane tilted 35° about the axis (1, 2, 0)/√5, so that no row,
 /// column or normal lies along a world axis; lit by the rig of (d). Row r starts at
 /// `PANEL_STARTS[r]` and steps by [`PANEL_STEP`]; `PANEL[r · 30 + k]` is its point k, exactly
-/// `start + k·step` (as [`point_on_line`](spotlight::format::point_on_line) gives it).
+/// `start + k·step` (as [`point_on_line`](spotlight::point_on_line) gives it).
 pub static PANEL: [Point; PANEL_POINTS] = panel();
 
 /// The first LED of each row of [`PANEL`].

@@ -3,6 +3,7 @@
 //! regression files, `proptest-regressions/` at the repository root.
 
 use crate::geometry::{frobenius, local_point, point_at, widen};
+use core::f32::consts::FRAC_PI_2 as HALF_PI_F32;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FailurePersistence, FileFailurePersistence, PersistedSeed};
 use spotlight::{point_from_f64, Affine, Point, SpotLight, CONDITION_LIMIT};
@@ -121,7 +122,7 @@ pub fn angles() -> impl Strategy<Value = (f32, f32)> {
             let beam = cut + t * (FRAC_PI_2 - cut);
             (beam as f32, cut as f32)
         }),
-        Just((spotlight::HALF_PI_F32, spotlight::HALF_PI_F32)),
+        Just((HALF_PI_F32, HALF_PI_F32)),
     ]
 }
 

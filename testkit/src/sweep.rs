@@ -4,9 +4,8 @@
 
 use crate::contract::bracket_placed;
 use crate::geometry::{local_point, point_at};
-use spotlight::{
-    point_from_f64, point_to_f64, reference, Affine, Contract, Evaluate, SpotLight, HALF_PI_F32,
-};
+use core::f32::consts::FRAC_PI_2 as HALF_PI_F32;
+use spotlight::{point_from_f64, point_to_f64, reference, Affine, Contract, Evaluate, SpotLight};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// A light under test, with the ancestor transform that places it.

@@ -2,11 +2,11 @@
 //! the point read from the same map: the source `spotlight-bake` writes, evaluated by rustc,
 //! against the loader, the tiers and the map reader run here.
 
-use spotlight::rig::Rig;
-use spotlight::scene::{Options, Scene, Workspace};
+use spotlight::Rig;
 use spotlight::{Point, Tier};
 use spotlight_bake::{Files, LedMap, Unit};
 use spotlight_bake_roundtrip::{inline, stage, stage_precise};
+use spotlight_scene::{Options, Scene, Workspace};
 
 /// The file's lights loaded and compiled at run time: each light's fields and ancestors as
 /// `Debug` text (which tells `-0.0` from `0.0`), its DEF name, and the rig.
@@ -27,7 +27,7 @@ fn load<T: Tier>(path: &str, strict: bool) -> (Vec<String>, Vec<Option<String>>,
         .iter()
         .map(|l| l.name.map(str::to_string))
         .collect();
-    (placed, names, Rig::compile(&scene).unwrap())
+    (placed, names, Rig::compile(scene.lights()).unwrap())
 }
 
 /// What the baked module holds, in the same form as [`load`]'s.

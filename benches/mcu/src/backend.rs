@@ -6,7 +6,7 @@
 //! gives it [`FloatRig`] (each light's output times its colour, summed, clamped to 1).
 
 use core::marker::PhantomData;
-use spotlight::rig::Rig;
+use spotlight::Rig;
 use spotlight::{Affine, Light, Point, SpotLight, Tier};
 
 use crate::scenes::RIG_LIGHTS;

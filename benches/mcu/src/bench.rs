@@ -13,7 +13,7 @@ use crate::semihosting::hprintln;
 use core::hint::black_box;
 use spotlight::fast::Fast;
 use spotlight::precise::Precise;
-use spotlight::rig::Rig;
+use spotlight::Rig;
 use spotlight::{Level, Light, Point, Tier};
 
 use crate::backend::{Backend, Colored, Eval, Fixed, Frame};

@@ -15,9 +15,8 @@
 //! ```
 //!
 //! builds it for `thumbv6m-none-eabi`, runs it under `qemu-system-arm -M microbit`, decodes the
-//! log with `defmt-print` and diffs it against the host checker (`cargo run --example scene --
-//! examples/scenes/stage.wrl --map examples/firmware-microbit/leds.json --unit mm --scale 400
-//! --rgb8`).
+//! log with `defmt-print` and diffs it against the host (`spotlight map
+//! examples/scenes/stage.wrl examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8`).
 #![no_std]
 #![no_main]
 #![forbid(unsafe_code)]
@@ -27,7 +26,7 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use defmt_semihosting as _;
 use smart_leds_trait::{SmartLedsWrite, RGB8};
-use spotlight::rig::Rig;
+use spotlight::Rig;
 
 /// The stage's lights and the map's points, baked by `build.rs`.
 mod stage {

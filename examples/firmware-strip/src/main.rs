@@ -13,7 +13,7 @@
 //!
 //! builds it for `thumbv7em-none-eabihf`, runs it under `qemu-system-arm -M mps2-an386`, decodes
 //! the log with `defmt-print` and diffs it against the host checker
-//! (`cargo run --example scene -- examples/scenes/stage.wrl --strip -4,0,0 0.25,0,0 32`).
+//! (`spotlight strip examples/scenes/stage.wrl -4,0,0 0.25,0,0 32`).
 #![no_std]
 #![no_main]
 #![forbid(unsafe_code)]
@@ -23,8 +23,8 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use defmt_semihosting as _;
 use spotlight::fast::Level;
-use spotlight::format::I16F16;
-use spotlight::rig::Rig;
+use spotlight::I16F16;
+use spotlight::Rig;
 use spotlight::Point;
 
 /// The stage's lights, baked by `build.rs`.

@@ -4,13 +4,13 @@
 
 use super::cursor::{children, error, origin, skip, Attr, Cursor, Element, Item};
 use super::value::{Value, Written};
-use crate::scene::error::{Found, SceneError, SceneErrorKind};
-use crate::scene::graph::Link;
-use crate::scene::loader::{Ctx, Encoding, File, Frame, Loader, Proto};
-use crate::scene::nodes::{near_miss, NodeType, Role};
-use crate::scene::source::{Origin, Resolver, Step, StepKind};
-use crate::scene::values::strings;
-use crate::scene::{MAX_DEPTH, MAX_NESTING};
+use crate::error::{Found, SceneError, SceneErrorKind};
+use crate::graph::Link;
+use crate::loader::{Ctx, Encoding, File, Frame, Loader, Proto};
+use crate::nodes::{near_miss, NodeType, Role};
+use crate::source::{Origin, Resolver, Step, StepKind};
+use crate::values::strings;
+use crate::{MAX_DEPTH, MAX_NESTING};
 use heapless::Vec;
 
 /// Where an instance takes a field's value from: a `fieldValue`, or an `IS` connecting it to a
@@ -282,7 +282,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
 
     /// The ProtoDeclare and ExternProtoDeclare elements of the scene of `file`; returns the one
     /// named `name` (the first if `name` is empty).
-    pub(in crate::scene) fn xml_declarations(
+    pub(crate) fn xml_declarations(
         &mut self,
         file: File<'a>,
         depth: usize,

@@ -3,7 +3,7 @@
 use super::error::FieldType;
 use super::units::Units;
 use super::Version;
-use crate::{Affine, Field};
+use spotlight::{Affine, Field};
 
 /// A grouping node type the loader descends into.
 #[derive(Debug, PartialEq)]

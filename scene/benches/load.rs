@@ -4,7 +4,7 @@
 //! (throughput in bytes per second).
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use spotlight::scene::{NoResolver, Options, Scene, Source, Workspace};
+use spotlight_scene::{NoResolver, Options, Scene, Source, Workspace};
 use std::hint::black_box;
 
 /// `#VRML V2.0 utf8`, `DEF A <def>`, then a Group whose children are `uses` × `USE A`.

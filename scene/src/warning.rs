@@ -2,9 +2,9 @@
 
 use super::error::SceneError;
 use super::source::Origin;
-use crate::text::message;
-use crate::{Field, InvalidField};
 use heapless::Vec;
+use spotlight::__message as message;
+use spotlight::{Field, InvalidField};
 
 /// Something a browser would accept or work around, which the loader skipped.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -13,8 +13,9 @@ use super::warning::{Warning, WarningKind, Warnings};
 use super::{
     Options, PlacedLight, Version, Workspace, MAX_FILES, MAX_INSTANCES, MAX_NESTING, MAX_PROTOS,
 };
-use crate::{Affine, Field, SpotLight, HALF_PI_F32};
+use core::f32::consts::FRAC_PI_2;
 use heapless::Vec;
+use spotlight::{Affine, Field, SpotLight};
 
 /// How a file is written.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -231,11 +232,11 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let x3d4 = matches!(ctx.file.version, Version::X3d4 { .. });
         let [r, g, b] = &mut light.color;
         for (field, value, limit, valid_above) in [
-            (Field::BeamWidth, &mut light.beam_width, HALF_PI_F32, false),
+            (Field::BeamWidth, &mut light.beam_width, FRAC_PI_2, false),
             (
                 Field::CutOffAngle,
                 &mut light.cut_off_angle,
-                HALF_PI_F32,
+                FRAC_PI_2,
                 false,
             ),
             (Field::Intensity, &mut light.intensity, 1.0, x3d4),
@@ -252,7 +253,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             if *value <= limit {
                 continue;
             }
-            let rounded = limit == HALF_PI_F32 && *value <= limit + ROUNDED_HALF_PI;
+            let rounded = limit == FRAC_PI_2 && *value <= limit + ROUNDED_HALF_PI;
             if !rounded {
                 if strict && !valid_above {
                     continue; // validation reports it

@@ -1,7 +1,7 @@
 //! X3D's UNIT statements: what a file's lengths and angles are, converted to metres and
 //! radians as they are read.
 
-use crate::{Field, SpotLight};
+use spotlight::{Field, SpotLight};
 
 /// A file's units (X3D's UNIT statements): what its lengths and angles are, in metres and
 /// radians.

@@ -6,11 +6,11 @@
 //! cross-product matrix, ISO/IEC 14772-1 §6.52 for the Transform), or by hand.
 #![allow(clippy::approx_constant)] // the spec's literal angles
 
-use spotlight::scene::{
+use spotlight::{Placed, SpotLight};
+use spotlight_scene::{
     Options, PlacedLight, Resolver, Scene, SceneError, SceneErrorKind, Source, StepKind, Version,
     WarningKind, Workspace,
 };
-use spotlight::SpotLight;
 use std::collections::HashMap;
 
 /// Independent f64 geometry: 4×4 homogeneous matrices, row-major, acting on column vectors.

@@ -1,14 +1,14 @@
 //! PROTOs in the classic encoding: PROTO and EXTERNPROTO declarations, their instances, `IS`
 //! resolved through them, and the readers of an interface and an instance's fields.
 
-use crate::scene::error::{Expected, Found, SceneError, SceneErrorKind};
-use crate::scene::graph::Link;
-use crate::scene::lex::{Kind, Lexer, Token};
-use crate::scene::loader::{Ctx, File, Frame, Loader, Proto, Value};
-use crate::scene::nodes::near_miss;
-use crate::scene::source::{Resolver, Step, StepKind};
-use crate::scene::values::{skip_value, starts_node, strings};
-use crate::scene::{MAX_DEPTH, MAX_NESTING};
+use crate::error::{Expected, Found, SceneError, SceneErrorKind};
+use crate::graph::Link;
+use crate::lex::{Kind, Lexer, Token};
+use crate::loader::{Ctx, File, Frame, Loader, Proto, Value};
+use crate::nodes::near_miss;
+use crate::source::{Resolver, Step, StepKind};
+use crate::values::{skip_value, starts_node, strings};
+use crate::{MAX_DEPTH, MAX_NESTING};
 use heapless::Vec;
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
@@ -107,7 +107,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
 
     /// The PROTO and EXTERNPROTO declarations at the top of `file`; returns the one named
     /// `name` (the first if `name` is empty).
-    pub(in crate::scene) fn declarations(
+    pub(crate) fn declarations(
         &mut self,
         file: File<'a>,
         depth: usize,

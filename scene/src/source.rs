@@ -1,8 +1,8 @@
 //! Where text comes from: the files of a scene, the resolver that serves Inline and EXTERNPROTO
 //! urls, and the positions and placement chains that say where each light came from.
 
-use crate::text::message;
 use core::fmt;
+use spotlight::__message as message;
 
 /// One file of a scene: a name (shown in errors and provenance, and the base the resolver
 /// resolves relative urls against) and its bytes.

@@ -1,10 +1,10 @@
 //! A field value of the XML encoding as written (an attribute, or node content), and its
 //! readers.
 
-use crate::scene::error::{Expected, FieldType, SceneError};
-use crate::scene::lex::{Kind, Lexer};
-use crate::scene::loader::Ctx;
-use crate::scene::values::check;
+use crate::error::{Expected, FieldType, SceneError};
+use crate::lex::{Kind, Lexer};
+use crate::loader::Ctx;
+use crate::values::check;
 
 /// A field value: an attribute's (or a `field`'s or `fieldValue`'s `value`), or the child
 /// elements of the `field` or `fieldValue` element at this offset (node fields).

@@ -1,17 +1,15 @@
-//! The scene checker (`examples/scene.rs`) end to end, on files written into a temporary
-//! directory: gzip-compressed Inlines, EXTERNPROTOs, unresolvable urls, `--strict`, near-miss
-//! fields, `--strip` and `--map` validation and the size limit.
+//! The `spotlight` command end to end, on files written into a temporary directory:
+//! gzip-compressed Inlines, EXTERNPROTOs, unresolvable urls, `--strict`, near-miss fields, `strip`
+//! and `map` validation and the size limit.
 
 use flate2::write::GzEncoder;
 use flate2::Compression;
 use std::fs::{self, File};
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
-use std::sync::OnceLock;
 
-/// The checker's size limit (`SIZE_LIMIT` in the example).
-const SIZE_LIMIT: u64 = 64 << 20;
+use spotlight_bake::SIZE_LIMIT;
 
 /// What a run of the checker did.
 struct Run {
@@ -20,67 +18,16 @@ struct Run {
     stderr: String,
 }
 
-/// Runs the checker with `args`.
-fn checker(args: &[&str]) -> Run {
-    let output = Command::new(binary())
+/// Runs `spotlight` with `args`.
+fn spotlight(args: &[&str]) -> Run {
+    let output = Command::new(env!("CARGO_BIN_EXE_spotlight"))
         .args(args)
         .output()
-        .expect("the checker runs");
+        .expect("spotlight runs");
     Run {
         code: output.status.code(),
         stdout: String::from_utf8(output.stdout).expect("UTF-8 stdout"),
         stderr: String::from_utf8(output.stderr).expect("UTF-8 stderr"),
-    }
-}
-
-/// The checker's executable, built once for all the tests by `cargo build`, which names it.
-///
-/// Cargo has no `CARGO_BIN_EXE_` for examples, and a path guessed under `target/` may be stale or
-/// missing (`cargo test --test scene_checker` does not build examples; `--release` tests would
-/// find the debug build) or elsewhere (`CARGO_TARGET_DIR`). `cargo build` brings the example up
-/// to date and reports where it is; Cargo releases its build lock while tests run. Not `cargo
-/// run` for each case: it replays the library's compiler warnings onto the checker's stderr.
-fn binary() -> &'static Path {
-    static BINARY: OnceLock<PathBuf> = OnceLock::new();
-    BINARY.get_or_init(|| {
-        let manifest = concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml");
-        let output = Command::new(env!("CARGO"))
-            .args(["build", "--quiet", "--manifest-path", manifest])
-            .args(["--example", "scene", "--message-format=json"])
-            .output()
-            .expect("cargo runs");
-        let messages = String::from_utf8_lossy(&output.stdout);
-        assert!(
-            output.status.success(),
-            "cargo build --example scene failed:\n{}{messages}",
-            String::from_utf8_lossy(&output.stderr)
-        );
-        messages
-            .lines()
-            .filter(|m| m.contains(r#""reason":"compiler-artifact""#))
-            .filter(|m| m.contains(r#""kind":["example"]"#))
-            .find_map(|m| json_string(m, "executable"))
-            .map(PathBuf::from)
-            .expect("cargo names the example's executable")
-    })
-}
-
-/// The string value of `key` in a one-line JSON object (a Cargo message), unescaped; `None` if
-/// it is absent or holds an escaped control character.
-fn json_string(object: &str, key: &str) -> Option<String> {
-    let opening = format!("\"{key}\":\"");
-    let start = object.find(&opening)? + opening.len();
-    let mut value = String::new();
-    let mut chars = object[start..].chars();
-    loop {
-        match chars.next()? {
-            '"' => return Some(value),
-            '\\' => match chars.next()? {
-                c @ ('"' | '\\' | '/') => value.push(c),
-                _ => return None,
-            },
-            c => value.push(c),
-        }
     }
 }
 
@@ -189,7 +136,7 @@ fn a_gzip_inline_under_a_used_transform_is_placed_twice() {
              Transform {{ translation 0 2 0 children USE Rig }}\n"
         ),
     );
-    let run = checker(&[&stage]);
+    let run = spotlight(&["check", &stage]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     let table = Table::parse(&run.stdout);
     let tail = &table.header[table.header.len() - 4..];
@@ -225,7 +172,7 @@ fn an_externproto_resolves_relative_to_its_scene_and_csv_quotes_commas() {
              Transform {{ translation 5 0 0 children Lamp {{ }} }}\n"
         ),
     );
-    let run = checker(&[&scene]);
+    let run = spotlight(&["check", &scene]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert!(run.stdout.contains(&format!("\"{lib}\"")), "{}", run.stdout);
     let table = Table::parse(&run.stdout);
@@ -244,7 +191,7 @@ fn a_file_url_resolves_with_its_dot_segments_folded() {
         "scenes/stage.wrl",
         format!("{HEAD}Inline {{ url \"file:./../shared/./fixture.wrl\" }}\n"),
     );
-    let run = checker(&[&stage]);
+    let run = spotlight(&["check", &stage]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     let table = Table::parse(&run.stdout);
     assert_eq!(table.rows.len(), 1, "{}", run.stdout);
@@ -258,7 +205,7 @@ fn a_network_url_is_a_warning_not_an_error() {
         "stage.wrl",
         format!("{HEAD}Inline {{ url \"http://example.com/truss.wrl\" }}\nSpotLight {{ }}\n"),
     );
-    let run = checker(&[&stage]);
+    let run = spotlight(&["check", &stage]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert!(
         run.stderr
@@ -275,10 +222,10 @@ fn a_network_url_is_a_warning_not_an_error() {
 fn strict_makes_an_unknown_field_an_error() {
     let dir = Dir::new("strict");
     let stage = dir.write("stage.wrl", format!("{HEAD}SpotLight {{ shadows TRUE }}\n"));
-    let lenient = checker(&[&stage]);
+    let lenient = spotlight(&["check", &stage]);
     assert_eq!(lenient.code, Some(0), "{}", lenient.stderr);
     assert!(lenient.stderr.contains("shadows"), "{}", lenient.stderr);
-    let strict = checker(&[&stage, "--strict"]);
+    let strict = spotlight(&["check", &stage, "--strict"]);
     assert_eq!(strict.code, Some(1), "{}", strict.stdout);
     assert!(
         // The error's file name is its end if the temporary directory's path is long.
@@ -296,7 +243,7 @@ fn a_near_miss_field_is_an_error_with_a_suggestion() {
         "stage.wrl",
         format!("{HEAD}SpotLight {{ cutoffAngle 0.5 }}\n"),
     );
-    let run = checker(&[&stage]);
+    let run = spotlight(&["check", &stage]);
     assert_eq!(run.code, Some(1), "{}", run.stdout);
     assert!(run.stderr.contains("did you mean"), "{}", run.stderr);
     assert!(run.stderr.contains("cutOffAngle"), "{}", run.stderr);
@@ -309,7 +256,7 @@ fn strip_lights_pixels_and_refuses_bad_numbers() {
         "stage.wrl",
         format!("{HEAD}SpotLight {{ location 0 0 2 direction 0 0 -1 }}\n"),
     );
-    let run = checker(&[&stage, "--strip", "-2,0,0", "1,0,0", "5", "--strict"]);
+    let run = spotlight(&["strip", &stage, "-2,0,0", "1,0,0", "5", "--strict"]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     let table = Table::parse(&run.stdout);
     assert_eq!(table.header, ["led", "red", "green", "blue"]);
@@ -328,7 +275,7 @@ fn strip_lights_pixels_and_refuses_bad_numbers() {
         (["0,0,0", "0,0,10000", "5"], "LED 4"),
     ];
     for (strip, message) in refused {
-        let run = checker(&[&stage, "--strip", strip[0], strip[1], strip[2]]);
+        let run = spotlight(&["strip", &stage, strip[0], strip[1], strip[2]]);
         assert_eq!(run.code, Some(1), "{strip:?}: {}", run.stdout);
         assert!(run.stderr.contains(message), "{strip:?}: {}", run.stderr);
         assert!(run.stdout.is_empty(), "{strip:?}: {}", run.stdout);
@@ -338,7 +285,7 @@ fn strip_lights_pixels_and_refuses_bad_numbers() {
         "far.wrl",
         format!("{HEAD}Transform {{ translation 2e9 0 0 children DEF Far SpotLight {{ }} }}\n"),
     );
-    let run = checker(&[&far, "--strip", "0,0,0", "1,0,0", "2"]);
+    let run = spotlight(&["strip", &far, "0,0,0", "1,0,0", "2"]);
     assert_eq!(run.code, Some(1), "{}", run.stdout);
     let message = format!("{far}:2:50: SpotLight Far: world location[0]");
     assert!(run.stderr.starts_with(&message), "{}", run.stderr);
@@ -351,7 +298,7 @@ fn map_lights_the_leds_of_a_map_as_a_strip_lights_the_same_points() {
         "stage.wrl",
         format!("{HEAD}SpotLight {{ location 0 0 2 direction 0 0 -1 }}\n"),
     );
-    let strip = checker(&[&stage, "--strip", "-2,0,0", "1,0,0", "5"]);
+    let strip = spotlight(&["strip", &stage, "-2,0,0", "1,0,0", "5"]);
     assert_eq!(strip.code, Some(0), "{}", strip.stderr);
     // The same five points: JSON in millimetres, CSV in centimetres scaled by 10, with CRLF,
     // a byte-order mark and an index column.
@@ -359,18 +306,18 @@ fn map_lights_the_leds_of_a_map_as_a_strip_lights_the_same_points() {
         "leds.json",
         "[\n  [-2000, 0, 0],\n  [-1000, 0, 0],\n  [0, 0, 0],\n  [1000, 0, 0],\n  [2000, 0, 0]\n]\n",
     );
-    let run = checker(&[&stage, "--map", &json, "--unit", "mm"]);
+    let run = spotlight(&["map", &stage, &json, "--unit", "mm"]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert_eq!(run.stdout, strip.stdout);
     let csv = dir.write(
         "leds.csv",
         "\u{feff}index,x,y,z\r\n0,-20,0,0\r\n1,-10,0,0\r\n2,0,0,0\r\n3,10,0,0\r\n4,20,0,0\r\n",
     );
-    let run = checker(&[&stage, "--scale", "10", "--map", &csv, "--unit", "cm"]);
+    let run = spotlight(&["map", &stage, &csv, "--scale", "10", "--unit", "cm"]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert_eq!(run.stdout, strip.stdout);
     // `--rgb8`: each raw level r (256 is full) as the byte round(r · 255 / 256).
-    let bytes = checker(&[&stage, "--map", &json, "--unit", "mm", "--rgb8"]);
+    let bytes = spotlight(&["map", &stage, &json, "--unit", "mm", "--rgb8"]);
     assert_eq!(bytes.code, Some(0), "{}", bytes.stderr);
     let expected: String = strip
         .stdout
@@ -396,26 +343,33 @@ fn map_lights_the_leds_of_a_map_as_a_strip_lights_the_same_points() {
     let ragged = dir.write("ragged.csv", "x,y,z\n0,0,0\n1,0\n");
     let trailing = dir.write("trailing.json", "[[0, 0, 0],]");
     let far = dir.write("far.json", "[[0, 0, 0], [0, 0, 40]]");
-    let refused: [(&[&str], String); 7] = [
-        (&["--map", &ragged], format!("{ragged}:3: LED 1: 2 fields")),
-        (&["--map", &trailing], format!("{trailing}:1:11: LED 0:")),
+    let refused: [(&[&str], String); 10] = [
+        (&["map", &ragged], format!("{ragged}:3: LED 1: 2 fields")),
+        (&["map", &trailing], format!("{trailing}:1:11: LED 0:")),
         (
-            &["--map", &far, "--unit", "in", "--scale", "100000"],
+            &["map", &far, "--unit", "in", "--scale", "100000"],
             format!("{far}:1:13: LED 1:"),
         ),
         (
-            &["--map", &json, "--unit", "ft"],
+            &["map", &json, "--unit", "ft"],
             "allowed: m, cm, mm, in".into(),
         ),
         (
-            &["--map", &json, "--scale", "0"],
+            &["map", &json, "--scale", "0"],
             "allowed: a finite number, not 0".into(),
         ),
-        (&["--unit", "mm"], "--unit and --scale go with --map".into()),
-        (&["--rgb8"], "--rgb8 goes with --strip or --map".into()),
+        (&["map"], "map takes FILE MAP".into()),
+        (&["check", "--unit", "mm"], "--unit goes with map".into()),
+        (&["check", "--rgb8"], "--rgb8 goes with strip or map".into()),
+        (
+            &["strip", "0,0,0"],
+            "strip takes FILE X,Y,Z DX,DY,DZ COUNT".into(),
+        ),
+        (&["light"], "unknown command \"light\"".into()),
     ];
     for (args, message) in refused {
-        let run = checker(&[&[stage.as_str()], args].concat());
+        let (command, rest) = args.split_first().unwrap();
+        let run = spotlight(&[&[*command, stage.as_str()], rest].concat());
         assert_eq!(run.code, Some(1), "{args:?}: {}", run.stdout);
         assert!(run.stderr.contains(&message), "{args:?}: {}", run.stderr);
         assert!(run.stdout.is_empty(), "{args:?}: {}", run.stdout);
@@ -430,7 +384,7 @@ fn files_above_the_size_limit_are_refused() {
     File::create(&big)
         .and_then(|f| f.set_len(SIZE_LIMIT + 1))
         .expect("a sparse file");
-    let run = checker(&[&big]);
+    let run = spotlight(&["check", &big]);
     assert_eq!(run.code, Some(1));
     assert!(
         run.stderr.starts_with(&big) && run.stderr.contains("limit of 64 MiB"),
@@ -441,7 +395,7 @@ fn files_above_the_size_limit_are_refused() {
     // Compressed, small; decompressed, over the limit.
     let zeros = vec![b' '; SIZE_LIMIT as usize + 1];
     let bomb = dir.write("bomb.wrl.gz", gzip(&zeros));
-    let run = checker(&[&bomb]);
+    let run = spotlight(&["check", &bomb]);
     assert_eq!(run.code, Some(1));
     assert!(
         run.stderr.contains("decompresses to more than"),
@@ -454,7 +408,7 @@ fn files_above_the_size_limit_are_refused() {
         "stage.wrl",
         format!("{HEAD}Inline {{ url \"big.wrl\" }}\nSpotLight {{ }}\n"),
     );
-    let run = checker(&[&stage]);
+    let run = spotlight(&["check", &stage]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert!(
         run.stderr.contains(&format!("note: {big}: larger than")),
@@ -468,7 +422,7 @@ fn files_above_the_size_limit_are_refused() {
 #[cfg(unix)]
 #[test]
 fn an_endless_file_is_refused_at_the_limit() {
-    let run = checker(&["/dev/zero"]);
+    let run = spotlight(&["check", "/dev/zero"]);
     assert_eq!(run.code, Some(1));
     assert!(run.stderr.contains("limit of 64 MiB"), "{}", run.stderr);
 }
@@ -480,7 +434,7 @@ fn latin1_and_utf16_files_are_read_with_a_note() {
         "latin1.wrl",
         b"#VRML V2.0 utf8\n# \xa9 1997\nDEF Lumi\xe8re SpotLight { location 1 2 3 }\n",
     );
-    let run = checker(&[&latin1]);
+    let run = spotlight(&["check", &latin1]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert!(run.stderr.contains("Latin-1"), "{}", run.stderr);
     let table = Table::parse(&run.stdout);
@@ -493,7 +447,7 @@ fn latin1_and_utf16_files_are_read_with_a_note() {
     let mut utf16 = vec![0xff, 0xfe];
     utf16.extend(text.encode_utf16().flat_map(u16::to_le_bytes));
     let utf16 = dir.write("utf16.x3dv", utf16);
-    let run = checker(&[&utf16]);
+    let run = spotlight(&["check", &utf16]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     assert!(run.stderr.contains("UTF-16"), "{}", run.stderr);
     assert_eq!(Table::parse(&run.stdout).world(0), [4.0, 5.0, 6.0]);

@@ -2,12 +2,12 @@
 //! the tokenizer's errors (malformed, stray and unclosed markup) given as the loader's, at byte
 //! offsets into the text.
 
-use crate::scene::error::{
+use crate::error::{
     Expected, Found, SceneError, SceneErrorKind, XmlConstruct, XmlError, XmlProblem,
 };
-use crate::scene::lex::Lexer;
-use crate::scene::loader::File;
-use crate::scene::source::Origin;
+use crate::lex::Lexer;
+use crate::loader::File;
+use crate::source::Origin;
 use heapless::Vec;
 use xmlparser::{ElementEnd, StrSpan, TextPos, Token, Tokenizer};
 

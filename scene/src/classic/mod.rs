@@ -19,9 +19,9 @@ use super::values::{
     transform_field, unit_factor,
 };
 use super::MAX_DEPTH;
-use crate::Affine;
 use heapless::Vec;
 use proto::declaration;
+use spotlight::Affine;
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
     Loader<'a, 'w, R, NAMES, NODES, W>

@@ -14,7 +14,7 @@
 //! encoding does. Every position is a byte offset into the file's text.
 //!
 //! Not supported: a PROTO of the other encoding (an `ExternProtoDeclare` naming a classic file,
-//! or an EXTERNPROTO naming an XML one) is skipped with [`WarningKind::OtherEncoding`](crate::scene::WarningKind::OtherEncoding); entities
+//! or an EXTERNPROTO naming an XML one) is skipped with [`WarningKind::OtherEncoding`](crate::WarningKind::OtherEncoding); entities
 //! declared in a DOCTYPE are not expanded (XML's five and character references are, in urls).
 //!
 //! [`Lexer::xml`]: super::lex::Lexer::xml
@@ -32,10 +32,10 @@ use super::source::{Origin, Resolver};
 use super::units::Units;
 use super::values::{light_field, sf_bool, sf_int32, strings, transform_field, unit_factor};
 use super::{Version, MAX_DEPTH};
-use crate::Affine;
 use container::default_container;
 use cursor::{children, error, skip, stray, Attr, Cursor, Element, Item};
 use heapless::Vec;
+use spotlight::Affine;
 use value::{Value, Written};
 
 /// Attributes of the XML encoding that are not fields.
@@ -440,8 +440,8 @@ pub(super) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneEr
 
 #[cfg(test)]
 mod tests {
-    use crate::scene::lex::{string_contents, Kind, Lexer};
-    use crate::scene::values::{sf_bool, sf_vec3f, strings};
+    use crate::lex::{string_contents, Kind, Lexer};
+    use crate::values::{sf_bool, sf_vec3f, strings};
 
     #[test]
     fn attribute_values_are_lexed_inside_their_bounds() {

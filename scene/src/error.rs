@@ -1,9 +1,9 @@
 //! What went wrong while loading a scene, and where.
 
 use super::source::Origin;
-use crate::text::message;
-use crate::InvalidField;
 use core::fmt;
+use spotlight::__message as message;
+use spotlight::InvalidField;
 
 /// A loading error: where it is (the file, 1-based line and column, in characters) and what it
 /// is. Its `Display` is one line: `file:line:column: message`.

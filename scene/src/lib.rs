@@ -1,4 +1,4 @@
-//! Scenes: the SpotLights of a VRML97 or X3D file, placed by their ancestors.
+//! The SpotLights of a VRML97 or X3D file, placed by their ancestors: `no_std`, no allocator.
 //!
 //! [`Scene::load`] reads a scene without allocating: it keeps each SpotLight with its DEF name,
 //! its composed ancestor transform and where it came from ([`PlacedLight::origin`] and
@@ -129,9 +129,17 @@
 //! in an included file (an Inline's, an EXTERNPROTO's) all but the capacities make it
 //! [unreadable](WarningKind::Unreadable), as browsers skip a broken Inline.
 
-// A `SceneError` carries its file name and the excerpts it names (about 160 bytes, no
-// allocation); it is returned once per load, never per point.
+// A `SceneError` carries its file name and the excerpts it names (no allocation); it is returned
+// once per load, never per point.
 #![allow(clippy::result_large_err)]
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+/// The README's example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 
 mod classic;
 mod error;
@@ -154,9 +162,9 @@ pub use error::{
 pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind, CHAIN};
 pub use warning::{Warning, WarningKind, Warnings};
 
-use crate::{math, reference, Affine, SpotLight, TransformError};
 use core::fmt;
 use heapless::Vec;
+use spotlight::{Affine, Placed, SpotLight};
 
 /// The deepest nesting of nodes the loader follows (grouping nodes, PROTO instances and
 /// Inlines, a USE counting the depth of what it places).
@@ -335,32 +343,15 @@ pub struct PlacedLight<'a> {
     pub chain: Chain<'a>,
 }
 
-impl PlacedLight<'_> {
-    /// The apex in world coordinates.
-    pub fn world_location(&self) -> [f64; 3] {
-        self.ancestors.apply(math::widen(self.light.location))
+/// The light and its ancestors, as [`Rig::compile`](spotlight::Rig::compile) takes them; the
+/// trait's methods give its world location and direction and its reference colour.
+impl Placed for PlacedLight<'_> {
+    fn light(&self) -> &SpotLight {
+        &self.light
     }
 
-    /// The cone's axis in world coordinates, unit length (the linear part applied to
-    /// `direction`, normalised); the zero vector if the transform collapses it.
-    pub fn world_direction(&self) -> [f64; 3] {
-        let d = self
-            .ancestors
-            .apply_linear(math::widen(self.light.direction));
-        if math::norm(d) > 0.0 {
-            math::normalise(d)
-        } else {
-            [0.0; 3]
-        }
-    }
-
-    /// The reference colour arriving at a world `point` (the light evaluated in its local frame,
-    /// [`reference::color`]); an error if the ancestor transform is singular or not finite.
-    pub fn reference_color(&self, point: [f64; 3]) -> Result<[f64; 3], TransformError> {
-        Ok(reference::color(
-            &self.light,
-            self.ancestors.to_local(point)?,
-        ))
+    fn ancestors(&self) -> &Affine {
+        &self.ancestors
     }
 }
 

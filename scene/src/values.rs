@@ -4,7 +4,7 @@
 use super::error::{Expected, FieldType, SceneError, SceneErrorKind};
 use super::lex::{string_contents, Kind, Lexer, Token};
 use super::nodes::{TransformField, TransformFields};
-use crate::{Field, SpotLight};
+use spotlight::{Field, SpotLight};
 
 pub(crate) fn keyword(lex: &mut Lexer<'_>, k: &'static str) -> Result<(), SceneError> {
     let t = lex.next()?;

@@ -3,11 +3,11 @@
 // The spec's literal angles; results carrying the one-line `SceneError`, as the library's do.
 #![allow(clippy::approx_constant, clippy::result_large_err)]
 
-use spotlight::scene::{
+use spotlight::{Allowed, Field, Placed, SpotLight};
+use spotlight_scene::{
     Expected, FieldType, NoResolver, Options, Scene, SceneError, SceneErrorKind, Source, Version,
     WarningKind, Workspace,
 };
-use spotlight::{Allowed, Field, SpotLight};
 
 const VRML: &str = "#VRML V2.0 utf8\n";
 
@@ -736,7 +736,7 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
                 _ => l.color[1],
             };
             let limit = match allowed {
-                Allowed::Angle => spotlight::HALF_PI_F32,
+                Allowed::Angle => core::f32::consts::FRAC_PI_2,
                 _ => 1.0,
             };
             assert_eq!(read, limit, "{body}");
@@ -788,7 +788,7 @@ fn capacities_are_errors_never_silent_drops() {
 
 #[test]
 fn nesting_is_bounded() {
-    let depth = spotlight::scene::MAX_DEPTH;
+    let depth = spotlight_scene::MAX_DEPTH;
     let nest = |n: usize| {
         format!(
             "{VRML}{}SpotLight {{ }}{}",

@@ -3,11 +3,11 @@
 #![cfg(feature = "xml")]
 #![allow(clippy::approx_constant, clippy::result_large_err)] // the spec's literal angles
 
-use spotlight::scene::{
+use spotlight::{Placed, SpotLight};
+use spotlight_scene::{
     Expected, FieldType, Options, Resolver, Scene, SceneError, SceneErrorKind, Source, StepKind,
     Version, WarningKind, Workspace,
 };
-use spotlight::SpotLight;
 use std::collections::HashMap;
 
 /// A document of `version` whose Scene holds `scene`.
@@ -40,7 +40,7 @@ fn strict(text: &str) -> Result<Scene<'_, 16>, SceneError> {
     Scene::load_with(
         Source::new("", text),
         Options::new().strict(true),
-        &mut spotlight::scene::NoResolver,
+        &mut spotlight_scene::NoResolver,
         &mut Workspace::<64, 128>::new(),
     )
 }

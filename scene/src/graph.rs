@@ -10,8 +10,8 @@
 use super::error::{SceneError, SceneErrorKind};
 use super::source::{Chain, Origin, Step};
 use super::{PlacedLight, MAX_DEPTH};
-use crate::{Affine, SpotLight};
 use heapless::Vec;
+use spotlight::{Affine, SpotLight};
 
 /// A built node's index.
 pub(crate) type NodeId = u32;
