@@ -1,7 +1,13 @@
 # Shared by the firmware examples' run scripts (examples/firmware-*/run.sh), sourced from the
 # firmware's folder after setting TARGET (the Rust target), NAME (the binary) and MACHINE (QEMU's
 # -M): builds the firmware, runs it under QEMU, decodes its defmt log, checks what it links and
-# how much flash it takes.
+# how much flash it takes, and records that in benches/mcu/firmware.csv (firmware_record).
+#
+# benches/mcu/firmware.csv (`firmware,target,text,flash`, bytes) holds each firmware's .text and
+# flash as its run script last measured them. tests/readme.rs checks that every byte count
+# README.md quotes is one of them; .ci/run runs both firmwares, then fails if the file differs
+# from the committed one (`git diff --exit-code`). After a change that moves a firmware's size:
+# run its script, commit the CSV, and correct the README where the test says.
 #
 # Needs rustup (the target and llvm-tools are added here), qemu-system-arm (installed here by
 # .ci/install-qemu.sh when CI=true) and defmt-print (installed here with
@@ -15,6 +21,8 @@ unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
 # The firmware's own target folder, whatever the caller's CARGO_TARGET_DIR says; the caller's is
 # kept for the host checker.
 readonly FIRMWARE_TARGET_DIR="$PWD/target"
+
+readonly FIRMWARE_CSV="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/benches/mcu/firmware.csv"
 
 # FLOAT_RE
 source "$(dirname "${BASH_SOURCE[0]}")/../firmware-check/patterns.sh"
@@ -87,4 +95,18 @@ firmware_check() {
         echo "$NAME: $FLASH bytes of flash (vector table, text, rodata, data), more than $FLASH_LIMIT" >&2
         exit 1
     fi
+}
+
+# firmware_record: writes TEXT and FLASH into FIRMWARE_CSV as this firmware's row (named by its
+# folder), keeping the other firmwares' rows, sorted by name.
+firmware_record() {
+    local name=${PWD##*/}
+    {
+        echo "firmware,target,text,flash"
+        {
+            [[ ! -f "$FIRMWARE_CSV" ]] || awk -F, -v name="$name" 'NR > 1 && $1 != name' "$FIRMWARE_CSV"
+            echo "$name,$TARGET,$TEXT,$FLASH"
+        } | LC_ALL=C sort -t, -k1,1
+    } >"$FIRMWARE_CSV.new"
+    mv "$FIRMWARE_CSV.new" "$FIRMWARE_CSV"
 }

@@ -6,8 +6,9 @@
 #
 #   bash examples/firmware-microbit/run.sh
 #
-# Prints the image's .text and flash (vector table + text + rodata + data) in bytes. The
-# building, running and checking is examples/firmware.sh's.
+# Prints the image's .text and flash (vector table + text + rodata + data) in bytes and writes
+# them into benches/mcu/firmware.csv, which README.md's figures are checked against. The
+# building, running, checking and recording is examples/firmware.sh's.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
@@ -32,5 +33,6 @@ if ! diff -u --label host "$work/host.csv" --label firmware "$work/firmware.csv"
     exit 1
 fi
 firmware_check
+firmware_record
 leds=$(($(wc -l <"$work/firmware.csv") - 1))
 echo "firmware micro:bit: $leds LEDs match the host rig (.text $TEXT bytes, flash $FLASH bytes)"
