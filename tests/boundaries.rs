@@ -1,4 +1,5 @@
-//! The spec's boundary cases (spotlight-vrml97.md §3–4), for the reference and both tiers.
+//! The boundary cases of the SpotLight (ISO/IEC 14772-1 §6.45, lighting model §4.14), for the
+//! reference and both tiers.
 //!
 //! Exact cases (0 and full scale where the spec says 0 and 1, powers of two) are asserted with
 //! `==`; every other tier value is asserted against the tier's contract bracket. Every scenario is
