@@ -1,0 +1,19 @@
+/* RP2040 with 2 MiB of QSPI flash (Raspberry Pi Pico): the second-stage bootloader in the first
+   256 bytes of flash, as rp2040-hal's template lays it out, then the image; 256 KiB of RAM. */
+MEMORY
+{
+  BOOT2 : ORIGIN = 0x10000000, LENGTH = 0x100
+  FLASH : ORIGIN = 0x10000100, LENGTH = 2048K - 0x100
+  RAM : ORIGIN = 0x20000000, LENGTH = 256K
+}
+
+EXTERN(BOOT2_FIRMWARE)
+
+SECTIONS
+{
+  /* The second-stage bootloader (rp2040-boot2), which the boot ROM checks and runs. */
+  .boot2 ORIGIN(BOOT2) :
+  {
+    KEEP(*(.boot2));
+  } > BOOT2
+} INSERT BEFORE .text;
