@@ -16,24 +16,12 @@ readonly TARGET=thumbv6m-none-eabi
 readonly NAME=spotlight-firmware-rp2040
 readonly README=../../README.md
 # The flash the image may take (boot2, vector table, text, rodata, data): 20 KiB.
-readonly FLASH_LIMIT=20480
-# core::fmt's machinery: a panic that formats its message, or a Debug/Display impl kept.
-readonly FMT_RE='core::fmt::|as core::fmt::(Debug|Display)>::fmt'
-
-# RUSTFLAGS would replace the flags in .cargo/config.toml (the linker script among them).
-unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS
-export CARGO_TARGET_DIR="$PWD/target"
+FLASH_LIMIT=20480
 export CARGO_TERM_COLOR=never
-
-# FLOAT_RE
-source ../../firmware-check/patterns.sh
-
-# The patterns find what they are for: a check that cannot fail proves nothing.
-for symbol in __aeabi_fadd __aeabi_dmul 'core::fmt::write' '<u32 as core::fmt::Display>::fmt' \
-    'spotlight::scene::Scene::load'; do
-    grep -qE "$FLOAT_RE|$FMT_RE|spotlight::scene::" <<<"$symbol" ||
-        { echo "$NAME: the symbol patterns miss $symbol: the check itself is broken" >&2; exit 1; }
-done
+# The build, the symbol and size checks and the record in benches/mcu/firmware.csv.
+source ../firmware.sh
+# Nor does it keep core::fmt (a panic that formats, a Debug or Display impl).
+readonly FORBIDDEN_RE="$FMT_RE"
 
 failed=0
 
@@ -66,34 +54,8 @@ compare src/main.rs "$(block src/main.rs)" src/main.rs
 ((failed == 0)) || exit 1
 echo "$NAME: README.md's Cargo.toml dependencies, build.rs and src/main.rs are this folder's"
 
-if command -v rustup >/dev/null 2>&1; then
-    rustup target list --installed | grep -qx "$TARGET" || rustup target add "$TARGET"
-    rustup component add llvm-tools >/dev/null 2>&1 || echo "warning: rustup component add llvm-tools failed" >&2
-fi
-host=$(rustc -vV | sed -n 's/^host: //p')
-tools="$(rustc --print sysroot)/lib/rustlib/$host/bin"
-SIZE="$tools/llvm-size"
-NM="$tools/llvm-nm"
-[[ -x "$SIZE" ]] || SIZE=$(command -v llvm-size) || { echo "needs llvm-size (rustup component add llvm-tools)" >&2; exit 1; }
-[[ -x "$NM" ]] || NM=$(command -v llvm-nm) || { echo "needs llvm-nm (rustup component add llvm-tools)" >&2; exit 1; }
-
-cargo build --quiet --locked --release
-elf="$CARGO_TARGET_DIR/$TARGET/release/$NAME"
-
-found=$("$NM" --demangle --defined-only "$elf" | cut -d' ' -f3- |
-    grep -E "$FLOAT_RE|$FMT_RE|spotlight::scene::" | sort -u || true)
-if [[ -n "$found" ]]; then
-    echo "$NAME: links soft-float, f64, panic-formatting or loader code:" >&2
-    sed 's/^/    /' <<<"$found" >&2
-    exit 1
-fi
-read -r text flash < <("$SIZE" -A "$elf" | awk '
-    $1 ~ /^\.(boot2|vector_table|text|rodata|data)$/ { flash += $2 }
-    $1 == ".text" { text = $2 }
-    END { print text, flash }')
-if ((flash > FLASH_LIMIT)); then
-    "$SIZE" -A "$elf" >&2
-    echo "$NAME: $flash bytes of flash (boot2, vector table, text, rodata, data), more than $FLASH_LIMIT" >&2
-    exit 1
-fi
-echo "$NAME: no soft-float, f64, panic-formatting or loader symbol; .text $text bytes, flash $flash bytes (limit $FLASH_LIMIT)"
+firmware_tools
+firmware_build
+firmware_check
+firmware_record
+echo "$NAME: no soft-float, f64, panic-formatting or loader symbol; .text $TEXT bytes, flash $FLASH bytes (limit $FLASH_LIMIT)"
