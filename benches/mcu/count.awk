@@ -13,7 +13,10 @@ BEGIN {
     cb = ""
 }
 {
-    pc = substr($0, index($0, "[") + 10, 8)
+    # The pc is the field after the first "/": 8 hex digits (QEMU 7) or 16 (QEMU 8 and later).
+    pc = substr($0, index($0, "/") + 1)
+    pc = substr(pc, 1, index(pc, "/") - 1)
+    pc = substr(pc, length(pc) - 7)
     if (cb != "") {
         if (pc != cb) taken[key]++
         cb = ""

@@ -90,6 +90,15 @@ for need in qemu-system-arm qemu-system-riscv32; do
         exit 1
     fi
 done
+# One instruction per translation block, so that the exec trace has a line per instruction:
+# `-singlestep` up to QEMU 8.0, `-accel tcg,one-insn-per-tb=on` from 8.1 (10 has only the latter).
+qemu_version=$(qemu-system-arm --version | sed -n '1s/.*version \([0-9]*\)\.\([0-9]*\).*/\1 \2/p')
+read -r qemu_major qemu_minor <<<"$qemu_version"
+if ((qemu_major > 8 || (qemu_major == 8 && qemu_minor >= 1))); then
+    single_step=(-accel tcg,one-insn-per-tb=on)
+else
+    single_step=(-singlestep)
+fi
 targets=("$M0" "$RV")
 $quick || targets+=("$M4F")
 for target in "${targets[@]}"; do
@@ -145,7 +154,7 @@ measure() {
     local status=0
     timeout 1800 "${qemu[@]}" -nographic \
         -semihosting-config enable=on,target=native -kernel "$elf" \
-        -singlestep -d exec,nochain -D "$work/$core.trace" </dev/null >"$work/$core.out" &
+        "${single_step[@]}" -d exec,nochain -D "$work/$core.trace" </dev/null >"$work/$core.out" &
     qemu_pid=$!
     wait "$qemu_pid" || status=$?
     qemu_pid=""
