@@ -13,9 +13,9 @@
 
 use super::cone::{self, Cone};
 use super::falloff::{self, Falloff};
-use super::level::Raw;
 use super::offset::Normalised;
 use super::radius::Radius;
+use super::raw::Raw;
 use crate::contract::Contract;
 use crate::fixmath;
 use crate::math::{self, HALF_PI};
@@ -42,9 +42,10 @@ pub trait Arithmetic: Copy + Ord + core::hash::Hash + core::fmt::Debug {
     const FRAC_BITS: u32;
     /// Fraction bits of the output level.
     const LEVEL_BITS: u32;
-    /// The ramp's angle as an odd series θ = t·P(t²): P's coefficients in Q30, lowest order
-    /// first. For the wide width t = tan θ on [0, 1] (atan), for the narrow one t = sin θ on
-    /// [0, 0.708] (asin).
+    /// The ramp's angle as an odd series θ = asin t = t·P(t²), t the smaller of sin θ and
+    /// cos θ (so t in [0, √½], with θ = π/2 − asin(cos θ) above π/4): P's coefficients in Q30,
+    /// lowest order first, fitted on [0, 0.7072] for the wide width and [0, 0.7085] for the
+    /// narrow one.
     const ARC: &'static [i64];
     /// The cone at this tier's operand width.
     type Cone: ConeWidth;

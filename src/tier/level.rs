@@ -1,6 +1,7 @@
 //! A tier's output level: a value in [0, 1] with 0 and 1 exact, in the tier's output step.
 
 use super::arith::Tier;
+use super::raw::Raw;
 use core::fmt;
 use core::marker::PhantomData;
 
@@ -19,26 +20,6 @@ use core::marker::PhantomData;
 pub struct Level<T: Tier> {
     raw: T::Raw,
     tier: PhantomData<T>,
-}
-
-/// The raw integer of a level (sealed with the tiers).
-pub trait Raw: Copy + Ord + core::hash::Hash + Into<u32> {
-    /// `raw` ≤ 2^`LEVEL_BITS`, narrowed.
-    fn narrow(raw: u32) -> Self;
-}
-
-impl Raw for u16 {
-    #[inline(always)]
-    fn narrow(raw: u32) -> u16 {
-        raw as u16
-    }
-}
-
-impl Raw for u32 {
-    #[inline(always)]
-    fn narrow(raw: u32) -> u32 {
-        raw
-    }
 }
 
 impl<T: Tier> Level<T> {

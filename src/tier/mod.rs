@@ -52,8 +52,10 @@ mod level;
 pub(crate) mod narrow;
 mod offset;
 mod radius;
+mod raw;
 pub(crate) mod screen;
 mod span;
+mod verdict;
 pub(crate) mod wide;
 
 pub use arith::Tier;
@@ -71,7 +73,8 @@ use core::marker::PhantomData;
 use falloff::Falloff;
 use offset::{Frame, Located, Near};
 use radius::Radius;
-use screen::{Screen, Verdict};
+use screen::Screen;
+use verdict::Verdict;
 
 /// The parts of the lighting model a compiled light evaluates per point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -17,6 +17,7 @@
 
 use super::cone::{tan2, Tan2};
 use super::span::{self, Guide, Plan};
+use super::verdict::Verdict;
 use crate::fixmath;
 use crate::format::{Point, I16F16};
 use crate::math::{self, HALF_PI};
@@ -38,17 +39,6 @@ const PRODUCT_SHIFT: u32 = 14;
 
 /// Bits of the unit direction the look uses.
 pub(crate) const DIRECTION_BITS: u32 = 14;
-
-/// What the look decided.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Verdict {
-    /// The kernel would give 0.
-    Dark,
-    /// Spot factor 1, inside the radius, no attenuation: the kernel would give on × intensity.
-    Lit,
-    /// Too close to a edge or to the apex: ask the kernel.
-    Unknown,
-}
 
 /// A light's screen: its floor and direction, and the edges moved out by the margin.
 #[derive(Clone, Copy, Debug, PartialEq)]

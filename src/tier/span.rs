@@ -25,7 +25,7 @@
 //! looks (the walk moves point by point until a look certifies), never a value, so every point
 //! gets exactly what its own look and the kernel give it.
 
-use super::screen::Verdict;
+use super::verdict::Verdict;
 use crate::fixmath;
 
 /// cos² of the screen's edges in Q16, to guess where a row crosses them, and K's bounds, to
