@@ -42,7 +42,7 @@ const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
 
 /// Where failures persist: `proptest-regressions/<source path>.txt` at the repository root, the
 /// test's source path taken relative to the root without a leading `src/` (so the library's own
-/// `src/tier/mod.rs`, under proptest's default, lands beside them as `tier/mod.txt`): for example
+/// `src/tier/tests.rs`, under proptest's default, lands beside them as `tier/tests.txt`): for example
 /// `proptest-regressions/tests/properties.txt`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Regressions;
