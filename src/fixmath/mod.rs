@@ -6,7 +6,7 @@
 //! One idea a file, each with its exhaustive or dense tests: [`scaled`] (per-light factors as
 //! mantissa and exponent), [`mul`] (full products, vector products), [`shift`] (saturating
 //! shifts, bit lengths), [`root`] (square roots and reciprocal square roots), [`recip`]
-//! (reciprocals and quotients) and [`series`] (odd series for the arc functions). Which
+//! (reciprocals and quotients) and [`mod@series`] (odd series for the arc functions). Which
 //! instructions a target has is decided here, once.
 
 mod mul;
