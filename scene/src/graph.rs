@@ -7,7 +7,7 @@
 //! of USEs costs one link each; the scene's lights come from one walk of the finished graph,
 //! composing transforms on the way down ([`Graph::place`]).
 
-use super::error::{SceneError, SceneErrorKind};
+use super::error::{Detail, SceneError};
 use super::source::{Chain, Origin, Step};
 use super::{PlacedLight, MAX_DEPTH};
 use heapless::Vec;
@@ -86,7 +86,7 @@ pub(crate) struct Graph<'a, const G: usize> {
 }
 
 fn full<const G: usize>(at: Origin<'_>) -> SceneError {
-    SceneError::at_origin(at, SceneErrorKind::TooManyNodes { capacity: G })
+    SceneError::at_origin(at, Detail::TooManyNodes { capacity: G })
 }
 
 impl<'a, const G: usize> Graph<'a, G> {
@@ -176,7 +176,7 @@ impl<'a, const G: usize> Graph<'a, G> {
         if depth as usize >= MAX_DEPTH {
             return Err(SceneError::at_origin(
                 at,
-                SceneErrorKind::TooDeep { limit: MAX_DEPTH },
+                Detail::TooDeep { limit: MAX_DEPTH },
             ));
         }
         let id = self.nodes.len() as NodeId;
@@ -274,7 +274,7 @@ impl<'a, const G: usize> Graph<'a, G> {
                     let at = chain.steps().first().map_or(*at, |s| s.at);
                     return Err(SceneError::at_origin(
                         at,
-                        SceneErrorKind::TooManyLights { capacity: N },
+                        Detail::TooManyLights { capacity: N },
                     ));
                 }
             }
@@ -287,10 +287,7 @@ impl<'a, const G: usize> Graph<'a, G> {
             } => {
                 let inner = ancestors.then_apply(transform);
                 if !inner.is_finite() {
-                    return Err(SceneError::at_origin(
-                        *at,
-                        SceneErrorKind::TransformOverflow,
-                    ));
+                    return Err(SceneError::at_origin(*at, Detail::TransformOverflow));
                 }
                 let children = &self.links[*first as usize..(*first + *len) as usize];
                 for child in children {

@@ -5,7 +5,7 @@
 //! value, without `#` comments, with a string quoted by `"` or by an entity for it (`&quot;`,
 //! `&#34;`, `&#x22;`), so that one implementation of each field type reads both encodings.
 
-use super::error::{Expected, Found, SceneError, SceneErrorKind};
+use super::error::{Detail, Expected, Found, SceneError};
 use super::source::Origin;
 
 /// What a token is.
@@ -151,7 +151,7 @@ impl<'a> Lexer<'a> {
     }
 
     /// An error at byte offset `at`.
-    pub fn error(&self, at: usize, kind: SceneErrorKind) -> SceneError {
+    pub fn error(&self, at: usize, kind: Detail) -> SceneError {
         SceneError::at_origin(self.origin(at), kind)
     }
 
@@ -162,7 +162,7 @@ impl<'a> Lexer<'a> {
             Kind::End if self.xml => Found::EndOfValue,
             _ => found.found(),
         };
-        self.error(at, SceneErrorKind::Unexpected { expected, found })
+        self.error(at, Detail::Unexpected { expected, found })
     }
 
     /// The next token without consuming it.
@@ -227,7 +227,7 @@ impl<'a> Lexer<'a> {
             loop {
                 match bytes.get(i) {
                     None => {
-                        return Err(self.error(start, SceneErrorKind::UnterminatedString));
+                        return Err(self.error(start, Detail::UnterminatedString));
                     }
                     Some(b'\\') => i += 1 + quote(i + 1).unwrap_or(1),
                     Some(_) => match quote(i) {
@@ -249,7 +249,7 @@ impl<'a> Lexer<'a> {
                 let found = Found::character(b as char);
                 return Err(self.error(
                     start,
-                    SceneErrorKind::Unexpected {
+                    Detail::Unexpected {
                         expected: Expected::Token,
                         found,
                     },
@@ -293,7 +293,7 @@ impl<'a> Lexer<'a> {
                     if depth == u128::BITS {
                         return Err(self.error(
                             t.start,
-                            SceneErrorKind::TooDeep {
+                            Detail::TooDeep {
                                 limit: u128::BITS as usize,
                             },
                         ));

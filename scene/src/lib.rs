@@ -155,11 +155,8 @@ mod warning;
 #[cfg(feature = "xml")]
 mod xml;
 
-pub use error::{
-    Excerpt, Expected, FieldType, FileName, Found, SceneError, SceneErrorKind, XmlConstruct,
-    XmlError, XmlProblem,
-};
-pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind, CHAIN};
+pub use error::{SceneError, SceneErrorKind};
+pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind};
 pub use warning::{Warning, WarningKind, Warnings};
 
 use core::fmt;

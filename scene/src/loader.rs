@@ -1,7 +1,7 @@
 //! The loader's state, shared by both encodings: the workspace it builds in, the files it has
 //! read, the DEF-name scopes, the PROTOs in scope and the PROTO instances being read.
 
-use super::error::{Found, SceneError, SceneErrorKind};
+use super::error::{Detail, Found, SceneError, SceneErrorKind};
 use super::graph::{Link, NodeId, Open};
 use super::lex::{Kind, Lexer};
 use super::source::{Origin, Resolver, Source, Step, StepKind};
@@ -123,13 +123,13 @@ pub(crate) fn decode<'a>(source: Source<'a>) -> Result<&'a str, SceneError> {
         SceneError::at_origin(Origin::new(source.name, text, offset), kind)
     };
     if source.bytes.starts_with(&[0x1f, 0x8b]) {
-        return Err(at("", 0, SceneErrorKind::Gzip));
+        return Err(at("", 0, Detail::Gzip));
     }
     match core::str::from_utf8(source.bytes) {
         Ok(text) => Ok(text),
         Err(e) => {
             let valid = core::str::from_utf8(&source.bytes[..e.valid_up_to()]).unwrap_or("");
-            Err(at(valid, valid.len(), SceneErrorKind::NotUtf8))
+            Err(at(valid, valid.len(), Detail::NotUtf8))
         }
     }
 }
@@ -142,13 +142,13 @@ pub(super) fn header(name: &str, text: &str) -> Result<Version, SceneError> {
     let version = match (words.next(), words.next(), words.next()) {
         (Some("#VRML"), Some("V2.0"), Some("utf8")) => Some(Version::Vrml97),
         (Some("#VRML"), Some("V1.0"), _) => {
-            let e = SceneErrorKind::Vrml1;
+            let e = Detail::Vrml1;
             return Err(SceneError::at_origin(Origin::new(name, text, 0), e));
         }
         (Some("#X3D"), Some(v), Some("utf8")) => v.strip_prefix('V').and_then(Version::x3d),
         _ => None,
     };
-    version.ok_or_else(|| SceneError::at_origin(Origin::new(name, text, 0), SceneErrorKind::Header))
+    version.ok_or_else(|| SceneError::at_origin(Origin::new(name, text, 0), Detail::Header))
 }
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
@@ -184,7 +184,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         if self.ws.files.push(main).is_err() {
             return Err(SceneError::at_origin(
                 Origin::new(source.name, file.text, 0),
-                SceneErrorKind::TooManyProtos {
+                Detail::TooManyProtos {
                     capacity: MAX_FILES,
                 },
             ));
@@ -269,7 +269,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         }
         if let Err(e) = light.validate() {
             if strict {
-                let kind = SceneErrorKind::InvalidLight(e);
+                let kind = Detail::InvalidLight(e);
                 return Err(SceneError::at_origin(value_at(e.field), kind));
             }
             self.warn(value_at(e.field), WarningKind::InvalidLight(e));
@@ -287,7 +287,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     pub(super) fn expand(&mut self, at: Origin<'a>) -> Result<(), SceneError> {
         self.instances += 1;
         if self.instances > MAX_INSTANCES {
-            let kind = SceneErrorKind::TooManyInstances {
+            let kind = Detail::TooManyInstances {
                 limit: MAX_INSTANCES,
             };
             return Err(SceneError::at_origin(at, kind));
@@ -315,7 +315,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             #[cfg(not(feature = "xml"))]
             return Err(SceneError::at_origin(
                 Origin::new(source.name, text, 0),
-                SceneErrorKind::XmlNotEnabled,
+                Detail::XmlNotEnabled,
             ));
         }
         let version = header(source.name, text)?;
@@ -359,7 +359,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         suggestion: Option<Found>,
     ) -> Result<(), SceneError> {
         if suggestion.is_some() || self.options.is_strict() {
-            let kind = SceneErrorKind::UnknownField {
+            let kind = Detail::UnknownField {
                 node: Found::text(node),
                 field: Found::text(field),
                 suggestion,
@@ -372,7 +372,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
 
     pub(super) fn declare(&mut self, at: Origin<'a>, proto: Proto<'a>) -> Result<u16, SceneError> {
         let index = self.ws.protos.len() as u16;
-        let kind = SceneErrorKind::TooManyProtos {
+        let kind = Detail::TooManyProtos {
             capacity: MAX_PROTOS,
         };
         self.ws
@@ -392,7 +392,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         name_at: Origin<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
         let Some(node) = self.ws.names.get(&(scope, name)) else {
-            let kind = SceneErrorKind::UndefinedName(Found::text(name));
+            let kind = Detail::UndefinedName(Found::text(name));
             return Err(SceneError::at_origin(name_at, kind));
         };
         let via = Some(Step {
@@ -416,7 +416,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             None => None,
         };
         if self.ws.names.insert((scope, name), node).is_err() {
-            let kind = SceneErrorKind::TooManyNames { capacity: NAMES };
+            let kind = Detail::TooManyNames { capacity: NAMES };
             return Err(SceneError::at_origin(at, kind));
         }
         Ok(())
@@ -513,7 +513,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 continue;
             }
             if self.scanning.push(source.name).is_err() {
-                let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
+                let kind = Detail::TooDeep { limit: MAX_NESTING };
                 return Err(SceneError::at_origin(name_at, kind));
             }
             let protos = self.ws.protos.len();
@@ -613,7 +613,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             node: None,
         };
         if self.ws.files.push(included).is_err() {
-            let kind = SceneErrorKind::TooManyProtos {
+            let kind = Detail::TooManyProtos {
                 capacity: MAX_FILES,
             };
             return Err(SceneError::at_origin(at, kind));
@@ -658,13 +658,13 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     pub(super) fn skips_file(&self, e: &SceneError) -> bool {
         use SceneErrorKind::*;
         let capacity = matches!(
-            e.kind,
-            TooManyLights { .. }
-                | TooManyNames { .. }
-                | TooManyNodes { .. }
-                | TooManyProtos { .. }
-                | TooManyInstances { .. }
-                | TooDeep { .. }
+            e.kind(),
+            TooManyLights
+                | TooManyNames
+                | TooManyNodes
+                | TooManyProtos
+                | TooManyInstances
+                | TooDeep
         );
         !capacity && !self.options.is_strict()
     }

@@ -110,6 +110,7 @@ message!(Origin<'_>, |at, f| {
 /// How a light came to be placed where it is: one step of its placement chain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
 pub enum StepKind {
     /// `USE name` placed a DEF'd node again.
     Use,
@@ -122,6 +123,7 @@ pub enum StepKind {
 /// One step of a light's placement chain: what it was, its name (the DEF name, the PROTO's
 /// name or the Inline's url) and where it is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct Step<'a> {
     /// A USE, a PROTO instance or an Inline.
     pub kind: StepKind,
@@ -140,17 +142,17 @@ message!(Step<'_>, |step, f| {
     out!(f, "{} {} at {}", kind, step.name, step.at);
 });
 
-/// The most steps a light's [`Chain`] keeps.
-pub const CHAIN: usize = 8;
-
 /// The USEs, PROTO instances and Inlines that placed a light, outermost first.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct Chain<'a> {
-    steps: heapless::Vec<Step<'a>, CHAIN>,
+    steps: heapless::Vec<Step<'a>, { Chain::CAPACITY }>,
     dropped: u16,
 }
 
 impl<'a> Chain<'a> {
+    /// The most steps a chain keeps (the outermost ones).
+    pub const CAPACITY: usize = 8;
+
     pub(crate) fn push(&mut self, step: Step<'a>) {
         if self.steps.push(step).is_err() {
             self.dropped = self.dropped.saturating_add(1);
@@ -172,7 +174,7 @@ impl<'a> Chain<'a> {
         &self.steps
     }
 
-    /// How many inner steps beyond [`CHAIN`] were not kept.
+    /// How many inner steps beyond [`CAPACITY`](Self::CAPACITY) were not kept.
     pub fn dropped(&self) -> usize {
         self.dropped as usize
     }

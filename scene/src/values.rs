@@ -1,7 +1,7 @@
 //! Field values of the classic encoding (ISO/IEC 14772-1 §5.3): numbers, vectors, rotations,
 //! booleans, integers and strings, read or skipped by their structure.
 
-use super::error::{Expected, FieldType, SceneError, SceneErrorKind};
+use super::error::{Detail, Expected, FieldType, SceneError};
 use super::lex::{string_contents, Kind, Lexer, Token};
 use super::nodes::{TransformField, TransformFields};
 use spotlight::{Field, SpotLight};
@@ -57,7 +57,7 @@ pub(crate) fn number(lex: &mut Lexer<'_>, ty: FieldType) -> Result<f32, SceneErr
             .all(|b| matches!(b, b'0'..=b'9' | b'+' | b'-' | b'.' | b'e' | b'E'));
     match t.text.parse::<f32>() {
         Ok(x) if valid && x.is_finite() => Ok(x),
-        Ok(_) if valid => Err(lex.error(t.start, SceneErrorKind::NumberOutOfRange(t.found()))),
+        Ok(_) if valid => Err(lex.error(t.start, Detail::NumberOutOfRange(t.found()))),
         _ => Err(lex.unexpected(Expected::Value(ty), &t)),
     }
 }
@@ -118,8 +118,9 @@ pub(crate) fn sf_int32(lex: &mut Lexer<'_>) -> Result<i32, SceneError> {
     };
     let value = magnitude.map(|m| if negative { -m } else { m });
     match value {
-        Some(v) if t.kind == Kind::Word => i32::try_from(v)
-            .map_err(|_| lex.error(t.start, SceneErrorKind::NumberOutOfRange(t.found()))),
+        Some(v) if t.kind == Kind::Word => {
+            i32::try_from(v).map_err(|_| lex.error(t.start, Detail::NumberOutOfRange(t.found())))
+        }
         _ => Err(lex.unexpected(Expected::Value(FieldType::SFInt32), &t)),
     }
 }
@@ -231,6 +232,6 @@ pub(crate) fn unit_factor(lex: &mut Lexer<'_>) -> Result<f32, SceneError> {
     if factor > 0.0 {
         Ok(factor)
     } else {
-        Err(lex.error(at.start, SceneErrorKind::NumberOutOfRange(at.found())))
+        Err(lex.error(at.start, Detail::NumberOutOfRange(at.found())))
     }
 }

@@ -8,6 +8,7 @@ use spotlight::{Field, InvalidField};
 
 /// Something a browser would accept or work around, which the loader skipped.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Warning<'a> {
     /// Where it is.
     pub at: Origin<'a>,

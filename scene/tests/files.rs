@@ -255,7 +255,7 @@ fn position_of(text: &str, needle: &str) -> (u32, u32) {
 
 /// `(line, column)` of an error.
 fn where_(e: &SceneError) -> (u32, u32) {
-    (e.line, e.column)
+    (e.line(), e.column())
 }
 
 fn radii(scene: &Scene<'_, 16, 16>) -> Vec<f32> {
@@ -269,11 +269,6 @@ fn steps(light: &PlacedLight) -> Vec<(StepKind, String)> {
         .iter()
         .map(|s| (s.kind, s.name.to_string()))
         .collect()
-}
-
-/// A field name from an error kind's `field`, without the backquotes its Display adds.
-fn bare(field: impl std::fmt::Display) -> String {
-    field.to_string().trim_matches('`').to_string()
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -485,20 +480,11 @@ fn unknown_spot_light_fields_are_warnings_when_lenient() {
 fn unknown_spot_light_fields_are_errors_when_strict() {
     let e = load_files(SHADOWED, &mut Files::default(), true).unwrap_err();
     assert_eq!(where_(&e), (4, 3), "{e}");
-    match e.kind {
-        SceneErrorKind::UnknownField {
-            node,
-            field,
-            suggestion,
-        } => {
-            assert_eq!(
-                (bare(node).as_str(), bare(field).as_str()),
-                ("SpotLight", "defaultShadowMap")
-            );
-            assert_eq!(suggestion, None);
-        }
-        other => panic!("{other:?}"),
-    }
+    assert_eq!(e.kind(), SceneErrorKind::UnknownField, "{e}");
+    assert_eq!(
+        e.to_string(),
+        "main.wrl:4:3: SpotLight has no field `defaultShadowMap`"
+    );
     // And the lenient load of the same text through load_with agrees with Scene::load.
     let lenient = load_files(SHADOWED, &mut Files::default(), false).unwrap();
     assert_eq!(lenient.lights().len(), 1);
@@ -516,18 +502,13 @@ fn near_misses_are_errors_with_a_suggestion_in_both_modes() {
         for strict in [false, true] {
             let e = load_files(&text, &mut Files::default(), strict).unwrap_err();
             assert_eq!(where_(&e), (2, 22), "{written}, strict {strict}: {e}");
-            match e.kind {
-                SceneErrorKind::UnknownField {
-                    node,
-                    field,
-                    suggestion,
-                } => {
-                    assert_eq!(bare(node), "SpotLight");
-                    assert_eq!(bare(field), written.split(' ').next().unwrap());
-                    assert_eq!(suggestion.map(bare).as_deref(), Some(meant), "{written}");
-                }
-                other => panic!("{written}, strict {strict}: {other:?}"),
-            }
+            assert_eq!(e.kind(), SceneErrorKind::UnknownField, "{e}");
+            let field = written.split(' ').next().unwrap();
+            assert_eq!(
+                e.to_string(),
+                format!("main.wrl:2:22: SpotLight has no field `{field}`; did you mean `{meant}`?"),
+                "strict {strict}"
+            );
         }
     }
 }
@@ -588,8 +569,11 @@ fn a_group_defined_in_an_unchosen_choice_is_placed_by_its_use() {
 #[test]
 fn use_of_an_undefined_name_is_an_error() {
     let e = error("#VRML V2.0 utf8\nTransform { children USE Nowhere }\n");
-    assert!(matches!(e.kind, SceneErrorKind::UndefinedName(_)), "{e}");
-    assert_eq!(where_(&e), (2, 26), "{e}");
+    assert_eq!(e.kind(), SceneErrorKind::UndefinedName, "{e}");
+    assert_eq!(
+        e.to_string(),
+        "2:26: USE of `Nowhere`, which no earlier DEF defines"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -834,14 +818,21 @@ fn def_names_do_not_cross_an_inline() {
     let lib = "#VRML V2.0 utf8\nDEF Inner SpotLight { }\n";
     let mut files = Files::new(&[("lib.wrl", lib)]);
     let e = load_files(main, &mut files, false).unwrap_err();
-    assert!(matches!(e.kind, SceneErrorKind::UndefinedName(_)), "{e}");
-    assert_eq!(where_(&e), (3, 26), "{e}");
+    assert_eq!(e.kind(), SceneErrorKind::UndefinedName, "{e}");
+    assert_eq!(
+        e.to_string(),
+        "main.wrl:3:26: USE of `Inner`, which no earlier DEF defines"
+    );
 
     let main = "#VRML V2.0 utf8\nDEF Outer SpotLight { }\nInline { url \"user.wrl\" }\n";
     let user = "#VRML V2.0 utf8\nTransform { children USE Outer }\n";
     let mut files = Files::new(&[("user.wrl", user)]);
     let e = load_files(main, &mut files, true).unwrap_err();
-    assert!(matches!(e.kind, SceneErrorKind::UndefinedName(_)), "{e}");
+    assert_eq!(e.kind(), SceneErrorKind::UndefinedName, "{e}");
+    assert_eq!(
+        e.to_string(),
+        "user.wrl:2:26: USE of `Outer`, which no earlier DEF defines"
+    );
     // Leniently, the included file is skipped as unreadable, as browsers skip a broken Inline.
     let mut files = Files::new(&[("user.wrl", user)]);
     let scene = load_files(main, &mut files, false).unwrap();
@@ -849,12 +840,9 @@ fn def_names_do_not_cross_an_inline() {
     match scene.warnings().kept()[0].kind {
         WarningKind::Unreadable { url, error } => {
             assert_eq!(url, "user.wrl");
-            assert!(
-                matches!(error.kind, SceneErrorKind::UndefinedName(_)),
-                "{error}"
-            );
+            assert_eq!(error.kind(), SceneErrorKind::UndefinedName, "{error}");
             assert_eq!(
-                (error.file.as_str(), error.line, error.column),
+                (error.file(), error.line(), error.column()),
                 ("user.wrl", 2, 26)
             );
         }
@@ -965,7 +953,7 @@ Transform { translation 3e38 0 0 children
 }
 ";
     let e = error(text);
-    assert_eq!(e.kind, SceneErrorKind::TransformOverflow, "{e}");
+    assert_eq!(e.kind(), SceneErrorKind::TransformOverflow, "{e}");
     let (outer, inner) = (
         (2, 1),
         position_of(text, "Transform { translation 3e38 0 0 children SpotLight"),
@@ -993,7 +981,7 @@ fn gzip_bytes_are_named() {
         &mut Workspace::<64, 64>::new(),
     )
     .unwrap_err();
-    assert_eq!(e.kind, SceneErrorKind::Gzip, "{e}");
+    assert_eq!(e.kind(), SceneErrorKind::Gzip, "{e}");
     assert_eq!(where_(&e), (1, 1));
 }
 
@@ -1001,7 +989,7 @@ fn gzip_bytes_are_named() {
 #[test]
 fn vrml1_is_named() {
     let e = error("#VRML V1.0 ascii\nSeparator { SpotLight { } }\n");
-    assert_eq!(e.kind, SceneErrorKind::Vrml1, "{e}");
+    assert_eq!(e.kind(), SceneErrorKind::Vrml1, "{e}");
     assert_eq!(where_(&e), (1, 1));
 }
 

@@ -5,8 +5,7 @@
 
 use spotlight::{Allowed, Field, Placed, SpotLight};
 use spotlight_scene::{
-    Expected, FieldType, NoResolver, Options, Scene, SceneError, SceneErrorKind, Source, Version,
-    WarningKind, Workspace,
+    NoResolver, Options, Scene, SceneError, SceneErrorKind, Source, Version, WarningKind, Workspace,
 };
 
 const VRML: &str = "#VRML V2.0 utf8\n";
@@ -26,6 +25,16 @@ fn error(text: &str) -> SceneError {
 }
 
 /// Loads `text` strictly.
+/// The message of `e`: its `Display` after the position `line:column: ` (checked here).
+fn message(e: &SceneError) -> String {
+    let text = e.to_string();
+    let at = format!("{}:{}: ", e.line(), e.column());
+    match text.strip_prefix(&at) {
+        Some(message) => message.to_string(),
+        None => panic!("{text}: not at {at}"),
+    }
+}
+
 fn strict(text: &str) -> Result<Scene<'_, 4>, SceneError> {
     let source = Source::new("", text);
     let mut ws = Workspace::<64, 64>::new();
@@ -89,13 +98,16 @@ fn a_missing_or_unsupported_header_is_rejected_at_1_1() {
     ] {
         let e = error(text);
         assert_eq!(
-            (e.line, e.column, e.kind),
+            (e.line(), e.column(), e.kind()),
             (1, 1, SceneErrorKind::Header),
             "{text:?}"
         );
     }
     let e = error("#VRML V1.0 ascii\n");
-    assert_eq!((e.line, e.column, e.kind), (1, 1, SceneErrorKind::Vrml1));
+    assert_eq!(
+        (e.line(), e.column(), e.kind()),
+        (1, 1, SceneErrorKind::Vrml1)
+    );
 }
 
 #[test]
@@ -381,55 +393,55 @@ fn doubling_uses_stay_linear_in_work() {
     let text: String = text.lines().take(22).collect::<Vec<_>>().join("\n");
     let text = text.replace("Shape { }", "SpotLight { }");
     let e = error(&text);
-    assert_eq!(e.kind, SceneErrorKind::TooManyLights { capacity: 16 });
+    assert_eq!(
+        (e.kind(), e.capacity()),
+        (SceneErrorKind::TooManyLights, Some(16))
+    );
 }
 
-fn at(text: &str, line: u32, column: u32) -> SceneErrorKind {
+fn at(text: &str, line: u32, column: u32) -> SceneError {
     let e = error(text);
-    assert_eq!((e.line, e.column), (line, column), "{e}\n{text}");
-    e.kind
+    assert_eq!((e.line(), e.column()), (line, column), "{e}\n{text}");
+    e
 }
 
-fn unexpected(kind: SceneErrorKind) -> (Expected, String) {
-    match kind {
-        SceneErrorKind::Unexpected { expected, found } => (expected, found.to_string()),
-        other => panic!("not Unexpected: {other:?}"),
+/// What an [`Unexpected`](SceneErrorKind::Unexpected) error says the grammar allows and what
+/// it found, from its message `expected …, found …`.
+fn unexpected(e: SceneError) -> (String, String) {
+    assert_eq!(e.kind(), SceneErrorKind::Unexpected, "{e}");
+    let message = message(&e);
+    let parts = message
+        .strip_prefix("expected ")
+        .and_then(|m| m.split_once(", found "));
+    match parts {
+        Some((expected, found)) => (expected.to_string(), found.to_string()),
+        None => panic!("{e}: not `expected …, found …`"),
     }
 }
 
 #[test]
 fn truncated_input_names_what_is_missing() {
     let cases = [
-        ("SpotLight {", 2, 12, Expected::FieldOrCloseBrace),
-        (
-            "SpotLight { radius",
-            2,
-            19,
-            Expected::Value(FieldType::SFFloat),
-        ),
+        ("SpotLight {", 2, 12, "a field name or `}`"),
+        ("SpotLight { radius", 2, 19, "an SFFloat (a number)"),
         (
             "SpotLight { location 1 2",
             2,
             25,
-            Expected::Value(FieldType::SFVec3f),
+            "an SFVec3f (three numbers)",
         ),
         (
             "Transform { children [ SpotLight { } ",
             2,
             38,
-            Expected::NodeOrCloseBracket,
+            "a node, DEF, USE, NULL or `]`",
         ),
-        (
-            "Shape { geometry Box { ",
-            2,
-            24,
-            Expected::FieldOrCloseBrace,
-        ),
-        ("DEF", 2, 4, Expected::Name),
-        ("DEF X", 2, 6, Expected::Node),
-        ("SpotLight", 2, 10, Expected::OpenBrace),
-        ("ROUTE a.b TO", 2, 13, Expected::Name),
-        ("PROTO P [ ]", 2, 12, Expected::OpenBrace),
+        ("Shape { geometry Box { ", 2, 24, "a field name or `}`"),
+        ("DEF", 2, 4, "a name"),
+        ("DEF X", 2, 6, "a node, DEF, USE or NULL"),
+        ("SpotLight", 2, 10, "`{`"),
+        ("ROUTE a.b TO", 2, 13, "a name"),
+        ("PROTO P [ ]", 2, 12, "`{`"),
     ];
     for (body, line, column, want) in cases {
         let (expected, found) = unexpected(at(&format!("{VRML}{body}"), line, column));
@@ -437,22 +449,25 @@ fn truncated_input_names_what_is_missing() {
         assert_eq!(found, "the end of the input", "{body}");
     }
     let kind = at(&format!("{VRML}Anchor {{ url \"open"), 2, 14);
-    assert_eq!(kind, SceneErrorKind::UnterminatedString);
+    assert_eq!(kind.kind(), SceneErrorKind::UnterminatedString);
 }
 
 #[test]
 fn unbalanced_brackets_are_found_where_they_break() {
     let (expected, found) = unexpected(at(&format!("{VRML}Shape {{ a [ 1 2 }} }}"), 2, 17));
-    assert_eq!((expected, found.as_str()), (Expected::CloseBracket, "`}`"));
+    assert_eq!((expected.as_str(), found.as_str()), ("`]`", "`}`"));
     let (expected, found) = unexpected(at(&format!("{VRML}Shape {{ a {{ ] }}"), 2, 11));
     assert_eq!(
-        (expected, found.as_str()),
-        (Expected::Value(FieldType::Any), "`{`")
+        (expected.as_str(), found.as_str()),
+        ("a field value", "`{`")
     );
     let (expected, found) = unexpected(at(&format!("{VRML}Group {{ }} }}"), 2, 11));
-    assert_eq!((expected, found.as_str()), (Expected::Statement, "`}`"));
+    assert_eq!(
+        (expected.as_str(), found.as_str()),
+        ("a node, DEF, USE, ROUTE, PROTO or EXTERNPROTO", "`}`")
+    );
     let (expected, _) = unexpected(at(&format!("{VRML}Group {{ children [ ] ] }}"), 2, 22));
-    assert_eq!(expected, Expected::FieldOrCloseBrace);
+    assert_eq!(expected, "a field name or `}`");
 }
 
 #[test]
@@ -461,115 +476,108 @@ fn bad_numbers_and_wrong_types_are_rejected_at_the_value() {
         (
             "SpotLight { radius 1.2.3 }",
             20,
-            Expected::Value(FieldType::SFFloat),
+            "an SFFloat (a number)",
             "`1.2.3`",
         ),
         (
             "SpotLight { radius 0x10 }",
             20,
-            Expected::Value(FieldType::SFFloat),
+            "an SFFloat (a number)",
             "`0x10`",
         ),
         (
             "SpotLight { radius inf }",
             20,
-            Expected::Value(FieldType::SFFloat),
+            "an SFFloat (a number)",
             "`inf`",
         ),
-        (
-            "SpotLight { radius - }",
-            20,
-            Expected::Value(FieldType::SFFloat),
-            "`-`",
-        ),
+        ("SpotLight { radius - }", 20, "an SFFloat (a number)", "`-`"),
         (
             "SpotLight { radius TRUE }",
             20,
-            Expected::Value(FieldType::SFFloat),
+            "an SFFloat (a number)",
             "`TRUE`",
         ),
         (
             "SpotLight { radius \"5\" }",
             20,
-            Expected::Value(FieldType::SFFloat),
+            "an SFFloat (a number)",
             "`\"5\"`",
         ),
-        (
-            "SpotLight { on 1 }",
-            16,
-            Expected::Value(FieldType::SFBool),
-            "`1`",
-        ),
+        ("SpotLight { on 1 }", 16, "an SFBool (TRUE or FALSE)", "`1`"),
         (
             "SpotLight { on true }",
             16,
-            Expected::Value(FieldType::SFBool),
+            "an SFBool (TRUE or FALSE)",
             "`true`",
         ),
         (
             "SpotLight { color 1 1 }",
             23,
-            Expected::Value(FieldType::SFVec3f),
+            "an SFVec3f (three numbers)",
             "`}`",
         ),
         (
             "Transform { rotation 0 1 0 }",
             28,
-            Expected::Value(FieldType::SFRotation),
+            "an SFRotation (four numbers: axis and angle)",
             "`}`",
         ),
         (
             "Switch { whichChoice 1.5 }",
             22,
-            Expected::Value(FieldType::SFInt32),
+            "an SFInt32 (an integer)",
             "`1.5`",
         ),
         (
             "Switch { whichChoice 0x }",
             22,
-            Expected::Value(FieldType::SFInt32),
+            "an SFInt32 (an integer)",
             "`0x`",
         ),
-        ("Group { children 5 }", 18, Expected::Node, "`5`"),
+        (
+            "Group { children 5 }",
+            18,
+            "a node, DEF, USE or NULL",
+            "`5`",
+        ),
         (
             "Group { children [ 5 ] }",
             20,
-            Expected::NodeOrCloseBracket,
+            "a node, DEF, USE, NULL or `]`",
             "`5`",
         ),
-        ("Group { children TRUE }", 18, Expected::Node, "`TRUE`"),
+        (
+            "Group { children TRUE }",
+            18,
+            "a node, DEF, USE or NULL",
+            "`TRUE`",
+        ),
         (
             "Group { bboxSize [ 1 ] }",
             18,
-            Expected::Value(FieldType::SFVec3f),
+            "an SFVec3f (three numbers)",
             "`[`",
         ),
-        (
-            "Anchor { url }",
-            14,
-            Expected::Value(FieldType::MFString),
-            "`}`",
-        ),
+        ("Anchor { url }", 14, "an MFString (quoted strings)", "`}`"),
     ];
     for (body, column, want, found_text) in cases {
         let text = format!("{VRML}{body}");
         let e = error(&text);
-        if let SceneErrorKind::Unexpected { expected, found } = e.kind {
-            assert_eq!((e.line, e.column), (2, column), "{body}: {e}");
-            assert_eq!(expected, want, "{body}");
-            assert_eq!(found.to_string(), found_text, "{body}");
-        } else {
-            panic!("{body}: {e}");
-        }
+        assert_eq!((e.line(), e.column()), (2, column), "{body}: {e}");
+        let (expected, found) = unexpected(e);
+        assert_eq!(expected, want, "{body}");
+        assert_eq!(found, found_text, "{body}");
     }
-    for (body, column) in [
-        ("SpotLight { radius 1e39 }", 20),
-        ("Switch { whichChoice 3000000000 }", 22),
+    for (body, column, number) in [
+        ("SpotLight { radius 1e39 }", 20, "1e39"),
+        ("Switch { whichChoice 3000000000 }", 22, "3000000000"),
     ] {
-        let kind = at(&format!("{VRML}{body}"), 2, column);
-        assert!(
-            matches!(kind, SceneErrorKind::NumberOutOfRange(_)),
-            "{kind:?}"
+        let e = at(&format!("{VRML}{body}"), 2, column);
+        assert_eq!(e.kind(), SceneErrorKind::NumberOutOfRange, "{e}");
+        assert_eq!(
+            message(&e),
+            format!("`{number}` is beyond the range of the field's number type")
         );
     }
 }
@@ -597,25 +605,17 @@ fn unknown_fields_of_known_nodes_are_warnings_or_strict_errors() {
     ] {
         let text = format!("{VRML}{body}");
         let e = strict(&text).unwrap_err();
-        assert_eq!((e.line, e.column), (2, column), "{body}");
-        match e.kind {
-            SceneErrorKind::UnknownField {
-                node: n,
-                field: f,
-                suggestion,
-            } => {
-                assert_eq!(n.to_string(), format!("`{node}`"));
-                assert_eq!(f.to_string(), format!("`{field}`"));
-                assert_eq!(
-                    suggestion.map(|s| s.to_string()),
-                    near.map(|s| format!("`{s}`"))
-                );
-            }
-            other => panic!("{body}: {other:?}"),
-        }
+        assert_eq!((e.line(), e.column()), (2, column), "{body}");
+        assert_eq!(e.kind(), SceneErrorKind::UnknownField, "{body}: {e}");
+        let suggestion = near.map_or(String::new(), |s| format!("; did you mean `{s}`?"));
+        assert_eq!(
+            message(&e),
+            format!("{node} has no field `{field}`{suggestion}"),
+            "{body}"
+        );
         // Leniently, a near miss is still an error; anything else is a warning.
         match near {
-            Some(_) => assert_eq!(at(&text, 2, column), e.kind),
+            Some(_) => assert_eq!(at(&text, 2, column), e),
             None => {
                 let scene = load(&text);
                 let w = scene.warnings().kept();
@@ -629,12 +629,17 @@ fn unknown_fields_of_known_nodes_are_warnings_or_strict_errors() {
 
 #[test]
 fn undefined_names_are_rejected() {
-    let kind = at(&format!("{VRML}Group {{ children USE Nowhere }}"), 2, 22);
-    assert!(matches!(kind, SceneErrorKind::UndefinedName(n) if n.to_string() == "`Nowhere`"));
+    let e = at(&format!("{VRML}Group {{ children USE Nowhere }}"), 2, 22);
+    assert_eq!(e.kind(), SceneErrorKind::UndefinedName);
+    assert_eq!(
+        message(&e),
+        "USE of `Nowhere`, which no earlier DEF defines"
+    );
     // A DEF after the USE does not define it, nor does a DEF inside its own body.
     at(&format!("{VRML}USE Later\nDEF Later Group {{ }}"), 2, 5);
-    let kind = at(&format!("{VRML}DEF Me Group {{ children USE Me }}"), 2, 29);
-    assert!(matches!(kind, SceneErrorKind::UndefinedName(_)));
+    let e = at(&format!("{VRML}DEF Me Group {{ children USE Me }}"), 2, 29);
+    assert_eq!(e.kind(), SceneErrorKind::UndefinedName);
+    assert_eq!(message(&e), "USE of `Me`, which no earlier DEF defines");
 }
 
 #[test]
@@ -702,16 +707,15 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
         let line = 2 + body.matches('\n').count() as u32;
         // Strictly, every value out of range is an error at the value.
         let e = strict(&text).unwrap_err();
-        assert_eq!((e.line, e.column), (line, column), "{body}");
-        match e.kind {
-            SceneErrorKind::InvalidLight(e) => {
-                assert_eq!(
-                    (e.field, e.component, e.allowed),
-                    (field, component, allowed),
-                    "{body}"
-                );
-            }
-            other => panic!("{body}: {other:?}"),
+        assert_eq!((e.line(), e.column()), (line, column), "{body}");
+        assert_eq!(e.kind(), SceneErrorKind::InvalidLight, "{body}: {e}");
+        match e.invalid_field() {
+            Some(e) => assert_eq!(
+                (e.field, e.component, e.allowed),
+                (field, component, allowed),
+                "{body}"
+            ),
+            None => panic!("{body}: {e}"),
         }
         // Leniently, values above a range browsers clamp are clamped, with a warning there.
         let above = [
@@ -747,8 +751,8 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
             assert!(scene.lights().is_empty(), "{body}");
             let w = &scene.warnings().kept()[0];
             assert_eq!(w.at.line_column(), (line, column), "{body}");
-            match (w.kind, e.kind) {
-                (WarningKind::InvalidLight(w), SceneErrorKind::InvalidLight(e)) => {
+            match (w.kind, e.invalid_field()) {
+                (WarningKind::InvalidLight(w), Some(e)) => {
                     assert_eq!(w, e, "{body}")
                 }
                 other => panic!("{body}: {other:?}"),
@@ -761,7 +765,7 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
     // Unchosen children are validated too.
     let text = format!("{VRML}Switch {{ choice SpotLight {{ radius -1 }} }}");
     let e = strict(&text).unwrap_err();
-    assert!(matches!(e.kind, SceneErrorKind::InvalidLight(_)));
+    assert_eq!(e.kind(), SceneErrorKind::InvalidLight);
     let w = load(&text).warnings().kept()[0].kind;
     assert!(matches!(w, WarningKind::InvalidLight(_)));
 }
@@ -771,19 +775,28 @@ fn capacities_are_errors_never_silent_drops() {
     let three = format!("{VRML}SpotLight {{ }}\nSpotLight {{ }}\nSpotLight {{ }}");
     assert_eq!(Scene::<3>::load(&three).map(|s| s.lights().len()), Ok(3));
     let e = Scene::<2>::load(&three).unwrap_err();
-    assert_eq!((e.line, e.column), (4, 1));
-    assert_eq!(e.kind, SceneErrorKind::TooManyLights { capacity: 2 });
+    assert_eq!((e.line(), e.column()), (4, 1));
+    assert_eq!(
+        (e.kind(), e.capacity()),
+        (SceneErrorKind::TooManyLights, Some(2))
+    );
     let defs = format!("{VRML}DEF A SpotLight {{ }}\nDEF B SpotLight {{ }}\nDEF C Group {{ }}");
     let mut ws = Workspace::<2, 64>::new();
     let source = Source::new("", &defs);
     let e = Scene::<4>::load_with(source, Options::new(), &mut NoResolver, &mut ws).unwrap_err();
-    assert_eq!((e.line, e.column), (4, 5));
-    assert_eq!(e.kind, SceneErrorKind::TooManyNames { capacity: 2 });
+    assert_eq!((e.line(), e.column()), (4, 5));
+    assert_eq!(
+        (e.kind(), e.capacity()),
+        (SceneErrorKind::TooManyNames, Some(2))
+    );
     let mut ws = Workspace::<64, 2>::new();
     let source = Source::new("", &three);
     let e = Scene::<4>::load_with(source, Options::new(), &mut NoResolver, &mut ws).unwrap_err();
-    assert_eq!((e.line, e.column), (4, 1));
-    assert_eq!(e.kind, SceneErrorKind::TooManyNodes { capacity: 2 });
+    assert_eq!((e.line(), e.column()), (4, 1));
+    assert_eq!(
+        (e.kind(), e.capacity()),
+        (SceneErrorKind::TooManyNodes, Some(2))
+    );
 }
 
 #[test]
@@ -798,7 +811,10 @@ fn nesting_is_bounded() {
     };
     assert_eq!(load(&nest(depth - 1)).lights().len(), 1);
     let e = error(&nest(depth));
-    assert_eq!(e.kind, SceneErrorKind::TooDeep { limit: depth });
+    assert_eq!(
+        (e.kind(), e.limit()),
+        (SceneErrorKind::TooDeep, Some(depth))
+    );
     // Skipped structure is bounded too, by its bracket stack.
     // Nodes the loader does not place are read too (for their DEFs), and bounded alike.
     let deep = format!(
@@ -806,23 +822,26 @@ fn nesting_is_bounded() {
         "Shape { appearance ".repeat(200),
         "}".repeat(200)
     );
-    assert!(matches!(error(&deep).kind, SceneErrorKind::TooDeep { .. }));
+    assert_eq!(error(&deep).kind(), SceneErrorKind::TooDeep);
 }
 
 #[test]
 fn bytes_must_be_utf8_and_columns_count_characters() {
     let mut bytes = b"#VRML V2.0 utf8\nSpotLight { }\nGroup { \xff }".to_vec();
     let e = Scene::<4>::load_bytes(&bytes).unwrap_err();
-    assert_eq!((e.line, e.column, e.kind), (3, 9, SceneErrorKind::NotUtf8));
+    assert_eq!(
+        (e.line(), e.column(), e.kind()),
+        (3, 9, SceneErrorKind::NotUtf8)
+    );
     bytes.truncate(30);
     assert_eq!(
         Scene::<4>::load_bytes(&bytes).map(|s| s.lights().len()),
         Ok(1)
     );
     let e = error(&format!("{VRML}DEF Lumière Group {{ }} ]"));
-    assert_eq!((e.line, e.column), (2, 23));
+    assert_eq!((e.line(), e.column()), (2, 23));
     let e = error(&format!("{VRML}Group {{ \u{1} }}"));
-    assert_eq!((e.line, e.column), (2, 9));
+    assert_eq!((e.line(), e.column()), (2, 9));
 }
 
 #[test]

@@ -5,8 +5,8 @@
 
 use spotlight::{Placed, SpotLight};
 use spotlight_scene::{
-    Expected, FieldType, Options, Resolver, Scene, SceneError, SceneErrorKind, Source, StepKind,
-    Version, WarningKind, Workspace,
+    Options, Resolver, Scene, SceneError, SceneErrorKind, Source, StepKind, Version, WarningKind,
+    Workspace,
 };
 use std::collections::HashMap;
 
@@ -33,6 +33,16 @@ fn error(text: &str) -> SceneError {
     match Scene::<16>::load(text) {
         Ok(scene) => panic!("loaded {} lights from\n{text}", scene.lights().len()),
         Err(e) => e,
+    }
+}
+
+/// The message of `e`: its `Display` after the position `line:column: ` (checked here).
+fn message(e: &SceneError) -> String {
+    let text = e.to_string();
+    let at = format!("{}:{}: ", e.line(), e.column());
+    match text.strip_prefix(&at) {
+        Some(message) => message.to_string(),
+        None => panic!("{text}: not at {at}"),
     }
 }
 
@@ -147,11 +157,18 @@ fn a_document_without_an_x3d_root_or_version_is_a_header_error_where_it_is() {
         ("<X3D\n  version=\"3.x\"><Scene/></X3D>", "3.x"),
     ] {
         let e = error(text);
-        assert_eq!(e.kind, SceneErrorKind::Header, "{text}");
-        assert_eq!((e.line, e.column), position(text, needle), "{text}: {e}");
+        assert_eq!(e.kind(), SceneErrorKind::Header, "{text}");
+        assert_eq!(
+            (e.line(), e.column()),
+            position(text, needle),
+            "{text}: {e}"
+        );
     }
     let e = error("<!-- only a comment -->");
-    assert_eq!((e.kind, e.line, e.column), (SceneErrorKind::Header, 1, 24));
+    assert_eq!(
+        (e.kind(), e.line(), e.column()),
+        (SceneErrorKind::Header, 1, 24)
+    );
 }
 
 #[test]
@@ -201,10 +218,11 @@ fn xml_booleans_and_classic_booleans_are_read() {
     }
     let text = x3d("3.3", "<SpotLight on='yes'/>");
     let e = error(&text);
-    assert_eq!((e.line, e.column), position(&text, "yes"));
+    assert_eq!((e.line(), e.column()), position(&text, "yes"));
+    assert_eq!(e.kind(), SceneErrorKind::Unexpected);
     assert_eq!(
-        format!("{:?}", e.kind),
-        r#"Unexpected { expected: Value(SFBool), found: "yes" }"#
+        message(&e),
+        "expected an SFBool (TRUE or FALSE), found `yes`"
     );
 }
 
@@ -214,31 +232,37 @@ fn values_are_read_inside_their_attribute() {
         (
             "<SpotLight location='1 2'/>",
             "'/>\n</Scene>",
-            Expected::Value(FieldType::SFVec3f),
+            "an SFVec3f (three numbers)",
         ),
         (
             "<SpotLight location='1 2 3 4'/>",
             "4'",
-            Expected::EndOfValue,
+            "the end of the attribute value",
         ),
         (
             "<Transform rotation='0 1 0 x'/>",
             "x'",
-            Expected::Value(FieldType::SFRotation),
+            "an SFRotation (four numbers: axis and angle)",
         ),
         (
             "<Switch whichChoice='1.5'/>",
             "1.5",
-            Expected::Value(FieldType::SFInt32),
+            "an SFInt32 (an integer)",
         ),
     ] {
         let text = x3d("3.3", scene);
         let e = error(&text);
-        assert_eq!((e.line, e.column), position(&text, needle), "{scene}: {e}");
-        match e.kind {
-            SceneErrorKind::Unexpected { expected: got, .. } => assert_eq!(got, expected, "{e}"),
-            other => panic!("{scene}: {other:?}"),
-        }
+        assert_eq!(
+            (e.line(), e.column()),
+            position(&text, needle),
+            "{scene}: {e}"
+        );
+        assert_eq!(e.kind(), SceneErrorKind::Unexpected, "{scene}: {e}");
+        let message = message(&e);
+        assert!(
+            message.starts_with(&format!("expected {expected}, found ")),
+            "{scene}: {e}"
+        );
     }
     let text = x3d("3.3", "<SpotLight location='1 2'/>");
     assert!(error(&text)
@@ -248,8 +272,12 @@ fn values_are_read_inside_their_attribute() {
     // the light is not placed.
     let text = x3d("3.3", "<SpotLight radius='-1'/>");
     let e = strict(&text).unwrap_err();
-    assert!(matches!(e.kind, SceneErrorKind::InvalidLight(_)), "{e}");
-    assert_eq!((e.line, e.column), position(&text, "-1"));
+    assert_eq!(e.kind(), SceneErrorKind::InvalidLight, "{e}");
+    assert_eq!(
+        e.invalid_field().map(|f| f.field),
+        Some(spotlight::Field::Radius)
+    );
+    assert_eq!((e.line(), e.column()), position(&text, "-1"));
     let scene = load(&text);
     assert!(scene.lights().is_empty());
     let w = &scene.warnings().kept()[0];
@@ -289,8 +317,9 @@ fn def_and_use_place_a_node_again() {
     );
     let text = x3d("3.3", "<Group><SpotLight USE='Nope'/></Group>");
     let e = error(&text);
-    assert!(matches!(e.kind, SceneErrorKind::UndefinedName(_)), "{e}");
-    assert_eq!((e.line, e.column), position(&text, "Nope"));
+    assert_eq!(e.kind(), SceneErrorKind::UndefinedName, "{e}");
+    assert_eq!(message(&e), "USE of `Nope`, which no earlier DEF defines");
+    assert_eq!((e.line(), e.column()), position(&text, "Nope"));
 }
 
 #[test]
@@ -345,7 +374,7 @@ fn container_field_decides_which_field_a_child_fills() {
         "<Group><SpotLight containerField='chidlren'/></Group>",
     );
     let e = error(&text);
-    assert_eq!((e.line, e.column), position(&text, "chidlren"));
+    assert_eq!((e.line(), e.column()), position(&text, "chidlren"));
     assert!(e.to_string().contains("did you mean `children`?"), "{e}");
     // Lights inside fields and nodes that place nothing.
     let text = x3d(
@@ -392,23 +421,19 @@ fn unknown_attributes_follow_the_classic_rules() {
         position(&text, "defaultShadowMap")
     );
     let e = strict(&text).unwrap_err();
-    assert_eq!((e.line, e.column), position(&text, "defaultShadowMap"));
-    assert!(matches!(
-        e.kind,
-        SceneErrorKind::UnknownField {
-            suggestion: None,
-            ..
-        }
-    ));
+    assert_eq!((e.line(), e.column()), position(&text, "defaultShadowMap"));
+    assert_eq!(e.kind(), SceneErrorKind::UnknownField);
+    assert_eq!(message(&e), "SpotLight has no field `defaultShadowMap`");
     // A near miss is an error in both modes.
     let text = x3d("3.3", "<SpotLight cutoffAngle='0.5'/>");
     let e = error(&text);
-    assert_eq!((e.line, e.column), position(&text, "cutoffAngle"));
+    assert_eq!((e.line(), e.column()), position(&text, "cutoffAngle"));
     assert_eq!(
         e.to_string(),
         format!(
             "{}:{}: SpotLight has no field `cutoffAngle`; did you mean `cutOffAngle`?",
-            e.line, e.column
+            e.line(),
+            e.column()
         )
     );
     // A field of X3D only is known in every XML file; VRML97's `shadows` is not.
@@ -529,16 +554,24 @@ fn proto_errors_are_where_they_are_written() {
         "<SpotLight><IS><connect nodeField='intensity' protoField='x'/></IS></SpotLight>",
     );
     let e = error(&text);
-    assert!(matches!(e.kind, SceneErrorKind::BadIs(_)), "{e}");
-    assert_eq!((e.line, e.column), position(&text, "x'/>"));
+    assert_eq!(e.kind(), SceneErrorKind::BadIs, "{e}");
+    assert_eq!(
+        message(&e),
+        "IS `x` names no field of an enclosing PROTO's interface"
+    );
+    assert_eq!((e.line(), e.column()), position(&text, "x'/>"));
     let text = x3d(
         "3.3",
         "<ProtoDeclare name='P'><ProtoBody><SpotLight><IS><connect nodeField='intensity' protoField='nope'/></IS></SpotLight></ProtoBody></ProtoDeclare>\
          <ProtoInstance name='P'/>",
     );
     let e = error(&text);
-    assert!(matches!(e.kind, SceneErrorKind::BadIs(_)), "{e}");
-    assert_eq!((e.line, e.column), position(&text, "nope"));
+    assert_eq!(e.kind(), SceneErrorKind::BadIs, "{e}");
+    assert_eq!(
+        message(&e),
+        "IS `nope` names no field of an enclosing PROTO's interface"
+    );
+    assert_eq!((e.line(), e.column()), position(&text, "nope"));
     // A fieldValue the interface does not declare: the classic rules.
     let protos = "<ProtoDeclare name='P'><ProtoInterface><field name='power' type='SFFloat' \
                   accessType='inputOutput' value='1'/></ProtoInterface><ProtoBody><SpotLight/>\
@@ -565,19 +598,17 @@ fn proto_errors_are_where_they_are_written() {
         ),
     );
     let e = error(&text);
-    assert_eq!((e.line, e.column), position(&text, "pwer"));
+    assert_eq!((e.line(), e.column()), position(&text, "pwer"));
     assert!(e.to_string().contains("did you mean `power`?"), "{e}");
     // A ProtoInstance needs its name.
     let text = x3d("3.3", "<ProtoInstance DEF='x'/>");
     let e = error(&text);
-    assert_eq!((e.line, e.column), position(&text, "<ProtoInstance"));
-    assert!(matches!(
-        e.kind,
-        SceneErrorKind::Unexpected {
-            expected: Expected::Attribute("name"),
-            ..
-        }
-    ));
+    assert_eq!((e.line(), e.column()), position(&text, "<ProtoInstance"));
+    assert_eq!(e.kind(), SceneErrorKind::Unexpected);
+    assert!(
+        message(&e).starts_with("expected the attribute `name`, found "),
+        "{e}"
+    );
     // An undeclared PROTO is read as an unknown node: its DEFs are recorded.
     let text = x3d(
         "3.3",
@@ -603,8 +634,9 @@ fn def_names_in_a_proto_body_are_local_to_each_instance() {
          <ProtoInstance name='P'/><ProtoInstance name='P'/><Group><SpotLight USE='L'/></Group>",
     );
     let e = error(&text);
-    assert!(matches!(e.kind, SceneErrorKind::UndefinedName(_)));
-    assert_eq!((e.line, e.column), position(&text, "L'/></Group>\n"));
+    assert_eq!(e.kind(), SceneErrorKind::UndefinedName);
+    assert_eq!(message(&e), "USE of `L`, which no earlier DEF defines");
+    assert_eq!((e.line(), e.column()), position(&text, "L'/></Group>\n"));
 }
 
 #[test]
@@ -744,37 +776,37 @@ fn malformed_xml_is_an_error_at_its_position() {
         (
             "<X3D version='3.3'><Scene><SpotLight intensity=0.5/></Scene></X3D>",
             "0.5",
-            r#"Malformed { construct: Attribute, problem: Quote, found: "0" }"#,
+            "malformed XML in an attribute: expected a quote (`\"` or `'`), found `0`",
         ),
         (
             "<X3D version='3.3'><Scene>\n  <Group><SpotLight/></Transform></Scene></X3D>",
             "</Transform>",
-            r#"Mismatched { open: "Group", close: "Transform" }"#,
+            "malformed XML: the close tag `Transform` does not close the element `Group`",
         ),
         (
             "<X3D version='3.3'><Scene><Group>\n<SpotLight/>",
             "",
-            r#"Unclosed { open: "Group" }"#,
+            "malformed XML: the input ends inside the element `Group`",
         ),
         (
             "<X3D version='3.3'><Scene><!-- a -- b --></Scene></X3D>",
             "<!--",
-            r#"Malformed { construct: Comment, problem: DoubleHyphen, found: "<" }"#,
+            "malformed XML in a comment: `--` inside it, found `<`",
         ),
         (
             "<X3D version='3.3'><Scene/></X3D>\n<X3D/>",
             "<X3D/>",
-            r#"Malformed { construct: Markup, problem: Unknown, found: "<" }"#,
+            "malformed XML in markup: nothing can start here, found `<`",
         ),
         (
             "<X3D version='3.3'><Scene><ProtoDeclare name='P'><ProtoBody><Group></ProtoBody></ProtoDeclare></Scene></X3D>",
             "</ProtoBody>",
-            r#"Mismatched { open: "Group", close: "ProtoBody" }"#,
+            "malformed XML: the close tag `ProtoBody` does not close the element `Group`",
         ),
         (
             "<X3D version='3.3'><Scene><Transform\n   translation='1 2 3'",
             "",
-            r#"Malformed { construct: Element, problem: End, found: EndOfInput }"#,
+            "malformed XML in a tag: it is not finished, found the end of the input",
         ),
     ];
     for (text, needle, expected) in cases {
@@ -788,11 +820,9 @@ fn malformed_xml_is_an_error_at_its_position() {
         } else {
             position(text, needle)
         };
-        assert_eq!((e.line, e.column), at, "{text}: {e}");
-        match e.kind {
-            SceneErrorKind::Xml(xml) => assert_eq!(format!("{xml:?}"), expected, "{text}: {e}"),
-            other => panic!("{text}: {other:?}"),
-        }
+        assert_eq!((e.line(), e.column()), at, "{text}: {e}");
+        assert_eq!(e.kind(), SceneErrorKind::Xml, "{text}: {e}");
+        assert_eq!(message(&e), expected, "{text}");
         assert!(!e.to_string().contains('\n'));
     }
     let e = error("<X3D version='3.3'><Scene><SpotLight intensity=0.5/></Scene></X3D>");
@@ -807,20 +837,21 @@ fn malformed_xml_is_an_error_at_its_position() {
     assert_eq!(kinds, [WarningKind::Unresolved { url: "lamp.x3d" }]);
     let text = x3d("3.3", "<Inline url='\"lamp.x3d'/>");
     let e = error(&text);
-    assert_eq!(e.kind, SceneErrorKind::UnterminatedString);
-    assert_eq!((e.line, e.column), position(&text, "\"lamp.x3d"));
+    assert_eq!(e.kind(), SceneErrorKind::UnterminatedString);
+    assert_eq!((e.line(), e.column()), position(&text, "\"lamp.x3d"));
 }
 
 #[test]
 fn nesting_is_bounded() {
     let deep = "<Group>".repeat(40) + &"</Group>".repeat(40);
     let e = error(&x3d("3.3", &deep));
-    assert!(matches!(e.kind, SceneErrorKind::TooDeep { .. }), "{e}");
+    assert_eq!(e.kind(), SceneErrorKind::TooDeep, "{e}");
     let skipped = "<head>".to_string() + &"<meta>".repeat(200) + &"</meta>".repeat(200) + "</head>";
     let text = format!("<X3D version='3.3'>{skipped}<Scene/></X3D>");
     let e = error(&text);
-    assert!(
-        matches!(e.kind, SceneErrorKind::TooDeep { limit: 128 }),
+    assert_eq!(
+        (e.kind(), e.limit()),
+        (SceneErrorKind::TooDeep, Some(128)),
         "{e}"
     );
     // A PROTO's body does not see the PROTO itself.

@@ -750,17 +750,17 @@ fn error_inside(data: &[u8], e: &SceneError) {
         Ok(text) => text,
         Err(u) => core::str::from_utf8(&data[..u.valid_up_to()]).unwrap(),
     };
-    let line = text.split('\n').nth(e.line as usize - 1);
+    let line = text.split('\n').nth(e.line() as usize - 1);
     let Some(line) = line else {
         panic!(
             "{e}: line {} beyond the input's {}",
-            e.line,
+            e.line(),
             text.split('\n').count()
         );
     };
     let columns = line.chars().count() + 1;
     assert!(
-        e.column >= 1 && e.column as usize <= columns,
+        e.column() >= 1 && e.column() as usize <= columns,
         "{e}: column beyond the line's {columns}"
     );
     assert!(!e.to_string().is_empty());

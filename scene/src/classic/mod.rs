@@ -8,7 +8,7 @@
 
 mod proto;
 
-use super::error::{Expected, Found, SceneError, SceneErrorKind};
+use super::error::{Detail, Expected, Found, SceneError};
 use super::graph::Link;
 use super::lex::{Kind, Lexer, Token};
 use super::loader::{Ctx, Loader, Value};
@@ -145,7 +145,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         ctx: Ctx<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
         if ctx.depth >= MAX_DEPTH {
-            return Err(lex.error(ty.start, SceneErrorKind::TooDeep { limit: MAX_DEPTH }));
+            return Err(lex.error(ty.start, Detail::TooDeep { limit: MAX_DEPTH }));
         }
         lex.expect(Kind::OpenBrace, Expected::OpenBrace)?;
         let inner = Ctx {

@@ -1,7 +1,7 @@
 //! PROTOs in the classic encoding: PROTO and EXTERNPROTO declarations, their instances, `IS`
 //! resolved through them, and the readers of an interface and an instance's fields.
 
-use crate::error::{Expected, Found, SceneError, SceneErrorKind};
+use crate::error::{Detail, Expected, Found, SceneError};
 use crate::graph::Link;
 use crate::lex::{Kind, Lexer, Token};
 use crate::loader::{Ctx, File, Frame, Loader, Proto, Value};
@@ -21,7 +21,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         name: Token<'a>,
         ctx: Ctx<'a>,
     ) -> Result<Option<Value<'a>>, SceneError> {
-        let bad = || lex.error(name.start, SceneErrorKind::BadIs(name.found()));
+        let bad = || lex.error(name.start, Detail::BadIs(name.found()));
         let Some(frame) = ctx.frame.map(|f| self.frames[f]) else {
             return Err(bad());
         };
@@ -115,7 +115,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     ) -> Result<Option<u16>, SceneError> {
         let mut lex = file.lexer(0);
         if depth >= MAX_DEPTH {
-            return Err(lex.error(0, SceneErrorKind::TooDeep { limit: MAX_DEPTH }));
+            return Err(lex.error(0, Detail::TooDeep { limit: MAX_DEPTH }));
         }
         let mut ctx = Ctx {
             depth,
@@ -179,7 +179,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             outer: ctx,
         };
         if self.frames.push(frame).is_err() {
-            return Err(lex.error(ty.start, SceneErrorKind::TooDeep { limit: MAX_NESTING }));
+            return Err(lex.error(ty.start, Detail::TooDeep { limit: MAX_NESTING }));
         }
         let inner = Ctx {
             file,

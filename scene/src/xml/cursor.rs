@@ -2,9 +2,7 @@
 //! the tokenizer's errors (malformed, stray and unclosed markup) given as the loader's, at byte
 //! offsets into the text.
 
-use crate::error::{
-    Expected, Found, SceneError, SceneErrorKind, XmlConstruct, XmlError, XmlProblem,
-};
+use crate::error::{Detail, Expected, Found, SceneError, XmlConstruct, XmlError, XmlProblem};
 use crate::lex::Lexer;
 use crate::loader::File;
 use crate::source::Origin;
@@ -97,7 +95,7 @@ pub(super) fn origin<'a>(file: &File<'a>, at: usize) -> Origin<'a> {
     Origin::new(file.name, file.text, at)
 }
 
-pub(super) fn error(file: &File<'_>, at: usize, kind: SceneErrorKind) -> SceneError {
+pub(super) fn error(file: &File<'_>, at: usize, kind: Detail) -> SceneError {
     SceneError::at_origin(origin(file, at), kind)
 }
 
@@ -169,7 +167,7 @@ fn malformed(file: &File<'_>, e: xmlparser::Error) -> SceneError {
         problem,
         found,
     };
-    error(file, at, SceneErrorKind::Xml(e))
+    error(file, at, Detail::Xml(e))
 }
 
 /// What cannot stand where it is (a token the tokenizer gives only inside a start tag).
@@ -183,7 +181,7 @@ pub(super) fn stray(file: &File<'_>, at: usize) -> SceneError {
         problem: XmlProblem::Unknown,
         found,
     };
-    error(file, at, SceneErrorKind::Xml(e))
+    error(file, at, Detail::Xml(e))
 }
 
 /// The input ends inside the element `open`.
@@ -191,7 +189,7 @@ fn unclosed(file: &File<'_>, open: &str) -> SceneError {
     let e = XmlError::Unclosed {
         open: Found::text(open),
     };
-    error(file, file.text.len(), SceneErrorKind::Xml(e))
+    error(file, file.text.len(), Detail::Xml(e))
 }
 
 impl<'a> Cursor<'a> {
@@ -297,11 +295,7 @@ impl<'a> Cursor<'a> {
                     problem: XmlProblem::End,
                     found: Found::EndOfInput,
                 };
-                Err(error(
-                    &self.file,
-                    self.file.text.len(),
-                    SceneErrorKind::Xml(e),
-                ))
+                Err(error(&self.file, self.file.text.len(), Detail::Xml(e)))
             }
         }
     }
@@ -377,7 +371,7 @@ impl<'a> Cursor<'a> {
         name: &'static str,
     ) -> Result<Attr<'a>, SceneError> {
         self.attribute(el, name)?.ok_or_else(|| {
-            let kind = SceneErrorKind::Unexpected {
+            let kind = Detail::Unexpected {
                 expected: Expected::Attribute(name),
                 found: Found::text(el.name),
             };
@@ -418,7 +412,7 @@ pub(super) fn children<'a>(
                     open: Found::text(parent.name),
                     close: Found::text(name),
                 };
-                return Err(error(&cur.file, at, SceneErrorKind::Xml(e)));
+                return Err(error(&cur.file, at, Detail::Xml(e)));
             }
             Item::End => return Err(unclosed(&cur.file, parent.name)),
         }
@@ -448,7 +442,7 @@ pub(super) fn skip<'a>(cur: &mut Cursor<'a>, el: &Element<'a>) -> Result<(), Sce
         match cur.next()? {
             Item::Start(child) if child.open => {
                 if open.push(child.at as u32).is_err() {
-                    let kind = SceneErrorKind::TooDeep { limit: SKIP_DEPTH };
+                    let kind = Detail::TooDeep { limit: SKIP_DEPTH };
                     return Err(error(&cur.file, child.at, kind));
                 }
             }
@@ -461,7 +455,7 @@ pub(super) fn skip<'a>(cur: &mut Cursor<'a>, el: &Element<'a>) -> Result<(), Sce
                     open: Found::text(name),
                     close: Found::text(close),
                 };
-                return Err(error(&cur.file, at, SceneErrorKind::Xml(e)));
+                return Err(error(&cur.file, at, Detail::Xml(e)));
             }
             Item::End => return Err(unclosed(&cur.file, name)),
         }

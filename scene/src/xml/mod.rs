@@ -24,7 +24,7 @@ mod cursor;
 mod proto;
 mod value;
 
-use super::error::{FieldType, Found, SceneError, SceneErrorKind};
+use super::error::{Detail, FieldType, Found, SceneError};
 use super::graph::Link;
 use super::loader::{Ctx, Encoding, File, Loader};
 use super::nodes::{Grouping, NodeType, Role, TransformFields};
@@ -55,7 +55,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         let mut cur = Cursor::document(file);
         let root = match cur.next()? {
             Item::Start(root) if root.name == "X3D" => root,
-            _ => return Err(error(&file, 0, SceneErrorKind::Header)),
+            _ => return Err(error(&file, 0, Detail::Header)),
         };
         let mut ctx = ctx;
         children(&mut cur, &root, |cur, el| match el.name {
@@ -161,7 +161,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         ctx: Ctx<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
         if ctx.depth >= MAX_DEPTH {
-            let kind = SceneErrorKind::TooDeep { limit: MAX_DEPTH };
+            let kind = Detail::TooDeep { limit: MAX_DEPTH };
             return Err(error(&cur.file, el.at, kind));
         }
         let inner = Ctx {
@@ -424,17 +424,17 @@ pub(super) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneEr
     let mut cur = Cursor::document(file);
     let root = match cur.next()? {
         Item::Start(root) => root,
-        Item::Close { at, .. } => return Err(error(&file, at, SceneErrorKind::Header)),
-        Item::End => return Err(error(&file, text.len(), SceneErrorKind::Header)),
+        Item::Close { at, .. } => return Err(error(&file, at, Detail::Header)),
+        Item::End => return Err(error(&file, text.len(), Detail::Header)),
     };
     if root.name != "X3D" {
-        return Err(error(&file, root.at, SceneErrorKind::Header));
+        return Err(error(&file, root.at, Detail::Header));
     }
     let Some(version) = cur.attribute(&root, "version")? else {
-        return Err(error(&file, root.at, SceneErrorKind::Header));
+        return Err(error(&file, root.at, Detail::Header));
     };
     file.version = Version::x3d(version.value.trim())
-        .ok_or_else(|| error(&file, version.span.start(), SceneErrorKind::Header))?;
+        .ok_or_else(|| error(&file, version.span.start(), Detail::Header))?;
     Ok(file)
 }
 

@@ -4,7 +4,7 @@
 
 use super::cursor::{children, error, origin, skip, Attr, Cursor, Element, Item};
 use super::value::{Value, Written};
-use crate::error::{Found, SceneError, SceneErrorKind};
+use crate::error::{Detail, Found, SceneError};
 use crate::graph::Link;
 use crate::loader::{Ctx, Encoding, File, Frame, Loader, Proto};
 use crate::nodes::{near_miss, NodeType, Role};
@@ -190,7 +190,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         at: Origin<'a>,
         ctx: Ctx<'a>,
     ) -> Result<Option<Value<'a>>, SceneError> {
-        let bad = || SceneError::at_origin(at, SceneErrorKind::BadIs(Found::text(name)));
+        let bad = || SceneError::at_origin(at, Detail::BadIs(Found::text(name)));
         let Some(frame) = ctx.frame.and_then(|f| self.frames.get(f)).copied() else {
             return Err(bad());
         };
@@ -289,11 +289,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         name: &str,
     ) -> Result<Option<u16>, SceneError> {
         if depth >= MAX_DEPTH {
-            return Err(error(
-                &file,
-                0,
-                SceneErrorKind::TooDeep { limit: MAX_DEPTH },
-            ));
+            return Err(error(&file, 0, Detail::TooDeep { limit: MAX_DEPTH }));
         }
         let mut ctx = Ctx {
             depth,
@@ -379,7 +375,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             outer: ctx,
         };
         if self.frames.push(frame).is_err() {
-            let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
+            let kind = Detail::TooDeep { limit: MAX_NESTING };
             return Err(error(&cur.file, el.at, kind));
         }
         let inner = Ctx {
