@@ -7,9 +7,10 @@
 //! of USEs costs one link each; the scene's lights come from one walk of the finished graph,
 //! composing transforms on the way down ([`Graph::place`]).
 
-use super::error::{Detail, SceneError};
-use super::source::{Chain, Origin, Step};
-use super::{PlacedLight, MAX_DEPTH};
+use crate::error::{Detail, SceneError};
+use crate::limits::MAX_DEPTH;
+use crate::placed::PlacedLight;
+use crate::source::{Chain, Origin, Step};
 use heapless::Vec;
 use spotlight::{Affine, SpotLight};
 

@@ -5,8 +5,8 @@
 //! value, without `#` comments, with a string quoted by `"` or by an entity for it (`&quot;`,
 //! `&#34;`, `&#x22;`), so that one implementation of each field type reads both encodings.
 
-use super::error::{Detail, Expected, Found, SceneError};
-use super::source::Origin;
+use crate::error::{Detail, Expected, Found, SceneError};
+use crate::source::Origin;
 
 /// What a token is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

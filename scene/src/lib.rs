@@ -142,291 +142,33 @@
 pub struct ReadmeDoctests;
 
 mod classic;
+mod encoding;
 mod error;
+mod file;
 mod graph;
 mod lex;
+mod limits;
 mod loader;
 mod nodes;
+mod options;
+mod placed;
+mod scene;
 mod source;
 mod units;
 mod url;
 mod values;
+mod version;
 mod warning;
+mod workspace;
 #[cfg(feature = "xml")]
 mod xml;
 
 pub use error::{SceneError, SceneErrorKind};
+pub use limits::{MAX_DEPTH, MAX_FILES, MAX_INSTANCES, MAX_NESTING, MAX_PROTOS};
+pub use options::Options;
+pub use placed::PlacedLight;
+pub use scene::Scene;
 pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind};
+pub use version::Version;
 pub use warning::{Warning, WarningKind, Warnings};
-
-use core::fmt;
-use heapless::Vec;
-use spotlight::{Affine, Placed, SpotLight};
-
-/// The deepest nesting of nodes the loader follows (grouping nodes, PROTO instances and
-/// Inlines, a USE counting the depth of what it places).
-pub const MAX_DEPTH: usize = 32;
-
-/// How deep PROTO instances nest inside PROTO bodies, and Inlines inside inlined files.
-pub const MAX_NESTING: usize = 16;
-
-/// How many PROTO and EXTERNPROTO declarations are in scope at once.
-pub const MAX_PROTOS: usize = 32;
-
-/// How many PROTO instances one load reads (PROTOs that instance each other twice per level
-/// would otherwise double the work with each level).
-pub const MAX_INSTANCES: usize = 65_536;
-
-/// How many distinct files Inline nodes and EXTERNPROTOs bring in.
-pub const MAX_FILES: usize = 128;
-
-/// How to load: leniently (the default: unknown fields are warnings) or strictly.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Options {
-    strict: bool,
-}
-
-impl Options {
-    /// The default: unknown fields of known nodes are skipped with a warning.
-    pub const fn new() -> Self {
-        Options { strict: false }
-    }
-
-    /// Whether unknown fields of known nodes are errors ([`SceneErrorKind::UnknownField`])
-    /// instead of warnings.
-    pub const fn strict(self, strict: bool) -> Self {
-        Options { strict }
-    }
-
-    /// Whether loading is strict.
-    pub const fn is_strict(&self) -> bool {
-        self.strict
-    }
-}
-
-/// The loader's working memory, which the caller may size and place (a `static`, a `Box`):
-/// up to `NAMES` DEF names in scope at once (a power of two) and `NODES` entries of the light
-/// graph. The graph holds one entry per SpotLight, one per grouping node, PROTO instance or
-/// Inline that holds a light, and one per placement of such a node (each child that holds a
-/// light, each USE of one); a flat file of `N` lights needs about `N`, each under its own
-/// Transform and USEd once about `4·N`.
-///
-/// Exceeding either is an error ([`SceneErrorKind::TooManyNames`],
-/// [`SceneErrorKind::TooManyNodes`]), never a silent drop. About 44 bytes per name and 272 per
-/// graph entry.
-pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
-    pub(crate) graph: graph::Graph<'a, NODES>,
-    pub(crate) names:
-        heapless::index_map::FnvIndexMap<(u32, &'a str), Option<graph::NodeId>, NAMES>,
-    pub(crate) protos: Vec<loader::Proto<'a>, MAX_PROTOS>,
-    pub(crate) files: Vec<loader::Included<'a>, MAX_FILES>,
-}
-
-/// The workspace [`Scene::load`] uses: 64 DEF names and 128 graph nodes.
-pub type DefaultWorkspace<'a> = Workspace<'a, 64, 128>;
-
-impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
-    /// An empty workspace.
-    pub const fn new() -> Self {
-        Workspace {
-            graph: graph::Graph::new(),
-            names: heapless::index_map::FnvIndexMap::new(),
-            protos: Vec::new(),
-            files: Vec::new(),
-        }
-    }
-}
-
-impl<const NAMES: usize, const NODES: usize> Default for Workspace<'_, NAMES, NODES> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-/// Its capacities, not what the last load left in it.
-impl<const NAMES: usize, const NODES: usize> fmt::Debug for Workspace<'_, NAMES, NODES> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "Workspace {{ names: {NAMES}, nodes: {NODES} }}")
-    }
-}
-
-/// Its capacities, as `Debug` prints them.
-#[cfg(feature = "defmt")]
-impl<const NAMES: usize, const NODES: usize> defmt::Format for Workspace<'_, NAMES, NODES> {
-    fn format(&self, f: defmt::Formatter<'_>) {
-        defmt::write!(
-            f,
-            "Workspace {{ names: {=usize}, nodes: {=usize} }}",
-            NAMES,
-            NODES
-        )
-    }
-}
-
-/// The file format version, from the header line (classic encoding) or the `X3D` element's
-/// `version` (XML encoding).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub enum Version {
-    /// `#VRML V2.0 utf8`
-    Vrml97,
-    /// X3D 3.x.
-    X3d3 {
-        /// The minor version.
-        minor: u8,
-    },
-    /// X3D 4.x.
-    X3d4 {
-        /// The minor version.
-        minor: u8,
-    },
-}
-
-impl Version {
-    /// The SpotLight defaults of this version, each by its own text: VRML97 and X3D 3.0–3.2 a
-    /// hard cone (beamWidth π/2, cutOffAngle π/4); X3D 3.3 swapped them (beamWidth π/4,
-    /// cutOffAngle π/2); X3D 4 beamWidth 3π/16, cutOffAngle π/2.
-    #[allow(clippy::approx_constant)]
-    pub const fn spot_light_defaults(self) -> SpotLight {
-        match self {
-            Version::Vrml97 | Version::X3d3 { minor: 0..=2 } => SpotLight::VRML97,
-            Version::X3d3 { .. } => SpotLight {
-                beam_width: 0.785398,
-                cut_off_angle: 1.570796,
-                ..SpotLight::VRML97
-            },
-            Version::X3d4 { .. } => SpotLight {
-                beam_width: 0.589049,
-                cut_off_angle: 1.570796,
-                ..SpotLight::VRML97
-            },
-        }
-    }
-
-    /// Whether this is an X3D version (which reads X3D's statements and fields).
-    pub const fn is_x3d(self) -> bool {
-        !matches!(self, Version::Vrml97)
-    }
-
-    /// The X3D version `major.minor` names, if the loader reads it.
-    pub(crate) fn x3d(version: &str) -> Option<Version> {
-        let (major, minor) = version.split_once('.')?;
-        if minor.is_empty() || minor.len() > 2 || !minor.bytes().all(|b| b.is_ascii_digit()) {
-            return None;
-        }
-        let minor = minor.parse().ok()?;
-        match major {
-            "3" => Some(Version::X3d3 { minor }),
-            "4" => Some(Version::X3d4 { minor }),
-            _ => None,
-        }
-    }
-}
-
-/// A SpotLight as the scene places it.
-#[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct PlacedLight<'a> {
-    /// The SpotLight's DEF name, if it has one.
-    pub name: Option<&'a str>,
-    /// The light's fields as read, with the version's defaults filled in.
-    pub light: SpotLight,
-    /// Its ancestor transforms, composed (local → world).
-    pub ancestors: Affine,
-    /// Where its SpotLight node is written.
-    pub origin: Origin<'a>,
-    /// The USEs, PROTO instances and Inlines that placed it here, outermost first.
-    pub chain: Chain<'a>,
-}
-
-/// The light and its ancestors, as [`Rig::compile`](spotlight::Rig::compile) takes them; the
-/// trait's methods give its world location and direction and its reference colour.
-impl Placed for PlacedLight<'_> {
-    fn light(&self) -> &SpotLight {
-        &self.light
-    }
-
-    fn ancestors(&self) -> &Affine {
-        &self.ancestors
-    }
-}
-
-/// The SpotLights of a scene, at most `N`, in the order the scene graph places them (a USE adds
-/// its lights where it occurs), and up to `W` of the load's warnings.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Scene<'a, const N: usize, const W: usize = 8> {
-    version: Version,
-    lights: Vec<PlacedLight<'a>, N>,
-    warnings: Warnings<'a, W>,
-}
-
-/// The version, the lights and the warnings.
-#[cfg(feature = "defmt")]
-impl<const N: usize, const W: usize> defmt::Format for Scene<'_, N, W> {
-    fn format(&self, f: defmt::Formatter<'_>) {
-        defmt::write!(
-            f,
-            "Scene {{ version: {}, lights: {}, warnings: {} }}",
-            self.version(),
-            self.lights(),
-            self.warnings()
-        )
-    }
-}
-
-impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
-    /// Loads a scene from the text of a `.wrl` or `.x3d` file: leniently, without a resolver
-    /// (an Inline or EXTERNPROTO is a warning), in a [`DefaultWorkspace`] on the stack (for
-    /// larger scenes or smaller stacks, [`load_with`](Self::load_with) takes one of any size).
-    ///
-    /// Returns the first error, with its line and column.
-    pub fn load(text: &'a str) -> Result<Self, SceneError> {
-        Self::load_bytes(text.as_bytes())
-    }
-
-    /// [`load`](Self::load) from bytes, which must be UTF-8.
-    pub fn load_bytes(bytes: &'a [u8]) -> Result<Self, SceneError> {
-        let source = Source { name: "", bytes };
-        Self::load_with(
-            source,
-            Options::new(),
-            &mut NoResolver,
-            &mut Workspace::<64, 64>::new(),
-        )
-    }
-
-    /// Loads the scene in `source` with `options`, resolving Inline and EXTERNPROTO urls with
-    /// `resolver`, in `workspace`.
-    pub fn load_with<R: Resolver<'a>, const NAMES: usize, const NODES: usize>(
-        source: Source<'a>,
-        options: Options,
-        resolver: &mut R,
-        workspace: &mut Workspace<'a, NAMES, NODES>,
-    ) -> Result<Self, SceneError> {
-        let mut loader = loader::Loader::new(options, resolver, workspace);
-        let version = loader.main(source)?;
-        let mut lights = Vec::new();
-        loader.place(&mut lights)?;
-        Ok(Scene {
-            version,
-            lights,
-            warnings: loader.into_warnings(),
-        })
-    }
-
-    /// The main file's version.
-    pub fn version(&self) -> Version {
-        self.version
-    }
-
-    /// The lights, in the order the scene places them.
-    pub fn lights(&self) -> &[PlacedLight<'a>] {
-        &self.lights
-    }
-
-    /// What the loader skipped or could not follow.
-    pub fn warnings(&self) -> &Warnings<'a, W> {
-        &self.warnings
-    }
-}
+pub use workspace::{DefaultWorkspace, Workspace};

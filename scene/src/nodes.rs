@@ -1,8 +1,8 @@
 //! The nodes the loader reads, their fields and what each field does, for both encodings.
 
-use super::error::FieldType;
-use super::units::Units;
-use super::Version;
+use crate::error::FieldType;
+use crate::units::Units;
+use crate::version::Version;
 use spotlight::{Affine, Field};
 
 /// A grouping node type the loader descends into.

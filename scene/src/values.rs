@@ -1,9 +1,9 @@
 //! Field values of the classic encoding (ISO/IEC 14772-1 §5.3): numbers, vectors, rotations,
 //! booleans, integers and strings, read or skipped by their structure.
 
-use super::error::{Detail, Expected, FieldType, SceneError};
-use super::lex::{string_contents, Kind, Lexer, Token};
-use super::nodes::{TransformField, TransformFields};
+use crate::error::{Detail, Expected, FieldType, SceneError};
+use crate::lex::{string_contents, Kind, Lexer, Token};
+use crate::nodes::{TransformField, TransformFields};
 use spotlight::{Field, SpotLight};
 
 pub(crate) fn keyword(lex: &mut Lexer<'_>, k: &'static str) -> Result<(), SceneError> {

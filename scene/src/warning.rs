@@ -1,7 +1,7 @@
 //! What the loader skipped or could not follow, kept for the caller to read.
 
-use super::error::SceneError;
-use super::source::Origin;
+use crate::error::SceneError;
+use crate::source::Origin;
 use heapless::Vec;
 use spotlight::__message as message;
 use spotlight::{Field, InvalidField};

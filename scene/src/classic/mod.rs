@@ -8,17 +8,20 @@
 
 mod proto;
 
-use super::error::{Detail, Expected, Found, SceneError};
-use super::graph::Link;
-use super::lex::{Kind, Lexer, Token};
-use super::loader::{Ctx, Loader, Value};
-use super::nodes::{Grouping, NodeType, Role, TransformFields};
-use super::source::{Origin, Resolver};
-use super::values::{
+use crate::error::{Detail, Expected, Found, SceneError};
+use crate::file::{Encoding, File};
+use crate::graph::Link;
+use crate::lex::{Kind, Lexer, Token};
+use crate::limits::MAX_DEPTH;
+use crate::loader::{Ctx, Loader, Value};
+use crate::nodes::{Grouping, NodeType, Role, TransformFields};
+use crate::source::{Origin, Resolver};
+use crate::units::Units;
+use crate::values::{
     check, keyword, light_field, sf_bool, sf_int32, skip_value, starts_node, strings,
     transform_field, unit_factor,
 };
-use super::MAX_DEPTH;
+use crate::version::Version;
 use heapless::Vec;
 use proto::declaration;
 use spotlight::Affine;
@@ -425,4 +428,33 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         })?;
         self.inline_urls(&list, ctx, at)
     }
+}
+
+/// The file `name` holding the classic-encoded `text`: its version, from the header line.
+pub(crate) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneError> {
+    let version = header(name, text)?;
+    Ok(File {
+        name,
+        text,
+        version,
+        encoding: Encoding::Classic,
+        units: Units::BASE,
+    })
+}
+
+/// The version a classic header line names.
+fn header(name: &str, text: &str) -> Result<Version, SceneError> {
+    let line = text.split(['\n', '\r']).next().unwrap_or("");
+    let line = if line.starts_with('#') { line } else { "" };
+    let mut words = line.split([' ', '\t']).filter(|w| !w.is_empty());
+    let version = match (words.next(), words.next(), words.next()) {
+        (Some("#VRML"), Some("V2.0"), Some("utf8")) => Some(Version::Vrml97),
+        (Some("#VRML"), Some("V1.0"), _) => {
+            let e = Detail::Vrml1;
+            return Err(SceneError::at_origin(Origin::new(name, text, 0), e));
+        }
+        (Some("#X3D"), Some(v), Some("utf8")) => v.strip_prefix('V').and_then(Version::x3d),
+        _ => None,
+    };
+    version.ok_or_else(|| SceneError::at_origin(Origin::new(name, text, 0), Detail::Header))
 }

@@ -2,13 +2,15 @@
 //! resolved through them, and the readers of an interface and an instance's fields.
 
 use crate::error::{Detail, Expected, Found, SceneError};
+use crate::file::File;
 use crate::graph::Link;
 use crate::lex::{Kind, Lexer, Token};
-use crate::loader::{Ctx, File, Frame, Loader, Proto, Value};
+use crate::limits::{MAX_DEPTH, MAX_NESTING};
+use crate::loader::{Ctx, Frame, Loader, Value};
 use crate::nodes::near_miss;
 use crate::source::{Resolver, Step, StepKind};
 use crate::values::{skip_value, starts_node, strings};
-use crate::{MAX_DEPTH, MAX_NESTING};
+use crate::workspace::Proto;
 use heapless::Vec;
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>

@@ -3,8 +3,8 @@
 //! offsets into the text.
 
 use crate::error::{Detail, Expected, Found, SceneError, XmlConstruct, XmlError, XmlProblem};
+use crate::file::File;
 use crate::lex::Lexer;
-use crate::loader::File;
 use crate::source::Origin;
 use heapless::Vec;
 use xmlparser::{ElementEnd, StrSpan, TextPos, Token, Tokenizer};

@@ -17,21 +17,23 @@
 //! or an EXTERNPROTO naming an XML one) is skipped with [`WarningKind::OtherEncoding`](crate::WarningKind::OtherEncoding); entities
 //! declared in a DOCTYPE are not expanded (XML's five and character references are, in urls).
 //!
-//! [`Lexer::xml`]: super::lex::Lexer::xml
+//! [`Lexer::xml`]: crate::lex::Lexer::xml
 
 mod container;
 mod cursor;
 mod proto;
 mod value;
 
-use super::error::{Detail, FieldType, Found, SceneError};
-use super::graph::Link;
-use super::loader::{Ctx, Encoding, File, Loader};
-use super::nodes::{Grouping, NodeType, Role, TransformFields};
-use super::source::{Origin, Resolver};
-use super::units::Units;
-use super::values::{light_field, sf_bool, sf_int32, strings, transform_field, unit_factor};
-use super::{Version, MAX_DEPTH};
+use crate::error::{Detail, FieldType, Found, SceneError};
+use crate::file::{Encoding, File};
+use crate::graph::Link;
+use crate::limits::MAX_DEPTH;
+use crate::loader::{Ctx, Loader};
+use crate::nodes::{Grouping, NodeType, Role, TransformFields};
+use crate::source::{Origin, Resolver};
+use crate::units::Units;
+use crate::values::{light_field, sf_bool, sf_int32, strings, transform_field, unit_factor};
+use crate::version::Version;
 use container::default_container;
 use cursor::{children, error, skip, stray, Attr, Cursor, Element, Item};
 use heapless::Vec;
@@ -413,7 +415,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
 }
 
 /// The file `name` holding the XML document `text`: its version, from the `X3D` element.
-pub(super) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneError> {
+pub(crate) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneError> {
     let mut file = File {
         name,
         text,

@@ -5,12 +5,14 @@
 use super::cursor::{children, error, origin, skip, Attr, Cursor, Element, Item};
 use super::value::{Value, Written};
 use crate::error::{Detail, Found, SceneError};
+use crate::file::{Encoding, File};
 use crate::graph::Link;
-use crate::loader::{Ctx, Encoding, File, Frame, Loader, Proto};
+use crate::limits::{MAX_DEPTH, MAX_NESTING};
+use crate::loader::{Ctx, Frame, Loader};
 use crate::nodes::{near_miss, NodeType, Role};
 use crate::source::{Origin, Resolver, Step, StepKind};
 use crate::values::strings;
-use crate::{MAX_DEPTH, MAX_NESTING};
+use crate::workspace::Proto;
 use heapless::Vec;
 
 /// Where an instance takes a field's value from: a `fieldValue`, or an `IS` connecting it to a

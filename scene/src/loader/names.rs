@@ -1,0 +1,87 @@
+//! Names in scope: DEF names, each in the scope of its file or PROTO instance, and the PROTOs
+//! each part of a file sees.
+
+use super::Loader;
+use crate::error::{Detail, Found, SceneError};
+use crate::graph::Link;
+use crate::limits::MAX_PROTOS;
+use crate::source::{Origin, Resolver, Step, StepKind};
+use crate::workspace::Proto;
+
+impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
+    Loader<'a, 'w, R, NAMES, NODES, W>
+{
+    pub(crate) fn declare(&mut self, at: Origin<'a>, proto: Proto<'a>) -> Result<u16, SceneError> {
+        let index = self.ws.protos.len() as u16;
+        let kind = Detail::TooManyProtos {
+            capacity: MAX_PROTOS,
+        };
+        self.ws
+            .protos
+            .push(proto)
+            .map_err(|_| SceneError::at_origin(at, kind))?;
+        Ok(index)
+    }
+
+    /// `USE name` written at `at` (the name at `name_at`) in `scope`: a link to the node of the
+    /// most recent DEF of `name` (`None` if it places no light), or an error if there is none.
+    pub(crate) fn use_name(
+        &self,
+        scope: u32,
+        name: &'a str,
+        at: Origin<'a>,
+        name_at: Origin<'a>,
+    ) -> Result<Option<Link<'a>>, SceneError> {
+        let Some(node) = self.ws.names.get(&(scope, name)) else {
+            let kind = Detail::UndefinedName(Found::text(name));
+            return Err(SceneError::at_origin(name_at, kind));
+        };
+        let via = Some(Step {
+            kind: StepKind::Use,
+            name,
+            at,
+        });
+        Ok(node.map(|node| Link { node, via }))
+    }
+
+    /// `DEF name` (written at `at`) in `scope` for what `link` places.
+    pub(crate) fn define(
+        &mut self,
+        scope: u32,
+        name: &'a str,
+        link: Option<Link<'a>>,
+        at: Origin<'a>,
+    ) -> Result<(), SceneError> {
+        let node = match link {
+            Some(link) => Some(self.ws.graph.node_of(link, at)?),
+            None => None,
+        };
+        if self.ws.names.insert((scope, name), node).is_err() {
+            let kind = Detail::TooManyNames { capacity: NAMES };
+            return Err(SceneError::at_origin(at, kind));
+        }
+        Ok(())
+    }
+
+    /// The PROTO `name` visible from `latest`.
+    pub(crate) fn find_proto(&self, name: &str, mut latest: Option<u16>) -> Option<u16> {
+        while let Some(i) = latest {
+            let p = &self.ws.protos[i as usize];
+            if p.name == name {
+                return Some(i);
+            }
+            latest = p.prev;
+        }
+        None
+    }
+
+    /// Forgets the DEF names of `scope`, all recorded since the names table held `mark`.
+    pub(crate) fn leave_scope(&mut self, scope: u32, mark: usize) {
+        for i in (mark..self.ws.names.len()).rev() {
+            let key = self.ws.names.get_index(i).map(|(k, _)| *k);
+            if let Some(key) = key.filter(|k| k.0 == scope) {
+                self.ws.names.swap_remove(&key);
+            }
+        }
+    }
+}

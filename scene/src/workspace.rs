@@ -1,0 +1,90 @@
+//! The loader's working memory: the light graph, the DEF names in scope, the PROTOs in scope and
+//! the files included, in capacities the caller chooses.
+
+use crate::file::File;
+use crate::graph::{Graph, NodeId};
+use crate::limits::{MAX_FILES, MAX_PROTOS};
+use core::fmt;
+use heapless::index_map::FnvIndexMap;
+use heapless::Vec;
+
+/// The loader's working memory, which the caller may size and place (a `static`, a `Box`):
+/// up to `NAMES` DEF names in scope at once (a power of two) and `NODES` entries of the light
+/// graph. The graph holds one entry per SpotLight, one per grouping node, PROTO instance or
+/// Inline that holds a light, and one per placement of such a node (each child that holds a
+/// light, each USE of one); a flat file of `N` lights needs about `N`, each under its own
+/// Transform and USEd once about `4·N`.
+///
+/// Exceeding either is an error ([`TooManyNames`](crate::SceneErrorKind::TooManyNames),
+/// [`TooManyNodes`](crate::SceneErrorKind::TooManyNodes)), never a silent drop. About 44 bytes per name and 272 per
+/// graph entry.
+pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
+    pub(crate) graph: Graph<'a, NODES>,
+    pub(crate) names: FnvIndexMap<(u32, &'a str), Option<NodeId>, NAMES>,
+    pub(crate) protos: Vec<Proto<'a>, MAX_PROTOS>,
+    pub(crate) files: Vec<Included<'a>, MAX_FILES>,
+}
+
+/// The workspace [`Scene::load`](crate::Scene::load) uses: 64 DEF names and 128 graph nodes.
+pub type DefaultWorkspace<'a> = Workspace<'a, 64, 128>;
+
+impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
+    /// An empty workspace.
+    pub const fn new() -> Self {
+        Workspace {
+            graph: Graph::new(),
+            names: FnvIndexMap::new(),
+            protos: Vec::new(),
+            files: Vec::new(),
+        }
+    }
+}
+
+impl<const NAMES: usize, const NODES: usize> Default for Workspace<'_, NAMES, NODES> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Its capacities, not what the last load left in it.
+impl<const NAMES: usize, const NODES: usize> fmt::Debug for Workspace<'_, NAMES, NODES> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Workspace {{ names: {NAMES}, nodes: {NODES} }}")
+    }
+}
+
+/// Its capacities, as `Debug` prints them.
+#[cfg(feature = "defmt")]
+impl<const NAMES: usize, const NODES: usize> defmt::Format for Workspace<'_, NAMES, NODES> {
+    fn format(&self, f: defmt::Formatter<'_>) {
+        defmt::write!(
+            f,
+            "Workspace {{ names: {=usize}, nodes: {=usize} }}",
+            NAMES,
+            NODES
+        )
+    }
+}
+
+/// A PROTO in scope (an EXTERNPROTO that resolved is the PROTO it names).
+pub(crate) struct Proto<'a> {
+    pub(crate) name: &'a str,
+    /// Where its interface and body are written.
+    pub(crate) file: File<'a>,
+    /// After its interface's `[` (XML: the `<` of its `ProtoDeclare` or `ExternProtoDeclare`).
+    pub(crate) interface: usize,
+    /// After its body's `{` (XML: the `<` of its `ProtoBody`); `None` for an EXTERNPROTO that
+    /// did not resolve.
+    pub(crate) body: Option<usize>,
+    /// The PROTO declared before it where it is declared (the lookup chain).
+    pub(crate) prev: Option<u16>,
+    /// The latest PROTO its body sees.
+    pub(crate) sees: Option<u16>,
+}
+
+/// A file an Inline brought in, by its resolved name: its node, once read.
+pub(crate) struct Included<'a> {
+    pub(crate) name: &'a str,
+    /// `None` while it is being read (so that reading it again is a cycle).
+    pub(crate) node: Option<Option<NodeId>>,
+}
