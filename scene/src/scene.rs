@@ -7,7 +7,7 @@ use crate::placed::PlacedLight;
 use crate::source::{NoResolver, Resolver, Source};
 use crate::version::Version;
 use crate::warning::Warnings;
-use crate::workspace::Workspace;
+use crate::workspace::{DefaultWorkspace, Workspace};
 use heapless::Vec;
 
 /// The SpotLights of a scene, at most `N`, in the order the scene graph places them (a USE adds
@@ -35,7 +35,7 @@ impl<const N: usize, const W: usize> defmt::Format for Scene<'_, N, W> {
 
 impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
     /// Loads a scene from the text of a `.wrl` or `.x3d` file: leniently, without a resolver
-    /// (an Inline or EXTERNPROTO is a warning), in a [`DefaultWorkspace`](crate::DefaultWorkspace) on the stack (for
+    /// (an Inline or EXTERNPROTO is a warning), in a [`DefaultWorkspace`] on the stack (for
     /// larger scenes or smaller stacks, [`load_with`](Self::load_with) takes one of any size).
     ///
     /// Returns the first error, with its line and column.
@@ -50,7 +50,7 @@ impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
             source,
             Options::new(),
             &mut NoResolver,
-            &mut Workspace::<64, 64>::new(),
+            &mut DefaultWorkspace::new(),
         )
     }
 

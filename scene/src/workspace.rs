@@ -16,8 +16,7 @@ use heapless::Vec;
 /// Transform and USEd once about `4·N`.
 ///
 /// Exceeding either is an error ([`TooManyNames`](crate::SceneErrorKind::TooManyNames),
-/// [`TooManyNodes`](crate::SceneErrorKind::TooManyNodes)), never a silent drop. About 44 bytes per name and 272 per
-/// graph entry.
+/// [`TooManyNodes`](crate::SceneErrorKind::TooManyNodes)), never a silent drop.
 pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
     pub(crate) graph: Graph<'a, NODES>,
     pub(crate) names: FnvIndexMap<(u32, &'a str), Option<NodeId>, NAMES>,
@@ -25,8 +24,9 @@ pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
     pub(crate) files: Vec<Included<'a>, MAX_FILES>,
 }
 
-/// The workspace [`Scene::load`](crate::Scene::load) uses: 64 DEF names and 128 graph nodes.
-pub type DefaultWorkspace<'a> = Workspace<'a, 64, 128>;
+/// The workspace [`Scene::load`](crate::Scene::load) and
+/// [`Scene::load_bytes`](crate::Scene::load_bytes) use: [`Workspace`]'s default capacities.
+pub type DefaultWorkspace<'a> = Workspace<'a>;
 
 impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
     /// An empty workspace.

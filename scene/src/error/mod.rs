@@ -46,8 +46,8 @@ impl SceneError {
         self.detail.kind()
     }
 
-    /// The name of the file it is in, as its [`Source`](crate::Source) gave it: its last 64
-    /// bytes at most (cut at a character boundary; `Display` marks a cut with `…`). Empty for the
+    /// The name of the file it is in, as its [`Source`](crate::Source) gave it; of a long name,
+    /// its end (cut at a character boundary; `Display` marks the cut with `…`). Empty for the
     /// text given to [`Scene::load`](crate::Scene::load).
     pub fn file(&self) -> &str {
         self.file.as_str()
