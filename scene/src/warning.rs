@@ -1,13 +1,14 @@
 //! What the loader skipped or could not follow, kept for the caller to read.
 
-use super::error::SceneError;
-use super::source::Origin;
+use crate::error::SceneError;
+use crate::source::Origin;
 use heapless::Vec;
 use spotlight::__message as message;
 use spotlight::{Field, InvalidField};
 
 /// Something a browser would accept or work around, which the loader skipped.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct Warning<'a> {
     /// Where it is.
     pub at: Origin<'a>,

@@ -1,14 +1,16 @@
 //! PROTOs in the classic encoding: PROTO and EXTERNPROTO declarations, their instances, `IS`
 //! resolved through them, and the readers of an interface and an instance's fields.
 
-use crate::error::{Expected, Found, SceneError, SceneErrorKind};
+use crate::error::{Detail, Expected, Found, SceneError};
+use crate::file::File;
 use crate::graph::Link;
 use crate::lex::{Kind, Lexer, Token};
-use crate::loader::{Ctx, File, Frame, Loader, Proto, Value};
+use crate::limits::{MAX_DEPTH, MAX_NESTING};
+use crate::loader::{Ctx, Frame, Loader, Value};
 use crate::nodes::near_miss;
 use crate::source::{Resolver, Step, StepKind};
 use crate::values::{skip_value, starts_node, strings};
-use crate::{MAX_DEPTH, MAX_NESTING};
+use crate::workspace::Proto;
 use heapless::Vec;
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
@@ -21,7 +23,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         name: Token<'a>,
         ctx: Ctx<'a>,
     ) -> Result<Option<Value<'a>>, SceneError> {
-        let bad = || lex.error(name.start, SceneErrorKind::BadIs(name.found()));
+        let bad = || lex.error(name.start, Detail::BadIs(name.found()));
         let Some(frame) = ctx.frame.map(|f| self.frames[f]) else {
             return Err(bad());
         };
@@ -115,7 +117,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     ) -> Result<Option<u16>, SceneError> {
         let mut lex = file.lexer(0);
         if depth >= MAX_DEPTH {
-            return Err(lex.error(0, SceneErrorKind::TooDeep { limit: MAX_DEPTH }));
+            return Err(lex.error(0, Detail::TooDeep { limit: MAX_DEPTH }));
         }
         let mut ctx = Ctx {
             depth,
@@ -179,7 +181,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             outer: ctx,
         };
         if self.frames.push(frame).is_err() {
-            return Err(lex.error(ty.start, SceneErrorKind::TooDeep { limit: MAX_NESTING }));
+            return Err(lex.error(ty.start, Detail::TooDeep { limit: MAX_NESTING }));
         }
         let inner = Ctx {
             file,

@@ -17,21 +17,23 @@
 //! or an EXTERNPROTO naming an XML one) is skipped with [`WarningKind::OtherEncoding`](crate::WarningKind::OtherEncoding); entities
 //! declared in a DOCTYPE are not expanded (XML's five and character references are, in urls).
 //!
-//! [`Lexer::xml`]: super::lex::Lexer::xml
+//! [`Lexer::xml`]: crate::lex::Lexer::xml
 
 mod container;
 mod cursor;
 mod proto;
 mod value;
 
-use super::error::{FieldType, Found, SceneError, SceneErrorKind};
-use super::graph::Link;
-use super::loader::{Ctx, Encoding, File, Loader};
-use super::nodes::{Grouping, NodeType, Role, TransformFields};
-use super::source::{Origin, Resolver};
-use super::units::Units;
-use super::values::{light_field, sf_bool, sf_int32, strings, transform_field, unit_factor};
-use super::{Version, MAX_DEPTH};
+use crate::error::{Detail, FieldType, Found, SceneError};
+use crate::file::{Encoding, File};
+use crate::graph::Link;
+use crate::limits::MAX_DEPTH;
+use crate::loader::{Ctx, Loader};
+use crate::nodes::{Grouping, NodeType, Role, TransformFields};
+use crate::source::{Origin, Resolver};
+use crate::units::Units;
+use crate::values::{light_field, sf_bool, sf_int32, strings, transform_field, unit_factor};
+use crate::version::Version;
 use container::default_container;
 use cursor::{children, error, skip, stray, Attr, Cursor, Element, Item};
 use heapless::Vec;
@@ -55,7 +57,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         let mut cur = Cursor::document(file);
         let root = match cur.next()? {
             Item::Start(root) if root.name == "X3D" => root,
-            _ => return Err(error(&file, 0, SceneErrorKind::Header)),
+            _ => return Err(error(&file, 0, Detail::Header)),
         };
         let mut ctx = ctx;
         children(&mut cur, &root, |cur, el| match el.name {
@@ -161,7 +163,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         ctx: Ctx<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
         if ctx.depth >= MAX_DEPTH {
-            let kind = SceneErrorKind::TooDeep { limit: MAX_DEPTH };
+            let kind = Detail::TooDeep { limit: MAX_DEPTH };
             return Err(error(&cur.file, el.at, kind));
         }
         let inner = Ctx {
@@ -413,7 +415,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
 }
 
 /// The file `name` holding the XML document `text`: its version, from the `X3D` element.
-pub(super) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneError> {
+pub(crate) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneError> {
     let mut file = File {
         name,
         text,
@@ -424,17 +426,17 @@ pub(super) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneEr
     let mut cur = Cursor::document(file);
     let root = match cur.next()? {
         Item::Start(root) => root,
-        Item::Close { at, .. } => return Err(error(&file, at, SceneErrorKind::Header)),
-        Item::End => return Err(error(&file, text.len(), SceneErrorKind::Header)),
+        Item::Close { at, .. } => return Err(error(&file, at, Detail::Header)),
+        Item::End => return Err(error(&file, text.len(), Detail::Header)),
     };
     if root.name != "X3D" {
-        return Err(error(&file, root.at, SceneErrorKind::Header));
+        return Err(error(&file, root.at, Detail::Header));
     }
     let Some(version) = cur.attribute(&root, "version")? else {
-        return Err(error(&file, root.at, SceneErrorKind::Header));
+        return Err(error(&file, root.at, Detail::Header));
     };
     file.version = Version::x3d(version.value.trim())
-        .ok_or_else(|| error(&file, version.span.start(), SceneErrorKind::Header))?;
+        .ok_or_else(|| error(&file, version.span.start(), Detail::Header))?;
     Ok(file)
 }
 

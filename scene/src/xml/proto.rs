@@ -4,13 +4,15 @@
 
 use super::cursor::{children, error, origin, skip, Attr, Cursor, Element, Item};
 use super::value::{Value, Written};
-use crate::error::{Found, SceneError, SceneErrorKind};
+use crate::error::{Detail, Found, SceneError};
+use crate::file::{Encoding, File};
 use crate::graph::Link;
-use crate::loader::{Ctx, Encoding, File, Frame, Loader, Proto};
+use crate::limits::{MAX_DEPTH, MAX_NESTING};
+use crate::loader::{Ctx, Frame, Loader};
 use crate::nodes::{near_miss, NodeType, Role};
 use crate::source::{Origin, Resolver, Step, StepKind};
 use crate::values::strings;
-use crate::{MAX_DEPTH, MAX_NESTING};
+use crate::workspace::Proto;
 use heapless::Vec;
 
 /// Where an instance takes a field's value from: a `fieldValue`, or an `IS` connecting it to a
@@ -190,7 +192,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         at: Origin<'a>,
         ctx: Ctx<'a>,
     ) -> Result<Option<Value<'a>>, SceneError> {
-        let bad = || SceneError::at_origin(at, SceneErrorKind::BadIs(Found::text(name)));
+        let bad = || SceneError::at_origin(at, Detail::BadIs(Found::text(name)));
         let Some(frame) = ctx.frame.and_then(|f| self.frames.get(f)).copied() else {
             return Err(bad());
         };
@@ -289,11 +291,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         name: &str,
     ) -> Result<Option<u16>, SceneError> {
         if depth >= MAX_DEPTH {
-            return Err(error(
-                &file,
-                0,
-                SceneErrorKind::TooDeep { limit: MAX_DEPTH },
-            ));
+            return Err(error(&file, 0, Detail::TooDeep { limit: MAX_DEPTH }));
         }
         let mut ctx = Ctx {
             depth,
@@ -379,7 +377,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             outer: ctx,
         };
         if self.frames.push(frame).is_err() {
-            let kind = SceneErrorKind::TooDeep { limit: MAX_NESTING };
+            let kind = Detail::TooDeep { limit: MAX_NESTING };
             return Err(error(&cur.file, el.at, kind));
         }
         let inner = Ctx {
