@@ -64,6 +64,50 @@ fn main() -> Result<(), spotlight_bake::Error> {
                 .scale(2.0),
         )
         .write("inline.rs")?;
+    hostile(&out)?;
     println!("cargo:rerun-if-changed=build.rs");
+    // What a scene that injects build instructions would set (see `hostile`), declared so that
+    // the test can ask `cfg!(injected)` without an unexpected-cfg warning.
+    println!("cargo::rustc-check-cfg=cfg(injected)");
     Ok(())
+}
+
+/// A scene whose paths, urls and names try to inject cargo directives and source: newlines,
+/// `cargo:` lines, `*/`, quotes, terminal escapes and a bidirectional override, in the scene's
+/// folder and file name, an Inline's url (to a file that exists and to one that does not), a
+/// DEF name and the map's path. Baked leniently, it must set nothing (`tests/hostile.rs`) and
+/// its source must compile as the items it declares and nothing else (`src/lib.rs`).
+fn hostile(out: &std::path::Path) -> Result<(), spotlight_bake::Error> {
+    const PAYLOAD: &str = "\ncargo:rustc-env=INJECTED=x\ncargo:rustc-cfg=injected\n\
+                           cargo:rustc-link-arg=-Wl,--no-such-flag\nfn injected() {}\n \"q\" \u{1b}[2J\r";
+    // A file name holds no `/`: the folder's name ends in `*`, so the scene's path holds `*/`.
+    let dir = out.join(format!("hostile{PAYLOAD}*"));
+    fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join(format!("scene{PAYLOAD}.wrl"));
+    let included = format!("inc{PAYLOAD}.wrl");
+    fs::write(
+        dir.join(&included),
+        "#VRML V2.0 utf8\nDEF */fn_x()/*\u{202e} SpotLight { location 0 0 1 }\n",
+    )
+    .unwrap();
+    let escaped: String = included
+        .bytes()
+        .map(|b| match b {
+            b'a'..=b'z' | b'A'..=b'Z' | b'0'..=b'9' | b'.' => char::from(b).to_string(),
+            b => format!("%{b:02X}"),
+        })
+        .collect();
+    fs::write(
+        &scene,
+        format!(
+            "#VRML V2.0 utf8\n\
+             Inline {{ url \"nothere\ncargo:rustc-env=INJECTED=x\ncargo:rustc-cfg=injected\n\" }}\n\
+             Inline {{ url \"{escaped}\" }}\n\
+             DEF Own SpotLight {{ location 1 0 1 }}\n"
+        ),
+    )
+    .unwrap();
+    let map = dir.join(format!("leds{PAYLOAD}.json"));
+    fs::write(&map, "[[0, 0, 0], [1, 0, 0]]").unwrap();
+    Bake::new(scene).map(LedMap::new(map)).write("hostile.rs")
 }

@@ -46,11 +46,18 @@
 //!
 //! [`Bake::write`] puts the file in `OUT_DIR`, tells cargo to rerun the build script when a file
 //! it read changes, and passes the loader's warnings on as cargo warnings.
+//!
+//! Nothing a file holds reaches cargo or rustc as code or as a directive: each `cargo:` line
+//! printed is one line however the scene, its urls, its names or the paths are written (line
+//! ends, terminal escapes and other control characters are shown escaped, see
+//! [`Baked::directives`]), and every name or path written into the source is a string literal or
+//! a comment escaped the same way.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod files;
 pub mod map;
+mod text;
 
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
@@ -259,11 +266,8 @@ impl Bake {
         let out = std::env::var_os("OUT_DIR").ok_or(Error::NoOutDir)?;
         let path = Path::new(&out).join(file_name);
         let baked = self.generate()?;
-        for read in &baked.paths {
-            println!("cargo:rerun-if-changed={}", read.display());
-        }
-        for warning in &baked.warnings {
-            println!("cargo:warning={warning}");
+        for line in baked.directives() {
+            println!("{line}");
         }
         if std::fs::read(&path).ok().as_deref() != Some(baked.source.as_bytes()) {
             std::fs::write(&path, &baked.source)
@@ -303,6 +307,44 @@ impl Bake {
     }
 }
 
+impl Baked {
+    /// What [`Bake::write`] prints for cargo, one line each: `cargo:rerun-if-changed=` for every
+    /// path in [`paths`](Self::paths), then `cargo:warning=` for every warning.
+    ///
+    /// Each is one line whatever the files hold: a warning's control characters (line feeds,
+    /// carriage returns, terminal escapes), line separators and bidirectional overrides are
+    /// shown escaped (`\n`, `\u{1b}`), and a warning is cut to 1 000 characters. A path cargo
+    /// cannot be given (one holding such a character, or not UTF-8) is watched through its
+    /// nearest folder that can, with a warning saying so.
+    pub fn directives(&self) -> Vec<String> {
+        let mut lines = Vec::new();
+        let mut warnings = Vec::new();
+        for path in &self.paths {
+            match path.to_str().filter(|p| text::is_plain(p)) {
+                Some(p) => lines.push(format!("cargo:rerun-if-changed={p}")),
+                None => {
+                    let folder = path
+                        .ancestors()
+                        .skip(1)
+                        .filter_map(Path::to_str)
+                        .find(|p| !p.is_empty() && text::is_plain(p))
+                        .unwrap_or(".");
+                    lines.push(format!("cargo:rerun-if-changed={folder}"));
+                    warnings.push(format!(
+                        "{}: cargo cannot be given this path (it holds a control character or is \
+                         not UTF-8); watching the folder {folder} instead",
+                        path.to_string_lossy()
+                    ));
+                }
+            }
+        }
+        for warning in warnings.iter().chain(&self.warnings) {
+            lines.push(format!("cargo:warning={}", text::excerpt_to(warning, 1000)));
+        }
+        lines
+    }
+}
+
 /// An `f32` as a Rust literal that reads back bit for bit (the shortest that does, as `Debug`
 /// writes it: `0.2`, `1.0`, `-0.0`, `1e-7`).
 fn literal(x: f32) -> String {
@@ -317,16 +359,16 @@ fn vector(v: [f32; 3]) -> String {
 }
 
 /// A light's description for comments and panics: `SpotLight Name at file:line:column`, and
-/// what placed it.
+/// what placed it, on one line (its control characters [escaped](text::escape)).
 fn describe(placed: &PlacedLight<'_>) -> String {
     let mut s = String::from("SpotLight");
     if let Some(name) = placed.name {
         s += " ";
-        s += name;
+        s += &text::escape(name);
     }
-    let _ = write!(s, " at {}", placed.origin);
+    let _ = write!(s, " at {}", text::escape(&placed.origin.to_string()));
     if !placed.chain.steps().is_empty() {
-        let _ = write!(s, ", placed by {}", placed.chain);
+        let _ = write!(s, ", placed by {}", text::escape(&placed.chain.to_string()));
     }
     s
 }
@@ -341,7 +383,7 @@ fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String 
         "// Baked by spotlight-bake {} from {}, {n} lights in the `{}` tier. Do not edit: the \
          build script writes it.\n// Every item allows dead code: a firmware uses what it needs.",
         env!("CARGO_PKG_VERSION"),
-        scene.display(),
+        text::escape(&scene.to_string_lossy()),
         tier.module()
     );
     let _ = writeln!(
@@ -351,12 +393,14 @@ fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String 
     let _ = writeln!(
         s,
         "\n/// Each light's fields as read and its composed ancestor transform, in scene order.\n\
-         #[allow(dead_code)]\npub const PLACED: [(::spotlight::SpotLight, ::spotlight::Affine); {n}] = ["
+         #[allow(dead_code)]\n\
+         // The default beamWidth and cutOffAngle are π/2 and π/4 as f32 literals, not constants.\n\
+         #[allow(clippy::approx_constant)]\npub const PLACED: [(::spotlight::SpotLight, ::spotlight::Affine); {n}] = ["
     );
     for placed in lights {
         let l = &placed.light;
         let a = &placed.ancestors;
-        let _ = writeln!(s, "    // {}", describe(placed).replace('\n', " "));
+        let _ = writeln!(s, "    // {}", describe(placed));
         let _ = writeln!(s, "    (\n        ::spotlight::SpotLight {{");
         let _ = writeln!(
             s,
@@ -430,7 +474,7 @@ fn write_points(s: &mut String, points: &[Point], map: &LedMap) {
         s,
         "\n/// The LEDs' positions from {} (unit {}, scale {}), in the map's order.\n\
          #[allow(dead_code)]\npub const POINTS: [::spotlight::Point; {}] = [",
-        map.path().display(),
+        text::escape(&map.path().to_string_lossy()),
         map.get_unit().symbol(),
         map.get_scale(),
         points.len()

@@ -5,7 +5,9 @@
 //!   centimetres;
 //! - [`stage_precise`]: the same scene in the `precise` tier;
 //! - [`inline`]: an X3D (XML) scene that inlines a gzip-compressed copy of the stage under a
-//!   non-uniform scale, beside a light of its own, with a JSON map in millimetres scaled by 2.
+//!   non-uniform scale, beside a light of its own, with a JSON map in millimetres scaled by 2;
+//! - [`hostile`]: a scene whose paths, urls and names hold newlines, `cargo:` lines, `*/`, quotes
+//!   and escape sequences, with a map whose path does too.
 
 /// `examples/scenes/stage.wrl`, `fast`, with `stage.csv`.
 pub mod stage {
@@ -20,4 +22,14 @@ pub mod stage_precise {
 /// `inline.x3d` (written by the build script), `fast`, with `inline.json`.
 pub mod inline {
     include!(concat!(env!("OUT_DIR"), "/inline.rs"));
+}
+
+/// The build script's hostile scene (two lights, two points): its source declares the baked
+/// items and nothing else, so the `injected` below is the only one.
+pub mod hostile {
+    include!(concat!(env!("OUT_DIR"), "/hostile.rs"));
+
+    /// What the scene's paths try to declare: a second one would not compile.
+    #[allow(dead_code)]
+    fn injected() {}
 }
