@@ -148,7 +148,8 @@ pub struct Baked {
     pub warnings: Vec<String>,
 }
 
-/// Why a bake failed.
+/// Why a bake failed. Its `Display` is one line (what a file holds in it shown escaped, as in
+/// [`Baked::directives`], and cut to about 1 000 characters).
 #[derive(Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
@@ -175,16 +176,18 @@ pub enum Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // What a file holds is shown escaped and bounded: a build log runs no escape sequence.
+        let shown = |s: &str| text::excerpt_to(s, 1000);
         match self {
-            Error::Read(why) | Error::Write(why) => write!(f, "{why}"),
-            Error::Scene(e) => write!(f, "{e}"),
+            Error::Read(why) | Error::Write(why) => write!(f, "{}", shown(why)),
+            Error::Scene(e) => write!(f, "{}", shown(&e.to_string())),
             Error::Light {
                 origin,
                 name,
                 error,
             } => match name {
-                Some(name) => write!(f, "{origin}: SpotLight {name}: {error}"),
-                None => write!(f, "{origin}: SpotLight: {error}"),
+                Some(name) => write!(f, "{}: SpotLight {}: {error}", shown(origin), shown(name)),
+                None => write!(f, "{}: SpotLight: {error}", shown(origin)),
             },
             Error::Map(e) => write!(f, "{e}"),
             Error::NoOutDir => write!(

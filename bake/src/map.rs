@@ -11,17 +11,25 @@
 //! - **CSV** (anything else): a header row naming columns `x`, `y` and `z` (any case, in any
 //!   order, quoted or not), then one row per LED. Other columns (an index, a name) are ignored;
 //!   every row has as many fields as the header. Fields may be quoted (RFC 4180, on one line).
-//!   Lines may end in CRLF; blank lines are skipped.
+//!   Lines may end in LF, CRLF or CR alone (as old Mac tools write); blank lines are skipped.
 //!
 //! LEDs are numbered from 0 in the file's order, as the checker's `led` column numbers them.
 //! Each coordinate is multiplied by its [`Unit`] in metres (VRML's unit of length) and by the
 //! map's scale, then rounded to the point format; a point outside its range
 //! ([`POINT_MIN`], [`POINT_MAX`]) is an error, as is a value that is not a finite number. An
-//! error names the LED and where it is written (line and column for JSON, line for CSV).
-
+//! error names the LED and where it is written (line and column for JSON, line for CSV; a line
+//! ends at LF, CRLF or a CR alone in both forms).
+//!
+//! Both readers are linear in the file (a 10⁶-LED map reads in well under a second in release):
+//! an LED's line and column are found only for an error. An error's message is one line and
+//! bounded: what it quotes from the file is an excerpt of at most about 80 characters, with
+//! control characters and escape sequences shown escaped (`\r`, `\u{1b}`) and a long number
+//! or header shortened to its start, its end and its length.
 use crate::files::read_limited;
+use crate::text::{escape, excerpt};
 use spotlight::format::{POINT_MAX, POINT_MIN};
 use spotlight::{try_point_from_f64, Point};
+use std::borrow::Cow;
 use std::fmt;
 use std::fs::File;
 use std::path::{Path, PathBuf};
@@ -155,11 +163,8 @@ pub fn parse(text: &str, unit: Unit, scale: f64) -> Result<Vec<Point>, MapError>
         });
     }
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let entries = if text.trim_start().starts_with('[') {
-        json(text)?
-    } else {
-        csv(text)?
-    };
+    let is_json = text.trim_start().starts_with('[');
+    let entries = if is_json { json(text)? } else { csv(text)? };
     if entries.is_empty() {
         return Err(MapError {
             file: String::new(),
@@ -172,24 +177,51 @@ pub fn parse(text: &str, unit: Unit, scale: f64) -> Result<Vec<Point>, MapError>
         .enumerate()
         .map(|(index, entry)| {
             let metres = entry.xyz.map(|c| c * unit.metres() * scale);
-            try_point_from_f64(metres).ok_or(MapError {
-                file: String::new(),
-                at: Some(At {
-                    led: index,
-                    line: entry.line,
-                    column: entry.column,
-                }),
-                kind: MapErrorKind::OutOfRange(metres),
+            try_point_from_f64(metres).ok_or_else(|| {
+                // The position is found only now, for the error.
+                let (line, column) = if is_json {
+                    let (line, column) = line_column(text, entry.at);
+                    (line, Some(column))
+                } else {
+                    (entry.at, None)
+                };
+                MapError {
+                    file: String::new(),
+                    at: Some(At {
+                        led: index,
+                        line,
+                        column,
+                    }),
+                    kind: MapErrorKind::OutOfRange(metres),
+                }
             })
         })
         .collect()
 }
 
-/// One LED as written: its coordinates (in the map's unit) and where its entry starts.
+/// One LED as written: its coordinates (in the map's unit) and where its entry starts (in JSON
+/// its byte offset, whose line and column [`line_column`] finds for an error; in CSV its line).
 struct Entry {
     xyz: [f64; 3],
-    line: usize,
-    column: Option<usize>,
+    at: usize,
+}
+
+/// The 1-based line and column (in characters) of byte `offset` of `text`, a line ending at LF,
+/// CRLF or a CR alone. One pass over the text before `offset`: for an error only.
+fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let before = text.get(..offset).unwrap_or(text);
+    let mut line = 1usize;
+    let mut line_start = 0;
+    let bytes = before.as_bytes();
+    for (i, &b) in bytes.iter().enumerate() {
+        let ends = b == b'\n' || (b == b'\r' && bytes.get(i + 1) != Some(&b'\n'));
+        if ends {
+            line = line.saturating_add(1);
+            line_start = i + 1;
+        }
+    }
+    // A CR right before `offset` whose LF is at `offset` ended no line yet.
+    (line, 1 + before[line_start..].chars().count())
 }
 
 /// A bad map: the file, the LED and where it is written (if the error is at one), and what
@@ -245,9 +277,10 @@ pub enum MapErrorKind {
         /// How many the first entry has (2 or 3), or `None` at the first entry.
         first: Option<usize>,
     },
-    /// The CSV header lacks a column `x`, `y` or `z`, or names one twice.
+    /// The CSV header lacks a column `x`, `y` or `z`, or names one twice: why (quoting the
+    /// header in excerpts).
     Header(String),
-    /// A CSV row is not CSV (an unterminated quote): why.
+    /// A CSV row is not CSV (an unterminated quote): why (quoting the row in excerpts).
     Csv(String),
     /// A CSV row has not as many fields as the header.
     Ragged {
@@ -260,14 +293,14 @@ pub enum MapErrorKind {
     NotANumber {
         /// The axis (`x`, `y`, `z`).
         axis: char,
-        /// What is written.
+        /// What is written: an excerpt (escaped, at most about 80 characters).
         value: String,
     },
     /// A coordinate is a number but not finite (NaN, an infinity, or beyond `f64`).
     NotFinite {
         /// The axis (`x`, `y`, `z`).
         axis: char,
-        /// What is written.
+        /// What is written: an excerpt (escaped, a long number shortened).
         value: String,
     },
     /// The point, in metres after the unit and scale, is outside the point format's range.
@@ -276,7 +309,8 @@ pub enum MapErrorKind {
 
 impl fmt::Display for MapError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match (&self.file[..], self.at) {
+        let file = escape(&self.file);
+        match (&file[..], self.at) {
             ("", None) => {}
             (file, None) => write!(f, "{file}: ")?,
             (file, Some(at)) => {
@@ -329,7 +363,7 @@ impl fmt::Display for MapError {
                 "{found} fields, but the header has {header}; every row has as many"
             ),
             MapErrorKind::NotANumber { axis, value } => {
-                write!(f, "{axis} = {value:?} is not a number")
+                write!(f, "{axis} = \"{value}\" is not a number")
             }
             MapErrorKind::NotFinite { axis, value } => {
                 write!(f, "{axis} = {value} is not finite; allowed: finite numbers")
@@ -352,11 +386,11 @@ fn coordinate(axis: char, value: &str) -> Result<f64, MapErrorKind> {
         Ok(v) if v.is_finite() => Ok(v),
         Ok(_) => Err(MapErrorKind::NotFinite {
             axis,
-            value: value.into(),
+            value: excerpt(value),
         }),
         Err(_) => Err(MapErrorKind::NotANumber {
             axis,
-            value: value.into(),
+            value: excerpt(value),
         }),
     }
 }
@@ -438,17 +472,9 @@ impl Json<'_> {
         }
     }
 
-    /// The 1-based line and column (in characters) of the reader's position.
-    fn line_column(&self) -> (usize, usize) {
-        let before = &self.text[..self.at];
-        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-        let line = 1 + before.matches('\n').count();
-        (line, 1 + before[line_start..].chars().count())
-    }
-
     /// An error here, in the current LED.
     fn at_error(&self, kind: MapErrorKind) -> MapError {
-        let (line, column) = self.line_column();
+        let (line, column) = line_column(self.text, self.at);
         MapError {
             file: String::new(),
             at: Some(At {
@@ -490,12 +516,11 @@ impl Json<'_> {
         } else {
             c.into()
         };
-        format!("`{word}`")
+        format!("`{}`", excerpt(&word))
     }
 
     /// One LED, `[x, y, z]` or `[x, y]`, and its count; `first` is the first LED's count.
     fn entry(&mut self, first: Option<usize>) -> Result<(Entry, usize), MapError> {
-        let (line, column) = self.line_column();
         let start = self.at;
         self.expect('[', "`[`, the start of an LED's [x, y, z]")?;
         let mut xyz = [0.0; 3];
@@ -530,14 +555,7 @@ impl Json<'_> {
                 first,
             }));
         }
-        Ok((
-            Entry {
-                xyz,
-                line,
-                column: Some(column),
-            },
-            count,
-        ))
+        Ok((Entry { xyz, at: start }, count))
     }
 
     /// A JSON number (other values, and the NaN and Infinity some tools write, are errors).
@@ -605,13 +623,33 @@ fn json_number(s: &[u8]) -> usize {
     i
 }
 
+/// The lines of `text` and their numbers (from 1), a line ending at LF, CRLF or a CR alone.
+fn lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    let mut rest = Some(text);
+    let mut number = 0usize;
+    std::iter::from_fn(move || {
+        let s = rest?;
+        number = number.saturating_add(1);
+        match s.bytes().position(|b| b == b'\n' || b == b'\r') {
+            Some(end) => {
+                let next = match s.as_bytes()[end..] {
+                    [b'\r', b'\n', ..] => end + 2,
+                    _ => end + 1,
+                };
+                rest = Some(&s[next..]);
+                Some((number, &s[..end]))
+            }
+            None => {
+                rest = None;
+                Some((number, s))
+            }
+        }
+    })
+}
+
 /// The CSV form: a header naming x, y and z, then a row per LED.
 fn csv(text: &str) -> Result<Vec<Entry>, MapError> {
-    let mut lines = text
-        .split('\n')
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.strip_suffix('\r').unwrap_or(l)))
-        .filter(|(_, l)| !l.trim().is_empty());
+    let mut lines = lines(text).filter(|(_, l)| !l.trim().is_empty());
     let error = |led, line, kind| MapError {
         file: String::new(),
         at: Some(At {
@@ -624,7 +662,8 @@ fn csv(text: &str) -> Result<Vec<Entry>, MapError> {
     let Some((header_line, header)) = lines.next() else {
         return Ok(Vec::new());
     };
-    let names = fields(header).map_err(|why| error(0, header_line, MapErrorKind::Header(why)))?;
+    let mut names = Vec::new();
+    fields(header, &mut names).map_err(|why| error(0, header_line, MapErrorKind::Header(why)))?;
     let mut columns = [0; 3];
     for (column, axis) in columns.iter_mut().zip(["x", "y", "z"]) {
         let mut found = names
@@ -636,7 +675,7 @@ fn csv(text: &str) -> Result<Vec<Entry>, MapError> {
             (None, _) => {
                 let why = format!(
                     "the header row has no column `{axis}` (it names: {})",
-                    names.join(", ")
+                    excerpt(&names.join(", "))
                 );
                 return Err(error(0, header_line, MapErrorKind::Header(why)));
             }
@@ -646,16 +685,18 @@ fn csv(text: &str) -> Result<Vec<Entry>, MapError> {
             }
         };
     }
+    let width = names.len();
     let mut entries = Vec::new();
-    for (led, (line, row)) in lines.enumerate() {
-        let row = fields(row).map_err(|why| error(led, line, MapErrorKind::Csv(why)))?;
-        if row.len() != names.len() {
+    let mut row = Vec::with_capacity(width);
+    for (led, (line, text)) in lines.enumerate() {
+        fields(text, &mut row).map_err(|why| error(led, line, MapErrorKind::Csv(why)))?;
+        if row.len() != width {
             return Err(error(
                 led,
                 line,
                 MapErrorKind::Ragged {
                     found: row.len(),
-                    header: names.len(),
+                    header: width,
                 },
             ));
         }
@@ -663,31 +704,28 @@ fn csv(text: &str) -> Result<Vec<Entry>, MapError> {
         for ((c, &column), axis) in xyz.iter_mut().zip(&columns).zip(['x', 'y', 'z']) {
             *c = coordinate(axis, row[column].trim()).map_err(|kind| error(led, line, kind))?;
         }
-        entries.push(Entry {
-            xyz,
-            line,
-            column: None,
-        });
+        entries.push(Entry { xyz, at: line });
     }
     Ok(entries)
 }
 
-/// A CSV line's fields (RFC 4180 on one line: a field in double quotes may hold commas, and
-/// `""` in it is a quote), or why it is not CSV.
-fn fields(line: &str) -> Result<Vec<String>, String> {
-    let mut out = Vec::new();
+/// A CSV line's fields, into `out` (cleared first): RFC 4180 on one line, a field in double
+/// quotes may hold commas, and `""` in it is a quote. Or why the line is not CSV, quoting it in
+/// an excerpt.
+fn fields<'t>(line: &'t str, out: &mut Vec<Cow<'t, str>>) -> Result<(), String> {
+    out.clear();
     let mut rest = line;
     loop {
         let Some(quoted) = rest.trim_start().strip_prefix('"') else {
             match rest.split_once(',') {
                 Some((field, next)) => {
-                    out.push(field.into());
+                    out.push(Cow::Borrowed(field));
                     rest = next;
                     continue;
                 }
                 None => {
-                    out.push(rest.into());
-                    return Ok(out);
+                    out.push(Cow::Borrowed(rest));
+                    return Ok(());
                 }
             }
         };
@@ -701,16 +739,27 @@ fn fields(line: &str) -> Result<Vec<String>, String> {
                 }
                 Some((i, '"')) => break i + 1,
                 Some((_, c)) => field.push(c),
-                None => return Err("a quoted field does not end on its line".into()),
+                None => {
+                    return Err(format!(
+                        "a quoted field does not end on its line (`\"{}`)",
+                        excerpt(quoted)
+                    ))
+                }
             }
         };
-        out.push(field);
+        out.push(Cow::Owned(field));
         let after = quoted[end..].trim_start();
         match after.strip_prefix(',') {
             Some(next) => rest = next,
             None => match after.chars().next() {
-                None => return Ok(out),
-                Some(c) => return Err(format!("`{c}` follows a quoted field's closing quote")),
+                None => return Ok(()),
+                Some(c) => {
+                    return Err(format!(
+                        "`{}` follows a quoted field's closing quote; a quoted field ends at \
+                         `\",` or the line's end",
+                        excerpt(c.encode_utf8(&mut [0; 4]))
+                    ))
+                }
             },
         }
     }

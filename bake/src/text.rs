@@ -45,7 +45,6 @@ pub(crate) fn is_plain(s: &str) -> bool {
 }
 
 /// The most characters of an [`excerpt`].
-#[allow(dead_code)] // for the map's errors
 pub(crate) const EXCERPT: usize = 80;
 
 /// `s` escaped and cut to about `limit` characters: if it is longer, its start and its end
@@ -89,7 +88,6 @@ pub(crate) fn excerpt_to(s: &str, limit: usize) -> String {
 }
 
 /// [`excerpt_to`] [`EXCERPT`] characters.
-#[allow(dead_code)] // for the map's errors
 pub(crate) fn excerpt(s: &str) -> String {
     excerpt_to(s, EXCERPT)
 }

@@ -236,3 +236,134 @@ fn files_are_named_in_errors() {
     assert!(matches!(missing.kind, MapErrorKind::Io(_)), "{missing}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Whether an error's message is one printable line of about `limit` characters at most.
+fn bounded(e: &MapError, limit: usize) -> bool {
+    let s = e.to_string();
+    s.chars().count() <= limit && !s.chars().any(|c| c.is_control())
+}
+
+#[test]
+fn a_40_mb_one_line_csv_gives_a_short_error() {
+    // Before: the header error quoted the whole line (62.9 MB for 40 MB).
+    let line = "name,".repeat(8 << 20);
+    let e = error(&line);
+    assert!(matches!(e.kind, MapErrorKind::Header(_)), "{e}");
+    assert!(bounded(&e, 300), "{} characters", e.to_string().len());
+    assert!(e.to_string().contains("no column `x`"), "{e}");
+    // An unterminated quote on a long line, too.
+    let e = error(&format!("x,y,z\n\"{}", "0".repeat(1 << 20)));
+    assert!(bounded(&e, 300), "{} characters", e.to_string().len());
+}
+
+#[test]
+fn cr_only_line_ends_are_line_ends() {
+    // Before: one line, so a header error echoing the whole file with its carriage returns.
+    assert_eq!(
+        points("x,y,z\r0,0,0\r1,2,3\r"),
+        [p(0.0, 0.0, 0.0), p(1.0, 2.0, 3.0)]
+    );
+    let e = error("x,y,z\r0,0,0\r\r1,one,2\r");
+    assert_eq!(e.at, at(1, 4, None));
+    // Mixed line ends count once each, in both forms.
+    let e = error("x,y,z\r\n0,0,0\n1,1,1\r1,x,1\r\n");
+    assert_eq!(e.at, at(2, 4, None));
+    let e = error("[\r  [0, 0, 0],\r\n  [1, 1]\n]");
+    assert_eq!(e.at, at(1, 3, Some(3)));
+    let e = error("[[0, 0, 0],\r[1, 1, 1],\r[32768, 0, 0]]");
+    assert_eq!(e.at, at(2, 3, Some(1)));
+}
+
+#[test]
+fn control_characters_and_escape_sequences_are_shown_escaped() {
+    // Before: printed as they are, so a terminal ran them.
+    let e = error("\u{1b}[2J\u{1b}[31mX,y,z\n0,0,0\n");
+    assert!(bounded(&e, 300), "{e}");
+    assert!(e.to_string().contains("\\u{1b}[2J\\u{1b}[31mX"), "{e}");
+    let e = error("x,y,z\n0,\u{1b}]0;owned\u{7},0\n");
+    assert!(bounded(&e, 300), "{e}");
+    assert!(e.to_string().contains("\\u{1b}]0;owned\\u{7}"), "{e}");
+    let e = error("[[0, \u{1b}, 0]]");
+    assert!(e.to_string().contains("found `\\u{1b}`"), "{e}");
+    let e = error("x,y,z\n\"0\"\r\u{9b}2J,0,0\n");
+    assert!(bounded(&e, 300), "{e}");
+    let e = parse("[[0, 0]", Unit::Metre, 1.0).unwrap_err();
+    let named = MapError {
+        file: "leds\nfn injected() {}\n.json".into(),
+        ..e
+    };
+    assert!(bounded(&named, 300), "{named}");
+    assert!(named
+        .to_string()
+        .starts_with("leds\\nfn injected() {}\\n.json:1:8: "));
+}
+
+#[test]
+fn a_million_digit_number_is_shortened() {
+    // Before: all 10⁶ digits were printed.
+    let digits = "7".repeat(1_000_000);
+    for text in [
+        format!("[[0, {digits}, 0]]"),
+        format!("x,y,z\n0,{digits},0\n"),
+        format!("x,y,z\n0,{digits}x,0\n"),
+    ] {
+        let e = error(&text);
+        assert!(
+            matches!(
+                e.kind,
+                MapErrorKind::NotFinite { axis: 'y', .. }
+                    | MapErrorKind::NotANumber { axis: 'y', .. }
+            ),
+            "{e}"
+        );
+        assert!(bounded(&e, 300), "{} characters", e.to_string().len());
+        assert!(e.to_string().contains("(1000"), "{e}");
+    }
+}
+
+#[test]
+fn a_large_json_map_reads_in_linear_time() {
+    // Before: each LED's line and column were found by rescanning the text from its start, so
+    // 10⁵ LEDs took minutes (an error at the last one, too). Debug builds take well under 20 s.
+    let n = 100_000;
+    let mut text = String::from("[\n");
+    for i in 0..n {
+        text += &format!("  [{}, {}, 0.5],\n", i % 1000, i / 1000);
+    }
+    let start = std::time::Instant::now();
+    let e = error(&format!("{text}  [1, 2]\n]"));
+    assert_eq!(e.at, at(n, n + 2, Some(3)));
+    text += "  [0, 0, 0]\n]";
+    assert_eq!(points(&text).len(), n + 1);
+    let elapsed = start.elapsed();
+    assert!(elapsed.as_secs() < 20, "{elapsed:?}");
+}
+
+#[test]
+fn arrays_and_objects_for_a_coordinate_are_named() {
+    let e = error("[[0, [1], 0]]");
+    assert!(e.to_string().contains("found an array"), "{e}");
+    let e = error("[[0, {\"y\": 1}, 0]]");
+    assert!(e.to_string().contains("found an object"), "{e}");
+    assert_eq!(e.at, at(0, 1, Some(6)));
+}
+
+#[test]
+fn doubled_quotes_in_quoted_csv_fields_are_quotes() {
+    let text = "x,y,z,\"say \"\"hi\"\", or \"\"bye\"\"\"\n1,\"2\",3,\"a \"\"b\"\", c\"\n";
+    assert_eq!(points(text), [p(1.0, 2.0, 3.0)]);
+    // The quote's name is read with its quotes: a header naming `"x"` has no column x.
+    let e = error("\"\"\"x\"\"\",y,z\n0,0,0\n");
+    assert!(e.to_string().contains("it names: \"x\", y, z"), "{e}");
+}
+
+#[test]
+fn a_map_keeps_its_path_unit_and_scale() {
+    let map = LedMap::new("leds.csv").unit(Unit::Inch).scale(-2.5);
+    assert_eq!(map.path(), std::path::Path::new("leds.csv"));
+    assert_eq!(map.get_unit(), Unit::Inch);
+    assert_eq!(map.get_scale(), -2.5);
+    let plain = LedMap::new("other.json");
+    assert_eq!(plain.get_unit(), Unit::Metre);
+    assert_eq!(plain.get_scale(), 1.0);
+}
