@@ -11,8 +11,9 @@
 //! FILE is a `.wrl`, `.x3dv` or `.x3d` file, gzip-compressed or not (`.wrz`, `.x3dz`), in
 //! UTF-8 (or UTF-16 with its byte-order mark, or Latin-1, decoded with a note). Inline and
 //! EXTERNPROTO urls are read from disk relative to the file that names them: plain paths and
-//! `file:` urls, percent-decoded; network urls are not fetched (a note on stderr, and the
-//! loader's warning). A file larger than 64 MiB, or decompressing to more, is refused. Files are
+//! `file:` urls, percent-decoded, inside FILE's folder or a folder given with `--allow DIR`
+//! (any number of times) only; network urls and files elsewhere are not read (a note on stderr,
+//! and the loader's warning). A file larger than 64 MiB, or decompressing to more, is refused. Files are
 //! read and resolved by `spotlight_bake::Files`, as a firmware's build script bakes them.
 //! `--strict` makes unknown fields of known nodes errors instead of warnings.
 //!
@@ -55,7 +56,7 @@ const NODES: usize = 8192;
 /// rig (0.4 MB) pass through it on their way into a `Box`.
 const STACK: usize = 256 << 20;
 
-const USAGE: &str = "usage: scene FILE [--strict] \
+const USAGE: &str = "usage: scene FILE [--strict] [--allow DIR]… \
     [--strip X,Y,Z DX,DY,DZ COUNT | --map MAP [--unit m|cm|mm|in] [--scale S]] [--rgb8]";
 
 /// The scene as the checker loads it, borrowing its files.
@@ -65,6 +66,8 @@ type CheckedScene<'a> = Scene<'a, LIGHTS, WARNINGS>;
 struct Command {
     file: String,
     strict: bool,
+    /// `--allow DIR`: folders besides FILE's whose files urls may name.
+    allow: Vec<String>,
     leds: Option<Leds>,
     /// `--rgb8`: each channel as the byte a smart-leds driver receives (`Level::to_u8`, 1.0 →
     /// 255) instead of the raw level.
@@ -106,7 +109,7 @@ fn main() -> ExitCode {
 
 fn run(args: &[String]) -> Result<(), String> {
     let command = parse_args(args)?;
-    let files = Files::new();
+    let files = command.allow.iter().fold(Files::new(), Files::allow);
     let source = files.read(&command.file)?;
     let options = Options::new().strict(command.strict);
     let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
@@ -146,6 +149,7 @@ fn parse_args(args: &[String]) -> Result<Command, String> {
     let mut command = Command {
         file: file.clone(),
         strict: false,
+        allow: Vec::new(),
         leds: None,
         rgb8: false,
     };
@@ -155,6 +159,10 @@ fn parse_args(args: &[String]) -> Result<Command, String> {
             [] => break,
             [flag, tail @ ..] if flag == "--strict" => {
                 command.strict = true;
+                tail
+            }
+            [flag, folder, tail @ ..] if flag == "--allow" => {
+                command.allow.push(folder.clone());
                 tail
             }
             [flag, tail @ ..] if flag == "--rgb8" => {
@@ -193,7 +201,7 @@ fn parse_args(args: &[String]) -> Result<Command, String> {
                 });
                 tail
             }
-            [flag] if ["--map", "--unit", "--scale"].contains(&flag.as_str()) => {
+            [flag] if ["--map", "--unit", "--scale", "--allow"].contains(&flag.as_str()) => {
                 return Err(format!("{flag} takes a value; {USAGE}"))
             }
             [other, ..] => return Err(format!("unexpected argument {other:?}; {USAGE}")),

@@ -244,7 +244,18 @@ fn a_file_url_resolves_with_its_dot_segments_folded() {
         "scenes/stage.wrl",
         format!("{HEAD}Inline {{ url \"file:./../shared/./fixture.wrl\" }}\n"),
     );
+    // Outside the scene's folder: refused, with a note naming the url.
     let run = checker(&[&stage]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(
+        run.stderr.contains("outside the scene's folder"),
+        "{}",
+        run.stderr
+    );
+    assert!(Table::parse(&run.stdout).rows.is_empty(), "{}", run.stdout);
+    // Allowed.
+    let shared = dir.path("shared");
+    let run = checker(&[&stage, "--allow", &shared]);
     assert_eq!(run.code, Some(0), "{}", run.stderr);
     let table = Table::parse(&run.stdout);
     assert_eq!(table.rows.len(), 1, "{}", run.stdout);

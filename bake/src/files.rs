@@ -1,5 +1,6 @@
 //! Scene files from disk: read (gzip-compressed or not, in UTF-8, UTF-16 or Latin-1), and
-//! Inline and EXTERNPROTO urls resolved relative to the file that names them.
+//! Inline and EXTERNPROTO urls resolved relative to the file that names them, inside the main
+//! file's folder (and folders the caller allows) only.
 
 use flate2::read::MultiGzDecoder;
 use spotlight::scene::{Resolver, Source};
@@ -19,7 +20,9 @@ const GZIP_MAGIC: [u8; 2] = [0x1f, 0x8b];
 /// The files of one load. They own what they read, so a scene loaded from them borrows them.
 ///
 /// [`read`](Self::read) reads the main file, and [`resolver`](Self::resolver) serves Inline
-/// and EXTERNPROTO urls from disk. A file is decompressed if it is gzip (`.wrz`, `.x3dz`, a
+/// and EXTERNPROTO urls from disk, inside the main file's folder or a folder
+/// [allowed](Self::allow): a url naming any other file (absolute, `file:`, through `..` or a
+/// symbolic link) is refused with a note naming it, so what a scene includes stays local. A file is decompressed if it is gzip (`.wrz`, `.x3dz`, a
 /// gzipped `.wrl`), and decoded to UTF-8 if it is UTF-16 (with its byte-order mark) or not
 /// UTF-8 (then read as Latin-1), with a [note](Self::notes). Files larger than [`SIZE_LIMIT`],
 /// or decompressing to more, are refused.
@@ -43,6 +46,8 @@ pub struct Files {
     names: Arena<String>,
     notes: RefCell<Vec<String>>,
     paths: RefCell<Vec<PathBuf>>,
+    /// The folders urls may name files in, canonical where they exist.
+    folders: RefCell<Vec<PathBuf>>,
 }
 
 impl Files {
@@ -51,9 +56,24 @@ impl Files {
         Self::default()
     }
 
-    /// The file at `path`, named by its path; an error names the path and what was wrong.
+    /// Lets urls name files inside `folder` too (and its subfolders), besides the main file's
+    /// folder: a folder of shared PROTOs or models outside the scene's.
+    pub fn allow(self, folder: impl AsRef<Path>) -> Self {
+        self.folders.borrow_mut().push(canonical(folder.as_ref()));
+        self
+    }
+
+    /// The main file, at `path`, named by its path; an error names the path and what was wrong.
+    /// Its folder is where the [resolver](Self::resolver) finds the files it includes.
     pub fn read(&self, path: impl AsRef<Path>) -> Result<Source<'_>, String> {
         let path = path.as_ref();
+        let folder = path.parent().unwrap_or(Path::new(""));
+        self.folders.borrow_mut().push(canonical(folder));
+        self.read_file(path)
+    }
+
+    /// The file at `path`, as [`read`](Self::read) reads it, without allowing its folder.
+    fn read_file(&self, path: &Path) -> Result<Source<'_>, String> {
         let name = path.to_string_lossy().into_owned();
         let file = File::open(path).map_err(|e| format!("{name}: {e}"))?;
         let limit = SIZE_LIMIT >> 20;
@@ -77,9 +97,13 @@ impl Files {
     /// paths and `file:` urls, percent-decoded, with `.` and `..` folded as a browser resolves
     /// a relative url (RFC 3986), so that one file has one name. Network urls are not fetched.
     ///
+    /// Only files inside the main file's folder or an [allowed](Self::allow) one are read
+    /// (symbolic links followed, then checked): a url naming another is refused.
+    ///
     /// Each distinct file (or refused url) is read or refused once, however often the loader
     /// asks; a refusal is a [note](Self::notes), and the loader warns that the url did not
-    /// resolve, with its position.
+    /// resolve, with its position. A file that is allowed but cannot be read (it does not exist
+    /// yet) is in [`paths`](Self::paths) all the same, so a build script reruns when it appears.
     pub fn resolver(&self) -> FileResolver<'_> {
         FileResolver {
             files: self,
@@ -93,8 +117,8 @@ impl Files {
         self.notes.borrow().clone()
     }
 
-    /// The paths of the files read, in the order they were read (a build script reruns when
-    /// one changes).
+    /// The paths of the files read, and of the allowed files named that could not be read, in
+    /// the order they were asked for (a build script reruns when one changes or appears).
     pub fn paths(&self) -> Vec<PathBuf> {
         self.paths.borrow().clone()
     }
@@ -145,9 +169,68 @@ impl<'a> Resolver<'a> for FileResolver<'a> {
             .seen
             .entry(local_path(base, url))
             .or_insert_with_key(|path| {
-                let read = path.clone().and_then(|path| files.read(path));
+                let read = path.clone().and_then(|path| {
+                    let path = Path::new(&path);
+                    files.inside(url, path)?;
+                    files.read_file(path).inspect_err(|_| {
+                        // Watched all the same: creating it reruns the build.
+                        files.paths.borrow_mut().push(path.to_path_buf());
+                    })
+                });
                 read.map_err(|why| files.notes.borrow_mut().push(why)).ok()
             })
+    }
+}
+
+impl Files {
+    /// Whether `path` (which `url` names) is inside an allowed folder, once symbolic links are
+    /// followed (as far as it exists): else why not.
+    fn inside(&self, url: &str, path: &Path) -> Result<(), String> {
+        let real = canonical(path);
+        let folders = self.folders.borrow();
+        if folders.iter().any(|folder| real.starts_with(folder)) {
+            return Ok(());
+        }
+        let allowed: Vec<String> = folders
+            .iter()
+            .map(|f| f.to_string_lossy().into_owned())
+            .collect();
+        Err(format!(
+            "`{url}` names {}, outside the scene's folder; allowed: files in {} (a build adds \
+             folders with Bake::allow, the checker with --allow)",
+            real.display(),
+            allowed.join(", ")
+        ))
+    }
+}
+
+/// `path` made absolute with its symbolic links, `.` and `..` resolved as far as it exists (a
+/// file not there yet: its nearest existing folder resolved, the rest appended).
+fn canonical(path: &Path) -> PathBuf {
+    let path = if path.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        path
+    };
+    let mut rest = Vec::new();
+    let mut at = path;
+    loop {
+        if let Ok(real) = std::fs::canonicalize(at) {
+            return rest.iter().rev().fold(real, |p, part| p.join(part));
+        }
+        match (at.parent(), at.file_name()) {
+            (Some(parent), Some(name)) => {
+                rest.push(name.to_os_string());
+                at = if parent.as_os_str().is_empty() {
+                    Path::new(".")
+                } else {
+                    parent
+                };
+            }
+            // Nothing of it exists (or `..` above a missing folder): as written, which no
+            // canonical folder starts with unless it is one.
+            _ => return std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf()),
+        }
     }
 }
 

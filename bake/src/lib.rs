@@ -29,8 +29,11 @@
 //! The scene is read as [`Files`] reads it — classic (`.wrl`, `.x3dv`) or XML (`.x3d`, with the
 //! default `xml` feature),
 //! gzip-compressed or not (`.wrz`, `.x3dz`), its Inline and EXTERNPROTO files resolved relative
-//! to the file that names them — and its lights are compiled for the tier on the host, so a
-//! light that does not compile is an error naming it and where it is written. The source written
+//! to the file that names them, inside the scene's folder (and folders [`Bake::allow`] adds) —
+//! and its lights are compiled for the tier on the host, so a light that does not compile is an
+//! error naming it and where it is written (unless [`Bake::skip_invalid_lights`] lets the bake
+//! leave it out, with a warning naming it). A strict bake ([`Bake::strict`]) fails on any
+//! warning of the loader. The source written
 //! holds, in a module of the firmware's choosing:
 //!
 //! - `Tier`: the tier's type (`spotlight::fast::Fast` or `spotlight::precise::Precise`);
@@ -62,7 +65,7 @@ mod text;
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
 
-use spotlight::scene::{Options, PlacedLight, Scene, SceneError, Workspace};
+use spotlight::scene::{Options, PlacedLight, Scene, SceneError, WarningKind, Workspace};
 use spotlight::{fast, precise, CompileError, Point};
 use std::fmt::{self, Write as _};
 use std::path::{Path, PathBuf};
@@ -70,8 +73,9 @@ use std::path::{Path, PathBuf};
 /// The most lights a baked scene holds.
 pub const MAX_LIGHTS: usize = 1024;
 
-/// The most warnings kept from a load (the rest are counted).
-const WARNINGS: usize = 64;
+/// The most warnings kept from a load (the rest are counted; a load with more fails unless
+/// lights that do not compile may be skipped, as the bake cannot tell whether one was).
+const WARNINGS: usize = 1024;
 
 /// The loader's workspace: DEF names in scope at once (a power of two) and light-graph nodes.
 const NAMES: usize = 4096;
@@ -130,6 +134,8 @@ pub struct Bake {
     map: Option<LedMap>,
     tier: Tier,
     strict: bool,
+    skip_invalid: bool,
+    folders: Vec<PathBuf>,
 }
 
 /// What [`Bake::generate`] made: the source and what went into it.
@@ -142,7 +148,8 @@ pub struct Baked {
     pub lights: usize,
     /// The map's points (empty without a map).
     pub points: Vec<Point>,
-    /// The files read: the scene's, the files it includes and the map.
+    /// The files read: the scene's, the files it includes and the map; and the files it
+    /// includes that were not there (so a build reruns when one appears).
     pub paths: Vec<PathBuf>,
     /// The loader's warnings and the files' notes, one line each.
     pub warnings: Vec<String>,
@@ -168,6 +175,10 @@ pub enum Error {
     },
     /// The LED map is bad.
     Map(MapError),
+    /// The load warned, and the bake fails on that: any warning under [`Bake::strict`], or more
+    /// warnings than the bake keeps (it cannot tell whether a light was left out). Each warning,
+    /// one line, as [`Baked::warnings`] would hold it.
+    Warnings(Vec<String>),
     /// `OUT_DIR` is not set: [`Bake::write`] runs in a build script.
     NoOutDir,
     /// The source cannot be written (the path and the system's message).
@@ -190,6 +201,14 @@ impl fmt::Display for Error {
                 None => write!(f, "{}: SpotLight: {error}", shown(origin)),
             },
             Error::Map(e) => write!(f, "{e}"),
+            Error::Warnings(warnings) => {
+                let first = warnings.first().map_or("", String::as_str);
+                write!(f, "{}", shown(first))?;
+                match warnings.len() {
+                    0 | 1 => Ok(()),
+                    n => write!(f, " (and {} more warnings)", n - 1),
+                }
+            }
             Error::NoOutDir => write!(
                 f,
                 "OUT_DIR is not set: Bake::write runs in a build script (Bake::generate runs anywhere)"
@@ -222,6 +241,8 @@ impl Bake {
             map: None,
             tier: Tier::Fast,
             strict: false,
+            skip_invalid: false,
+            folders: Vec::new(),
         }
     }
 
@@ -239,9 +260,31 @@ impl Bake {
     }
 
     /// Loads strictly: unknown fields of known nodes, unreadable Inline files and SpotLight
-    /// values that browsers clamp are errors ([`Options::strict`]).
+    /// values that browsers clamp are errors ([`Options::strict`]), and so is every other
+    /// warning of the loader (an Inline or EXTERNPROTO url that does not resolve, one outside
+    /// the allowed folders, a cycle, …): [`Error::Warnings`].
     pub fn strict(self, strict: bool) -> Self {
         Bake { strict, ..self }
+    }
+
+    /// Lets a lenient bake leave out a SpotLight that does not compile (a cutOffAngle of 0, a
+    /// zero direction, …): a [warning](Baked::warnings) names it, and the rig is baked
+    /// without it. Without this (the default) such a light is an [`Error::Light`]; under
+    /// [`strict`](Self::strict) it is an error either way.
+    pub fn skip_invalid_lights(self, skip: bool) -> Self {
+        Bake {
+            skip_invalid: skip,
+            ..self
+        }
+    }
+
+    /// Lets the scene's Inline and EXTERNPROTO urls name files inside `folder` too (a folder of
+    /// shared PROTOs or models), besides the scene's own folder: a url naming a file anywhere
+    /// else is a warning naming it (an error under [`strict`](Self::strict)), and the file is
+    /// not read. May be given more than once.
+    pub fn allow(mut self, folder: impl Into<PathBuf>) -> Self {
+        self.folders.push(folder.into());
+        self
     }
 
     /// Loads the scene, compiles its lights, reads the map and writes the source.
@@ -281,7 +324,7 @@ impl Bake {
 
     /// The scene's part of the source, the files read and the warnings.
     fn bake_scene(&self) -> Result<Baked, Error> {
-        let files = Files::new();
+        let files = self.folders.iter().fold(Files::new(), Files::allow);
         let source = files.read(&self.scene).map_err(Error::Read)?;
         let options = Options::new().strict(self.strict);
         let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
@@ -294,9 +337,42 @@ impl Bake {
                 error,
             })?;
         }
+        let kept = scene.warnings().kept();
+        let loader: Vec<String> = kept.iter().map(|w| w.to_string()).collect();
+        let dropped = scene.warnings().dropped();
+        if self.strict && !loader.is_empty() {
+            // The files' notes first: why a url did not resolve.
+            let mut all = files.notes();
+            all.extend(loader);
+            if dropped > 0 {
+                all.push(format!("{dropped} more warnings not shown"));
+            }
+            return Err(Error::Warnings(all));
+        }
+        if !self.skip_invalid {
+            // A light the loader left out because it does not compile fails the bake.
+            for warning in kept {
+                if let WarningKind::InvalidLight(field) = warning.kind {
+                    return Err(Error::Light {
+                        origin: warning.at.to_string(),
+                        name: None,
+                        error: CompileError::Light(field),
+                    });
+                }
+            }
+            if dropped > 0 {
+                let mut all = loader;
+                all.push(format!(
+                    "{dropped} more warnings than the {WARNINGS} the bake keeps: it cannot tell \
+                     whether a light that does not compile was left out (fix the warnings, or \
+                     let it skip such lights with Bake::skip_invalid_lights)"
+                ));
+                return Err(Error::Warnings(all));
+            }
+        }
         let mut warnings = files.notes();
-        warnings.extend(scene.warnings().kept().iter().map(|w| w.to_string()));
-        match scene.warnings().dropped() {
+        warnings.extend(loader);
+        match dropped {
             0 => {}
             n => warnings.push(format!("{n} more warnings not shown")),
         }

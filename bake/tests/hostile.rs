@@ -66,7 +66,7 @@ fn no_file_reaches_cargo_or_rustc_unescaped() {
         .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(baked.lights, 2);
     assert!(baked.paths.contains(&scene) && baked.paths.contains(&map));
-    assert!(baked.paths.len() >= 3, "{:?}", baked.paths);
+    assert!(baked.paths.len() >= 5, "{:?}", baked.paths);
     let directives = baked.directives();
     assert!(directives.len() >= baked.paths.len() + 2, "{directives:#?}");
     for line in &directives {
