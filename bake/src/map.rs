@@ -372,13 +372,26 @@ impl fmt::Display for MapError {
                 f,
                 "({}, {}, {}) m is outside the point range; allowed: [{POINT_MIN}, {POINT_MAX}] \
                  in every coordinate (check the map's unit and scale)",
-                p[0], p[1], p[2]
+                short(p[0]),
+                short(p[1]),
+                short(p[2])
             ),
         }
     }
 }
 
 impl std::error::Error for MapError {}
+
+/// `x` as `Display` writes it, or in exponent form where that would be long (1.7976931348623157e308,
+/// not its 309 digits).
+fn short(x: f64) -> String {
+    let magnitude = x.abs();
+    if magnitude != 0.0 && !(1e-6..1e9).contains(&magnitude) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
 
 /// A coordinate as written: a finite number, or the error for `axis`.
 fn coordinate(axis: char, value: &str) -> Result<f64, MapErrorKind> {
