@@ -29,8 +29,11 @@
 //! The scene is read as [`Files`] reads it — classic (`.wrl`, `.x3dv`) or XML (`.x3d`, with the
 //! default `xml` feature),
 //! gzip-compressed or not (`.wrz`, `.x3dz`), its Inline and EXTERNPROTO files resolved relative
-//! to the file that names them — and its lights are compiled for the tier on the host, so a
-//! light that does not compile is an error naming it and where it is written. The source written
+//! to the file that names them, inside the scene's folder (and folders [`Bake::allow`] adds) —
+//! and its lights are compiled for the tier on the host, so a light that does not compile is an
+//! error naming it and where it is written (unless [`Bake::skip_invalid_lights`] lets the bake
+//! leave it out, with a warning naming it). A strict bake ([`Bake::strict`]) fails on any
+//! warning of the loader. The source written
 //! holds, in a module of the firmware's choosing:
 //!
 //! - `Tier`: the tier's type (`spotlight::fast::Fast` or `spotlight::precise::Precise`);
@@ -46,25 +49,33 @@
 //!
 //! [`Bake::write`] puts the file in `OUT_DIR`, tells cargo to rerun the build script when a file
 //! it read changes, and passes the loader's warnings on as cargo warnings.
+//!
+//! Nothing a file holds reaches cargo or rustc as code or as a directive: each `cargo:` line
+//! printed is one line however the scene, its urls, its names or the paths are written (line
+//! ends, terminal escapes and other control characters are shown escaped, see
+//! [`Baked::directives`]), and every name or path written into the source is a string literal or
+//! a comment escaped the same way.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod files;
 pub mod map;
+mod text;
 
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
 
 use spotlight::{fast, precise, CompileError, Point};
-use spotlight_scene::{Options, PlacedLight, Scene, SceneError, Workspace};
+use spotlight_scene::{Options, PlacedLight, Scene, SceneError, WarningKind, Workspace};
 use std::fmt::{self, Write as _};
 use std::path::{Path, PathBuf};
 
 /// The most lights a baked scene holds.
 pub const MAX_LIGHTS: usize = 1024;
 
-/// The most warnings kept from a load (the rest are counted).
-const WARNINGS: usize = 64;
+/// The most warnings kept from a load (the rest are counted; a load with more fails unless
+/// lights that do not compile may be skipped, as the bake cannot tell whether one was).
+const WARNINGS: usize = 1024;
 
 /// The loader's workspace: DEF names in scope at once (a power of two) and light-graph nodes.
 const NAMES: usize = 4096;
@@ -123,6 +134,8 @@ pub struct Bake {
     map: Option<LedMap>,
     tier: Tier,
     strict: bool,
+    skip_invalid: bool,
+    folders: Vec<PathBuf>,
 }
 
 /// What [`Bake::generate`] made: the source and what went into it.
@@ -135,13 +148,15 @@ pub struct Baked {
     pub lights: usize,
     /// The map's points (empty without a map).
     pub points: Vec<Point>,
-    /// The files read: the scene's, the files it includes and the map.
+    /// The files read: the scene's, the files it includes and the map; and the files it
+    /// includes that were not there (so a build reruns when one appears).
     pub paths: Vec<PathBuf>,
     /// The loader's warnings and the files' notes, one line each.
     pub warnings: Vec<String>,
 }
 
-/// Why a bake failed.
+/// Why a bake failed. Its `Display` is one line (what a file holds in it shown escaped, as in
+/// [`Baked::directives`], and cut to about 1 000 characters).
 #[derive(Clone, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
@@ -160,6 +175,10 @@ pub enum Error {
     },
     /// The LED map is bad.
     Map(MapError),
+    /// The load warned, and the bake fails on that: any warning under [`Bake::strict`], or more
+    /// warnings than the bake keeps (it cannot tell whether a light was left out). Each warning,
+    /// one line, as [`Baked::warnings`] would hold it.
+    Warnings(Vec<String>),
     /// `OUT_DIR` is not set: [`Bake::write`] runs in a build script.
     NoOutDir,
     /// The source cannot be written (the path and the system's message).
@@ -168,18 +187,28 @@ pub enum Error {
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // What a file holds is shown escaped and bounded: a build log runs no escape sequence.
+        let shown = |s: &str| text::excerpt_to(s, 1000);
         match self {
-            Error::Read(why) | Error::Write(why) => write!(f, "{why}"),
-            Error::Scene(e) => write!(f, "{e}"),
+            Error::Read(why) | Error::Write(why) => write!(f, "{}", shown(why)),
+            Error::Scene(e) => write!(f, "{}", shown(&e.to_string())),
             Error::Light {
                 origin,
                 name,
                 error,
             } => match name {
-                Some(name) => write!(f, "{origin}: SpotLight {name}: {error}"),
-                None => write!(f, "{origin}: SpotLight: {error}"),
+                Some(name) => write!(f, "{}: SpotLight {}: {error}", shown(origin), shown(name)),
+                None => write!(f, "{}: SpotLight: {error}", shown(origin)),
             },
             Error::Map(e) => write!(f, "{e}"),
+            Error::Warnings(warnings) => {
+                let first = warnings.first().map_or("", String::as_str);
+                write!(f, "{}", shown(first))?;
+                match warnings.len() {
+                    0 | 1 => Ok(()),
+                    n => write!(f, " (and {} more warnings)", n - 1),
+                }
+            }
             Error::NoOutDir => write!(
                 f,
                 "OUT_DIR is not set: Bake::write runs in a build script (Bake::generate runs anywhere)"
@@ -212,6 +241,8 @@ impl Bake {
             map: None,
             tier: Tier::Fast,
             strict: false,
+            skip_invalid: false,
+            folders: Vec::new(),
         }
     }
 
@@ -229,9 +260,31 @@ impl Bake {
     }
 
     /// Loads strictly: unknown fields of known nodes, unreadable Inline files and SpotLight
-    /// values that browsers clamp are errors ([`Options::strict`]).
+    /// values that browsers clamp are errors ([`Options::strict`]), and so is every other
+    /// warning of the loader (an Inline or EXTERNPROTO url that does not resolve, one outside
+    /// the allowed folders, a cycle, …): [`Error::Warnings`].
     pub fn strict(self, strict: bool) -> Self {
         Bake { strict, ..self }
+    }
+
+    /// Lets a lenient bake leave out a SpotLight that does not compile (a cutOffAngle of 0, a
+    /// zero direction, …): a [warning](Baked::warnings) names it, and the rig is baked
+    /// without it. Without this (the default) such a light is an [`Error::Light`]; under
+    /// [`strict`](Self::strict) it is an error either way.
+    pub fn skip_invalid_lights(self, skip: bool) -> Self {
+        Bake {
+            skip_invalid: skip,
+            ..self
+        }
+    }
+
+    /// Lets the scene's Inline and EXTERNPROTO urls name files inside `folder` too (a folder of
+    /// shared PROTOs or models), besides the scene's own folder: a url naming a file anywhere
+    /// else is a warning naming it (an error under [`strict`](Self::strict)), and the file is
+    /// not read. May be given more than once.
+    pub fn allow(mut self, folder: impl Into<PathBuf>) -> Self {
+        self.folders.push(folder.into());
+        self
     }
 
     /// Loads the scene, compiles its lights, reads the map and writes the source.
@@ -259,11 +312,8 @@ impl Bake {
         let out = std::env::var_os("OUT_DIR").ok_or(Error::NoOutDir)?;
         let path = Path::new(&out).join(file_name);
         let baked = self.generate()?;
-        for read in &baked.paths {
-            println!("cargo:rerun-if-changed={}", read.display());
-        }
-        for warning in &baked.warnings {
-            println!("cargo:warning={warning}");
+        for line in baked.directives() {
+            println!("{line}");
         }
         if std::fs::read(&path).ok().as_deref() != Some(baked.source.as_bytes()) {
             std::fs::write(&path, &baked.source)
@@ -274,7 +324,7 @@ impl Bake {
 
     /// The scene's part of the source, the files read and the warnings.
     fn bake_scene(&self) -> Result<Baked, Error> {
-        let files = Files::new();
+        let files = self.folders.iter().fold(Files::new(), Files::allow);
         let source = files.read(&self.scene).map_err(Error::Read)?;
         let options = Options::new().strict(self.strict);
         let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
@@ -287,9 +337,42 @@ impl Bake {
                 error,
             })?;
         }
+        let kept = scene.warnings().kept();
+        let loader: Vec<String> = kept.iter().map(|w| w.to_string()).collect();
+        let dropped = scene.warnings().dropped();
+        if self.strict && !loader.is_empty() {
+            // The files' notes first: why a url did not resolve.
+            let mut all = files.notes();
+            all.extend(loader);
+            if dropped > 0 {
+                all.push(format!("{dropped} more warnings not shown"));
+            }
+            return Err(Error::Warnings(all));
+        }
+        if !self.skip_invalid {
+            // A light the loader left out because it does not compile fails the bake.
+            for warning in kept {
+                if let WarningKind::InvalidLight(field) = warning.kind {
+                    return Err(Error::Light {
+                        origin: warning.at.to_string(),
+                        name: None,
+                        error: CompileError::Light(field),
+                    });
+                }
+            }
+            if dropped > 0 {
+                let mut all = loader;
+                all.push(format!(
+                    "{dropped} more warnings than the {WARNINGS} the bake keeps: it cannot tell \
+                     whether a light that does not compile was left out (fix the warnings, or \
+                     let it skip such lights with Bake::skip_invalid_lights)"
+                ));
+                return Err(Error::Warnings(all));
+            }
+        }
         let mut warnings = files.notes();
-        warnings.extend(scene.warnings().kept().iter().map(|w| w.to_string()));
-        match scene.warnings().dropped() {
+        warnings.extend(loader);
+        match dropped {
             0 => {}
             n => warnings.push(format!("{n} more warnings not shown")),
         }
@@ -300,6 +383,44 @@ impl Bake {
             paths: files.paths(),
             warnings,
         })
+    }
+}
+
+impl Baked {
+    /// What [`Bake::write`] prints for cargo, one line each: `cargo:rerun-if-changed=` for every
+    /// path in [`paths`](Self::paths), then `cargo:warning=` for every warning.
+    ///
+    /// Each is one line whatever the files hold: a warning's control characters (line feeds,
+    /// carriage returns, terminal escapes), line separators and bidirectional overrides are
+    /// shown escaped (`\n`, `\u{1b}`), and a warning is cut to 1 000 characters. A path cargo
+    /// cannot be given (one holding such a character, or not UTF-8) is watched through its
+    /// nearest folder that can, with a warning saying so.
+    pub fn directives(&self) -> Vec<String> {
+        let mut lines = Vec::new();
+        let mut warnings = Vec::new();
+        for path in &self.paths {
+            match path.to_str().filter(|p| text::is_plain(p)) {
+                Some(p) => lines.push(format!("cargo:rerun-if-changed={p}")),
+                None => {
+                    let folder = path
+                        .ancestors()
+                        .skip(1)
+                        .filter_map(Path::to_str)
+                        .find(|p| !p.is_empty() && text::is_plain(p))
+                        .unwrap_or(".");
+                    lines.push(format!("cargo:rerun-if-changed={folder}"));
+                    warnings.push(format!(
+                        "{}: cargo cannot be given this path (it holds a control character or is \
+                         not UTF-8); watching the folder {folder} instead",
+                        path.to_string_lossy()
+                    ));
+                }
+            }
+        }
+        for warning in warnings.iter().chain(&self.warnings) {
+            lines.push(format!("cargo:warning={}", text::excerpt_to(warning, 1000)));
+        }
+        lines
     }
 }
 
@@ -317,16 +438,16 @@ fn vector(v: [f32; 3]) -> String {
 }
 
 /// A light's description for comments and panics: `SpotLight Name at file:line:column`, and
-/// what placed it.
+/// what placed it, on one line (its control characters [escaped](text::escape)).
 fn describe(placed: &PlacedLight<'_>) -> String {
     let mut s = String::from("SpotLight");
     if let Some(name) = placed.name {
         s += " ";
-        s += name;
+        s += &text::escape(name);
     }
-    let _ = write!(s, " at {}", placed.origin);
+    let _ = write!(s, " at {}", text::escape(&placed.origin.to_string()));
     if !placed.chain.steps().is_empty() {
-        let _ = write!(s, ", placed by {}", placed.chain);
+        let _ = write!(s, ", placed by {}", text::escape(&placed.chain.to_string()));
     }
     s
 }
@@ -341,7 +462,7 @@ fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String 
         "// Baked by spotlight-bake {} from {}, {n} lights in the `{}` tier. Do not edit: the \
          build script writes it.\n// Every item allows dead code: a firmware uses what it needs.",
         env!("CARGO_PKG_VERSION"),
-        scene.display(),
+        text::escape(&scene.to_string_lossy()),
         tier.module()
     );
     let _ = writeln!(
@@ -351,12 +472,14 @@ fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String 
     let _ = writeln!(
         s,
         "\n/// Each light's fields as read and its composed ancestor transform, in scene order.\n\
-         #[allow(dead_code)]\npub const PLACED: [(::spotlight::SpotLight, ::spotlight::Affine); {n}] = ["
+         #[allow(dead_code)]\n\
+         // The default beamWidth and cutOffAngle are π/2 and π/4 as f32 literals, not constants.\n\
+         #[allow(clippy::approx_constant)]\npub const PLACED: [(::spotlight::SpotLight, ::spotlight::Affine); {n}] = ["
     );
     for placed in lights {
         let l = &placed.light;
         let a = &placed.ancestors;
-        let _ = writeln!(s, "    // {}", describe(placed).replace('\n', " "));
+        let _ = writeln!(s, "    // {}", describe(placed));
         let _ = writeln!(s, "    (\n        ::spotlight::SpotLight {{");
         let _ = writeln!(
             s,
@@ -430,9 +553,9 @@ fn write_points(s: &mut String, points: &[Point], map: &LedMap) {
         s,
         "\n/// The LEDs' positions from {} (unit {}, scale {}), in the map's order.\n\
          #[allow(dead_code)]\npub const POINTS: [::spotlight::Point; {}] = [",
-        map.path().display(),
-        map.get_unit().symbol(),
-        map.get_scale(),
+        text::escape(&map.path().to_string_lossy()),
+        map.unit_and_scale().0.symbol(),
+        map.unit_and_scale().1,
         points.len()
     );
     for (i, p) in points.iter().enumerate() {

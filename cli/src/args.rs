@@ -3,14 +3,16 @@
 use spotlight::{point_from_f64, try_point_from_f64, Point, POINT_MAX, POINT_MIN};
 use spotlight_bake::{LedMap, Unit};
 
-pub const USAGE: &str = "usage: spotlight check FILE [--strict]
-       spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--rgb8]
-       spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--rgb8]";
+pub const USAGE: &str = "usage: spotlight check FILE [--strict] [--allow DIR]…
+       spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--allow DIR]… [--rgb8]
+       spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--allow DIR]… [--rgb8]";
 
 /// What the command line asks for.
 pub struct Command {
     pub file: String,
     pub strict: bool,
+    /// `--allow DIR`: folders besides FILE's whose files urls may name.
+    pub allow: Vec<String>,
     /// The LEDs to light, or `None` for `check`.
     pub leds: Option<Leds>,
     /// `--rgb8`: each channel as the byte a smart-leds driver receives (1.0 → 255) instead of
@@ -54,6 +56,7 @@ impl Command {
         let mut command = Command {
             file: file.into(),
             strict: false,
+            allow: Vec::new(),
             leds,
             rgb8: false,
         };
@@ -69,6 +72,10 @@ impl Command {
                 [] => break,
                 ["--strict", tail @ ..] => {
                     self.strict = true;
+                    tail
+                }
+                ["--allow", folder, tail @ ..] => {
+                    self.allow.push(folder.to_string());
                     tail
                 }
                 ["--rgb8", tail @ ..] if self.leds.is_some() => {
@@ -87,7 +94,7 @@ impl Command {
                     scale = Some(parse_scale(value)?);
                     tail
                 }
-                [flag @ ("--unit" | "--scale")] => {
+                [flag @ ("--unit" | "--scale" | "--allow")] => {
                     return Err(format!("{flag} takes a value; {USAGE}"))
                 }
                 [other, ..] => return Err(format!("unexpected argument {other:?}; {USAGE}")),

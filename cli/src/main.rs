@@ -2,15 +2,16 @@
 //! firmware.
 //!
 //! ```text
-//! spotlight check FILE [--strict]
-//! spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--rgb8]
-//! spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--rgb8]
+//! spotlight check FILE [--strict] [--allow DIR]…
+//! spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--allow DIR]… [--rgb8]
+//! spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--allow DIR]… [--rgb8]
 //! ```
 //!
 //! FILE is a `.wrl`, `.x3dv` or `.x3d` file, gzip-compressed or not (`.wrz`, `.x3dz`), read by
 //! `spotlight_bake::Files` as a firmware's build script bakes it: Inline and EXTERNPROTO urls
-//! relative to the file that names them, network urls not fetched (a note and the loader's
-//! warning), files above `spotlight_bake::SIZE_LIMIT` refused. `--strict` makes unknown fields
+//! relative to the file that names them, inside FILE's folder or a folder given with
+//! `--allow DIR` only; network urls and files elsewhere are not read (a note and the loader's
+//! warning); files above `spotlight_bake::SIZE_LIMIT` refused. `--strict` makes unknown fields
 //! of known nodes errors.
 //!
 //! - `check` prints one CSV row per placed SpotLight: DEF name, fields as read (the version's
@@ -76,7 +77,7 @@ fn main() -> ExitCode {
 
 fn run(args: &[String]) -> Result<(), String> {
     let command = Command::parse(args)?;
-    let files = Files::new();
+    let files = command.allow.iter().fold(Files::new(), Files::allow);
     let source = files.read(&command.file)?;
     let options = Options::new().strict(command.strict);
     let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
