@@ -1,18 +1,33 @@
 //! Float backends for parts with an FPU (Cortex-M4F and up): the same lights, evaluated in `f32`.
 //!
 //! [`Light<M>`] compiles like the fixed tiers (validation, ancestor transforms, folding a uniform
-//! scale into the light) and evaluates each point in `f32` with the square root and arctangent of
-//! its [`FloatMath`] `M`:
+//! scale into the light) and evaluates each point in `f32` the way the fixed kernel does, with no
+//! arccosine, arctangent, square root or library call per point; the two backends differ only in
+//! their reciprocal square root and their arcsine series ([`FloatMath`]):
 //!
-//! - [`Libm`] (`libm::sqrtf`, `libm::atan2f`, within an ulp or two): contract [`LIBM`];
-//! - [`Micromath`] (micromath's approximations: `atan2` off by up to 0.002 rad, `sqrt` by a few
-//!   per cent): contract [`MICROMATH`], whose distance tolerance is that square root's error.
+//! - [`Libm`], the accurate one: 1/√x by a bit-level guess and three Newton steps (within 2.5
+//!   ulps), asin by a degree-13 odd series (within 5.3e-8 rad); contract [`LIBM`]. (The name is
+//!   the backend's history: it called `libm::sqrtf` and `libm::atan2f`, software routines on
+//!   the M4F; it now needs neither.)
+//! - [`Micromath`], the fast one: micromath's `invsqrt` guess and one Newton step (within
+//!   1.8e-3 relative), asin by a degree-5 series (within 2.6e-4 rad), the cone of a light whose
+//!   cutOffAngle is at least 2⁻⁶ rad decided in cosine squares alone; contract [`MICROMATH`].
 //!
-//! The point is the tiers' [`Point`]; its offset from the apex is taken exactly in integers and
-//! rounded once to `f32`, so points far from the origin lose nothing. The angle is
-//! atan2(|v × d|, v·d), accurate at small angles where acos(v·d / |v|) loses half its digits. A
-//! hard cone needs neither arctangent nor square root (|v × d|²·cos²α against (v·d)²·sin²α
-//! decides it), and a light whose attenuation cannot exceed 1 inside its radius needs no distance.
+//! Per point:
+//!
+//! - the offset from the apex is taken exactly in integers and rounded once to `f32` (within
+//!   256 world units of the apex: the integer part minus the apex's 2⁻¹⁶ grid point, converted,
+//!   minus the apex's fraction below 2⁻¹⁶, each step exact but the last; farther, or in a local
+//!   frame, through the exact 64-bit (or 128-bit) path), so points far from the origin lose
+//!   nothing;
+//! - the radius by |v|² against radius²; the cone by squares: (v·d)² against |v|²·cos² of each
+//!   edge with a margin of 2⁻¹⁸, and only the points inside the margins (or in the ramp) by the
+//!   tangent form |v × d|²·cos²α against (v·d)²·sin²α, exact to a few ulps at every angle;
+//! - in the ramp the angle is the arcsine of the smaller of sin θ = |v × d|/|v| (θ ≤ π/4) and
+//!   cos θ = v·d/|v| (beyond), each a product with 1/|v|: no cancellation near the axis;
+//! - the distance for the attenuation is |v|²·(1/|v|) (the ramp's reciprocal when it has one; none
+//!   when c2 = 0), the attenuation one VDIV, and none at all when it cannot exceed 1 inside the
+//!   radius.
 
 use crate::contract::Contract;
 use crate::light::{check_direction, check_location};
@@ -20,18 +35,23 @@ use crate::math;
 use crate::placement::{self, placement, q62_inverse, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
+use core::f32::consts::FRAC_PI_2;
 use core::marker::PhantomData;
 
-/// The square root and four-quadrant arctangent a float backend uses.
+/// The reciprocal square root and arcsine a float backend uses, and how it decides wide cones.
 pub trait FloatMath: Copy + core::fmt::Debug + PartialEq + private::Sealed {
     /// The backend's name, as used in tables and CSV headers.
     const NAME: &'static str;
     /// The backend's accuracy contract.
     const CONTRACT: Contract;
-    /// √x for x ≥ 0.
-    fn sqrt(x: f32) -> f32;
-    /// atan2(y, x) for y ≥ 0, x > 0, in [0, π/2].
-    fn atan2(y: f32, x: f32) -> f32;
+    /// Whether a light whose cutOffAngle is at least 2⁻⁶ rad has its cone decided by the
+    /// cosine-square test alone (within 13 ulps of cos²: 2.5e-5 rad at worst there), without the
+    /// tangent form near the edges.
+    const WIDE_CONES_BY_COSINE: bool;
+    /// 1/√x for x ≥ 0 normal (finite at 0 and for subnormals, where only x·rsqrt(x) is used).
+    fn rsqrt(x: f32) -> f32;
+    /// asin x for x in [0, 0.7072] (the smaller of sin θ and cos θ).
+    fn asin_small(x: f32) -> f32;
 }
 
 mod private {
@@ -41,12 +61,13 @@ mod private {
     impl Sealed for super::Micromath {}
 }
 
-/// `f32` with `libm`'s correctly rounded (or nearly) square root and arctangent.
+/// The accurate `f32` backend: 1/√x within 2.5 ulps, asin within 5.3e-8 rad.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Libm;
 
-/// `f32` with micromath's fast approximations (feature `micromath`).
+/// The fast `f32` backend (feature `micromath`): micromath's reciprocal square root guess and
+/// one Newton step, a short arcsine series.
 #[cfg(feature = "micromath")]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -62,8 +83,8 @@ pub const LIBM: Contract = Contract {
 };
 
 /// The micromath backend's contract: output within 2⁻²⁰ of the exact value at a point within
-/// 0.035 rad in angle (micromath's atan2, 0.002, and its square root's 6 % in |v × d|, up to
-/// 0.03 at 45°), 7 % relative in distance (its square root) and 2⁻¹⁶ in position.
+/// 0.035 rad in angle, 7 % relative in distance and 2⁻¹⁶ in position. (The kernel keeps well
+/// inside: its reciprocal square root is within 1.8e-3, its arcsine within 2.6e-4 rad.)
 #[cfg(feature = "micromath")]
 pub const MICROMATH: Contract = Contract {
     output_step: 1.0 / 1048576.0,
@@ -72,16 +93,55 @@ pub const MICROMATH: Contract = Contract {
     position: crate::POINT_RESOLUTION,
 };
 
+/// One Newton step for 1/√x from y, with h = x/2: y·(1.5 − h·y²) (relative error e → 1.5e²).
+#[inline(always)]
+fn newton(y: f32, h: f32) -> f32 {
+    y * (1.5 - h * y * y)
+}
+
+/// x + x³·(c₀ + c₁x² + …), by Horner in x².
+#[inline(always)]
+fn odd_series(x: f32, c: &[f32]) -> f32 {
+    let z = x * x;
+    let mut p = c[c.len() - 1];
+    let mut i = c.len() - 1;
+    while i > 0 {
+        i -= 1;
+        p = p * z + c[i];
+    }
+    x + x * z * p
+}
+
+/// asin x − x = x³·P(x²) on [0, 0.7072], weighted minimax of degree 5 in x²: within 5.3e-8.
+const ASIN_LIBM: [f32; 6] = [
+    0.166_638_85,
+    0.075_810_99,
+    0.036_297,
+    0.070_361_33,
+    -0.071_305_93,
+    0.111_494_05,
+];
+
+/// The same of degree 1: within 2.6e-4.
+#[cfg(feature = "micromath")]
+const ASIN_MICROMATH: [f32; 2] = [0.154_985_95, 0.131_496_45];
+
 impl FloatMath for Libm {
     const NAME: &'static str = "libm";
     const CONTRACT: Contract = LIBM;
+    const WIDE_CONES_BY_COSINE: bool = false;
 
-    fn sqrt(x: f32) -> f32 {
-        libm::sqrtf(x)
+    /// The classic guess (within 3.4 %) and three Newton steps: within 1.5e-7 (2.5 ulps).
+    #[inline(always)]
+    fn rsqrt(x: f32) -> f32 {
+        let h = 0.5 * x;
+        let y = f32::from_bits(0x5f37_59df_u32.wrapping_sub(x.to_bits() >> 1));
+        newton(newton(newton(y, h), h), h)
     }
 
-    fn atan2(y: f32, x: f32) -> f32 {
-        libm::atan2f(y, x)
+    #[inline(always)]
+    fn asin_small(x: f32) -> f32 {
+        odd_series(x, &ASIN_LIBM)
     }
 }
 
@@ -89,13 +149,18 @@ impl FloatMath for Libm {
 impl FloatMath for Micromath {
     const NAME: &'static str = "micromath";
     const CONTRACT: Contract = MICROMATH;
+    const WIDE_CONES_BY_COSINE: bool = true;
 
-    fn sqrt(x: f32) -> f32 {
-        micromath::F32Ext::sqrt(x)
+    /// micromath's `invsqrt` (the bit-level guess, within 3.4 %) and one Newton step: within
+    /// 1.8e-3.
+    #[inline(always)]
+    fn rsqrt(x: f32) -> f32 {
+        newton(micromath::F32Ext::invsqrt(x), 0.5 * x)
     }
 
-    fn atan2(y: f32, x: f32) -> f32 {
-        micromath::F32Ext::atan2(y, x)
+    #[inline(always)]
+    fn asin_small(x: f32) -> f32 {
+        odd_series(x, &ASIN_MICROMATH)
     }
 }
 
@@ -110,10 +175,24 @@ pub struct Light<M: FloatMath> {
     to_local: Option<[[i64; 3]; 3]>,
     /// The apex in 2⁻³² world units.
     location: [i64; 3],
+    /// The apex split for the short path: its 2⁻¹⁶ grid point below (floor) and what is left,
+    /// in world units (exact: 16 bits); `near` when that path applies (world frame, grid point
+    /// within ±2³⁰).
+    grid: [i32; 3],
+    fraction: [f32; 3],
+    near: bool,
     /// The unit axis in the evaluation frame.
     direction: [f32; 3],
-    /// radius² (rounded up), or infinity.
-    radius2: f32,
+    /// radius² (rounded up), or −1 when the light gives nothing (off or of intensity 0).
+    reach2: f32,
+    /// (v·d)² ≤ |v|²·`dark_below` puts a point outside the cone: cos² cutOffAngle, less the
+    /// margin when the tangent form decides what is near the edge.
+    dark_below: f32,
+    /// (v·d)² ≥ |v|²·`lit_above` puts a point inside beamWidth (or inside a hard cone).
+    lit_above: f32,
+    /// Whether the points between the two tests are decided in the tangent form (or are all in
+    /// the ramp).
+    tangent: bool,
     cut_off: Edge,
     /// The ramp (beamWidth, 1 / (beamWidth − cutOffAngle)), if the cone has one.
     ramp: Option<(Edge, f32)>,
@@ -145,7 +224,8 @@ impl<M: FloatMath> defmt::Format for Light<M> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Edge {
     angle: f32,
-    cos2: f32,
+    cos2: f64,
+    cos2_f32: f32,
     sin2: f32,
 }
 
@@ -154,17 +234,37 @@ impl Edge {
         let (s, c) = math::sin_cos(angle);
         Edge {
             angle: angle as f32,
-            cos2: (c * c) as f32,
+            cos2: c * c,
+            cos2_f32: (c * c) as f32,
             sin2: (s * s) as f32,
         }
     }
 
-    /// θ against this angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0: the sign of
-    /// tan²θ − tan²α, without a square root or an arctangent.
-    fn compare(&self, w2: f32, s2: f32) -> core::cmp::Ordering {
-        (w2 * self.cos2).total_cmp(&(s2 * self.sin2))
+    /// θ ≥ this angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0: tan²θ ≥ tan²α, without a
+    /// square root or an arctangent (neither side is ever NaN).
+    #[inline(always)]
+    fn reached(&self, w2: f32, s2: f32) -> bool {
+        w2 * self.cos2_f32 >= s2 * self.sin2
+    }
+
+    /// θ > this angle: tan²θ > tan²α.
+    #[inline(always)]
+    fn passed(&self, w2: f32, s2: f32) -> bool {
+        w2 * self.cos2_f32 > s2 * self.sin2
     }
 }
+
+/// The cosine-square tests' margin, relative to cos²: far above their rounding error (13 ulps
+/// of |v|²: the dot product, its square, |v|² and the product with cos²).
+const MARGIN: f64 = 1.0 / 262144.0;
+
+/// The cutOffAngle from which a backend with [`FloatMath::WIDE_CONES_BY_COSINE`] decides the
+/// cone by cosine squares alone.
+const WIDE: f64 = 1.0 / 64.0;
+
+/// The short offset path's reach: |point − grid point| below 2²⁴ in 2⁻¹⁶ units (256 world
+/// units), so that its conversion to `f32` is exact.
+const SHORT: i32 = 1 << 24;
 
 impl<M: FloatMath> Light<M> {
     /// Compiles `light` in world coordinates.
@@ -201,16 +301,34 @@ impl<M: FloatMath> Light<M> {
         } else {
             None
         };
+        let cut = Edge::new(cut_off);
+        let lit = match &ramp {
+            Some((beam, _)) => beam.cos2,
+            None => cut.cos2,
+        };
+        let tangent = !(M::WIDE_CONES_BY_COSINE && cut_off >= WIDE);
+        let margin = if tangent { MARGIN } else { 0.0 };
         let intensity = if light.on { light.intensity } else { 0.0 };
+        let (grid, fraction, near) = split(&to_local, &location);
         Ok(Light {
             ancestors: *ancestors,
             to_local,
             location,
+            grid,
+            fraction,
+            near,
             direction: aim(&to_local, ancestors, light.direction),
             // Rounded up past the error of |v|² in f32 (a few ulps), so that no point at or
             // inside the radius is dropped: the spec's radius is inclusive.
-            radius2: (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32,
-            cut_off: Edge::new(cut_off),
+            reach2: if intensity > 0.0 {
+                (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32
+            } else {
+                -1.0
+            },
+            dark_below: (cut.cos2 * (1.0 - margin)) as f32,
+            lit_above: (lit * (1.0 + margin)) as f32,
+            tangent,
+            cut_off: cut,
             ramp,
             attenuation: [finite(c1), finite(c2), finite(c3)],
             attenuates: c1 + c2 * radius + c3 * radius * radius > 1.0,
@@ -231,25 +349,24 @@ impl<M: FloatMath> Light<M> {
     pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
         check_location(location)?;
         self.location = world_location(&self.ancestors, location)?;
+        (self.grid, self.fraction, self.near) = split(&self.to_local, &self.location);
         Ok(())
     }
 
     /// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1].
     pub fn at(&self, point: Point) -> f32 {
-        if self.intensity == 0.0 {
-            return 0.0;
-        }
         let v = self.offset(point);
         let d2 = dot(v, v);
-        if d2 > self.radius2 {
+        // Also every point of a light that gives nothing (reach2 = −1).
+        if d2 > self.reach2 {
             return 0.0;
         }
-        let spot = self.spot_of(v, d2);
+        let (spot, inverse) = self.spot_of(v, d2);
         if spot == 0.0 {
             return 0.0;
         }
         let attenuation = if self.attenuates {
-            self.attenuation_of(d2)
+            self.attenuation_of(d2, inverse)
         } else {
             1.0
         };
@@ -265,18 +382,38 @@ impl<M: FloatMath> Light<M> {
     /// The spot factor at `point`, in [0, 1].
     pub fn spot(&self, point: Point) -> f32 {
         let v = self.offset(point);
-        self.spot_of(v, dot(v, v))
+        self.spot_of(v, dot(v, v)).0
     }
 
     /// The attenuation factor 1 / max(c1 + c2·dL + c3·dL², 1) at `point` (ignoring the radius).
     pub fn attenuation(&self, point: Point) -> f32 {
         let v = self.offset(point);
-        self.attenuation_of(dot(v, v))
+        self.attenuation_of(dot(v, v), None)
     }
 
-    /// point − location in the light's frame: exact in integers, rounded once per component
-    /// (in the local frame, after an exact map by the Q62 inverse in 128-bit arithmetic).
+    /// point − location in the light's frame: exact in integers, rounded once per component.
+    /// Near the apex (within 256 world units in each component) d = point − grid point is an
+    /// integer below 2²⁴ in 2⁻¹⁶ units, so d·2⁻¹⁶ and the fraction are exact in `f32` and their
+    /// difference is the one rounding; elsewhere [`Light::offset_exact`].
+    #[inline(always)]
     fn offset(&self, point: Point) -> [f32; 3] {
+        if self.near {
+            // Wrapping: with |grid| ≤ 2³⁰ an overflow lands outside ±2²⁴, so the test below
+            // catches it too.
+            let d = [0, 1, 2].map(|i| point[i].to_bits().wrapping_sub(self.grid[i]));
+            let [a, b, c] = d.map(|d| d.wrapping_add(SHORT) as u32);
+            if a | b | c < 2 * SHORT as u32 {
+                return [0, 1, 2].map(|i| d[i] as f32 * (1.0 / 65536.0) - self.fraction[i]);
+            }
+        }
+        self.offset_exact(point)
+    }
+
+    /// The exact offset: 2⁻³²-unit integers rounded once per component (in the local frame,
+    /// after an exact map by the Q62 inverse in 128-bit arithmetic). Out of line and cold.
+    #[cold]
+    #[inline(never)]
+    fn offset_exact(&self, point: Point) -> [f32; 3] {
         let mut raw = [0i64; 3];
         for (i, r) in raw.iter_mut().enumerate() {
             *r = ((point[i].to_bits() as i64) << 16) - self.location[i];
@@ -287,41 +424,91 @@ impl<M: FloatMath> Light<M> {
         }
     }
 
-    fn spot_of(&self, v: [f32; 3], d2: f32) -> f32 {
-        if d2 == 0.0 {
-            // The apex: θ = 0.
-            return 1.0;
+    /// The spot factor for the offset `v` (|v|² = `d2`), and 1/|v| when the ramp needed it.
+    #[inline(always)]
+    fn spot_of(&self, v: [f32; 3], d2: f32) -> (f32, Option<f32>) {
+        let s = dot(v, self.direction);
+        let s2 = s * s;
+        // Table 4.7's order: θ ≥ cutOffAngle (behind the light included), then θ ≤ beamWidth,
+        // then the ramp. The apex (v = 0) has θ = 0.
+        if s <= 0.0 || s2 <= d2 * self.dark_below {
+            return (if d2 == 0.0 { 1.0 } else { 0.0 }, None);
         }
-        // The angle does not depend on |v|: scaling v by a power of two first makes every
-        // product below the same for every point on a ray, underflow included.
-        let u = scaled(v);
-        let s = dot(u, self.direction);
-        if s <= 0.0 {
-            return 0.0;
+        if s2 >= d2 * self.lit_above {
+            return (1.0, None);
         }
-        let (w2, s2) = (norm2(cross(u, self.direction)), s * s);
-        // Table 4.7's order: θ ≥ cutOffAngle, then θ ≤ beamWidth, then the ramp.
-        if self.cut_off.compare(w2, s2).is_ge() {
-            return 0.0;
-        }
-        match self.ramp {
-            Some((beam, inverse_penumbra)) if beam.compare(w2, s2).is_gt() => {
-                let theta = M::atan2(M::sqrt(w2), s);
-                ((theta - self.cut_off.angle) * inverse_penumbra).clamp(0.0, 1.0)
-            }
-            _ => 1.0,
-        }
+        self.near_edge(v, s, s2, d2)
     }
 
-    fn attenuation_of(&self, d2: f32) -> f32 {
+    /// A point the cosine-square tests left: near an edge, or in the ramp.
+    #[inline(always)]
+    fn near_edge(&self, v: [f32; 3], s: f32, s2: f32, d2: f32) -> (f32, Option<f32>) {
+        let w2 = if self.tangent {
+            let w2 = norm2(cross(v, self.direction));
+            if self.cut_off.reached(w2, s2) {
+                return (0.0, None);
+            }
+            match self.ramp {
+                Some((beam, _)) if beam.passed(w2, s2) => w2,
+                _ => return (1.0, None),
+            }
+        } else {
+            // Between cos² cutOffAngle and cos² beamWidth: in the ramp, s2 < d2.
+            d2 - s2
+        };
+        let Some((_, inverse_penumbra)) = self.ramp else {
+            return (1.0, None);
+        };
+        // The arcsine of the smaller of sin θ = √w2/|v| and cos θ = s/|v|.
+        let inverse = M::rsqrt(d2);
+        let theta = if w2 <= s2 {
+            M::asin_small(w2 * M::rsqrt(w2) * inverse)
+        } else {
+            FRAC_PI_2 - M::asin_small(s * inverse)
+        };
+        let spot = ((theta - self.cut_off.angle) * inverse_penumbra).clamp(0.0, 1.0);
+        (spot, Some(inverse))
+    }
+
+    /// The attenuation at |v|² = `d2`, with 1/|v| if known.
+    #[inline(always)]
+    fn attenuation_of(&self, d2: f32, inverse: Option<f32>) -> f32 {
         let [c1, c2, c3] = self.attenuation;
-        let sum = c1 + c2 * M::sqrt(d2) + c3 * d2;
+        let distance = if c2 == 0.0 {
+            0.0
+        } else {
+            d2 * inverse.unwrap_or_else(|| M::rsqrt(d2))
+        };
+        let sum = c1 + c2 * distance + c3 * d2;
         if sum > 1.0 {
             1.0 / sum
         } else {
             1.0
         }
     }
+}
+
+/// The apex's 2⁻¹⁶ grid point (floor), its fraction below in world units and whether the short
+/// offset path applies (world frame, grid point within ±2³⁰).
+const fn split(
+    to_local: &Option<[[i64; 3]; 3]>,
+    location: &[i64; 3],
+) -> ([i32; 3], [f32; 3], bool) {
+    let mut grid = [0i32; 3];
+    let mut fraction = [0f32; 3];
+    let mut near = to_local.is_none();
+    let mut i = 0;
+    while i < 3 {
+        let g = location[i] >> 16;
+        if g < -(1 << 30) || g > 1 << 30 {
+            near = false;
+        } else {
+            grid[i] = g as i32;
+        }
+        fraction[i] = (location[i] & 0xffff) as f32 * (1.0 / 4294967296.0);
+        i += 1;
+    }
+    (grid, fraction, near)
 }
 
 /// The unit axis in the evaluation frame: `direction` through the linear part (world frame) or
@@ -393,15 +580,6 @@ fn to_f32_wide(x: i128, e: i32) -> f32 {
     } else {
         magnitude
     }
-}
-
-/// `v` times the power of two that brings its largest component into [1, 2) (exact).
-fn scaled(v: [f32; 3]) -> [f32; 3] {
-    let largest = v[0].abs().max(v[1].abs()).max(v[2].abs());
-    // The biased exponent e of `largest`; 2^(127 − (e − 127)) has biased exponent 254 − e.
-    let e = largest.to_bits() >> 23;
-    let k = f32::from_bits(254u32.saturating_sub(e).max(1) << 23);
-    v.map(|x| x * k)
 }
 
 /// `x` as f32, saturated at ±f32::MAX (an infinite coefficient would make 0·∞ at the apex).
