@@ -176,15 +176,21 @@ pub struct Light<M: FloatMath> {
     /// The apex in 2⁻³² world units.
     location: [i64; 3],
     /// The apex split for the short path: its 2⁻¹⁶ grid point below (floor) and what is left,
-    /// in world units (exact: 16 bits); `near` when that path applies (world frame, grid point
-    /// within ±2³⁰).
+    /// in world units (exact: 16 bits).
     grid: [i32; 3],
     fraction: [f32; 3],
+    /// Whether the short path applies (world frame, grid point within ±2³⁰).
     near: bool,
     /// The unit axis in the evaluation frame.
     direction: [f32; 3],
     /// radius² (rounded up), or −1 when the light gives nothing (off or of intensity 0).
     reach2: f32,
+    /// |v|² above which `at` leaves the short path: reach2 when that bounds it ([`SHORT2`] at
+    /// most), else [`SHORT2`], or −1 (every point) when the short path does not apply.
+    bound2: f32,
+    /// Whether |v|² > bound2 means the point is beyond the radius (a radius within the short
+    /// path's reach: farther points get 0 without the exact path).
+    bounded: bool,
     /// (v·d)² ≤ |v|²·`dark_below` puts a point outside the cone: cos² cutOffAngle, less the
     /// margin when the tangent form decides what is near the edge.
     dark_below: f32,
@@ -262,9 +268,9 @@ const MARGIN: f64 = 1.0 / 262144.0;
 /// cone by cosine squares alone.
 const WIDE: f64 = 1.0 / 64.0;
 
-/// The short offset path's reach: |point − grid point| below 2²⁴ in 2⁻¹⁶ units (256 world
-/// units), so that its conversion to `f32` is exact.
-const SHORT: i32 = 1 << 24;
+/// The short offset path's reach in |v|²: below it every component is within 256 world units
+/// of the apex's grid point, where the path is exact (see `Light::short_offset`).
+const SHORT2: f32 = 65535.0;
 
 impl<M: FloatMath> Light<M> {
     /// Compiles `light` in world coordinates.
@@ -310,6 +316,14 @@ impl<M: FloatMath> Light<M> {
         let margin = if tangent { MARGIN } else { 0.0 };
         let intensity = if light.on { light.intensity } else { 0.0 };
         let (grid, fraction, near) = split(&to_local, &location);
+        // Rounded up past the error of |v|² in f32 (a few ulps), so that no point at or inside
+        // the radius is dropped: the spec's radius is inclusive.
+        let reach2 = if intensity > 0.0 {
+            (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32
+        } else {
+            -1.0
+        };
+        let (bound2, bounded) = bounds(near, reach2);
         Ok(Light {
             ancestors: *ancestors,
             to_local,
@@ -318,13 +332,9 @@ impl<M: FloatMath> Light<M> {
             fraction,
             near,
             direction: aim(&to_local, ancestors, light.direction),
-            // Rounded up past the error of |v|² in f32 (a few ulps), so that no point at or
-            // inside the radius is dropped: the spec's radius is inclusive.
-            reach2: if intensity > 0.0 {
-                (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32
-            } else {
-                -1.0
-            },
+            reach2,
+            bound2,
+            bounded,
             dark_below: (cut.cos2 * (1.0 - margin)) as f32,
             lit_above: (lit * (1.0 + margin)) as f32,
             tangent,
@@ -350,17 +360,40 @@ impl<M: FloatMath> Light<M> {
         check_location(location)?;
         self.location = world_location(&self.ancestors, location)?;
         (self.grid, self.fraction, self.near) = split(&self.to_local, &self.location);
+        (self.bound2, self.bounded) = bounds(self.near, self.reach2);
         Ok(())
     }
 
     /// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1].
     pub fn at(&self, point: Point) -> f32 {
-        let v = self.offset(point);
+        let v = self.short_offset(point);
         let d2 = dot(v, v);
-        // Also every point of a light that gives nothing (reach2 = −1).
+        if d2 > self.bound2 {
+            // Beyond the radius, or (rarely) beyond the short path's reach: see `bounds`.
+            return if self.bounded {
+                0.0
+            } else {
+                self.at_far(point)
+            };
+        }
+        self.at_offset(v, d2)
+    }
+
+    /// `at` for a point the short path may not give exactly: by the exact offset. Cold.
+    #[cold]
+    #[inline(never)]
+    fn at_far(&self, point: Point) -> f32 {
+        let v = self.offset_exact(point);
+        let d2 = dot(v, v);
         if d2 > self.reach2 {
             return 0.0;
         }
+        self.at_offset(v, d2)
+    }
+
+    /// The light at the offset `v`, |v|² = `d2` ≤ radius².
+    #[inline(always)]
+    fn at_offset(&self, v: [f32; 3], d2: f32) -> f32 {
         let (spot, inverse) = self.spot_of(v, d2);
         if spot == 0.0 {
             return 0.0;
@@ -391,22 +424,29 @@ impl<M: FloatMath> Light<M> {
         self.attenuation_of(dot(v, v), None)
     }
 
-    /// point − location in the light's frame: exact in integers, rounded once per component.
-    /// Near the apex (within 256 world units in each component) d = point − grid point is an
-    /// integer below 2²⁴ in 2⁻¹⁶ units, so d·2⁻¹⁶ and the fraction are exact in `f32` and their
-    /// difference is the one rounding; elsewhere [`Light::offset_exact`].
-    #[inline(always)]
+    /// point − location in the light's frame, exact in integers and rounded once per component:
+    /// by the short path when it is exact, else [`Light::offset_exact`].
     fn offset(&self, point: Point) -> [f32; 3] {
         if self.near {
-            // Wrapping: with |grid| ≤ 2³⁰ an overflow lands outside ±2²⁴, so the test below
-            // catches it too.
-            let d = [0, 1, 2].map(|i| point[i].to_bits().wrapping_sub(self.grid[i]));
-            let [a, b, c] = d.map(|d| d.wrapping_add(SHORT) as u32);
-            if a | b | c < 2 * SHORT as u32 {
-                return [0, 1, 2].map(|i| d[i] as f32 * (1.0 / 65536.0) - self.fraction[i]);
+            let v = self.short_offset(point);
+            if dot(v, v) <= SHORT2 {
+                return v;
             }
         }
         self.offset_exact(point)
+    }
+
+    /// The short path: d = point − grid point in 2⁻¹⁶ units (wrapping), d·2⁻¹⁶ − fraction. For
+    /// |d| < 2²⁴ both terms are exact in `f32` and the difference is the one rounding. A larger
+    /// |d| gives a component of at least 256 − 2⁻¹⁶ in magnitude, and with |grid| ≤ 2³⁰ an
+    /// overflow lands beyond ±2³⁰: either way |v|² > [`SHORT2`], which is how the callers
+    /// know the result is exact.
+    #[inline(always)]
+    fn short_offset(&self, point: Point) -> [f32; 3] {
+        [0, 1, 2].map(|i| {
+            let d = point[i].to_bits().wrapping_sub(self.grid[i]);
+            d as f32 * (1.0 / 65536.0) - self.fraction[i]
+        })
     }
 
     /// The exact offset: 2⁻³²-unit integers rounded once per component (in the local frame,
@@ -428,11 +468,12 @@ impl<M: FloatMath> Light<M> {
     #[inline(always)]
     fn spot_of(&self, v: [f32; 3], d2: f32) -> (f32, Option<f32>) {
         let s = dot(v, self.direction);
+        // Table 4.7's order: θ ≥ cutOffAngle, then θ ≤ beamWidth, then the ramp. s·|s| is
+        // negative behind the light, so one test covers it. The apex (v = 0, 0 < 0 false) falls
+        // to the second test (0 ≥ 0): θ = 0.
         let s2 = s * s;
-        // Table 4.7's order: θ ≥ cutOffAngle (behind the light included), then θ ≤ beamWidth,
-        // then the ramp. The apex (v = 0) has θ = 0.
-        if s <= 0.0 || s2 <= d2 * self.dark_below {
-            return (if d2 == 0.0 { 1.0 } else { 0.0 }, None);
+        if s * s.abs() < d2 * self.dark_below {
+            return (0.0, None);
         }
         if s2 >= d2 * self.lit_above {
             return (1.0, None);
@@ -485,6 +526,19 @@ impl<M: FloatMath> Light<M> {
         } else {
             1.0
         }
+    }
+}
+
+/// `bound2` and `bounded` for a light of `reach2`: with the short path and a radius within its
+/// reach, |v|² > reach2 means beyond the radius even where the short path is not exact (its
+/// |v|² is then above [`SHORT2`], and so is the exact one, less 2⁻¹⁶ in each component).
+const fn bounds(near: bool, reach2: f32) -> (f32, bool) {
+    if !near {
+        (-1.0, false)
+    } else if reach2 <= SHORT2 {
+        (reach2, true)
+    } else {
+        (SHORT2, false)
     }
 }
 
