@@ -226,6 +226,16 @@ impl<M: FloatMath> defmt::Format for Light<M> {
     }
 }
 
+/// Where a point is in the cone.
+enum Cone {
+    /// θ ≥ cutOffAngle (or behind the light).
+    Dark,
+    /// θ ≤ beamWidth (or inside a hard cone; the apex).
+    Lit,
+    /// In the ramp: the spot factor and 1/|v|.
+    Ramp(f32, f32),
+}
+
 /// An angle of the cone with its squared cosine and sine.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Edge {
@@ -394,10 +404,12 @@ impl<M: FloatMath> Light<M> {
     /// The light at the offset `v`, |v|² = `d2` ≤ radius².
     #[inline(always)]
     fn at_offset(&self, v: [f32; 3], d2: f32) -> f32 {
-        let (spot, inverse) = self.spot_of(v, d2);
-        if spot == 0.0 {
-            return 0.0;
-        }
+        let (spot, inverse) = match self.cone(v, d2) {
+            Cone::Dark => return 0.0,
+            Cone::Lit => (1.0, None),
+            // A ramp value clamped to 0 gives 0 below too: no test.
+            Cone::Ramp(spot, inverse) => (spot, Some(inverse)),
+        };
         let attenuation = if self.attenuates {
             self.attenuation_of(d2, inverse)
         } else {
@@ -415,7 +427,11 @@ impl<M: FloatMath> Light<M> {
     /// The spot factor at `point`, in [0, 1].
     pub fn spot(&self, point: Point) -> f32 {
         let v = self.offset(point);
-        self.spot_of(v, dot(v, v)).0
+        match self.cone(v, dot(v, v)) {
+            Cone::Dark => 0.0,
+            Cone::Lit => 1.0,
+            Cone::Ramp(spot, _) => spot,
+        }
     }
 
     /// The attenuation factor 1 / max(c1 + c2·dL + c3·dL², 1) at `point` (ignoring the radius).
@@ -464,41 +480,41 @@ impl<M: FloatMath> Light<M> {
         }
     }
 
-    /// The spot factor for the offset `v` (|v|² = `d2`), and 1/|v| when the ramp needed it.
+    /// Where the offset `v` (|v|² = `d2`) is in the cone.
     #[inline(always)]
-    fn spot_of(&self, v: [f32; 3], d2: f32) -> (f32, Option<f32>) {
+    fn cone(&self, v: [f32; 3], d2: f32) -> Cone {
         let s = dot(v, self.direction);
         // Table 4.7's order: θ ≥ cutOffAngle, then θ ≤ beamWidth, then the ramp. s·|s| is
         // negative behind the light, so one test covers it. The apex (v = 0, 0 < 0 false) falls
         // to the second test (0 ≥ 0): θ = 0.
         let s2 = s * s;
         if s * s.abs() < d2 * self.dark_below {
-            return (0.0, None);
+            return Cone::Dark;
         }
         if s2 >= d2 * self.lit_above {
-            return (1.0, None);
+            return Cone::Lit;
         }
         self.near_edge(v, s, s2, d2)
     }
 
     /// A point the cosine-square tests left: near an edge, or in the ramp.
     #[inline(always)]
-    fn near_edge(&self, v: [f32; 3], s: f32, s2: f32, d2: f32) -> (f32, Option<f32>) {
+    fn near_edge(&self, v: [f32; 3], s: f32, s2: f32, d2: f32) -> Cone {
         let w2 = if self.tangent {
             let w2 = norm2(cross(v, self.direction));
             if self.cut_off.reached(w2, s2) {
-                return (0.0, None);
+                return Cone::Dark;
             }
             match self.ramp {
                 Some((beam, _)) if beam.passed(w2, s2) => w2,
-                _ => return (1.0, None),
+                _ => return Cone::Lit,
             }
         } else {
             // Between cos² cutOffAngle and cos² beamWidth: in the ramp, s2 < d2.
             d2 - s2
         };
         let Some((_, inverse_penumbra)) = self.ramp else {
-            return (1.0, None);
+            return Cone::Lit;
         };
         // The arcsine of the smaller of sin θ = √w2/|v| and cos θ = s/|v|.
         let inverse = M::rsqrt(d2);
@@ -508,17 +524,17 @@ impl<M: FloatMath> Light<M> {
             FRAC_PI_2 - M::asin_small(s * inverse)
         };
         let spot = ((theta - self.cut_off.angle) * inverse_penumbra).clamp(0.0, 1.0);
-        (spot, Some(inverse))
+        Cone::Ramp(spot, inverse)
     }
 
     /// The attenuation at |v|² = `d2`, with 1/|v| if known.
     #[inline(always)]
     fn attenuation_of(&self, d2: f32, inverse: Option<f32>) -> f32 {
         let [c1, c2, c3] = self.attenuation;
-        let distance = if c2 == 0.0 {
-            0.0
-        } else {
-            d2 * inverse.unwrap_or_else(|| M::rsqrt(d2))
+        let distance = match inverse {
+            Some(inverse) => d2 * inverse,
+            None if c2 == 0.0 => 0.0,
+            None => d2 * M::rsqrt(d2),
         };
         let sum = c1 + c2 * distance + c3 * d2;
         if sum > 1.0 {
