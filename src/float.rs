@@ -677,6 +677,96 @@ fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
 mod tests {
     use super::*;
 
+    /// The reciprocal square roots' documented bounds, on every 3rd f32 of [1, 4) (both
+    /// exponent parities; the guess and the steps scale exactly by 4 elsewhere).
+    #[test]
+    fn reciprocal_square_roots_within_their_bounds() {
+        let (mut libm, mut micro) = (0f64, 0f64);
+        let mut b = 1.0f32.to_bits();
+        while b < 4.0f32.to_bits() {
+            let x = f32::from_bits(b);
+            let exact = 1.0 / libm::sqrt(x as f64);
+            libm = libm.max((Libm::rsqrt(x) as f64 / exact - 1.0).abs());
+            #[cfg(feature = "micromath")]
+            {
+                micro = micro.max((Micromath::rsqrt(x) as f64 / exact - 1.0).abs());
+            }
+            b += 3;
+        }
+        assert!(libm <= 1.5e-7, "libm rsqrt {libm:e}");
+        assert!(micro <= 1.8e-3, "micromath rsqrt {micro:e}");
+        // Finite at 0 and for subnormals, where only x·rsqrt(x) (0) is used.
+        for x in [0.0, f32::from_bits(1), f32::MIN_POSITIVE / 2.0] {
+            assert!(Libm::rsqrt(x).is_finite() && x * Libm::rsqrt(x) < 1e-18);
+        }
+    }
+
+    /// The arcsine series' documented bounds over [0, 0.7072], f32 evaluation included.
+    #[test]
+    fn arcsine_series_within_their_bounds() {
+        let (mut libm, mut micro) = (0f64, 0f64);
+        for i in 0..=200_000 {
+            let x = (0.7072 * i as f64 / 200_000.0) as f32;
+            let exact = libm::asin(x as f64);
+            libm = libm.max((Libm::asin_small(x) as f64 - exact).abs());
+            #[cfg(feature = "micromath")]
+            {
+                micro = micro.max((Micromath::asin_small(x) as f64 - exact).abs());
+            }
+        }
+        assert!(libm <= 1.2e-7, "libm asin {libm:e}");
+        assert!(micro <= 2.6e-4, "micromath asin {micro:e}");
+    }
+
+    /// The short offset path gives the exact path's offset bit for bit wherever it is trusted
+    /// (|v|² ≤ SHORT2), and is not trusted beyond 256 units or on an overflow.
+    #[test]
+    fn short_offset_is_the_exact_offset() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut trusted = 0;
+        for k in 0..20_000 {
+            let r = next();
+            // Locations on coarse and fine grids, near and far from the origin.
+            let scale = [1.0, 300.0, 20_000.0][k % 3];
+            let location = [0, 1, 2].map(|i| {
+                let c = ((r >> (i * 20)) as u32 as f32 / u32::MAX as f32 - 0.5) * scale;
+                if k % 2 == 0 {
+                    (c * 16.0).round() / 16.0
+                } else {
+                    c
+                }
+            });
+            let light = SpotLight {
+                location,
+                ..SpotLight::VRML97
+            };
+            let compiled = LibmLight::compile(&light).unwrap();
+            let b = next();
+            let spread = [1 << 18, 1 << 25, u32::MAX][(b % 3) as usize];
+            let point = [0, 1, 2].map(|i| {
+                let raw = (b >> (i * 21)) as u32 % spread;
+                crate::I16F16::from_bits(raw.wrapping_sub(spread / 2) as i32)
+            });
+            let short = compiled.short_offset(point);
+            if compiled.near && dot(short, short) <= SHORT2 {
+                trusted += 1;
+                assert_eq!(
+                    short,
+                    compiled.offset_exact(point),
+                    "{location:?} {point:?}"
+                );
+            }
+            assert_eq!(compiled.offset(point), compiled.offset_exact(point));
+        }
+        assert!(trusted > 5_000, "{trusted}");
+    }
+
     #[test]
     fn wide_conversion_is_correctly_rounded() {
         let mut x = 0x2545_f491_4f6c_dd1du64;
