@@ -1,18 +1,33 @@
 //! Float backends for parts with an FPU (Cortex-M4F and up): the same lights, evaluated in `f32`.
 //!
 //! [`Light<M>`] compiles like the fixed tiers (validation, ancestor transforms, folding a uniform
-//! scale into the light) and evaluates each point in `f32` with the square root and arctangent of
-//! its [`FloatMath`] `M`:
+//! scale into the light) and evaluates each point in `f32` the way the fixed kernel does, with no
+//! arccosine, arctangent, square root or library call per point; the two backends differ only in
+//! their reciprocal square root and their arcsine series ([`FloatMath`]):
 //!
-//! - [`Libm`] (`libm::sqrtf`, `libm::atan2f`, within an ulp or two): contract [`LIBM`];
-//! - [`Micromath`] (micromath's approximations: `atan2` off by up to 0.002 rad, `sqrt` by a few
-//!   per cent): contract [`MICROMATH`], whose distance tolerance is that square root's error.
+//! - [`Libm`], the accurate one: 1/√x by a bit-level guess and three Newton steps (within 2.5
+//!   ulps), asin by a degree-13 odd series (within 5.3e-8 rad); contract [`LIBM`]. (The name is
+//!   the backend's history: it called `libm::sqrtf` and `libm::atan2f`, software routines on
+//!   the M4F; it now needs neither.)
+//! - [`Micromath`], the fast one: micromath's `invsqrt` guess and one Newton step (within
+//!   1.8e-3 relative), asin by a degree-5 series (within 2.6e-4 rad), the cone of a light whose
+//!   cutOffAngle is at least 2⁻⁶ rad decided in cosine squares alone; contract [`MICROMATH`].
 //!
-//! The point is the tiers' [`Point`]; its offset from the apex is taken exactly in integers and
-//! rounded once to `f32`, so points far from the origin lose nothing. The angle is
-//! atan2(|v × d|, v·d), accurate at small angles where acos(v·d / |v|) loses half its digits. A
-//! hard cone needs neither arctangent nor square root (|v × d|²·cos²α against (v·d)²·sin²α
-//! decides it), and a light whose attenuation cannot exceed 1 inside its radius needs no distance.
+//! Per point:
+//!
+//! - the offset from the apex is taken exactly in integers and rounded once to `f32` (within
+//!   256 world units of the apex: the integer part minus the apex's 2⁻¹⁶ grid point, converted,
+//!   minus the apex's fraction below 2⁻¹⁶, each step exact but the last; farther, or in a local
+//!   frame, through the exact 64-bit (or 128-bit) path), so points far from the origin lose
+//!   nothing;
+//! - the radius by |v|² against radius²; the cone by squares: (v·d)² against |v|²·cos² of each
+//!   edge with a margin of 2⁻¹⁸, and only the points inside the margins (or in the ramp) by the
+//!   tangent form |v × d|²·cos²α against (v·d)²·sin²α, exact to a few ulps at every angle;
+//! - in the ramp the angle is the arcsine of the smaller of sin θ = |v × d|/|v| (θ ≤ π/4) and
+//!   cos θ = v·d/|v| (beyond), each a product with 1/|v|: no cancellation near the axis;
+//! - the distance for the attenuation is |v|²·(1/|v|) (the ramp's reciprocal when it has one; none
+//!   when c2 = 0), the attenuation one VDIV, and none at all when it cannot exceed 1 inside the
+//!   radius.
 
 use crate::contract::Contract;
 use crate::light::{check_direction, check_location};
@@ -20,18 +35,23 @@ use crate::math;
 use crate::placement::{self, placement, q62_inverse, world_location, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
+use core::f32::consts::FRAC_PI_2;
 use core::marker::PhantomData;
 
-/// The square root and four-quadrant arctangent a float backend uses.
+/// The reciprocal square root and arcsine a float backend uses, and how it decides wide cones.
 pub trait FloatMath: Copy + core::fmt::Debug + PartialEq + private::Sealed {
     /// The backend's name, as used in tables and CSV headers.
     const NAME: &'static str;
     /// The backend's accuracy contract.
     const CONTRACT: Contract;
-    /// √x for x ≥ 0.
-    fn sqrt(x: f32) -> f32;
-    /// atan2(y, x) for y ≥ 0, x > 0, in [0, π/2].
-    fn atan2(y: f32, x: f32) -> f32;
+    /// Whether a light whose cutOffAngle is at least 2⁻⁶ rad has its cone decided by the
+    /// cosine-square test alone (within 13 ulps of cos²: 2.5e-5 rad at worst there), without the
+    /// tangent form near the edges.
+    const WIDE_CONES_BY_COSINE: bool;
+    /// 1/√x for x ≥ 0 normal (finite at 0 and for subnormals, where only x·rsqrt(x) is used).
+    fn rsqrt(x: f32) -> f32;
+    /// asin x for x in [0, 0.7072] (the smaller of sin θ and cos θ).
+    fn asin_small(x: f32) -> f32;
 }
 
 mod private {
@@ -41,12 +61,13 @@ mod private {
     impl Sealed for super::Micromath {}
 }
 
-/// `f32` with `libm`'s correctly rounded (or nearly) square root and arctangent.
+/// The accurate `f32` backend: 1/√x within 2.5 ulps, asin within 5.3e-8 rad.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Libm;
 
-/// `f32` with micromath's fast approximations (feature `micromath`).
+/// The fast `f32` backend (feature `micromath`): micromath's reciprocal square root guess and
+/// one Newton step, a short arcsine series.
 #[cfg(feature = "micromath")]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -62,8 +83,8 @@ pub const LIBM: Contract = Contract {
 };
 
 /// The micromath backend's contract: output within 2⁻²⁰ of the exact value at a point within
-/// 0.035 rad in angle (micromath's atan2, 0.002, and its square root's 6 % in |v × d|, up to
-/// 0.03 at 45°), 7 % relative in distance (its square root) and 2⁻¹⁶ in position.
+/// 0.035 rad in angle, 7 % relative in distance and 2⁻¹⁶ in position. (The kernel keeps well
+/// inside: its reciprocal square root is within 1.8e-3, its arcsine within 2.6e-4 rad.)
 #[cfg(feature = "micromath")]
 pub const MICROMATH: Contract = Contract {
     output_step: 1.0 / 1048576.0,
@@ -72,16 +93,55 @@ pub const MICROMATH: Contract = Contract {
     position: crate::POINT_RESOLUTION,
 };
 
+/// One Newton step for 1/√x from y, with h = x/2: y·(1.5 − h·y²) (relative error e → 1.5e²).
+#[inline(always)]
+fn newton(y: f32, h: f32) -> f32 {
+    y * (1.5 - h * y * y)
+}
+
+/// x + x³·(c₀ + c₁x² + …), by Horner in x².
+#[inline(always)]
+fn odd_series(x: f32, c: &[f32]) -> f32 {
+    let z = x * x;
+    let mut p = c[c.len() - 1];
+    let mut i = c.len() - 1;
+    while i > 0 {
+        i -= 1;
+        p = p * z + c[i];
+    }
+    x + x * z * p
+}
+
+/// asin x − x = x³·P(x²) on [0, 0.7072], weighted minimax of degree 5 in x²: within 5.3e-8.
+const ASIN_LIBM: [f32; 6] = [
+    0.166_638_85,
+    0.075_810_99,
+    0.036_297,
+    0.070_361_33,
+    -0.071_305_93,
+    0.111_494_05,
+];
+
+/// The same of degree 1: within 2.6e-4.
+#[cfg(feature = "micromath")]
+const ASIN_MICROMATH: [f32; 2] = [0.154_985_95, 0.131_496_45];
+
 impl FloatMath for Libm {
     const NAME: &'static str = "libm";
     const CONTRACT: Contract = LIBM;
+    const WIDE_CONES_BY_COSINE: bool = false;
 
-    fn sqrt(x: f32) -> f32 {
-        libm::sqrtf(x)
+    /// The classic guess (within 3.4 %) and three Newton steps: within 1.5e-7 (2.5 ulps).
+    #[inline(always)]
+    fn rsqrt(x: f32) -> f32 {
+        let h = 0.5 * x;
+        let y = f32::from_bits(0x5f37_59df_u32.wrapping_sub(x.to_bits() >> 1));
+        newton(newton(newton(y, h), h), h)
     }
 
-    fn atan2(y: f32, x: f32) -> f32 {
-        libm::atan2f(y, x)
+    #[inline(always)]
+    fn asin_small(x: f32) -> f32 {
+        odd_series(x, &ASIN_LIBM)
     }
 }
 
@@ -89,13 +149,18 @@ impl FloatMath for Libm {
 impl FloatMath for Micromath {
     const NAME: &'static str = "micromath";
     const CONTRACT: Contract = MICROMATH;
+    const WIDE_CONES_BY_COSINE: bool = true;
 
-    fn sqrt(x: f32) -> f32 {
-        micromath::F32Ext::sqrt(x)
+    /// micromath's `invsqrt` (the bit-level guess, within 3.4 %) and one Newton step: within
+    /// 1.8e-3.
+    #[inline(always)]
+    fn rsqrt(x: f32) -> f32 {
+        newton(micromath::F32Ext::invsqrt(x), 0.5 * x)
     }
 
-    fn atan2(y: f32, x: f32) -> f32 {
-        micromath::F32Ext::atan2(y, x)
+    #[inline(always)]
+    fn asin_small(x: f32) -> f32 {
+        odd_series(x, &ASIN_MICROMATH)
     }
 }
 
@@ -110,10 +175,30 @@ pub struct Light<M: FloatMath> {
     to_local: Option<[[i64; 3]; 3]>,
     /// The apex in 2⁻³² world units.
     location: [i64; 3],
+    /// The apex split for the short path: its 2⁻¹⁶ grid point below (floor) and what is left,
+    /// in world units (exact: 16 bits).
+    grid: [i32; 3],
+    fraction: [f32; 3],
+    /// Whether the short path applies (world frame, grid point within ±2³⁰).
+    near: bool,
     /// The unit axis in the evaluation frame.
     direction: [f32; 3],
-    /// radius² (rounded up), or infinity.
-    radius2: f32,
+    /// radius² (rounded up), or −1 when the light gives nothing (off or of intensity 0).
+    reach2: f32,
+    /// |v|² above which `at` leaves the short path: reach2 when that bounds it ([`SHORT2`] at
+    /// most), else [`SHORT2`], or −1 (every point) when the short path does not apply.
+    bound2: f32,
+    /// Whether |v|² > bound2 means the point is beyond the radius (a radius within the short
+    /// path's reach: farther points get 0 without the exact path).
+    bounded: bool,
+    /// (v·d)² ≤ |v|²·`dark_below` puts a point outside the cone: cos² cutOffAngle, less the
+    /// margin when the tangent form decides what is near the edge.
+    dark_below: f32,
+    /// (v·d)² ≥ |v|²·`lit_above` puts a point inside beamWidth (or inside a hard cone).
+    lit_above: f32,
+    /// Whether the points between the two tests are decided in the tangent form (or are all in
+    /// the ramp).
+    tangent: bool,
     cut_off: Edge,
     /// The ramp (beamWidth, 1 / (beamWidth − cutOffAngle)), if the cone has one.
     ramp: Option<(Edge, f32)>,
@@ -141,11 +226,22 @@ impl<M: FloatMath> defmt::Format for Light<M> {
     }
 }
 
+/// Where a point is in the cone.
+enum Cone {
+    /// θ ≥ cutOffAngle (or behind the light).
+    Dark,
+    /// θ ≤ beamWidth (or inside a hard cone; the apex).
+    Lit,
+    /// In the ramp: the spot factor and 1/|v|.
+    Ramp(f32, f32),
+}
+
 /// An angle of the cone with its squared cosine and sine.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Edge {
     angle: f32,
-    cos2: f32,
+    cos2: f64,
+    cos2_f32: f32,
     sin2: f32,
 }
 
@@ -154,17 +250,37 @@ impl Edge {
         let (s, c) = math::sin_cos(angle);
         Edge {
             angle: angle as f32,
-            cos2: (c * c) as f32,
+            cos2: c * c,
+            cos2_f32: (c * c) as f32,
             sin2: (s * s) as f32,
         }
     }
 
-    /// θ against this angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0: the sign of
-    /// tan²θ − tan²α, without a square root or an arctangent.
-    fn compare(&self, w2: f32, s2: f32) -> core::cmp::Ordering {
-        (w2 * self.cos2).total_cmp(&(s2 * self.sin2))
+    /// θ ≥ this angle, from w2 = |v × d|² and s2 = (v·d)², v·d > 0: tan²θ ≥ tan²α, without a
+    /// square root or an arctangent (neither side is ever NaN).
+    #[inline(always)]
+    fn reached(&self, w2: f32, s2: f32) -> bool {
+        w2 * self.cos2_f32 >= s2 * self.sin2
+    }
+
+    /// θ > this angle: tan²θ > tan²α.
+    #[inline(always)]
+    fn passed(&self, w2: f32, s2: f32) -> bool {
+        w2 * self.cos2_f32 > s2 * self.sin2
     }
 }
+
+/// The cosine-square tests' margin, relative to cos²: far above their rounding error (13 ulps
+/// of |v|²: the dot product, its square, |v|² and the product with cos²).
+const MARGIN: f64 = 1.0 / 262144.0;
+
+/// The cutOffAngle from which a backend with [`FloatMath::WIDE_CONES_BY_COSINE`] decides the
+/// cone by cosine squares alone.
+const WIDE: f64 = 1.0 / 64.0;
+
+/// The short offset path's reach in |v|²: below it every component is within 256 world units
+/// of the apex's grid point, where the path is exact (see `Light::short_offset`).
+const SHORT2: f32 = 65535.0;
 
 impl<M: FloatMath> Light<M> {
     /// Compiles `light` in world coordinates.
@@ -201,16 +317,38 @@ impl<M: FloatMath> Light<M> {
         } else {
             None
         };
+        let cut = Edge::new(cut_off);
+        let lit = match &ramp {
+            Some((beam, _)) => beam.cos2,
+            None => cut.cos2,
+        };
+        let tangent = !(M::WIDE_CONES_BY_COSINE && cut_off >= WIDE);
+        let margin = if tangent { MARGIN } else { 0.0 };
         let intensity = if light.on { light.intensity } else { 0.0 };
+        let (grid, fraction, near) = split(&to_local, &location);
+        // Rounded up past the error of |v|² in f32 (a few ulps), so that no point at or inside
+        // the radius is dropped: the spec's radius is inclusive.
+        let reach2 = if intensity > 0.0 {
+            (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32
+        } else {
+            -1.0
+        };
+        let (bound2, bounded) = bounds(near, reach2);
         Ok(Light {
             ancestors: *ancestors,
             to_local,
             location,
+            grid,
+            fraction,
+            near,
             direction: aim(&to_local, ancestors, light.direction),
-            // Rounded up past the error of |v|² in f32 (a few ulps), so that no point at or
-            // inside the radius is dropped: the spec's radius is inclusive.
-            radius2: (radius * radius * (1.0 + 1.0 / 1048576.0)) as f32,
-            cut_off: Edge::new(cut_off),
+            reach2,
+            bound2,
+            bounded,
+            dark_below: (cut.cos2 * (1.0 - margin)) as f32,
+            lit_above: (lit * (1.0 + margin)) as f32,
+            tangent,
+            cut_off: cut,
             ramp,
             attenuation: [finite(c1), finite(c2), finite(c3)],
             attenuates: c1 + c2 * radius + c3 * radius * radius > 1.0,
@@ -231,25 +369,49 @@ impl<M: FloatMath> Light<M> {
     pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
         check_location(location)?;
         self.location = world_location(&self.ancestors, location)?;
+        (self.grid, self.fraction, self.near) = split(&self.to_local, &self.location);
+        (self.bound2, self.bounded) = bounds(self.near, self.reach2);
         Ok(())
     }
 
     /// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1].
     pub fn at(&self, point: Point) -> f32 {
-        if self.intensity == 0.0 {
-            return 0.0;
-        }
-        let v = self.offset(point);
+        let v = self.short_offset(point);
         let d2 = dot(v, v);
-        if d2 > self.radius2 {
+        if d2 > self.bound2 {
+            // Beyond the radius, or (rarely) beyond the short path's reach: see `bounds`.
+            return if self.bounded {
+                0.0
+            } else {
+                self.at_far(point)
+            };
+        }
+        self.at_offset(v, d2)
+    }
+
+    /// `at` for a point the short path may not give exactly: by the exact offset. Cold.
+    #[cold]
+    #[inline(never)]
+    fn at_far(&self, point: Point) -> f32 {
+        let v = self.offset_exact(point);
+        let d2 = dot(v, v);
+        if d2 > self.reach2 {
             return 0.0;
         }
-        let spot = self.spot_of(v, d2);
-        if spot == 0.0 {
-            return 0.0;
-        }
+        self.at_offset(v, d2)
+    }
+
+    /// The light at the offset `v`, |v|² = `d2` ≤ radius².
+    #[inline(always)]
+    fn at_offset(&self, v: [f32; 3], d2: f32) -> f32 {
+        let (spot, inverse) = match self.cone(v, d2) {
+            Cone::Dark => return 0.0,
+            Cone::Lit => (1.0, None),
+            // A ramp value clamped to 0 gives 0 below too: no test.
+            Cone::Ramp(spot, inverse) => (spot, Some(inverse)),
+        };
         let attenuation = if self.attenuates {
-            self.attenuation_of(d2)
+            self.attenuation_of(d2, inverse)
         } else {
             1.0
         };
@@ -265,18 +427,49 @@ impl<M: FloatMath> Light<M> {
     /// The spot factor at `point`, in [0, 1].
     pub fn spot(&self, point: Point) -> f32 {
         let v = self.offset(point);
-        self.spot_of(v, dot(v, v))
+        match self.cone(v, dot(v, v)) {
+            Cone::Dark => 0.0,
+            Cone::Lit => 1.0,
+            Cone::Ramp(spot, _) => spot,
+        }
     }
 
     /// The attenuation factor 1 / max(c1 + c2·dL + c3·dL², 1) at `point` (ignoring the radius).
     pub fn attenuation(&self, point: Point) -> f32 {
         let v = self.offset(point);
-        self.attenuation_of(dot(v, v))
+        self.attenuation_of(dot(v, v), None)
     }
 
-    /// point − location in the light's frame: exact in integers, rounded once per component
-    /// (in the local frame, after an exact map by the Q62 inverse in 128-bit arithmetic).
+    /// point − location in the light's frame, exact in integers and rounded once per component:
+    /// by the short path when it is exact, else [`Light::offset_exact`].
     fn offset(&self, point: Point) -> [f32; 3] {
+        if self.near {
+            let v = self.short_offset(point);
+            if dot(v, v) <= SHORT2 {
+                return v;
+            }
+        }
+        self.offset_exact(point)
+    }
+
+    /// The short path: d = point − grid point in 2⁻¹⁶ units (wrapping), d·2⁻¹⁶ − fraction. For
+    /// |d| < 2²⁴ both terms are exact in `f32` and the difference is the one rounding. A larger
+    /// |d| gives a component of at least 256 − 2⁻¹⁶ in magnitude, and with |grid| ≤ 2³⁰ an
+    /// overflow lands beyond ±2³⁰: either way |v|² > [`SHORT2`], which is how the callers
+    /// know the result is exact.
+    #[inline(always)]
+    fn short_offset(&self, point: Point) -> [f32; 3] {
+        [0, 1, 2].map(|i| {
+            let d = point[i].to_bits().wrapping_sub(self.grid[i]);
+            d as f32 * (1.0 / 65536.0) - self.fraction[i]
+        })
+    }
+
+    /// The exact offset: 2⁻³²-unit integers rounded once per component (in the local frame,
+    /// after an exact map by the Q62 inverse in 128-bit arithmetic). Out of line and cold.
+    #[cold]
+    #[inline(never)]
+    fn offset_exact(&self, point: Point) -> [f32; 3] {
         let mut raw = [0i64; 3];
         for (i, r) in raw.iter_mut().enumerate() {
             *r = ((point[i].to_bits() as i64) << 16) - self.location[i];
@@ -287,41 +480,105 @@ impl<M: FloatMath> Light<M> {
         }
     }
 
-    fn spot_of(&self, v: [f32; 3], d2: f32) -> f32 {
-        if d2 == 0.0 {
-            // The apex: θ = 0.
-            return 1.0;
+    /// Where the offset `v` (|v|² = `d2`) is in the cone.
+    #[inline(always)]
+    fn cone(&self, v: [f32; 3], d2: f32) -> Cone {
+        let s = dot(v, self.direction);
+        // Table 4.7's order: θ ≥ cutOffAngle, then θ ≤ beamWidth, then the ramp. s·|s| is
+        // negative behind the light, so one test covers it. The apex (v = 0, 0 < 0 false) falls
+        // to the second test (0 ≥ 0): θ = 0.
+        let s2 = s * s;
+        if s * s.abs() < d2 * self.dark_below {
+            return Cone::Dark;
         }
-        // The angle does not depend on |v|: scaling v by a power of two first makes every
-        // product below the same for every point on a ray, underflow included.
-        let u = scaled(v);
-        let s = dot(u, self.direction);
-        if s <= 0.0 {
-            return 0.0;
+        if s2 >= d2 * self.lit_above {
+            return Cone::Lit;
         }
-        let (w2, s2) = (norm2(cross(u, self.direction)), s * s);
-        // Table 4.7's order: θ ≥ cutOffAngle, then θ ≤ beamWidth, then the ramp.
-        if self.cut_off.compare(w2, s2).is_ge() {
-            return 0.0;
-        }
-        match self.ramp {
-            Some((beam, inverse_penumbra)) if beam.compare(w2, s2).is_gt() => {
-                let theta = M::atan2(M::sqrt(w2), s);
-                ((theta - self.cut_off.angle) * inverse_penumbra).clamp(0.0, 1.0)
-            }
-            _ => 1.0,
-        }
+        self.near_edge(v, s, s2, d2)
     }
 
-    fn attenuation_of(&self, d2: f32) -> f32 {
+    /// A point the cosine-square tests left: near an edge, or in the ramp.
+    #[inline(always)]
+    fn near_edge(&self, v: [f32; 3], s: f32, s2: f32, d2: f32) -> Cone {
+        let w2 = if self.tangent {
+            let w2 = norm2(cross(v, self.direction));
+            if self.cut_off.reached(w2, s2) {
+                return Cone::Dark;
+            }
+            match self.ramp {
+                Some((beam, _)) if beam.passed(w2, s2) => w2,
+                _ => return Cone::Lit,
+            }
+        } else {
+            // Between cos² cutOffAngle and cos² beamWidth: in the ramp, s2 < d2.
+            d2 - s2
+        };
+        let Some((_, inverse_penumbra)) = self.ramp else {
+            return Cone::Lit;
+        };
+        // The arcsine of the smaller of sin θ = √w2/|v| and cos θ = s/|v|.
+        let inverse = M::rsqrt(d2);
+        let theta = if w2 <= s2 {
+            M::asin_small(w2 * M::rsqrt(w2) * inverse)
+        } else {
+            FRAC_PI_2 - M::asin_small(s * inverse)
+        };
+        let spot = ((theta - self.cut_off.angle) * inverse_penumbra).clamp(0.0, 1.0);
+        Cone::Ramp(spot, inverse)
+    }
+
+    /// The attenuation at |v|² = `d2`, with 1/|v| if known.
+    #[inline(always)]
+    fn attenuation_of(&self, d2: f32, inverse: Option<f32>) -> f32 {
         let [c1, c2, c3] = self.attenuation;
-        let sum = c1 + c2 * M::sqrt(d2) + c3 * d2;
+        let distance = match inverse {
+            Some(inverse) => d2 * inverse,
+            None if c2 == 0.0 => 0.0,
+            None => d2 * M::rsqrt(d2),
+        };
+        let sum = c1 + c2 * distance + c3 * d2;
         if sum > 1.0 {
             1.0 / sum
         } else {
             1.0
         }
     }
+}
+
+/// `bound2` and `bounded` for a light of `reach2`: with the short path and a radius within its
+/// reach, |v|² > reach2 means beyond the radius even where the short path is not exact (its
+/// |v|² is then above [`SHORT2`], and so is the exact one, less 2⁻¹⁶ in each component).
+const fn bounds(near: bool, reach2: f32) -> (f32, bool) {
+    if !near {
+        (-1.0, false)
+    } else if reach2 <= SHORT2 {
+        (reach2, true)
+    } else {
+        (SHORT2, false)
+    }
+}
+
+/// The apex's 2⁻¹⁶ grid point (floor), its fraction below in world units and whether the short
+/// offset path applies (world frame, grid point within ±2³⁰).
+const fn split(
+    to_local: &Option<[[i64; 3]; 3]>,
+    location: &[i64; 3],
+) -> ([i32; 3], [f32; 3], bool) {
+    let mut grid = [0i32; 3];
+    let mut fraction = [0f32; 3];
+    let mut near = to_local.is_none();
+    let mut i = 0;
+    while i < 3 {
+        let g = location[i] >> 16;
+        if g < -(1 << 30) || g > 1 << 30 {
+            near = false;
+        } else {
+            grid[i] = g as i32;
+        }
+        fraction[i] = (location[i] & 0xffff) as f32 * (1.0 / 4294967296.0);
+        i += 1;
+    }
+    (grid, fraction, near)
 }
 
 /// The unit axis in the evaluation frame: `direction` through the linear part (world frame) or
@@ -395,15 +652,6 @@ fn to_f32_wide(x: i128, e: i32) -> f32 {
     }
 }
 
-/// `v` times the power of two that brings its largest component into [1, 2) (exact).
-fn scaled(v: [f32; 3]) -> [f32; 3] {
-    let largest = v[0].abs().max(v[1].abs()).max(v[2].abs());
-    // The biased exponent e of `largest`; 2^(127 − (e − 127)) has biased exponent 254 − e.
-    let e = largest.to_bits() >> 23;
-    let k = f32::from_bits(254u32.saturating_sub(e).max(1) << 23);
-    v.map(|x| x * k)
-}
-
 /// `x` as f32, saturated at ±f32::MAX (an infinite coefficient would make 0·∞ at the apex).
 const fn finite(x: f64) -> f32 {
     (x as f32).clamp(-f32::MAX, f32::MAX)
@@ -428,6 +676,96 @@ fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The reciprocal square roots' documented bounds, on every 3rd f32 of [1, 4) (both
+    /// exponent parities; the guess and the steps scale exactly by 4 elsewhere).
+    #[test]
+    fn reciprocal_square_roots_within_their_bounds() {
+        let (mut libm, mut micro) = (0f64, 0f64);
+        let mut b = 1.0f32.to_bits();
+        while b < 4.0f32.to_bits() {
+            let x = f32::from_bits(b);
+            let exact = 1.0 / libm::sqrt(x as f64);
+            libm = libm.max((Libm::rsqrt(x) as f64 / exact - 1.0).abs());
+            #[cfg(feature = "micromath")]
+            {
+                micro = micro.max((Micromath::rsqrt(x) as f64 / exact - 1.0).abs());
+            }
+            b += 3;
+        }
+        assert!(libm <= 1.5e-7, "libm rsqrt {libm:e}");
+        assert!(micro <= 1.8e-3, "micromath rsqrt {micro:e}");
+        // Finite at 0 and for subnormals, where only x·rsqrt(x) (0) is used.
+        for x in [0.0, f32::from_bits(1), f32::MIN_POSITIVE / 2.0] {
+            assert!(Libm::rsqrt(x).is_finite() && x * Libm::rsqrt(x) < 1e-18);
+        }
+    }
+
+    /// The arcsine series' documented bounds over [0, 0.7072], f32 evaluation included.
+    #[test]
+    fn arcsine_series_within_their_bounds() {
+        let (mut libm, mut micro) = (0f64, 0f64);
+        for i in 0..=200_000 {
+            let x = (0.7072 * i as f64 / 200_000.0) as f32;
+            let exact = libm::asin(x as f64);
+            libm = libm.max((Libm::asin_small(x) as f64 - exact).abs());
+            #[cfg(feature = "micromath")]
+            {
+                micro = micro.max((Micromath::asin_small(x) as f64 - exact).abs());
+            }
+        }
+        assert!(libm <= 1.2e-7, "libm asin {libm:e}");
+        assert!(micro <= 2.6e-4, "micromath asin {micro:e}");
+    }
+
+    /// The short offset path gives the exact path's offset bit for bit wherever it is trusted
+    /// (|v|² ≤ SHORT2), and is not trusted beyond 256 units or on an overflow.
+    #[test]
+    fn short_offset_is_the_exact_offset() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut trusted = 0;
+        for k in 0..20_000 {
+            let r = next();
+            // Locations on coarse and fine grids, near and far from the origin.
+            let scale = [1.0, 300.0, 20_000.0][k % 3];
+            let location = [0, 1, 2].map(|i| {
+                let c = ((r >> (i * 20)) as u32 as f32 / u32::MAX as f32 - 0.5) * scale;
+                if k % 2 == 0 {
+                    (c * 16.0).round() / 16.0
+                } else {
+                    c
+                }
+            });
+            let light = SpotLight {
+                location,
+                ..SpotLight::VRML97
+            };
+            let compiled = LibmLight::compile(&light).unwrap();
+            let b = next();
+            let spread = [1 << 18, 1 << 25, u32::MAX][(b % 3) as usize];
+            let point = [0, 1, 2].map(|i| {
+                let raw = (b >> (i * 21)) as u32 % spread;
+                crate::I16F16::from_bits(raw.wrapping_sub(spread / 2) as i32)
+            });
+            let short = compiled.short_offset(point);
+            if compiled.near && dot(short, short) <= SHORT2 {
+                trusted += 1;
+                assert_eq!(
+                    short,
+                    compiled.offset_exact(point),
+                    "{location:?} {point:?}"
+                );
+            }
+            assert_eq!(compiled.offset(point), compiled.offset_exact(point));
+        }
+        assert!(trusted > 5_000, "{trusted}");
+    }
 
     #[test]
     fn wide_conversion_is_correctly_rounded() {
