@@ -1,35 +1,10 @@
-//! Float backends for parts with an FPU (Cortex-M4F and up): the same lights, evaluated in `f32`.
-//!
-//! [`Light<M>`] compiles like the fixed tiers (validation, ancestor transforms, folding a uniform
-//! scale into the light) and evaluates each point in `f32` the way the fixed kernel does, with no
-//! arccosine, arctangent, square root or library call per point; the two backends differ only in
-//! their reciprocal square root and their arcsine series ([`FloatMath`]):
-//!
-//! - [`Libm`], the accurate one: 1/√x by a bit-level guess and three Newton steps (within 2.5
-//!   ulps), asin by a degree-13 odd series (within 5.3e-8 rad); contract [`LIBM`]. (The name is
-//!   the backend's history: it called `libm::sqrtf` and `libm::atan2f`, software routines on
-//!   the M4F; it now needs neither.)
-//! - [`Micromath`], the fast one: micromath's `invsqrt` guess and one Newton step (within
-//!   1.8e-3 relative), asin by a degree-5 series (within 2.6e-4 rad), the cone of a light whose
-//!   cutOffAngle is at least 2⁻⁶ rad decided in cosine squares alone; contract [`MICROMATH`].
-//!
-//! Per point:
-//!
-//! - the offset from the apex is taken exactly in integers and rounded once to `f32` (within
-//!   256 world units of the apex: the integer part minus the apex's 2⁻¹⁶ grid point, converted,
-//!   minus the apex's fraction below 2⁻¹⁶, each step exact but the last; farther, or in a local
-//!   frame, through the exact 64-bit (or 128-bit) path), so points far from the origin lose
-//!   nothing;
-//! - the radius by |v|² against radius²; the cone by squares: (v·d)² against |v|²·cos² of each
-//!   edge with a margin of 2⁻¹⁸, and only the points inside the margins (or in the ramp) by the
-//!   tangent form |v × d|²·cos²α against (v·d)²·sin²α, exact to a few ulps at every angle;
-//! - in the ramp the angle is the arcsine of the smaller of sin θ = |v × d|/|v| (θ ≤ π/4) and
-//!   cos θ = v·d/|v| (beyond), each a product with 1/|v|: no cancellation near the axis;
-//! - the distance for the attenuation is |v|²·(1/|v|) (the ramp's reciprocal when it has one; none
-//!   when c2 = 0), the attenuation one VDIV, and none at all when it cannot exceed 1 inside the
-//!   radius.
+//! A light compiled for a float backend, and its per-point evaluation.
 
-use crate::contract::Contract;
+use super::backend::FloatMath;
+#[cfg(feature = "micromath")]
+use super::backend::Micromath;
+use super::backend::{Libm, LIBM};
+use super::vector::{cross, dot, finite, local_offset, norm2, to_f32};
 use crate::light::{check_direction, check_location};
 use crate::math;
 use crate::placement::{self, placement, q62_inverse, world_location, CompileError};
@@ -37,132 +12,6 @@ use crate::transform::{Affine, Shape};
 use crate::{Point, SpotLight};
 use core::f32::consts::FRAC_PI_2;
 use core::marker::PhantomData;
-
-/// The reciprocal square root and arcsine a float backend uses, and how it decides wide cones.
-pub trait FloatMath: Copy + core::fmt::Debug + PartialEq + private::Sealed {
-    /// The backend's name, as used in tables and CSV headers.
-    const NAME: &'static str;
-    /// The backend's accuracy contract.
-    const CONTRACT: Contract;
-    /// Whether a light whose cutOffAngle is at least 2⁻⁶ rad has its cone decided by the
-    /// cosine-square test alone (within 13 ulps of cos²: 2.5e-5 rad at worst there), without the
-    /// tangent form near the edges.
-    const WIDE_CONES_BY_COSINE: bool;
-    /// 1/√x for x ≥ 0 normal (finite at 0 and for subnormals, where only x·rsqrt(x) is used).
-    fn rsqrt(x: f32) -> f32;
-    /// asin x for x in [0, 0.7072] (the smaller of sin θ and cos θ).
-    fn asin_small(x: f32) -> f32;
-}
-
-mod private {
-    pub trait Sealed {}
-    impl Sealed for super::Libm {}
-    #[cfg(feature = "micromath")]
-    impl Sealed for super::Micromath {}
-}
-
-/// The accurate `f32` backend: 1/√x within 2.5 ulps, asin within 5.3e-8 rad.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Libm;
-
-/// The fast `f32` backend (feature `micromath`): micromath's reciprocal square root guess and
-/// one Newton step, a short arcsine series.
-#[cfg(feature = "micromath")]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Micromath;
-
-/// The `f32` + libm backend's contract: output within 2⁻²⁰ of the exact value at a point within
-/// 2⁻²⁰ rad in angle, 2⁻²⁰ relative in distance and 2⁻¹⁶ in position.
-pub const LIBM: Contract = Contract {
-    output_step: 1.0 / 1048576.0,
-    angle: 1.0 / 1048576.0,
-    distance: 1.0 / 1048576.0,
-    position: crate::POINT_RESOLUTION,
-};
-
-/// The micromath backend's contract: output within 2⁻²⁰ of the exact value at a point within
-/// 0.035 rad in angle, 7 % relative in distance and 2⁻¹⁶ in position. (The kernel keeps well
-/// inside: its reciprocal square root is within 1.8e-3, its arcsine within 2.6e-4 rad.)
-#[cfg(feature = "micromath")]
-pub const MICROMATH: Contract = Contract {
-    output_step: 1.0 / 1048576.0,
-    angle: 0.035,
-    distance: 0.07,
-    position: crate::POINT_RESOLUTION,
-};
-
-/// One Newton step for 1/√x from y, with h = x/2: y·(1.5 − h·y²) (relative error e → 1.5e²).
-#[inline(always)]
-fn newton(y: f32, h: f32) -> f32 {
-    y * (1.5 - h * y * y)
-}
-
-/// x + x³·(c₀ + c₁x² + …), by Horner in x².
-#[inline(always)]
-fn odd_series(x: f32, c: &[f32]) -> f32 {
-    let z = x * x;
-    let mut p = c[c.len() - 1];
-    let mut i = c.len() - 1;
-    while i > 0 {
-        i -= 1;
-        p = p * z + c[i];
-    }
-    x + x * z * p
-}
-
-/// asin x − x = x³·P(x²) on [0, 0.7072], weighted minimax of degree 5 in x²: within 5.3e-8.
-const ASIN_LIBM: [f32; 6] = [
-    0.166_638_85,
-    0.075_810_99,
-    0.036_297,
-    0.070_361_33,
-    -0.071_305_93,
-    0.111_494_05,
-];
-
-/// The same of degree 1: within 2.6e-4.
-#[cfg(feature = "micromath")]
-const ASIN_MICROMATH: [f32; 2] = [0.154_985_95, 0.131_496_45];
-
-impl FloatMath for Libm {
-    const NAME: &'static str = "libm";
-    const CONTRACT: Contract = LIBM;
-    const WIDE_CONES_BY_COSINE: bool = false;
-
-    /// The classic guess (within 3.4 %) and three Newton steps: within 1.5e-7 (2.5 ulps).
-    #[inline(always)]
-    fn rsqrt(x: f32) -> f32 {
-        let h = 0.5 * x;
-        let y = f32::from_bits(0x5f37_59df_u32.wrapping_sub(x.to_bits() >> 1));
-        newton(newton(newton(y, h), h), h)
-    }
-
-    #[inline(always)]
-    fn asin_small(x: f32) -> f32 {
-        odd_series(x, &ASIN_LIBM)
-    }
-}
-
-#[cfg(feature = "micromath")]
-impl FloatMath for Micromath {
-    const NAME: &'static str = "micromath";
-    const CONTRACT: Contract = MICROMATH;
-    const WIDE_CONES_BY_COSINE: bool = true;
-
-    /// micromath's `invsqrt` (the bit-level guess, within 3.4 %) and one Newton step: within
-    /// 1.8e-3.
-    #[inline(always)]
-    fn rsqrt(x: f32) -> f32 {
-        newton(micromath::F32Ext::invsqrt(x), 0.5 * x)
-    }
-
-    #[inline(always)]
-    fn asin_small(x: f32) -> f32 {
-        odd_series(x, &ASIN_MICROMATH)
-    }
-}
 
 /// A light compiled for a float backend: the `f32` + libm one is [`LibmLight`], micromath's
 /// [`MicromathLight`].
@@ -592,131 +441,9 @@ const fn aim(
     [u[0] as f32, u[1] as f32, u[2] as f32]
 }
 
-/// x·2^e as f32, correctly rounded (so that doubling x doubles the result exactly), for
-/// −95 ≤ e ≤ −29: the magnitude's top 32 bits with a sticky bit, converted once.
-fn to_f32(x: i64, e: i32) -> f32 {
-    let m = x.unsigned_abs();
-    if m == 0 {
-        return 0.0;
-    }
-    let lz = m.leading_zeros();
-    let n = m << lz;
-    let top = (n >> 32) as u32 | (n as u32 != 0) as u32;
-    // 2^(32 − lz + e), within f32's normal range for the e above.
-    let scale = f32::from_bits(((127 + 32 - lz as i32 + e) as u32) << 23);
-    let magnitude = top as f32 * scale;
-    if x < 0 {
-        -magnitude
-    } else {
-        magnitude
-    }
-}
-
-/// The offset `raw` (2⁻³² world units) in the evaluation frame of a light under a non-uniform
-/// scale, inverse · raw · 2^-exp in world units, that is m · raw · 2^(−62 − 32): mapped exactly,
-/// rounded once per component. Out of line and cold, as the tiers' local frame is.
-#[cold]
-#[inline(never)]
-fn local_offset(m: &[[i64; 3]; 3], raw: &[i64; 3]) -> [f32; 3] {
-    let l = placement::map(m, raw);
-    [
-        to_f32_wide(l[0], -placement::MAP_BITS - 32),
-        to_f32_wide(l[1], -placement::MAP_BITS - 32),
-        to_f32_wide(l[2], -placement::MAP_BITS - 32),
-    ]
-}
-
-/// x·2^e as f32, correctly rounded, for |x| < 2^127 and −94 ≤ e ≤ −29: [`to_f32`] of the
-/// magnitude's top 63 bits with a sticky bit (on 64-bit halves: no 128-bit shift calls). One
-/// copy, not inlined three times.
-#[inline(never)]
-fn to_f32_wide(x: i128, e: i32) -> f32 {
-    let m = x.unsigned_abs();
-    let (hi, lo) = ((m >> 64) as u64, m as u64);
-    // The bit length less 63, when above 63: in 1..=64.
-    let shift = if hi != 0 {
-        65 - hi.leading_zeros()
-    } else {
-        (lo >> 63) as u32
-    };
-    let kept = match shift {
-        0 => lo,
-        64 => hi | (lo != 0) as u64,
-        _ => (hi << (64 - shift)) | (lo >> shift) | (lo << (64 - shift) != 0) as u64,
-    };
-    let magnitude = to_f32(kept as i64, e + shift as i32);
-    if x < 0 {
-        -magnitude
-    } else {
-        magnitude
-    }
-}
-
-/// `x` as f32, saturated at ±f32::MAX (an infinite coefficient would make 0·∞ at the apex).
-const fn finite(x: f64) -> f32 {
-    (x as f32).clamp(-f32::MAX, f32::MAX)
-}
-
-fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn norm2(a: [f32; 3]) -> f32 {
-    dot(a, a)
-}
-
-fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The reciprocal square roots' documented bounds, on every 3rd f32 of [1, 4) (both
-    /// exponent parities; the guess and the steps scale exactly by 4 elsewhere).
-    #[test]
-    fn reciprocal_square_roots_within_their_bounds() {
-        let (mut libm, mut micro) = (0f64, 0f64);
-        let mut b = 1.0f32.to_bits();
-        while b < 4.0f32.to_bits() {
-            let x = f32::from_bits(b);
-            let exact = 1.0 / libm::sqrt(x as f64);
-            libm = libm.max((Libm::rsqrt(x) as f64 / exact - 1.0).abs());
-            #[cfg(feature = "micromath")]
-            {
-                micro = micro.max((Micromath::rsqrt(x) as f64 / exact - 1.0).abs());
-            }
-            b += 3;
-        }
-        assert!(libm <= 1.5e-7, "libm rsqrt {libm:e}");
-        assert!(micro <= 1.8e-3, "micromath rsqrt {micro:e}");
-        // Finite at 0 and for subnormals, where only x·rsqrt(x) (0) is used.
-        for x in [0.0, f32::from_bits(1), f32::MIN_POSITIVE / 2.0] {
-            assert!(Libm::rsqrt(x).is_finite() && x * Libm::rsqrt(x) < 1e-18);
-        }
-    }
-
-    /// The arcsine series' documented bounds over [0, 0.7072], f32 evaluation included.
-    #[test]
-    fn arcsine_series_within_their_bounds() {
-        let (mut libm, mut micro) = (0f64, 0f64);
-        for i in 0..=200_000 {
-            let x = (0.7072 * i as f64 / 200_000.0) as f32;
-            let exact = libm::asin(x as f64);
-            libm = libm.max((Libm::asin_small(x) as f64 - exact).abs());
-            #[cfg(feature = "micromath")]
-            {
-                micro = micro.max((Micromath::asin_small(x) as f64 - exact).abs());
-            }
-        }
-        assert!(libm <= 1.2e-7, "libm asin {libm:e}");
-        assert!(micro <= 2.6e-4, "micromath asin {micro:e}");
-    }
 
     /// The short offset path gives the exact path's offset bit for bit wherever it is trusted
     /// (|v|² ≤ SHORT2), and is not trusted beyond 256 units or on an overflow.
@@ -765,28 +492,5 @@ mod tests {
             assert_eq!(compiled.offset(point), compiled.offset_exact(point));
         }
         assert!(trusted > 5_000, "{trusted}");
-    }
-
-    #[test]
-    fn wide_conversion_is_correctly_rounded() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        for k in 0..20_000u32 {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            // Magnitudes of every length up to 127 bits, ties and sticky bits included.
-            let m = ((x as u128) << 64 | x.rotate_left(k) as u128) >> (1 + k % 127);
-            let m = if k % 5 == 0 {
-                m & !((1 << (k % 90)) - 1)
-            } else {
-                m
-            } as i128;
-            for v in [m, -m] {
-                for e in [-94, -62, -29] {
-                    let expected = v as f32 * f32::from_bits(((127 + e) as u32) << 23);
-                    assert_eq!(to_f32_wide(v, e), expected, "{v} · 2^{e}");
-                }
-            }
-        }
     }
 }
