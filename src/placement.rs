@@ -251,8 +251,8 @@ fn mul_i64(a: i64, b: i64) -> i128 {
     }
 }
 
-/// [`fixmath::mul_wide`], out of line on ARMv6-M (where it is sixteen instructions of 16-bit
-/// pieces, four times in [`mul_i64`]), inline elsewhere (one long multiply).
+/// [`fixmath::mul_wide`], out of line on ARMv6-M (where it is built of 16-bit pieces and
+/// [`mul_i64`] takes it four times), inline elsewhere (one long multiply).
 #[cfg_attr(all(target_arch = "arm", not(target_has_atomic = "32")), inline(never))]
 #[cfg_attr(
     not(all(target_arch = "arm", not(target_has_atomic = "32"))),

@@ -60,14 +60,16 @@
 
 pub mod files;
 pub mod map;
+mod source;
 mod text;
 
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
 
+use source::{scene_source, write_points};
 use spotlight::{fast, precise, CompileError, Point};
 use spotlight_scene::{Options, PlacedLight, Scene, SceneError, WarningKind, Workspace};
-use std::fmt::{self, Write as _};
+use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// The most lights a baked scene holds.
@@ -81,8 +83,8 @@ const WARNINGS: usize = 1024;
 const NAMES: usize = 4096;
 const NODES: usize = 8192;
 
-/// The loading thread's stack: the scene (0.7 MB) lives on it, and the workspace (2.4 MB) passes
-/// through it into its `Box`.
+/// The loading thread's stack: the scene lives on it, and the workspace passes through it into
+/// its `Box`.
 const STACK: usize = 256 << 20;
 
 /// The scene as the bake loads it.
@@ -421,179 +423,5 @@ impl Baked {
             lines.push(format!("cargo:warning={}", text::excerpt_to(warning, 1000)));
         }
         lines
-    }
-}
-
-/// An `f32` as a Rust literal that reads back bit for bit (the shortest that does, as `Debug`
-/// writes it: `0.2`, `1.0`, `-0.0`, `1e-7`).
-fn literal(x: f32) -> String {
-    let s = format!("{x:?}");
-    debug_assert_eq!(s.parse::<f32>().map(f32::to_bits), Ok(x.to_bits()));
-    s
-}
-
-/// `[a, b, c]` of literals.
-fn vector(v: [f32; 3]) -> String {
-    format!("[{}, {}, {}]", literal(v[0]), literal(v[1]), literal(v[2]))
-}
-
-/// A light's description for comments and panics: `SpotLight Name at file:line:column`, and
-/// what placed it, on one line (its control characters [escaped](text::escape)).
-fn describe(placed: &PlacedLight<'_>) -> String {
-    let mut s = String::from("SpotLight");
-    if let Some(name) = placed.name {
-        s += " ";
-        s += &text::escape(name);
-    }
-    let _ = write!(s, " at {}", text::escape(&placed.origin.to_string()));
-    if !placed.chain.steps().is_empty() {
-        let _ = write!(s, ", placed by {}", text::escape(&placed.chain.to_string()));
-    }
-    s
-}
-
-/// The source of the scene's items: `Tier`, `PLACED`, `LIGHTS`, `NAMES` and `RIG`.
-fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String {
-    let n = lights.len();
-    let mut s = String::new();
-    let tier_path = tier.type_path();
-    let _ = writeln!(
-        s,
-        "// Baked by spotlight-bake {} from {}, {n} lights in the `{}` tier. Do not edit: the \
-         build script writes it.\n// Every item allows dead code: a firmware uses what it needs.",
-        env!("CARGO_PKG_VERSION"),
-        text::escape(&scene.to_string_lossy()),
-        tier.module()
-    );
-    let _ = writeln!(
-        s,
-        "\n/// The tier the lights are compiled for.\n#[allow(dead_code)]\npub type Tier = {tier_path};"
-    );
-    let _ = writeln!(
-        s,
-        "\n/// Each light's fields as read and its composed ancestor transform, in scene order.\n\
-         #[allow(dead_code)]\n\
-         // The default beamWidth and cutOffAngle are π/2 and π/4 as f32 literals, not constants.\n\
-         #[allow(clippy::approx_constant)]\npub const PLACED: [(::spotlight::SpotLight, ::spotlight::Affine); {n}] = ["
-    );
-    for placed in lights {
-        let l = &placed.light;
-        let a = &placed.ancestors;
-        let _ = writeln!(s, "    // {}", describe(placed));
-        let _ = writeln!(s, "    (\n        ::spotlight::SpotLight {{");
-        let _ = writeln!(
-            s,
-            "            ambient_intensity: {},\n            attenuation: {},\n            \
-             beam_width: {},\n            color: {},\n            cut_off_angle: {},\n            \
-             direction: {},\n            intensity: {},\n            location: {},\n            \
-             on: {},\n            radius: {},",
-            literal(l.ambient_intensity),
-            vector(l.attenuation),
-            literal(l.beam_width),
-            vector(l.color),
-            literal(l.cut_off_angle),
-            vector(l.direction),
-            literal(l.intensity),
-            vector(l.location),
-            l.on,
-            literal(l.radius),
-        );
-        let _ = writeln!(
-            s,
-            "        }},\n        ::spotlight::Affine {{\n            linear: [{}, {}, {}],\n            \
-             translation: {},\n        }},\n    ),",
-            vector(a.linear[0]),
-            vector(a.linear[1]),
-            vector(a.linear[2]),
-            vector(a.translation)
-        );
-    }
-    let _ = writeln!(s, "];");
-    let _ = writeln!(
-        s,
-        "\n/// The lights compiled for `Tier` by rustc while it builds the firmware \
-         (`Light::compile_placed` is a `const fn`).\n#[allow(dead_code)]\n\
-         pub const LIGHTS: [::spotlight::Light<Tier>; {n}] = ["
-    );
-    for (i, placed) in lights.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "    match ::spotlight::Light::<Tier>::compile_placed(&PLACED[{i}].0, &PLACED[{i}].1) {{\n        \
-             Ok(light) => light,\n        Err(_) => panic!({:?}),\n    }},",
-            // A panic message is a format string: its braces doubled.
-            format!("{} does not compile", describe(placed))
-                .replace('{', "{{")
-                .replace('}', "}}")
-        );
-    }
-    let _ = writeln!(s, "];");
-    let names: Vec<String> = lights
-        .iter()
-        .map(|l| match l.name {
-            Some(name) => format!("Some({name:?})"),
-            None => "None".into(),
-        })
-        .collect();
-    let _ = writeln!(
-        s,
-        "\n/// The lights' DEF names.\n#[allow(dead_code)]\npub const NAMES: [Option<&str>; {n}] = [{}];",
-        names.join(", ")
-    );
-    let _ = writeln!(
-        s,
-        "\n/// The lights as a rig.\n#[allow(dead_code)]\n\
-         pub const RIG: ::spotlight::Rig<Tier, {n}> = ::spotlight::Rig::from_lights(LIGHTS);"
-    );
-    s
-}
-
-/// The map's items: `POINTS`.
-fn write_points(s: &mut String, points: &[Point], map: &LedMap) {
-    let _ = writeln!(
-        s,
-        "\n/// The LEDs' positions from {} (unit {}, scale {}), in the map's order.\n\
-         #[allow(dead_code)]\npub const POINTS: [::spotlight::Point; {}] = [",
-        text::escape(&map.path().to_string_lossy()),
-        map.unit_and_scale().0.symbol(),
-        map.unit_and_scale().1,
-        points.len()
-    );
-    for (i, p) in points.iter().enumerate() {
-        let bits = p.map(|c| format!("::spotlight::I16F16::from_bits({})", c.to_bits()));
-        let _ = writeln!(
-            s,
-            "    // {i}: ({}, {}, {})\n    [{}, {}, {}],",
-            p[0], p[1], p[2], bits[0], bits[1], bits[2]
-        );
-    }
-    let _ = writeln!(s, "];");
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Every literal reads back bit for bit, at the extremes too.
-    #[test]
-    fn literals_round_trip() {
-        let values = [
-            0.0,
-            -0.0,
-            0.1,
-            0.2,
-            1.0 / 3.0,
-            f32::MIN_POSITIVE,
-            f32::from_bits(1),
-            f32::MAX,
-            -f32::MAX,
-            1e-7,
-            123456789.0,
-            core::f32::consts::FRAC_PI_2,
-        ];
-        for x in values {
-            let s = literal(x);
-            assert_eq!(s.parse::<f32>().unwrap().to_bits(), x.to_bits(), "{s}");
-            assert!(s.contains(['.', 'e']), "{s} is not a float literal");
-        }
     }
 }
