@@ -14,9 +14,9 @@ use core::hint::black_box;
 use core::panic::PanicInfo;
 use core::sync::atomic::{compiler_fence, Ordering};
 use cortex_m_rt::entry;
-use spotlight::I16F16;
 use spotlight::output::{Carry, Gamma, SRGB};
 use spotlight::Rig;
+use spotlight::I16F16;
 use spotlight::{fast, precise, Affine, Light, Point, SpotLight, Tier};
 
 /// A soft-edged, attenuated light 3 units up, pointing down.

@@ -23,9 +23,9 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use defmt_semihosting as _;
 use spotlight::fast::Level;
-use spotlight::I16F16;
-use spotlight::Rig;
 use spotlight::Point;
+use spotlight::Rig;
+use spotlight::I16F16;
 
 /// The stage's lights, baked by `build.rs`.
 mod stage {
