@@ -24,24 +24,7 @@ const REGRESSIONS: [(&str, usize); 4] = [("light", 0), ("eval", 8), ("reaim", 1)
 
 /// Replays every file in `fuzz/<dir>/<target>/`; a missing folder replays none.
 fn replay(dir: &str, target: &str, run: Target) -> usize {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("fuzz")
-        .join(dir)
-        .join(target);
-    let entries = match fs::read_dir(&dir) {
-        Ok(entries) => entries,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return 0,
-        Err(e) => panic!("{}: {e}", dir.display()),
-    };
-    let mut count = 0;
-    for entry in entries {
-        let path = entry.unwrap().path();
-        let data = fs::read(&path).unwrap();
-        let outcome = std::panic::catch_unwind(|| run(&data));
-        assert!(outcome.is_ok(), "{target}: {} fails", path.display());
-        count += 1;
-    }
-    count
+    testkit::fuzz::replay(Path::new(env!("CARGO_MANIFEST_DIR")), dir, target, run)
 }
 
 #[test]

@@ -12,6 +12,7 @@ mod input;
 mod layout;
 mod light;
 mod reaim;
+mod replay;
 mod scene;
 
 pub use edge::Seed;
@@ -20,6 +21,7 @@ pub use input::{EvalInput, Fields, Placement, ReaimInput, Where};
 pub use layout::Encode;
 pub use light::light;
 pub use reaim::reaim;
+pub use replay::replay;
 pub use scene::{scene, SCENE_LIGHTS};
 
 use arbitrary::Arbitrary;
