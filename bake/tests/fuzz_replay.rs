@@ -1,5 +1,5 @@
 //! Replays the committed seeds of the map fuzz targets (`fuzz/seeds/map_json/`,
-//! `fuzz/seeds/map_csv/`) and their minimised findings (`fuzz/regressions/<target>/`, none yet)
+//! `fuzz/seeds/map_csv/`) and their minimised findings (`fuzz/regressions/<target>/`)
 //! through the harness the targets run (`tests/harness/mod.rs`).
 
 mod harness;
@@ -34,9 +34,17 @@ fn seeds_pass() {
     }
 }
 
+/// How many minimised findings each target has committed under `fuzz/regressions/<target>/`.
+const REGRESSIONS: [(&str, usize); 2] = [("map_json", 0), ("map_csv", 1)];
+
 #[test]
 fn regressions_pass() {
-    for (target, run) in TARGETS {
-        replay("regressions", target, run);
+    for ((target, run), (name, count)) in TARGETS.into_iter().zip(REGRESSIONS) {
+        assert_eq!(target, name);
+        assert_eq!(
+            replay("regressions", target, run),
+            count,
+            "{target}'s regressions"
+        );
     }
 }

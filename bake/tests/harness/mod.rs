@@ -99,13 +99,18 @@ pub fn map_csv(data: &[u8]) {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
+    // A text starting with `[` is the JSON form, `map_json`'s to check.
+    let body = text.strip_prefix('\u{feff}').unwrap_or(text);
+    if body.trim_start().starts_with('[') {
+        return;
+    }
     let ours = parse(text, Unit::Metre, 1.0);
     match &ours {
         Err(e) => check_error(text, e),
+        // A header line, then at most a point a line.
         Ok(points) => assert!(points.len() < lines(text), "{text:?}"),
     }
-    let body = text.strip_prefix('\u{feff}').unwrap_or(text);
-    if body.trim_start().starts_with('[') || text.contains('\r') {
+    if text.contains('\r') {
         return;
     }
     for end in ["\r\n", "\r"] {
