@@ -59,13 +59,23 @@ fn regressions_are_committed_and_pass() {
             "fuzz/regressions/{target}/: files replayed (update REGRESSIONS when adding one)"
         );
     }
-    // No folder for a target the replay does not know.
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fuzz/regressions");
-    for entry in fs::read_dir(&root).unwrap() {
-        let name = entry.unwrap().file_name();
+    // No folder for a target `fuzz/Cargo.toml` does not declare (the bake's targets replay in
+    // its own test).
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let declared = testkit::fuzz::targets(root);
+    for dir in ["seeds", "regressions"] {
+        for entry in fs::read_dir(root.join("fuzz").join(dir)).unwrap() {
+            let name = entry.unwrap().file_name();
+            assert!(
+                declared.iter().any(|t| name == t.as_str()),
+                "fuzz/{dir}/{name:?} is not a target of fuzz/Cargo.toml"
+            );
+        }
+    }
+    for (target, _) in TARGETS {
         assert!(
-            REGRESSIONS.iter().any(|(t, _)| name == *t),
-            "fuzz/regressions/{name:?} is not a fuzz target"
+            declared.iter().any(|t| t == target),
+            "{target} is not in fuzz/Cargo.toml"
         );
     }
 }

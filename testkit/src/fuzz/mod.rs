@@ -21,7 +21,7 @@ pub use input::{EvalInput, Fields, Placement, ReaimInput, Where};
 pub use layout::Encode;
 pub use light::light;
 pub use reaim::reaim;
-pub use replay::replay;
+pub use replay::{replay, targets};
 pub use scene::{scene, SCENE_LIGHTS};
 
 use arbitrary::Arbitrary;

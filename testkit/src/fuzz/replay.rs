@@ -23,3 +23,27 @@ pub fn replay(root: &Path, dir: &str, target: &str, run: fn(&[u8])) -> usize {
     }
     count
 }
+
+/// The names of the fuzz targets `fuzz/Cargo.toml` under `root` declares (its `[[bin]]` names).
+pub fn targets(root: &Path) -> Vec<String> {
+    let manifest = root.join("fuzz/Cargo.toml");
+    let text =
+        fs::read_to_string(&manifest).unwrap_or_else(|e| panic!("{}: {e}", manifest.display()));
+    let mut names = Vec::new();
+    let mut in_bin = false;
+    for line in text.lines().map(str::trim) {
+        if line.starts_with('[') {
+            in_bin = line == "[[bin]]";
+        } else if let Some(value) = line.strip_prefix("name") {
+            let value = value
+                .trim_start()
+                .trim_start_matches('=')
+                .trim()
+                .trim_matches('"');
+            if in_bin {
+                names.push(value.to_owned());
+            }
+        }
+    }
+    names
+}
