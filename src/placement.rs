@@ -150,6 +150,103 @@ pub(crate) const fn world_location(
     Ok(raw)
 }
 
+/// The light's world location in raw units (2⁻³²) for a location `p` in its local frame given
+/// as the bits of an I16F16 vector, in integers alone (the fixed-point sibling of
+/// [`world_location`], for [`Light::move_to`](crate::Light::move_to)): `linear · p +
+/// translation` with each f32 entry read from its bits, each of the twelve terms exact before it
+/// is rounded to a raw unit, so the result is within 2 raw units (2⁻³¹ world units) of the exact
+/// value. An identity linear part with no translation is a shift alone. A world component
+/// beyond ±[`LOCATION_LIMIT`] is [`CompileError::LocationOutOfRange`], with its value truncated
+/// to f64 (±∞ where a single term exceeds 2⁹³ world units, which is refused even if the other
+/// terms would cancel it).
+pub(crate) fn world_location_fixed(
+    ancestors: &Affine,
+    p: [i32; 3],
+) -> Result<[i64; 3], CompileError> {
+    const ONE: u32 = 0x3f80_0000;
+    let linear = ancestors.linear.map(|row| row.map(f32::to_bits));
+    let translation = ancestors.translation.map(f32::to_bits);
+    if linear == [[ONE, 0, 0], [0, ONE, 0], [0, 0, ONE]] && translation == [0; 3] {
+        // |p_i| ≤ 2^31 point units: 2^47 raw, within the limit.
+        return Ok(p.map(|c| (c as i64) << (RAW_BITS - 16)));
+    }
+    let mut raw = [0i64; 3];
+    for (r, out) in raw.iter_mut().enumerate() {
+        let mut sum = 0i128;
+        let mut saturated = false;
+        for c in 0..3 {
+            match raw_term(linear[r][c], p[c]) {
+                Some(t) => sum += t,
+                None => saturated = true,
+            }
+        }
+        // The translation as a term of a factor 1 (2^16 point units).
+        match raw_term(translation[r], 1 << 16) {
+            Some(t) => sum += t,
+            None => saturated = true,
+        }
+        let limit = 1i128 << (62);
+        if saturated || sum > limit || sum < -limit {
+            let value = if saturated {
+                if sum < 0 {
+                    f64::NEG_INFINITY
+                } else {
+                    f64::INFINITY
+                }
+            } else {
+                raw_to_f64(sum)
+            };
+            return Err(CompileError::LocationOutOfRange {
+                component: r as u8,
+                value,
+            });
+        }
+        *out = sum as i64;
+    }
+    Ok(raw)
+}
+
+/// `entry · x · 2^16` rounded to the nearest integer (half away from zero), for the bits of an
+/// f32 `entry` and an I16F16 `x` (in raw units, `entry · x` world units); `None` when it
+/// exceeds 2^125 (above 2^93 world units).
+fn raw_term(entry: u32, x: i32) -> Option<i128> {
+    let field = (entry >> 23) & 0xff;
+    let mantissa = (entry & 0x7f_ffff) | if field == 0 { 0 } else { 1 << 23 };
+    // entry = ±mantissa · 2^(e − 150), x = ±|x| · 2^-16: the term is ±product · 2^(e − 134).
+    let product = fixmath::mul_wide(mantissa, x.unsigned_abs());
+    if product == 0 {
+        return Some(0);
+    }
+    // product < 2^55.
+    let k = field.max(1) as i32 - 134;
+    let magnitude = if k >= 0 {
+        if k > 70 {
+            return None;
+        }
+        (product as u128) << k
+    } else if k < -56 {
+        0
+    } else {
+        (((product >> (-k - 1)) + 1) >> 1) as u128
+    };
+    let term = magnitude as i128;
+    Some(if (entry >> 31 != 0) != (x < 0) {
+        -term
+    } else {
+        term
+    })
+}
+
+/// `raw · 2^-32` as an f64 (its significand truncated), for |raw| ≥ 2^53, in integers alone.
+fn raw_to_f64(raw: i128) -> f64 {
+    let m = raw.unsigned_abs();
+    let length = 128 - m.leading_zeros();
+    let significand = (m >> (length - 53)) as u64 & ((1 << 52) - 1);
+    let exponent = (length as i64 - 1 - RAW_BITS as i64 + 1023) as u64;
+    let sign = if raw < 0 { 1u64 << 63 } else { 0 };
+    f64::from_bits(sign | exponent << 52 | significand)
+}
+
 /// `linear · p + translation` for an f32 point, each component as `(hi, lo)`: hi the sum rounded
 /// to f64 and lo what that rounding left, to about 2⁻¹⁰⁴ of the largest term. Each product of
 /// two f32 values is exact in f64 and the four terms are summed without losing their rounding
@@ -313,6 +410,96 @@ mod tests {
         let v = [i64::MAX, -i64::MAX, 12345];
         let expected = m.map(|row| (0..3).map(|c| row[c] as i128 * v[c] as i128).sum::<i128>());
         assert_eq!(map(&m, &v), expected);
+    }
+
+    /// The fixed-point world location against the f64 one (within a raw unit of exact) for
+    /// locations the f32 path takes exactly (24 significant bits) under transforms of every
+    /// scale, dense or along the axes, translated or not: within 3 raw units, or refused
+    /// alike; and without a transform, any location, exactly.
+    #[test]
+    fn fixed_world_location_is_the_exact_one() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let entry = |r: u64, spread: u64| {
+            let m = (r >> 40) as f32 / (1u64 << 24) as f32 - 0.5;
+            m * libm::exp2f(((r >> 8) % (2 * spread + 1)) as f32 - spread as f32)
+        };
+        let (mut compared, mut refused) = (0, 0);
+        for k in 0..100_000u64 {
+            let bits = [0; 3].map(|_| {
+                let r = next();
+                let c = (r as u32 >> 1 >> ((r >> 40) % 32)) as i32;
+                // At most 24 significant bits: f32 holds the value exactly.
+                let c = c & !(((1u64 << (32 - c.leading_zeros()).saturating_sub(24)) - 1) as i32);
+                if r >> 63 == 0 {
+                    c
+                } else {
+                    -c
+                }
+            });
+            let p = bits.map(|c| c as f32 / 65536.0);
+            let spread = [0, 4, 20, 60][(k % 4) as usize];
+            let mut a = Affine {
+                linear: [0; 3].map(|_| [0; 3].map(|_| entry(next(), spread))),
+                translation: [0; 3].map(|_| entry(next(), spread) * 2000.0),
+            };
+            match k % 5 {
+                0 => a.linear = Affine::IDENTITY.linear,
+                1 => a.translation = [0.0; 3],
+                2 => a = Affine::scale([entry(next(), spread), 1.0, -2.0]),
+                _ => {}
+            }
+            match (world_location(&a, p), world_location_fixed(&a, bits)) {
+                (Ok(exact), Ok(fixed)) => {
+                    for i in 0..3 {
+                        assert!(
+                            exact[i].abs_diff(fixed[i]) <= 3,
+                            "{a:?} {p:?}: {exact:?} {fixed:?}"
+                        );
+                    }
+                    compared += 1;
+                }
+                (
+                    Err(CompileError::LocationOutOfRange { component, value }),
+                    Err(CompileError::LocationOutOfRange {
+                        component: c,
+                        value: v,
+                    }),
+                ) => {
+                    assert_eq!(component, c, "{a:?} {p:?}");
+                    assert!(
+                        v.is_infinite() || (v - value).abs() <= 1e-15 * value.abs(),
+                        "{a:?} {p:?}: {value} {v}"
+                    );
+                    refused += 1;
+                }
+                (exact, fixed) => {
+                    // Only at the limit itself (within the rounding of either).
+                    let near = |r: &Result<[i64; 3], CompileError>| match r {
+                        Ok(raw) => raw.iter().any(|c| c.unsigned_abs() >= (1 << 62) - 4),
+                        Err(CompileError::LocationOutOfRange { value, .. }) => {
+                            value.abs() <= LOCATION_LIMIT * (1.0 + 1e-15)
+                        }
+                        Err(_) => false,
+                    };
+                    assert!(
+                        near(&exact) || near(&fixed),
+                        "{a:?} {p:?}: {exact:?} {fixed:?}"
+                    );
+                }
+            }
+        }
+        assert!(compared > 50_000 && refused > 1_000, "{compared} {refused}");
+        for c in [0, 1, -1, i32::MAX, i32::MIN, 12345678] {
+            let raw =
+                world_location_fixed(&Affine::IDENTITY, [c, c.wrapping_neg(), c / 3]).unwrap();
+            assert_eq!(raw, [c, c.wrapping_neg(), c / 3].map(|c| (c as i64) << 16));
+        }
     }
 
     #[test]

@@ -61,10 +61,10 @@ pub(crate) mod wide;
 pub use arith::Tier;
 pub use level::Level;
 
-use crate::format::{point_on_line, Point};
+use crate::format::{point_on_line, Point, I16F16};
 use crate::light::{check_direction, check_location};
 use crate::math;
-use crate::placement::{placement, world_location, CompileError};
+use crate::placement::{placement, world_location, world_location_fixed, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::SpotLight;
 use arith::{fraction, level_bits, mul_frac_wide, one, ConeWidth, FalloffWidth, RadiusWidth};
@@ -75,6 +75,13 @@ use offset::{Frame, Located, Near};
 use radius::Radius;
 use screen::Screen;
 use verdict::Verdict;
+
+/// What [`Light::aim`] refuses a zero direction with: what `set_direction` gives for one (found
+/// at compile time, so that no f32 comparison runs).
+const ZERO_DIRECTION: CompileError = match check_direction([0.0; 3]) {
+    Err(e) => CompileError::Light(e),
+    Ok(()) => panic!("a zero direction is refused"),
+};
 
 /// The parts of the lighting model a compiled light evaluates per point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -273,6 +280,63 @@ impl<T: Tier> Light<T> {
     pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
         check_location(location)?;
         self.location = world_location(&self.ancestors, location)?;
+        self.near = Near::new(&self.location);
+        if let Some(screen) = &mut self.screen {
+            screen.floor = self.near.hi;
+        }
+        Ok(())
+    }
+
+    /// Re-aims the light in fixed point: a new `direction` in its local frame, as for
+    /// [`set_direction`](Self::set_direction), in the point format; nothing else is
+    /// recomputed, and no float routine runs (nor is linked).
+    ///
+    /// Cheap enough for every light every frame (a moving head): on a Cortex-M0 about
+    /// 300 instructions for a light compiled without a transform or under a uniform scale,
+    /// about 200 more under a rotation (the ancestors' linear part is read from the light's
+    /// own f32 transform by its bits, so this needs no byte more per light).
+    ///
+    /// The axis is the exact unit vector along `direction` (for a light evaluated in the world
+    /// frame, along the ancestors' linear part times `direction`) within 1e-7 rad beyond the
+    /// rounding to the tier's operand width that [`set_direction`](Self::set_direction) makes
+    /// too (at most 2⁻²⁴ rad in `fast`'s budget of 2⁻¹⁰, 2⁻²³ of `precise`'s 2⁻¹⁶; see
+    /// `Frame::aim_fixed`): it need not be bit for bit the light that compiling with the new
+    /// direction gives, but it is within the tier's [`CONTRACT`](Tier::CONTRACT) of the exact
+    /// light aimed along `direction`.
+    ///
+    /// A zero `direction` is refused with the error `set_direction` gives for one (the light
+    /// is left as it was); every other I16F16 vector, from one step on an axis to the format's
+    /// corners, aims the light.
+    pub fn aim(&mut self, direction: [I16F16; 3]) -> Result<(), CompileError> {
+        let d = direction.map(I16F16::to_bits);
+        if d == [0; 3] {
+            return Err(ZERO_DIRECTION);
+        }
+        let (operand, screen_direction) =
+            self.frame
+                .aim_fixed(&self.ancestors, d, T::OPERAND_BITS, screen::DIRECTION_BITS);
+        self.direction = operand;
+        if let Some(screen) = &mut self.screen {
+            screen.direction = screen_direction;
+        }
+        Ok(())
+    }
+
+    /// Moves the light in fixed point: a new `location` in its local frame, as for
+    /// [`set_location`](Self::set_location), in the point format; nothing else is recomputed,
+    /// and no float routine runs (nor is linked).
+    ///
+    /// The world location is the ancestors applied to `location` from the bits of their f32
+    /// entries, each term exact before it is rounded: within 2⁻³¹ world units of the exact
+    /// one (`set_location`'s is within 2⁻³²), far below the contract's position tolerance of
+    /// 2⁻¹⁶. A light compiled without a transform only shifts `location` into place.
+    ///
+    /// A world location beyond ±[`LOCATION_LIMIT`](crate::LOCATION_LIMIT) on some axis is
+    /// refused with [`CompileError::LocationOutOfRange`] (its value truncated to f64, or ±∞
+    /// where one product or the translation alone exceeds 2⁹³ world units), and the light is
+    /// left as it was.
+    pub fn move_to(&mut self, location: Point) -> Result<(), CompileError> {
+        self.location = world_location_fixed(&self.ancestors, location.map(I16F16::to_bits))?;
         self.near = Near::new(&self.location);
         if let Some(screen) = &mut self.screen {
             screen.floor = self.near.hi;

@@ -43,6 +43,37 @@ impl Frame {
         ]
     }
 
+    /// The light's direction in this frame from `direction` (the bits of an I16F16 vector, not
+    /// all zero), unit length in Q`bits` and in Q`screen_bits`, in integers alone (the
+    /// fixed-point sibling of [`aim`](Self::aim), for [`Light::aim`](super::Light::aim)).
+    ///
+    /// For a world-frame light the ancestors' linear part is applied first, read from its f32
+    /// entries' bits ([`linear_q30`]; a positive uniform diagonal, the identity among them, is
+    /// skipped: it changes no direction). The vector is then scaled by a power of two into
+    /// [2^29, 2^30) ([`normalise32`]) and multiplied by its reciprocal length from
+    /// [`fixmath::rsqrt64`] (within 3e-8 relative), each component rounded to the nearest step:
+    /// every component is within 4e-8 + 2^-(bits+1) of the exact unit vector's, an angle error
+    /// below 1e-7 rad beyond the rounding that [`aim`](Self::aim) makes too.
+    #[inline(always)]
+    pub(crate) fn aim_fixed(
+        &self,
+        ancestors: &Affine,
+        direction: [i32; 3],
+        bits: u32,
+        screen_bits: u32,
+    ) -> ([i32; 3], [i32; 3]) {
+        let d = direction;
+        let w = match (self, linear_q30(&ancestors.linear)) {
+            (Frame::World, Some(m)) => [0, 1, 2].map(|r| {
+                fixmath::mul_wide_signed(m[r][0], d[0])
+                    + fixmath::mul_wide_signed(m[r][1], d[1])
+                    + fixmath::mul_wide_signed(m[r][2], d[2])
+            }),
+            _ => [d[0] as i64, d[1] as i64, d[2] as i64],
+        };
+        unit(&w, bits, screen_bits)
+    }
+
     /// The non-zero offset `v` (raw units, largest magnitude `largest`) in this frame, normalised
     /// to `bits`. Inline, so that a light known at build time keeps only its own frame's path.
     #[inline(always)]
@@ -69,6 +100,86 @@ fn local(to_local: &[[i64; 3]; 3], exp: i32, v: &[i64; 3], bits: u32) -> Normali
     let l = placement::map(to_local, v);
     let (u, exp_local) = normalise_wide(&l, bits);
     Normalised::new(u, exp_local + exp - placement::MAP_BITS)
+}
+
+/// The linear part `linear` (f32 entries) as integers `m` with `linear ≈ m · 2^e` for one
+/// power of two 2^e, its largest entry in [2^29, 2^30) and every entry truncated to a multiple of
+/// 2^-29 of it (integers alone: each entry's mantissa and exponent read from its bits); `None`
+/// for a positive uniform diagonal (the identity among them), which changes no direction.
+/// `linear` is invertible (the light compiled), so some entry is non-zero.
+#[inline(never)]
+fn linear_q30(linear: &[[f32; 3]; 3]) -> Option<[[i32; 3]; 3]> {
+    let bits = linear.map(|row| row.map(f32::to_bits));
+    let diagonal = bits[0][0];
+    let uniform = (0..3).all(|r| {
+        (0..3).all(|c| {
+            if r == c {
+                bits[r][c] == diagonal
+            } else {
+                bits[r][c] << 1 == 0
+            }
+        })
+    });
+    if uniform && diagonal >> 31 == 0 {
+        return None;
+    }
+    // value = ±mantissa · 2^(exponent − 150), exponent ≥ 1 (subnormals included).
+    let decode = |b: u32| {
+        let field = (b >> 23) & 0xff;
+        let mantissa = (b & 0x7f_ffff) | if field == 0 { 0 } else { 1 << 23 };
+        (mantissa, field.max(1))
+    };
+    let mut top = 0;
+    for row in &bits {
+        for &b in row {
+            let (mantissa, exponent) = decode(b);
+            if mantissa != 0 && exponent > top {
+                top = exponent;
+            }
+        }
+    }
+    Some(bits.map(|row| {
+        row.map(|b| {
+            let (mantissa, exponent) = decode(b);
+            // mantissa < 2^24: below 2^30 after the shift by 6.
+            let m =
+                fixmath::shift_saturating32(mantissa << 6, exponent as i32 - top as i32, u32::MAX)
+                    as i32;
+            if b >> 31 != 0 {
+                -m
+            } else {
+                m
+            }
+        })
+    }))
+}
+
+/// The unit vector along `w` (not zero) in Q`bits` and Q`screen_bits` (each at most 30),
+/// components rounded to the nearest step: see [`Frame::aim_fixed`].
+#[inline(never)]
+fn unit(w: &[i64; 3], bits: u32, screen_bits: u32) -> ([i32; 3], [i32; 3]) {
+    let (u, _) = normalise32(w, max_abs(w), 30);
+    let m = u.map(i32::unsigned_abs);
+    // |u|² < 3·2^60, at least 2^58.
+    let n = fixmath::mul_wide(m[0], m[0])
+        + fixmath::mul_wide(m[1], m[1])
+        + fixmath::mul_wide(m[2], m[2]);
+    // 1/|u| ≈ r · 2^(s − 63), s in {1, 2}.
+    let (r, s) = fixmath::rsqrt64(n);
+    let p = m.map(|m| fixmath::mul_wide(m, r));
+    let round = |b: u32| {
+        // u_i/|u| · 2^b = p_i · 2^(s − 63 + b), a right shift by at least 31.
+        let shift = 63 - s - b;
+        [0, 1, 2].map(|i| {
+            let q = ((fixmath::shr64(p[i], shift - 1) + 1) >> 1).min(1 << b) as i32;
+            if u[i] < 0 {
+                -q
+            } else {
+                q
+            }
+        })
+    };
+    (round(bits), round(screen_bits))
 }
 
 /// `v` in the light's frame, normalised: v (raw units) ≈ `u · 2^exp`, |u_i| < 2^OPERAND_BITS.
@@ -285,6 +396,7 @@ fn shift_wide(m: &u128, exp: i32) -> u32 {
 
 #[cfg(test)]
 mod tests {
+    extern crate std;
     use super::*;
     use crate::format::I16F16;
 
@@ -342,6 +454,141 @@ mod tests {
             }
         }
         assert!(checked > 10_000, "{checked}");
+    }
+
+    /// xorshift64, for the fixed-point aim's tests.
+    fn draws(mut x: u64) -> impl FnMut() -> u64 {
+        move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        }
+    }
+
+    /// An I16F16 component's bits of any magnitude class, either sign, or 0.
+    fn component(r: u64) -> i32 {
+        match r % 8 {
+            0 => 0,
+            1 => i32::MIN,
+            2 => i32::MAX,
+            _ => {
+                let m = ((r >> 8) as u32 >> (r >> 3 & 31)) as i32;
+                if r >> 63 == 0 {
+                    m
+                } else {
+                    -m
+                }
+            }
+        }
+    }
+
+    /// A world-frame light's linear part (a rotation times a uniform scale): the identity, a
+    /// positive or negative uniform diagonal, a signed permutation, or any rotation, at scales
+    /// 2^-40 to 2^40.
+    fn linear(next: &mut impl FnMut() -> u64) -> [[f32; 3]; 3] {
+        let r = next();
+        let s = libm::exp2f((r >> 8) as f32 % 81.0 - 40.0) * if r >> 63 == 0 { 1.0 } else { -1.0 };
+        let unit = |r: u64| (r >> 40) as f32 / (1u64 << 24) as f32 - 0.5;
+        let m = match r % 5 {
+            0 => return Affine::IDENTITY.linear,
+            1 => Affine::IDENTITY.linear,
+            2 => [[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]],
+            _ => {
+                Affine::rotation(
+                    [unit(next()), unit(next()), unit(next())],
+                    7.0 * unit(next()),
+                )
+                .linear
+            }
+        };
+        m.map(|row| row.map(|x| x * s))
+    }
+
+    /// The fixed-point aim against the exact unit vector (f64, from the exact input) in both
+    /// widths and both frames: within half a step plus the reciprocal square root's 3e-8
+    /// relative, never beyond one unit vector's step, and axes exact in Q14 (in Q30 within one
+    /// step).
+    #[test]
+    fn fixed_aim_is_the_unit_vector() {
+        let mut next = draws(0x9e37_79b9_7f4a_7c15);
+        let mut worst = [0.0f64; 2];
+        let mut checked = 0;
+        for _ in 0..60_000 {
+            let linear = linear(&mut next);
+            let ancestors = Affine {
+                linear,
+                ..Affine::IDENTITY
+            };
+            let d = [0; 3].map(|_| component(next()));
+            if d == [0; 3] {
+                continue;
+            }
+            let world = !next().is_multiple_of(4);
+            let frame = if world {
+                Frame::World
+            } else {
+                Frame::Local {
+                    to_local: [[0; 3]; 3],
+                    exp: 0,
+                }
+            };
+            let exact = {
+                let d = d.map(|c| c as f64);
+                let w = if world {
+                    [0, 1, 2].map(|r| (0..3).map(|c| linear[r][c] as f64 * d[c]).sum::<f64>())
+                } else {
+                    d
+                };
+                let n = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+                if n == 0.0 || !n.is_finite() {
+                    continue;
+                }
+                w.map(|c| c / n)
+            };
+            for (k, bits) in [14u32, 30].into_iter().enumerate() {
+                let (u, screen) = frame.aim_fixed(&ancestors, d, bits, 14);
+                let scale = (1u64 << bits) as f64;
+                for i in 0..3 {
+                    let error = (u[i] as f64 - exact[i] * scale).abs();
+                    assert!(
+                        error <= 0.5 + 5e-8 * scale,
+                        "{d:?} {linear:?} {bits}: {u:?} {exact:?}"
+                    );
+                    assert!(u[i].unsigned_abs() <= 1 << bits);
+                    worst[k] = worst[k].max(error / scale);
+                    let error = (screen[i] as f64 - exact[i] * 16384.0).abs();
+                    assert!(
+                        error <= 0.5 + 5e-8 * 16384.0,
+                        "{d:?} {linear:?}: {screen:?}"
+                    );
+                }
+            }
+            checked += 1;
+        }
+        assert!(checked > 40_000, "{checked}");
+        // Within the bound, and not far from it (the bound is not slack).
+        assert!(worst[1] <= 5e-8 + 2f64.powi(-31), "{worst:?}");
+        for (axis, sign) in [(0, 1), (1, -1), (2, 1), (0, -1)] {
+            for m in [1, 1 << 16, i32::MAX] {
+                let mut d = [0; 3];
+                d[axis] = sign * m;
+                for bits in [14, 30] {
+                    let (u, _) = Frame::World.aim_fixed(&Affine::IDENTITY, d, bits, 14);
+                    let mut f = [0.0f32; 3];
+                    f[axis] = sign as f32;
+                    let expected = Frame::World.aim(&Affine::IDENTITY, f, bits);
+                    if bits == 14 || m != i32::MAX {
+                        // A power of two (and any axis in Q14) comes out exact.
+                        assert_eq!(u, expected, "{d:?}");
+                    } else {
+                        // 2^31 − 1 truncates to 2^30 − 1, whose reciprocal root is short by
+                        // 1e-9: one step of Q30.
+                        assert!(u[axis].abs_diff(expected[axis]) <= 1, "{d:?} {u:?}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]
