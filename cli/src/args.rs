@@ -1,11 +1,11 @@
 //! The command line: a subcommand, the scene file, its arguments and flags.
 
-use spotlight::{point_from_f64, try_point_from_f64, Point, POINT_MAX, POINT_MIN};
+use spotlight::{point_from_f64, try_point_from_f64, Point, I16F16, POINT_MAX, POINT_MIN};
 use spotlight_bake::{LedMap, Unit};
 
 pub const USAGE: &str = "usage: spotlight check FILE [--strict]
-       spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--rgb8]
-       spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--rgb8]";
+       spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--rgb8] [--aim LIGHT,X,Y,Z]...
+       spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--rgb8] [--aim LIGHT,X,Y,Z]...";
 
 /// What the command line asks for.
 pub struct Command {
@@ -16,6 +16,10 @@ pub struct Command {
     /// `--rgb8`: each channel as the byte a smart-leds driver receives (1.0 → 255) instead of
     /// the raw level.
     pub rgb8: bool,
+    /// `--aim LIGHT,X,Y,Z`: the rig's light LIGHT (0-based, scene order) re-aimed along
+    /// (X, Y, Z) in its local frame, in the point format, by `Light::aim` (as a firmware
+    /// re-aims it), in the order given.
+    pub aims: Vec<(usize, [I16F16; 3])>,
 }
 
 /// Which LEDs to light: a strip, or a map file.
@@ -56,6 +60,7 @@ impl Command {
             strict: false,
             leds,
             rgb8: false,
+            aims: Vec::new(),
         };
         command.flags(flags)?;
         Ok(command)
@@ -76,6 +81,12 @@ impl Command {
                     tail
                 }
                 ["--rgb8", ..] => return Err("--rgb8 goes with strip or map".into()),
+                ["--aim", value, tail @ ..] if self.leds.is_some() => {
+                    self.aims.push(parse_aim(value)?);
+                    tail
+                }
+                ["--aim", _, ..] => return Err("--aim goes with strip or map".into()),
+                ["--aim"] => return Err(format!("--aim takes LIGHT,X,Y,Z; {USAGE}")),
                 [flag @ ("--unit" | "--scale"), ..] if !matches!(self.leds, Some(Leds::Map(_))) => {
                     return Err(format!("{flag} goes with map"))
                 }
@@ -101,6 +112,20 @@ impl Command {
         }
         Ok(())
     }
+}
+
+/// `--aim`'s value: a light's index and three numbers in the point format (I16F16, rounded to
+/// its step as `fixed` parses them; decimals of up to 16 fraction digits that are multiples of
+/// 2⁻¹⁶ are exact).
+fn parse_aim(value: &str) -> Result<(usize, [I16F16; 3]), String> {
+    let bad = || format!("--aim: {value:?} is not LIGHT,X,Y,Z (a light's index and three numbers)");
+    let parts: Vec<&str> = value.split(',').map(str::trim).collect();
+    let [light, x, y, z] = parts.as_slice() else {
+        return Err(bad());
+    };
+    let light = light.parse::<usize>().map_err(|_| bad())?;
+    let number = |s: &str| s.parse::<I16F16>().map_err(|_| bad());
+    Ok((light, [number(x)?, number(y)?, number(z)?]))
 }
 
 /// `--scale`'s value: a finite number, not 0.

@@ -3,8 +3,8 @@
 //!
 //! ```text
 //! spotlight check FILE [--strict]
-//! spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--rgb8]
-//! spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--rgb8]
+//! spotlight strip FILE X,Y,Z DX,DY,DZ COUNT [--strict] [--rgb8] [--aim LIGHT,X,Y,Z]...
+//! spotlight map FILE MAP [--unit m|cm|mm|in] [--scale S] [--strict] [--rgb8] [--aim LIGHT,X,Y,Z]...
 //! ```
 //!
 //! FILE is a `.wrl`, `.x3dv` or `.x3d` file, gzip-compressed or not (`.wrz`, `.x3dz`), read by
@@ -23,6 +23,9 @@
 //!   columns `x,y,z`, as `spotlight_bake::LedMap` reads it), in `--unit` (metres by default)
 //!   times `--scale`, in the map's order.
 //! - `--rgb8` prints each channel as the byte a smart-leds driver receives (1.0 is 255).
+//! - `--aim LIGHT,X,Y,Z` re-aims the rig's light LIGHT (0-based, in scene order) along (X, Y, Z)
+//!   in its local frame, in the point format, with `Light::aim` as a firmware does each frame
+//!   (the micro:bit example's sweep is checked this way); repeatable, applied in order.
 //!
 //! Warnings go to stderr, one a line. An error prints `FILE:line:column: message` where it has
 //! a position, and exits 1.
@@ -91,17 +94,34 @@ fn run(args: &[String]) -> Result<(), String> {
     match &command.leds {
         None => lights::print(&mut out, &scene),
         Some(Leds::Strip(strip)) => {
-            let rig = leds::compile(&scene)?;
+            let rig = aimed(leds::compile(&scene)?, &command.aims)?;
             leds::print(&mut out, &rig, strip.points(), command.rgb8)
         }
         Some(Leds::Map(map)) => {
             let points = map.read().map_err(|e| e.to_string())?;
-            let rig = leds::compile(&scene)?;
+            let rig = aimed(leds::compile(&scene)?, &command.aims)?;
             leds::print(&mut out, &rig, points.into_iter(), command.rgb8)
         }
     }
     .and_then(|()| out.flush())
     .map_err(|e| format!("writing stdout: {e}"))
+}
+
+/// The rig with `--aim`'s lights re-aimed, in order.
+fn aimed(
+    mut rig: Box<spotlight::Rig<spotlight::fast::Fast, LIGHTS>>,
+    aims: &[(usize, [spotlight::I16F16; 3])],
+) -> Result<Box<spotlight::Rig<spotlight::fast::Fast, LIGHTS>>, String> {
+    for &(i, direction) in aims {
+        let count = rig.lights().len();
+        let light = rig
+            .light_mut(i)
+            .ok_or_else(|| format!("--aim: no light {i} (the rig has {count})"))?;
+        light
+            .aim(direction)
+            .map_err(|e| format!("--aim: light {i}: {e}"))?;
+    }
+    Ok(rig)
 }
 
 /// The load's warnings on stderr, one a line, and how many were not kept.

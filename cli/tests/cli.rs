@@ -339,11 +339,41 @@ fn map_lights_the_leds_of_a_map_as_a_strip_lights_the_same_points() {
         .nth(3)
         .unwrap()
         .ends_with(",255,255,255"));
+    // `--aim`: the light re-aimed in fixed point, as a firmware re-aims it; along its own axis
+    // (at any length) it is the light as compiled, and sideways it lights other LEDs.
+    for direction in ["0,0,0,-1", "0,0,0,-3.5"] {
+        let aimed = spotlight(&["map", &stage, &json, "--unit", "mm", "--aim", direction]);
+        assert_eq!(aimed.code, Some(0), "{}", aimed.stderr);
+        assert_eq!(aimed.stdout, strip.stdout, "--aim {direction}");
+    }
+    let aimed = spotlight(&["map", &stage, &json, "--unit", "mm", "--aim", "0,1,0,-1"]);
+    assert_eq!(aimed.code, Some(0), "{}", aimed.stderr);
+    assert_ne!(aimed.stdout, strip.stdout);
+    let twice = spotlight(&[
+        "map", &stage, &json, "--unit", "mm", "--aim", "0,0,1,0", "--aim", "0,1,0,-1",
+    ]);
+    assert_eq!(twice.stdout, aimed.stdout, "the last --aim holds");
     // Bad maps and arguments: errors naming the LED and its line, nothing on stdout.
     let ragged = dir.write("ragged.csv", "x,y,z\n0,0,0\n1,0\n");
     let trailing = dir.write("trailing.json", "[[0, 0, 0],]");
     let far = dir.write("far.json", "[[0, 0, 0], [0, 0, 40]]");
-    let refused: [(&[&str], String); 10] = [
+    let refused: [(&[&str], String); 14] = [
+        (
+            &["map", &json, "--aim", "0,0,0,0"],
+            "--aim: light 0: direction".into(),
+        ),
+        (
+            &["map", &json, "--aim", "1,0,0,-1"],
+            "--aim: no light 1 (the rig has 1)".into(),
+        ),
+        (
+            &["map", &json, "--aim", "0,0,-1"],
+            "is not LIGHT,X,Y,Z".into(),
+        ),
+        (
+            &["check", "--aim", "0,0,0,-1"],
+            "--aim goes with strip or map".into(),
+        ),
         (&["map", &ragged], format!("{ragged}:3: LED 1: 2 fields")),
         (&["map", &trailing], format!("{trailing}:1:11: LED 0:")),
         (
