@@ -8,7 +8,10 @@
 //! writes the rig's pixels (`Rig::pixels`, computed as the driver pulls them) to a smart-leds
 //! driver that keeps them in a buffer, as a WS2812 driver would shift them out; then it logs,
 //! with defmt over semihosting, the line `led,red,green,blue` and one line `i,r,g,b` per LED,
-//! the bytes the driver received, and exits QEMU.
+//! the bytes the driver received. Then it sweeps one light, a moving head: for each of four
+//! frames it re-aims the truss's left spot with `Light::aim` (fixed point, no float code),
+//! logs the aim as `aim,LIGHT,X,Y,Z` (the direction's I16F16 bits) and the frame's LEDs as
+//! before, and exits QEMU.
 //!
 //! ```text
 //! bash examples/firmware-microbit/run.sh
@@ -16,7 +19,9 @@
 //!
 //! builds it for `thumbv6m-none-eabi`, runs it under `qemu-system-arm -M microbit`, decodes the
 //! log with `defmt-print` and diffs it against the host (`spotlight map
-//! examples/scenes/stage.wrl examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8`).
+//! examples/scenes/stage.wrl examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8`
+//! for frame 0, and for each swept frame the same with `--aim LIGHT,X,Y,Z`: the host re-aims its
+//! rig with the same library code, so the bytes must match exactly).
 #![no_std]
 #![no_main]
 #![forbid(unsafe_code)]
@@ -61,21 +66,60 @@ impl SmartLedsWrite for Captured {
     }
 }
 
+/// The light the sweep moves (the truss's left spot, placed by a rotation) and how many frames
+/// it is re-aimed for after the first.
+const SWEPT: usize = 0;
+const SWEEP_FRAMES: i32 = 4;
+
 #[entry]
 fn main() -> ! {
     let mut strip = Captured {
         pixels: [RGB8::default(); stage::POINTS.len()],
         count: 0,
     };
-    if strip.write(RIG.pixels(&stage::POINTS)).is_err() {
+    // Frame 0: the rig as baked.
+    let mut rig = RIG.clone();
+    frame(&rig, &mut strip);
+    // A moving head: each frame the spot pans a little further along x (its local frame),
+    // re-aimed in fixed point, and the frame is lit again. Each frame's aim is logged as
+    // `aim,LIGHT,X,Y,Z` (I16F16 bits) for run.sh to re-aim the host's rig the same way.
+    for k in 1..=SWEEP_FRAMES {
+        let bits = [k << 13, 0, -(1 << 16)];
+        let Some(light) = rig.light_mut(SWEPT) else {
+            exit(debug::EXIT_FAILURE)
+        };
+        #[cfg(not(feature = "f32-sweep"))]
+        let aimed = light.aim(core::hint::black_box(
+            bits.map(spotlight::I16F16::from_bits),
+        ));
+        // The f32 re-aim, for comparison of what it links (run.sh never builds it).
+        #[cfg(feature = "f32-sweep")]
+        let aimed = light.set_direction(core::hint::black_box(bits.map(|b| b as f32 / 65536.0)));
+        if aimed.is_err() {
+            exit(debug::EXIT_FAILURE)
+        }
+        defmt::println!(
+            "aim,{=usize},{=i32},{=i32},{=i32}",
+            SWEPT,
+            bits[0],
+            bits[1],
+            bits[2]
+        );
+        frame(&rig, &mut strip);
+    }
+    exit(debug::EXIT_SUCCESS)
+}
+
+/// Lights the LEDs under `rig` through the driver and logs what it received: the line
+/// `led,red,green,blue`, then `i,r,g,b` per LED.
+fn frame(rig: &Rig<stage::Tier, { stage::LIGHTS.len() }>, strip: &mut Captured) {
+    if strip.write(rig.pixels(&stage::POINTS)).is_err() {
         exit(debug::EXIT_FAILURE)
     }
-
     defmt::println!("led,red,green,blue");
     for (i, p) in strip.pixels[..strip.count].iter().enumerate() {
         defmt::println!("{=usize},{=u8},{=u8},{=u8}", i, p.r, p.g, p.b);
     }
-    exit(debug::EXIT_SUCCESS)
 }
 
 /// Ends the QEMU run with `status`; spins if no debugger answers (on real hardware).
