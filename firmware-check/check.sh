@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the Cortex-M0 firmware in this folder and fails unless the linked ELF is free of
 # floating point, of panics and of integer division: the proof that the tiers' per-point paths
-# (light, color, spot, attenuation, evaluate, light_line) need no FPU, cannot panic and never
-# divide.
+# (light, color, spot, attenuation, evaluate, light_line) and the fixed-point re-aim and move
+# (aim, move_to) need no FPU, cannot panic and never divide.
 #
 #   bash firmware-check/check.sh
 #

@@ -164,46 +164,69 @@ pub(crate) fn world_location_fixed(
     p: [i32; 3],
 ) -> Result<[i64; 3], CompileError> {
     const ONE: u32 = 0x3f80_0000;
-    let linear = ancestors.linear.map(|row| row.map(f32::to_bits));
-    let translation = ancestors.translation.map(f32::to_bits);
+    let linear = [
+        bits(&ancestors.linear[0]),
+        bits(&ancestors.linear[1]),
+        bits(&ancestors.linear[2]),
+    ];
+    let translation = bits(&ancestors.translation);
     if linear == [[ONE, 0, 0], [0, ONE, 0], [0, 0, ONE]] && translation == [0; 3] {
         // |p_i| ≤ 2^31 point units: 2^47 raw, within the limit.
-        return Ok(p.map(|c| (c as i64) << (RAW_BITS - 16)));
+        return Ok([
+            (p[0] as i64) << (RAW_BITS - 16),
+            (p[1] as i64) << (RAW_BITS - 16),
+            (p[2] as i64) << (RAW_BITS - 16),
+        ]);
     }
-    let mut raw = [0i64; 3];
-    for (r, out) in raw.iter_mut().enumerate() {
-        let mut sum = 0i128;
-        let mut saturated = false;
-        for c in 0..3 {
-            match raw_term(linear[r][c], p[c]) {
-                Some(t) => sum += t,
-                None => saturated = true,
-            }
-        }
-        // The translation as a term of a factor 1 (2^16 point units).
-        match raw_term(translation[r], 1 << 16) {
+    Ok([
+        world_component(&linear[0], translation[0], &p, 0)?,
+        world_component(&linear[1], translation[1], &p, 1)?,
+        world_component(&linear[2], translation[2], &p, 2)?,
+    ])
+}
+
+/// The bits of three f32 values (integers: no float routine).
+#[inline(always)]
+pub(crate) fn bits(v: &[f32; 3]) -> [u32; 3] {
+    [v[0].to_bits(), v[1].to_bits(), v[2].to_bits()]
+}
+
+/// Component `component` of [`world_location_fixed`]: `row · p + translation` from their bits.
+fn world_component(
+    row: &[u32; 3],
+    translation: u32,
+    p: &[i32; 3],
+    component: u8,
+) -> Result<i64, CompileError> {
+    // The translation as a term of a factor 1 (2^16 point units).
+    let terms = [
+        raw_term(row[0], p[0]),
+        raw_term(row[1], p[1]),
+        raw_term(row[2], p[2]),
+        raw_term(translation, 1 << 16),
+    ];
+    let mut sum = 0i128;
+    let mut saturated = false;
+    for term in terms {
+        match term {
             Some(t) => sum += t,
             None => saturated = true,
         }
-        let limit = 1i128 << (62);
-        if saturated || sum > limit || sum < -limit {
-            let value = if saturated {
-                if sum < 0 {
-                    f64::NEG_INFINITY
-                } else {
-                    f64::INFINITY
-                }
-            } else {
-                raw_to_f64(sum)
-            };
-            return Err(CompileError::LocationOutOfRange {
-                component: r as u8,
-                value,
-            });
-        }
-        *out = sum as i64;
     }
-    Ok(raw)
+    let limit = 1i128 << 62;
+    if saturated || sum > limit || sum < -limit {
+        let value = if saturated {
+            if sum < 0 {
+                f64::NEG_INFINITY
+            } else {
+                f64::INFINITY
+            }
+        } else {
+            raw_to_f64(sum)
+        };
+        return Err(CompileError::LocationOutOfRange { component, value });
+    }
+    Ok(sum as i64)
 }
 
 /// `entry · x · 2^16` rounded to the nearest integer (half away from zero), for the bits of an

@@ -8,7 +8,8 @@
 # instruction's cycles + 2 per taken conditional branch. Scenes (a)–(c) are per evaluation, net
 # of the loop region (the same loop without the evaluation); the rig (d) is per light-point, the
 # whole frame (render call, loop and output) less the empty region (the harness alone); so are
-# regions of kind `lines` (the grid lit a row at a time: the calls, their loops and output).
+# regions of kind `lines` (the grid lit a row at a time: the calls, their loops and output), and
+# per call those of kind `reaim` (a light re-aimed or moved in fixed point, the loop included).
 # The M0 is the reference: its run gives the rows; the other cores' cells are looked up by
 # backend and scene. Only the M0 has cycles (RV32IMC: instructions, as the M4F).
 BEGIN {
@@ -57,7 +58,7 @@ function fail(message) {
 }
 # Per evaluation, net of the loop (scenes) or of the harness (rig frames).
 function net(what, c, r) {
-    if (kind[c, r] == "frame" || kind[c, r] == "lines")
+    if (kind[c, r] == "frame" || kind[c, r] == "lines" || kind[c, r] == "reaim")
         return (what[c, r] - what[c, special[c, "empty"]]) / evals[c, r]
     return what[c, r] / evals[c, r] - what[c, special[c, "loop"]] / evals[c, special[c, "loop"]]
 }
@@ -91,12 +92,13 @@ END {
     print "|---|---|---|---|---|---|---|"
     nb = 0
     for (r = 0; r < nr["m0"]; r++) {
-        if (kind["m0", r] != "scene" && kind["m0", r] != "frame" && kind["m0", r] != "lines") continue
+        if (kind["m0", r] != "scene" && kind["m0", r] != "frame" && kind["m0", r] != "lines" && kind["m0", r] != "reaim") continue
         b = backend["m0", r]; s = scene["m0", r]
         if (!(b in seen)) { seen[b] = 1; order[++nb] = b }
         name = s
         if (kind["m0", r] == "frame" || s == "(d)" || s == "(e)") name = s " rig, per light-point"
         if (kind["m0", r] == "lines") name = name ", by rows"
+        if (kind["m0", r] == "reaim") name = name " light, per call"
         printf "| %s | %s | %s | %s | %s | %s | %s |\n", b, name, cell("m0", b, s, ins), cell("m0", b, s, cyc), \
             cell("m4f", b, s, ins), cell("rv", b, s, ins), bytes(b)
         if (csv != "") {
@@ -158,8 +160,8 @@ END {
     for (ci = 1; ci <= ncores; ci++) {
         c = core_list[ci]
         for (r = 0; r < nr[c]; r++) {
-            if (kind[c, r] != "scene" && kind[c, r] != "frame" && kind[c, r] != "lines") continue
-            unit = (scene[c, r] == "(d)" || scene[c, r] == "(e)") ? "light-point" : "eval"
+            if (kind[c, r] != "scene" && kind[c, r] != "frame" && kind[c, r] != "lines" && kind[c, r] != "reaim") continue
+            unit = (scene[c, r] == "(d)" || scene[c, r] == "(e)") ? "light-point" : kind[c, r] == "reaim" ? "call" : "eval"
             printf "\n%s %s %s — per %s, loop included (instructions%s, calls, function):\n", label[c], \
                 backend[c, r], scene[c, r], unit, c == "m0" ? ", est. cycles" : ""
             # By instructions, most first (insertion sort: a few dozen functions).

@@ -1,6 +1,7 @@
-//! A Cortex-M0 firmware (nRF51, micro:bit v1) that evaluates both tiers per point and runs the
-//! output stage per pixel (gamma, dithering, the smart-leds iterators), for `check.sh` to
-//! inspect: the linked ELF must contain no soft-float routine and no panic path.
+//! A Cortex-M0 firmware (nRF51, micro:bit v1) that evaluates both tiers per point, re-aims and
+//! moves lights in fixed point (`aim`, `move_to`) and runs the output stage per pixel (gamma,
+//! dithering, the smart-leds iterators), for `check.sh` to inspect: the linked ELF must contain
+//! no soft-float routine and no panic path.
 //!
 //! The lights are compiled at build time (`static` initialisers are const-evaluated, so the f64
 //! compile code is never linked). Points are read through `black_box` and every light is
@@ -14,9 +15,9 @@ use core::hint::black_box;
 use core::panic::PanicInfo;
 use core::sync::atomic::{compiler_fence, Ordering};
 use cortex_m_rt::entry;
-use spotlight::I16F16;
 use spotlight::output::{Carry, Gamma, SRGB};
 use spotlight::Rig;
+use spotlight::I16F16;
 use spotlight::{fast, precise, Affine, Light, Point, SpotLight, Tier};
 
 /// A soft-edged, attenuated light 3 units up, pointing down.
@@ -32,6 +33,13 @@ const SOFT: SpotLight = SpotLight {
 /// A non-uniform scale: the light evaluates every point in its local frame.
 const SQUASH: Affine = Affine::scale([2.0, 1.0, 0.5]);
 
+/// A rotation by a quarter turn about z with a uniform scale and a translation: folded into the
+/// light (its world frame), so re-aiming applies the linear part.
+const TURN: Affine = Affine {
+    linear: [[0.0, -2.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, 2.0]],
+    translation: [1.0, -3.0, 0.5],
+};
+
 /// A light compiled during const evaluation: an invalid one fails the build.
 macro_rules! bake {
     ($compiled:expr) => {
@@ -45,6 +53,8 @@ macro_rules! bake {
 static FAST_HARD: fast::Light = bake!(fast::Light::compile(&SpotLight::VRML97));
 static FAST_SOFT: fast::Light = bake!(fast::Light::compile(&SOFT));
 static FAST_SQUASHED: fast::Light = bake!(fast::Light::compile_placed(&SOFT, &SQUASH));
+static FAST_TURNED: fast::Light = bake!(fast::Light::compile_placed(&SOFT, &TURN));
+static PRECISE_TURNED: precise::Light = bake!(precise::Light::compile_placed(&SOFT, &TURN));
 static PRECISE_HARD: precise::Light = bake!(precise::Light::compile(&SpotLight::VRML97));
 static PRECISE_SOFT: precise::Light = bake!(precise::Light::compile(&SOFT));
 static PRECISE_SQUASHED: precise::Light = bake!(precise::Light::compile_placed(&SOFT, &SQUASH));
@@ -124,6 +134,17 @@ fn rigs() -> (Rig<fast::Fast, 2>, Rig<precise::Precise, 2>) {
     (fast, precise)
 }
 
+/// Moving lights, as a firmware does every frame: each light re-aimed and moved in fixed point
+/// (`aim`, `move_to`) from run-time input, under no transform, a rotation's folded frame (the
+/// ancestors' linear part applied from its bits) and a non-uniform scale's local frame.
+#[inline(never)]
+fn moving<T: Tier>(light: &Light<T>, direction: Point, location: Point) {
+    let mut moved = *light;
+    black_box(moved.aim(black_box(direction)).is_ok());
+    black_box(moved.move_to(black_box(location)).is_ok());
+    black_box(&moved);
+}
+
 #[entry]
 fn main() -> ! {
     let (fast_rig, precise_rig) = rigs();
@@ -139,6 +160,16 @@ fn main() -> ! {
             shade(black_box(&PRECISE_HARD), p, step);
             shade(black_box(&PRECISE_SOFT), p, step);
             shade(black_box(&PRECISE_SQUASHED), p, step);
+        }
+        for (i, bits) in points.iter().enumerate() {
+            let (direction, location) =
+                (point(bits), point(points.get(i + 1).unwrap_or(&points[0])));
+            moving(black_box(&FAST_SOFT), direction, location);
+            moving(black_box(&FAST_TURNED), direction, location);
+            moving(black_box(&FAST_SQUASHED), direction, location);
+            moving(black_box(&PRECISE_SOFT), direction, location);
+            moving(black_box(&PRECISE_TURNED), direction, location);
+            moving(black_box(&PRECISE_SQUASHED), direction, location);
         }
         let all: [Point; POINT_COUNT] = points.each_ref().map(point);
         let (start, step) = (point(&points[0]), point(&points[1]));

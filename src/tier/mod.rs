@@ -291,25 +291,29 @@ impl<T: Tier> Light<T> {
     /// [`set_direction`](Self::set_direction), in the point format; nothing else is
     /// recomputed, and no float routine runs (nor is linked).
     ///
-    /// Cheap enough for every light every frame (a moving head): on a Cortex-M0 about
-    /// 300 instructions for a light compiled without a transform or under a uniform scale,
-    /// about 200 more under a rotation (the ancestors' linear part is read from the light's
-    /// own f32 transform by its bits, so this needs no byte more per light).
+    /// Cheap enough for every light every frame (a moving head): on a Cortex-M0 about 300
+    /// instructions a call in `fast` and 670 in `precise` (`benches/mcu`, rows `fast reaim` and
+    /// `precise reaim`) for a light compiled without a transform or under a positive uniform
+    /// scale; under a rotation the ancestors' linear part is applied too (nine 32 × 32-bit
+    /// products more), read from the bits of the light's own f32 transform, so moving lights
+    /// cost no byte more per light.
     ///
-    /// The axis is the exact unit vector along `direction` (for a light evaluated in the world
-    /// frame, along the ancestors' linear part times `direction`) within 1e-7 rad beyond the
-    /// rounding to the tier's operand width that [`set_direction`](Self::set_direction) makes
-    /// too (at most 2⁻²⁴ rad in `fast`'s budget of 2⁻¹⁰, 2⁻²³ of `precise`'s 2⁻¹⁶; see
-    /// `Frame::aim_fixed`): it need not be bit for bit the light that compiling with the new
-    /// direction gives, but it is within the tier's [`CONTRACT`](Tier::CONTRACT) of the exact
-    /// light aimed along `direction`.
+    /// Accuracy: each component of the new axis is within one step of the tier's operand
+    /// width (`fast`: 2⁻¹⁴) or within half a step and 3e-8 (`precise`: Q30) of the exact unit
+    /// vector along `direction` (for a light evaluated in the world frame, along the ancestors'
+    /// linear part times `direction`); [`set_direction`](Self::set_direction) rounds to half a
+    /// step. That is an angle error below 1.1e-4 rad in `fast` (of its contract's 2⁻¹⁰ ≈ 9.8e-4)
+    /// and below 6e-8 rad in `precise` (of 2⁻¹⁶ ≈ 1.5e-5): it need not be bit for bit the light
+    /// that compiling with the new direction gives (along an axis it is, in `fast`), but it is
+    /// within the tier's [`CONTRACT`](Tier::CONTRACT) of the exact light aimed along
+    /// `direction` (`tests/reaim.rs`, the `reaim` fuzz target).
     ///
     /// A zero `direction` is refused with the error `set_direction` gives for one (the light
     /// is left as it was); every other I16F16 vector, from one step on an axis to the format's
     /// corners, aims the light.
     pub fn aim(&mut self, direction: [I16F16; 3]) -> Result<(), CompileError> {
         let d = direction.map(I16F16::to_bits);
-        if d == [0; 3] {
+        if d[0] | d[1] | d[2] == 0 {
             return Err(ZERO_DIRECTION);
         }
         let (operand, screen_direction) =

@@ -49,11 +49,13 @@ impl Frame {
     ///
     /// For a world-frame light the ancestors' linear part is applied first, read from its f32
     /// entries' bits ([`linear_q30`]; a positive uniform diagonal, the identity among them, is
-    /// skipped: it changes no direction). The vector is then scaled by a power of two into
-    /// [2^29, 2^30) ([`normalise32`]) and multiplied by its reciprocal length from
-    /// [`fixmath::rsqrt64`] (within 3e-8 relative), each component rounded to the nearest step:
-    /// every component is within 4e-8 + 2^-(bits+1) of the exact unit vector's, an angle error
-    /// below 1e-7 rad beyond the rounding that [`aim`](Self::aim) makes too.
+    /// skipped: it changes no direction). Then, for widths of at most 15 bits (`fast`), in
+    /// 32-bit arithmetic ([`unit16`]): every component within one step of the exact unit
+    /// vector's (an angle error below √3·2^-14 ≈ 1.1e-4 rad); for wider ones (`precise`), the
+    /// vector scaled by a power of two into [2^29, 2^30) ([`normalise32`]) and multiplied by
+    /// its reciprocal length from [`fixmath::rsqrt64`] (within 3e-8 relative) ([`unit`]):
+    /// every component within 3e-8 + 2^-(bits+1) of the exact one's (below 6e-8 rad). Each
+    /// component is rounded to the nearest step; [`aim`](Self::aim) rounds the exact one.
     #[inline(always)]
     pub(crate) fn aim_fixed(
         &self,
@@ -62,16 +64,22 @@ impl Frame {
         bits: u32,
         screen_bits: u32,
     ) -> ([i32; 3], [i32; 3]) {
-        let d = direction;
+        let d = &direction;
+        // |m| < 2^30 and |d| ≤ 2^31: each product below 2^61, their sum below 2^63.
+        let row = |m: &[i32; 3]| {
+            fixmath::mul_wide_signed(m[0], d[0])
+                + fixmath::mul_wide_signed(m[1], d[1])
+                + fixmath::mul_wide_signed(m[2], d[2])
+        };
         let w = match (self, linear_q30(&ancestors.linear)) {
-            (Frame::World, Some(m)) => [0, 1, 2].map(|r| {
-                fixmath::mul_wide_signed(m[r][0], d[0])
-                    + fixmath::mul_wide_signed(m[r][1], d[1])
-                    + fixmath::mul_wide_signed(m[r][2], d[2])
-            }),
+            (Frame::World, Some(m)) => [row(&m[0]), row(&m[1]), row(&m[2])],
             _ => [d[0] as i64, d[1] as i64, d[2] as i64],
         };
-        unit(&w, bits, screen_bits)
+        if bits <= 15 && screen_bits <= 15 {
+            unit16(&w, bits, screen_bits)
+        } else {
+            unit(&w, bits, screen_bits)
+        }
     }
 
     /// The non-zero offset `v` (raw units, largest magnitude `largest`) in this frame, normalised
@@ -109,18 +117,15 @@ fn local(to_local: &[[i64; 3]; 3], exp: i32, v: &[i64; 3], bits: u32) -> Normali
 /// `linear` is invertible (the light compiled), so some entry is non-zero.
 #[inline(never)]
 fn linear_q30(linear: &[[f32; 3]; 3]) -> Option<[[i32; 3]; 3]> {
-    let bits = linear.map(|row| row.map(f32::to_bits));
+    let bits = [
+        placement::bits(&linear[0]),
+        placement::bits(&linear[1]),
+        placement::bits(&linear[2]),
+    ];
     let diagonal = bits[0][0];
-    let uniform = (0..3).all(|r| {
-        (0..3).all(|c| {
-            if r == c {
-                bits[r][c] == diagonal
-            } else {
-                bits[r][c] << 1 == 0
-            }
-        })
-    });
-    if uniform && diagonal >> 31 == 0 {
+    // Off the diagonal ±0, on it one positive value.
+    let off = bits[0][1] | bits[0][2] | bits[1][0] | bits[1][2] | bits[2][0] | bits[2][1];
+    if off << 1 == 0 && bits[1][1] == diagonal && bits[2][2] == diagonal && diagonal >> 31 == 0 {
         return None;
     }
     // value = ±mantissa · 2^(exponent − 150), exponent ≥ 1 (subnormals included).
@@ -166,20 +171,94 @@ fn unit(w: &[i64; 3], bits: u32, screen_bits: u32) -> ([i32; 3], [i32; 3]) {
         + fixmath::mul_wide(m[2], m[2]);
     // 1/|u| ≈ r · 2^(s − 63), s in {1, 2}.
     let (r, s) = fixmath::rsqrt64(n);
-    let p = m.map(|m| fixmath::mul_wide(m, r));
+    let p = [
+        fixmath::mul_wide(m[0], r),
+        fixmath::mul_wide(m[1], r),
+        fixmath::mul_wide(m[2], r),
+    ];
     let round = |b: u32| {
-        // u_i/|u| · 2^b = p_i · 2^(s − 63 + b), a right shift by at least 31.
-        let shift = 63 - s - b;
-        [0, 1, 2].map(|i| {
-            let q = ((fixmath::shr64(p[i], shift - 1) + 1) >> 1).min(1 << b) as i32;
-            if u[i] < 0 {
+        [
+            rounded(p[0], u[0] < 0, s, b),
+            rounded(p[1], u[1] < 0, s, b),
+            rounded(p[2], u[2] < 0, s, b),
+        ]
+    };
+    (round(bits), round(screen_bits))
+}
+
+/// [`unit`] for widths of at most 15 bits, in 32-bit arithmetic (16 × 16-bit products): `w`
+/// scaled by a power of two to 17 bits and rounded to 16 (so every component within 2^-16 of
+/// the largest's direction), its squared length's reciprocal root from [`fixmath::rsqrt30`]
+/// (1.1e-4) refined by one Newton step (to 2e-8) and rounded to 16 bits (1.5e-5, a length
+/// error only), each component rounded: within one step of Q`bits` of the exact unit vector's.
+/// Inline, so that the widths are constants (and one rounding serves both when they are equal);
+/// only `fast` takes it, so there is one copy.
+#[inline(always)]
+fn unit16(w: &[i64; 3], bits: u32, screen_bits: u32) -> ([i32; 3], [i32; 3]) {
+    let largest = max_abs(w);
+    let negative = [w[0] < 0, w[1] < 0, w[2] < 0];
+    let u = if largest >> 32 == 0 {
+        // A direction without a transform: the same in 32-bit shifts.
+        let shift = fixmath::bit_length(largest as u32) as i32 - 17;
+        let scale = |c: i64| {
+            let m = c.unsigned_abs() as u32;
+            if shift >= 0 {
+                m >> shift
+            } else {
+                m << -shift
+            }
+        };
+        [scale(w[0]), scale(w[1]), scale(w[2])]
+    } else {
+        let (u, _) = normalise32(w, largest, 17);
+        [
+            u[0].unsigned_abs(),
+            u[1].unsigned_abs(),
+            u[2].unsigned_abs(),
+        ]
+    };
+    // Rounded to 16 bits, below 2^16 (the largest, in [2^15, 2^16), may lose a unit).
+    let half = |c: u32| ((c + 1) >> 1).min((1 << 16) - 1);
+    let m = [half(u[0]), half(u[1]), half(u[2])];
+    // |u|² in [2^30, 3·2^32): each square below 2^32.
+    let n = (m[0] * m[0]) as u64 + (m[1] * m[1]) as u64 + (m[2] * m[2]) as u64;
+    // x in [2^26, 3·2^28): 1/√x ≈ r · 2^(j − 30), and x·4^j in [2^28, 2^30).
+    let x = (n >> 4) as u32;
+    let (r, j) = fixmath::rsqrt30(x);
+    let x = x << (2 * j);
+    // Newton: r·(3 − x·r²/2^60)/2 = r + r·e/2^29 with e = 2^28 − x·r²/2^32 (|e| < 2^16).
+    let b = fixmath::mul_hi16(fixmath::mul_hi16(x, r), r);
+    let e = (1i32 << 28) - b as i32;
+    let refined = ((r as i32) << 8) + ((r as i32 * (e >> 2)) >> 19);
+    // 1/√x ≈ r16 · 2^(j − 30), so 1/|u| = 1/(4√x) ≈ r16 · 2^(j − 32); r16 ≤ 2^16.
+    let r16 = ((refined + 128) >> 8) as u32;
+    let round = |b: u32| {
+        // u_i/|u| · 2^b = m_i · r16 · 2^(j − 32 + b): a right shift by at least 16.
+        let shift = 32 - j - b;
+        let component = |k: usize| {
+            let q = (((m[k] * r16) >> (shift - 1)) + 1) >> 1;
+            let q = q.min(1 << b) as i32;
+            if negative[k] {
                 -q
             } else {
                 q
             }
-        })
+        };
+        [component(0), component(1), component(2)]
     };
     (round(bits), round(screen_bits))
+}
+
+/// A unit vector's component u_i/|u| in Q`b` from p = |u_i|·r (1/|u| ≈ r · 2^(s − 63)): p ·
+/// 2^(s − 63 + b), a right shift by at least 31, rounded to nearest, at most 2^b, with the sign.
+#[inline(always)]
+fn rounded(p: u64, negative: bool, s: u32, b: u32) -> i32 {
+    let q = ((fixmath::shr64(p, 63 - s - b - 1) + 1) >> 1).min(1 << b) as i32;
+    if negative {
+        -q
+    } else {
+        q
+    }
 }
 
 /// `v` in the light's frame, normalised: v (raw units) ≈ `u · 2^exp`, |u_i| < 2^OPERAND_BITS.
@@ -506,9 +585,9 @@ mod tests {
     }
 
     /// The fixed-point aim against the exact unit vector (f64, from the exact input) in both
-    /// widths and both frames: within half a step plus the reciprocal square root's 3e-8
-    /// relative, never beyond one unit vector's step, and axes exact in Q14 (in Q30 within one
-    /// step).
+    /// widths and both frames: in Q30 within half a step plus the reciprocal square root's 3e-8
+    /// relative, in Q14 (the 32-bit path) within one step, never beyond the unit vector's
+    /// length, and axes exact in Q14 (in Q30 within one step).
     #[test]
     fn fixed_aim_is_the_unit_vector() {
         let mut next = draws(0x9e37_79b9_7f4a_7c15);
@@ -549,17 +628,20 @@ mod tests {
             for (k, bits) in [14u32, 30].into_iter().enumerate() {
                 let (u, screen) = frame.aim_fixed(&ancestors, d, bits, 14);
                 let scale = (1u64 << bits) as f64;
+                // Q14 and the screen with it by unit16 (one step), Q30 by unit (half a step and
+                // the reciprocal root's 3e-8).
+                let path16 = bits <= 15;
                 for i in 0..3 {
                     let error = (u[i] as f64 - exact[i] * scale).abs();
                     assert!(
-                        error <= 0.5 + 5e-8 * scale,
+                        error <= if path16 { 1.0 } else { 0.5 + 5e-8 * scale },
                         "{d:?} {linear:?} {bits}: {u:?} {exact:?}"
                     );
                     assert!(u[i].unsigned_abs() <= 1 << bits);
                     worst[k] = worst[k].max(error / scale);
                     let error = (screen[i] as f64 - exact[i] * 16384.0).abs();
                     assert!(
-                        error <= 0.5 + 5e-8 * 16384.0,
+                        error <= if path16 { 1.0 } else { 0.5 + 5e-8 * 16384.0 },
                         "{d:?} {linear:?}: {screen:?}"
                     );
                 }

@@ -6,8 +6,9 @@
 //!
 //! with kind `calibrate` (a fixed instruction sequence, one per architecture, that checks the
 //! trace's instruction count and the M0 cycle model), `empty` (the harness alone), `loop` (the
-//! per-point loop alone), `scene` (one light over 256 points) or `frame` (a rig rendering 256
-//! points; evaluations = lights × points).
+//! per-point loop alone), `scene` (one light over 256 points), `frame` (a rig rendering 256
+//! points; evaluations = lights × points) or `reaim` (a light re-aimed or moved in fixed point;
+//! evaluations = calls).
 
 use crate::semihosting::hprintln;
 use core::hint::black_box;
@@ -43,6 +44,10 @@ pub fn run() -> Result<(), &'static str> {
             rows(black_box(&light), black_box(&mut out))
         });
         black_box(&out);
+        // Re-aiming and moving scene (b)'s light in fixed point, per call.
+        bench.reaims::<Fast>("fast reaim")?;
+        bench.reaims::<Precise>("precise reaim")?;
+        bench.moves::<Fast>("fast move")?;
         return Ok(());
     }
     check_ramp::<Fast>()?;
@@ -50,7 +55,11 @@ pub fn run() -> Result<(), &'static str> {
     bench.backend::<Fixed<Fast>>()?;
     bench.lines::<Fast>("fast lines")?;
     bench.colors::<Fast>("fast color")?;
+    bench.reaims::<Fast>("fast reaim")?;
+    bench.moves::<Fast>("fast move")?;
     bench.backend::<Fixed<Precise>>()?;
+    bench.reaims::<Precise>("precise reaim")?;
+    bench.moves::<Precise>("precise move")?;
     bench.lines::<Precise>("precise lines")?;
     bench.colors::<Precise>("precise color")?;
     crate::float_row!(bench, FloatLibm, "libm", spotlight::float::LibmLight)?;
@@ -193,6 +202,42 @@ mod calibrate {
 }
 use calibrate::bench_calibrate;
 
+/// How many calls a re-aim or move region makes.
+const REAIMS: usize = 32;
+
+/// A moving head's pan and tilt sweep: directions (or, for a move, locations) in the point
+/// format, each component of every magnitude from a step to thousands of units.
+const SWEEP: [Point; REAIMS] = {
+    let mut sweep = [[spotlight::I16F16::ZERO; 3]; REAIMS];
+    let mut k = 0;
+    while k < REAIMS {
+        let t = k as i32;
+        sweep[k] = [
+            spotlight::I16F16::from_bits((t - 16) * 4099),
+            spotlight::I16F16::from_bits((t * t * 977) % 65536 - 20000),
+            spotlight::I16F16::from_bits(-(1 << 16) - t * 123_457),
+        ];
+        k += 1;
+    }
+    sweep
+};
+
+/// `light` re-aimed along each direction in turn (`Light::aim`).
+#[inline(never)]
+fn reaim<T: Tier>(light: &mut Light<T>, directions: &[Point; REAIMS]) {
+    for d in directions {
+        black_box(light.aim(*black_box(d)).is_ok());
+    }
+}
+
+/// `light` moved to each location in turn (`Light::move_to`).
+#[inline(never)]
+fn move_to<T: Tier>(light: &mut Light<T>, locations: &[Point; REAIMS]) {
+    for p in locations {
+        black_box(light.move_to(*black_box(p)).is_ok());
+    }
+}
+
 /// The per-point loop with the evaluation replaced by passing the point through.
 #[inline(never)]
 fn baseline(points: &[Point; POINTS]) {
@@ -296,6 +341,29 @@ impl Bench {
         self.region("scene", backend, name, POINTS, || {
             scene(black_box(light), black_box(points))
         });
+    }
+
+    /// Scene (b)'s light re-aimed in fixed point ([`Light::aim`]), per call (the loop and its
+    /// `black_box` included), as the table's `backend`.
+    #[inline(never)]
+    pub fn reaims<T: Tier>(&mut self, backend: &str) -> Result<(), &'static str> {
+        let mut light = Light::<T>::compile(&scenes::SOFT).map_err(|_| "(b) does not compile")?;
+        self.region("reaim", backend, "(b)", REAIMS, || {
+            reaim(black_box(&mut light), black_box(&SWEEP))
+        });
+        black_box(&light);
+        Ok(())
+    }
+
+    /// Scene (b)'s light moved in fixed point ([`Light::move_to`]), per call.
+    #[inline(never)]
+    pub fn moves<T: Tier>(&mut self, backend: &str) -> Result<(), &'static str> {
+        let mut light = Light::<T>::compile(&scenes::SOFT).map_err(|_| "(b) does not compile")?;
+        self.region("reaim", backend, "(b)", REAIMS, || {
+            move_to(black_box(&mut light), black_box(&SWEEP))
+        });
+        black_box(&light);
+        Ok(())
     }
 
     /// Scenes (a), (b), (c), (d) and (e) for backend `B`.
