@@ -164,13 +164,13 @@ pub(crate) fn world_location_fixed(
     p: [i32; 3],
 ) -> Result<[i64; 3], CompileError> {
     const ONE: u32 = 0x3f80_0000;
-    let linear = [
-        bits(&ancestors.linear[0]),
-        bits(&ancestors.linear[1]),
-        bits(&ancestors.linear[2]),
-    ];
-    let translation = bits(&ancestors.translation);
-    if linear == [[ONE, 0, 0], [0, ONE, 0], [0, 0, ONE]] && translation == [0; 3] {
+    let (l, t) = (&ancestors.linear, &ancestors.translation);
+    // Word by word (an array comparison would call memcmp): 1 on the diagonal, ±0 elsewhere.
+    let zero = |x: f32| x.to_bits() << 1;
+    let off = zero(l[0][1]) | zero(l[0][2]) | zero(l[1][0]) | zero(l[1][2]) | zero(l[2][0]);
+    let diagonal =
+        (l[0][0].to_bits() ^ ONE) | (l[1][1].to_bits() ^ ONE) | (l[2][2].to_bits() ^ ONE);
+    if off | zero(l[2][1]) | diagonal | zero(t[0]) | zero(t[1]) | zero(t[2]) == 0 {
         // |p_i| ≤ 2^31 point units: 2^47 raw, within the limit.
         return Ok([
             (p[0] as i64) << (RAW_BITS - 16),
@@ -179,9 +179,9 @@ pub(crate) fn world_location_fixed(
         ]);
     }
     Ok([
-        world_component(&linear[0], translation[0], &p, 0)?,
-        world_component(&linear[1], translation[1], &p, 1)?,
-        world_component(&linear[2], translation[2], &p, 2)?,
+        world_component(&l[0], t[0], &p, 0)?,
+        world_component(&l[1], t[1], &p, 1)?,
+        world_component(&l[2], t[2], &p, 2)?,
     ])
 }
 
@@ -193,17 +193,17 @@ pub(crate) fn bits(v: &[f32; 3]) -> [u32; 3] {
 
 /// Component `component` of [`world_location_fixed`]: `row · p + translation` from their bits.
 fn world_component(
-    row: &[u32; 3],
-    translation: u32,
+    row: &[f32; 3],
+    translation: f32,
     p: &[i32; 3],
     component: u8,
 ) -> Result<i64, CompileError> {
     // The translation as a term of a factor 1 (2^16 point units).
     let terms = [
-        raw_term(row[0], p[0]),
-        raw_term(row[1], p[1]),
-        raw_term(row[2], p[2]),
-        raw_term(translation, 1 << 16),
+        raw_term(row[0].to_bits(), p[0]),
+        raw_term(row[1].to_bits(), p[1]),
+        raw_term(row[2].to_bits(), p[2]),
+        raw_term(translation.to_bits(), 1 << 16),
     ];
     let mut sum = 0i128;
     let mut saturated = false;
