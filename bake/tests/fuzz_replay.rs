@@ -1,8 +1,8 @@
 //! Replays the committed seeds of the map fuzz targets (`fuzz/seeds/map_json/`,
 //! `fuzz/seeds/map_csv/`) and their minimised findings (`fuzz/regressions/<target>/`)
-//! through the harness the targets run (`tests/harness/mod.rs`).
+//! through the harness the targets run (`testkit::fuzz`, feature `map`).
 
-mod harness;
+use testkit::fuzz as harness;
 
 use std::path::Path;
 

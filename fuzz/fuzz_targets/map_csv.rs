@@ -3,8 +3,6 @@
 //! `bake/tests/harness/mod.rs`, which `cargo test -p spotlight-bake` replays on the seeds).
 #![no_main]
 
-#[path = "../../bake/tests/harness/mod.rs"]
-#[allow(dead_code)] // the other target's half
-mod harness;
+use testkit::fuzz as harness;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| harness::map_csv(data));

@@ -1,10 +1,8 @@
 //! cargo-fuzz target `map_json`: any bytes into spotlight-bake's LED-map reader, differential
-//! against serde_json (see the harness, `bake/tests/harness/mod.rs`, which `cargo test -p
+//! against serde_json (see the harness, `testkit/src/fuzz/map.rs`, which `cargo test -p
 //! spotlight-bake` replays on the seeds).
 #![no_main]
 
-#[path = "../../bake/tests/harness/mod.rs"]
-#[allow(dead_code)] // the other target's half
-mod harness;
+use testkit::fuzz as harness;
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| harness::map_json(data));

@@ -1,5 +1,6 @@
 //! The fuzz harness: one function per cargo-fuzz target, each taking the raw input and panicking
-//! on a finding, one file each ([`light()`], [`eval()`], [`reaim()`], [`scene()`]). The fuzz
+//! on a finding, one file each ([`light()`], [`eval()`], [`reaim()`], [`scene()`], and with the
+//! feature `map` the LED-map readers' `map_json` and `map_csv`). The fuzz
 //! targets (`fuzz/fuzz_targets/`) call it, and so does `tests/fuzz_replay.rs`, which replays the
 //! committed seeds and regressions in `cargo test`: one harness, not a copy.
 //!
@@ -11,6 +12,8 @@ mod eval;
 mod input;
 mod layout;
 mod light;
+#[cfg(feature = "map")]
+mod map;
 mod reaim;
 mod replay;
 mod scene;
@@ -20,6 +23,8 @@ pub use eval::{eval, MONOTONE};
 pub use input::{EvalInput, Fields, Placement, ReaimInput, Where};
 pub use layout::Encode;
 pub use light::light;
+#[cfg(feature = "map")]
+pub use map::{map_csv, map_json};
 pub use reaim::reaim;
 pub use replay::{replay, targets};
 pub use scene::{scene, SCENE_LIGHTS};

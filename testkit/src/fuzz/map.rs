@@ -1,6 +1,6 @@
 //! The harness of the `map_json` and `map_csv` fuzz targets (`fuzz/fuzz_targets/`), which
-//! `tests/fuzz_replay.rs` runs on the committed seeds in `cargo test`: one file, included by
-//! both (`#[path]`), so the seeds replay exactly what the fuzzer runs.
+//! spotlight-bake's `tests/fuzz_replay.rs` runs on the committed seeds and regressions in
+//! `cargo test` (feature `map`).
 //!
 //! - [`map_json`]: differential against serde_json (with `float_roundtrip`, correctly rounded):
 //!   a text the reader takes as JSON is a map exactly when serde_json reads it as a non-empty
