@@ -11,26 +11,10 @@ use spotlight::{
     Tier, I16F16,
 };
 use testkit::contract::{bracket_placed, within_bracket};
-use testkit::geometry::{frobenius, local_point, point_at, widen};
+use testkit::geometry::{
+    bits_to_f32 as to_f32, f32_exact, frobenius, local_point, point_at, widen,
+};
 use testkit::strategies::{ancestors, light, location, point_near, unit_vector, PLACED_REACH};
-
-/// The bits of a point-format value with at most 24 significant bits (so f32 holds it exactly:
-/// the reference light is the one the fixed-point input names).
-fn f32_exact(bits: i64) -> i32 {
-    let bits = bits.clamp(i32::MIN as i64 + 1, i32::MAX as i64);
-    let m = bits.unsigned_abs();
-    let drop = (64 - m.leading_zeros()).saturating_sub(24);
-    let m = (m >> drop << drop) as i32;
-    if bits < 0 {
-        -m
-    } else {
-        m
-    }
-}
-
-fn to_f32(bits: [i32; 3]) -> [f32; 3] {
-    bits.map(|b| b as f32 / 65536.0)
-}
 
 fn fixed(bits: [i32; 3]) -> Point {
     bits.map(I16F16::from_bits)

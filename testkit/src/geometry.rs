@@ -194,3 +194,23 @@ pub fn local_offset(ancestors: &Affine, location: [f32; 3], world: [f64; 3]) -> 
         std::array::from_fn(|i| (world[i] - at[i].0) - at[i].1),
     )
 }
+
+/// The bits of a point-format value (`bits`, saturated to ±(2³¹ − 1)) kept to 24 significant
+/// bits, truncated towards 0: f32 holds the value exactly, so a reference light built from the
+/// f32 is the one the fixed-point input names.
+pub fn f32_exact(bits: i64) -> i32 {
+    let bits = bits.clamp(-(i32::MAX as i64), i32::MAX as i64);
+    let m = bits.unsigned_abs();
+    let drop = (64 - m.leading_zeros()).saturating_sub(24);
+    let m = (m >> drop << drop) as i32;
+    if bits < 0 {
+        -m
+    } else {
+        m
+    }
+}
+
+/// Point-format bits as f32 values (exact for [`f32_exact`]'s output).
+pub fn bits_to_f32(bits: [i32; 3]) -> [f32; 3] {
+    bits.map(|b| b as f32 / 65536.0)
+}

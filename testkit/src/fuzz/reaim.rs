@@ -6,7 +6,7 @@ use super::edge::{edge_lights, Seed, SQUASH};
 use super::input::{fields, ReaimInput};
 use super::layout::{bytes, decode};
 use crate::contract::within_contract;
-use crate::geometry::point_at;
+use crate::geometry::{bits_to_f32, f32_exact, point_at};
 use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::{
     fast::Fast, precise::Precise, Affine, CompileError, Evaluate, Light, SpotLight, Tier, I16F16,
@@ -31,25 +31,12 @@ pub fn reaim(data: &[u8]) {
     fixed_tier::<Precise>(&light, &ancestors, direction, location);
 }
 
-/// `x` in the point format's bits, saturating (NaN as 0), kept to 24 significant bits (so that f32 holds
-/// the value the fixed-point call takes, and the reference light is that one).
+/// `x` in the point format's bits, saturating (NaN as 0), kept to 24 significant bits.
 fn fixed_bits(x: f32) -> i32 {
     if x.is_nan() {
         return 0;
     }
-    let bits = I16F16::saturating_from_num(x).to_bits().max(-i32::MAX);
-    let m = bits.unsigned_abs();
-    let drop = (32 - m.leading_zeros()).saturating_sub(24);
-    let m = (m >> drop << drop) as i32;
-    if bits < 0 {
-        -m
-    } else {
-        m
-    }
-}
-
-fn to_f32(bits: [i32; 3]) -> [f32; 3] {
-    bits.map(|b| b as f32 / 65536.0)
+    f32_exact(I16F16::saturating_from_num(x).to_bits().into())
 }
 
 /// `light` re-aimed and moved in fixed point: a zero direction refused as `set_direction`
@@ -83,8 +70,8 @@ fn fixed_tier<T: Tier>(
     }
     moved.aim(fixed(direction)).unwrap();
     let target = SpotLight {
-        direction: to_f32(direction),
-        location: to_f32(location),
+        direction: bits_to_f32(direction),
+        location: bits_to_f32(location),
         ..*light
     };
     let near_limit = |e: &CompileError| match e {
