@@ -65,7 +65,7 @@ pub use light::{Allowed, Field, InvalidField, SpotLight};
 pub use placed::Placed;
 pub use placement::{CompileError, CONDITION_LIMIT, LOCATION_LIMIT};
 pub use rig::{Rig, RigError};
-pub use tier::{Kernel, Level, Light, Sample, Tier};
+pub use tier::{Kernel, Level, Light, Only, Sample, Tier};
 pub use transform::{Affine, TransformError};
 
 /// Every public type formats with defmt: a type missing from the feature fails to build here.

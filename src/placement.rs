@@ -48,6 +48,11 @@ pub enum CompileError {
         /// Its world value.
         value: f64,
     },
+    /// The light needs parts of the model its tier, an [`Only`](crate::Only), leaves out.
+    PartsLeftOut {
+        /// The parts needed and left out, as [`Kernel`](crate::Kernel)'s bits.
+        missing: u8,
+    },
 }
 
 message!(CompileError, |e, f| {
@@ -65,8 +70,35 @@ message!(CompileError, |e, f| {
             component,
             value
         ),
+        CompileError::PartsLeftOut { missing } => {
+            out!(f, "the light needs");
+            let mut first = true;
+            for (bit, part) in PART_NAMES {
+                if missing & bit != 0 {
+                    out!(f, "{} {}", if first { "" } else { "," }, part);
+                    first = false;
+                }
+            }
+            out!(
+                f,
+                ", which its tier leaves out; allowed: a tier whose parts include them"
+            );
+        }
     }
 });
+
+/// Each part of [`Kernel::ALL`](crate::Kernel::ALL) as [`CompileError::PartsLeftOut`] names it.
+const PART_NAMES: [(u8, &str); 3] = [
+    (crate::Kernel::RAMP, "a ramp (beamWidth below cutOffAngle)"),
+    (
+        crate::Kernel::ATTENUATION,
+        "an attenuation below 1 inside its radius",
+    ),
+    (
+        crate::Kernel::LOCAL_FRAME,
+        "its local frame (a non-uniform scale)",
+    ),
+];
 
 impl core::error::Error for CompileError {}
 

@@ -21,6 +21,13 @@ const INLINE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 </X3D>
 "#;
 
+/// Hard cones only (the default beamWidth is above the cutOffAngle), one with the default
+/// attenuation and one whose attenuation is 1 inside its radius: no part of the model is needed.
+const HARD: &str = "#VRML V2.0 utf8
+DEF A SpotLight { location 0 0 3 }
+DEF B SpotLight { location 1 0 3 cutOffAngle 0.3 attenuation 0.5 0 0 radius 4 }
+";
+
 fn main() -> Result<(), spotlight_bake::Error> {
     let out = PathBuf::from(env::var_os("OUT_DIR").unwrap());
     let mut gz = GzEncoder::new(Vec::new(), Compression::default());
@@ -64,6 +71,8 @@ fn main() -> Result<(), spotlight_bake::Error> {
                 .scale(2.0),
         )
         .write("inline.rs")?;
+    fs::write(out.join("hard.wrl"), HARD).unwrap();
+    Bake::new(out.join("hard.wrl")).write("hard.rs")?;
     hostile(&out)?;
     println!("cargo:rerun-if-changed=build.rs");
     // What a scene that injects build instructions would set (see `hostile`), declared so that

@@ -118,14 +118,16 @@ impl Tier {
         }
     }
 
-    /// Compiles `placed` in this tier (on the host, to report a light that does not compile).
-    fn compile(self, placed: &PlacedLight<'_>) -> Result<(), CompileError> {
-        match self {
-            Tier::Fast => fast::Light::compile_placed(&placed.light, &placed.ancestors).map(drop),
+    /// Compiles `placed` in this tier (on the host, to report a light that does not compile),
+    /// giving the parts of the model it needs ([`Kernel::parts`]).
+    fn compile(self, placed: &PlacedLight<'_>) -> Result<u8, CompileError> {
+        let kernel = match self {
+            Tier::Fast => fast::Light::compile_placed(&placed.light, &placed.ancestors)?.kernel(),
             Tier::Precise => {
-                precise::Light::compile_placed(&placed.light, &placed.ancestors).map(drop)
+                precise::Light::compile_placed(&placed.light, &placed.ancestors)?.kernel()
             }
-        }
+        };
+        Ok(kernel.parts())
     }
 }
 
@@ -332,8 +334,9 @@ impl Bake {
         let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
         let scene = BakedScene::load_with(source, options, &mut files.resolver(), &mut *workspace)
             .map_err(|e| Error::Scene(Box::new(e)))?;
+        let mut parts = 0;
         for placed in scene.lights() {
-            self.tier.compile(placed).map_err(|error| Error::Light {
+            parts |= self.tier.compile(placed).map_err(|error| Error::Light {
                 origin: placed.origin.to_string(),
                 name: placed.name.map(str::to_string),
                 error,
@@ -379,7 +382,7 @@ impl Bake {
             n => warnings.push(format!("{n} more warnings not shown")),
         }
         Ok(Baked {
-            source: scene_source(&self.scene, self.tier, scene.lights()),
+            source: scene_source(&self.scene, self.tier, parts, scene.lights()),
             lights: scene.lights().len(),
             points: Vec::new(),
             paths: files.paths(),

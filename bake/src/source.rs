@@ -3,7 +3,7 @@
 
 use crate::text;
 use crate::{LedMap, Tier};
-use spotlight::Point;
+use spotlight::{Kernel, Point};
 use spotlight_scene::PlacedLight;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -36,8 +36,21 @@ pub(crate) fn describe(placed: &PlacedLight<'_>) -> String {
     s
 }
 
-/// The source of the scene's items: `Tier`, `PLACED`, `LIGHTS`, `NAMES` and `RIG`.
-pub(crate) fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String {
+/// Each part of the model as the generated source names it.
+const PARTS: [(u8, &str); 3] = [
+    (Kernel::RAMP, "::spotlight::Kernel::RAMP"),
+    (Kernel::ATTENUATION, "::spotlight::Kernel::ATTENUATION"),
+    (Kernel::LOCAL_FRAME, "::spotlight::Kernel::LOCAL_FRAME"),
+];
+
+/// The source of the scene's items: `Tier` (the tier with only `parts`, the lights' parts of
+/// the model), `PLACED`, `LIGHTS`, `NAMES` and `RIG`.
+pub(crate) fn scene_source(
+    scene: &Path,
+    tier: Tier,
+    parts: u8,
+    lights: &[PlacedLight<'_>],
+) -> String {
     let n = lights.len();
     let mut s = String::new();
     let tier_path = tier.type_path();
@@ -49,9 +62,20 @@ pub(crate) fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>])
         text::escape(&scene.to_string_lossy()),
         tier.module()
     );
+    let named: Vec<&str> = PARTS
+        .iter()
+        .filter(|(bit, _)| parts & bit != 0)
+        .map(|(_, name)| *name)
+        .collect();
+    let only = match named.is_empty() {
+        true => "0".to_string(),
+        false => format!("{{ {} }}", named.join(" | ")),
+    };
     let _ = writeln!(
         s,
-        "\n/// The tier the lights are compiled for.\n#[allow(dead_code)]\npub type Tier = {tier_path};"
+        "\n/// The tier the lights are compiled for, with only the parts of the model they use \
+         (a firmware links no other kernel).\n#[allow(dead_code)]\n\
+         pub type Tier = ::spotlight::Only<{tier_path}, {only}>;"
     );
     let _ = writeln!(
         s,

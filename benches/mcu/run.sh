@@ -72,8 +72,8 @@ readonly NAME=spotlight-mcu-bench
 # Backends with a size probe: the table's name and the feature that builds its probe. A backend
 # without one gets no .text figure.
 readonly PROBES="fast=only-fast;precise=only-precise;libm=only-float-libm;micromath=only-float-micromath;naive f32 + libm=only-libm;naive f32 + micromath=only-micromath"
-# `fast` probes per light kind, each light known at build time (kinds.csv, the README's kind table).
-readonly KINDS="hard cone=kind-hard;soft edge=kind-soft;soft and attenuated=kind-attenuated;under a non-uniform scale=kind-affine"
+# `fast` probes per light kind, each light in the tier with only its parts (kinds.csv, the README's kind table).
+readonly KINDS="hard cone=kind-hard;soft edge=kind-soft;soft and attenuated=kind-attenuated;soft edge under a non-uniform scale=kind-affine"
 
 # RUSTFLAGS would replace the flags in .cargo/config.toml (the linker script among them).
 unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS CARGO_BUILD_TARGET CARGO_BUILD_RUSTFLAGS

@@ -47,6 +47,9 @@ pub trait Arithmetic: Copy + Ord + core::hash::Hash + core::fmt::Debug {
     /// lowest order first, fitted on [0, 0.7072] for the wide width and [0, 0.7085] for the
     /// narrow one.
     const ARC: &'static [i64];
+    /// The parts of the model this tier's lights may use: [`ALL`] but in an
+    /// [`Only`](super::Only).
+    const PARTS: u8 = ALL;
     /// The cone at this tier's operand width.
     type Cone: ConeWidth;
     /// The attenuation at this tier's operand width.
@@ -82,6 +85,22 @@ pub trait RadiusWidth {
     const R2_BITS: u32;
     /// |v|² ≤ r² at the offset `n`, never excluding a point at or inside the radius.
     fn contains(radius: &Radius, n: &Normalised) -> bool;
+}
+
+/// The ramp, as a bit of a tier's [`PARTS`](Arithmetic::PARTS) (`Kernel::RAMP`).
+pub(crate) const RAMP: u8 = 1;
+/// The attenuation inside the radius, as a bit of a tier's parts.
+pub(crate) const ATTENUATION: u8 = 1 << 1;
+/// The local frame (points mapped under a non-uniform scale), as a bit of a tier's parts.
+pub(crate) const LOCAL_FRAME: u8 = 1 << 2;
+/// Every part.
+pub(crate) const ALL: u8 = RAMP | ATTENUATION | LOCAL_FRAME;
+
+/// Whether tier `A` evaluates `part` (a bit of [`ALL`]): a constant, so a branch on it leaves
+/// the part's code out of a tier without it.
+#[inline(always)]
+pub(crate) const fn has<A: Arithmetic>(part: u8) -> bool {
+    A::PARTS & part != 0
 }
 
 /// 1 in Q`FRAC_BITS`.

@@ -88,9 +88,17 @@ pub trait Edge: Copy {
 
 impl<E: Edge> Beam<E> {
     /// The spot factor in Table 4.7's order, with `one` for 1: 0 at or beyond cutOffAngle, 1
-    /// within beamWidth, and `ramp(cut_off_angle, inverse_penumbra)` between.
+    /// within beamWidth, and `ramp(cut_off_angle, inverse_penumbra)` between. `ramps` false (a
+    /// tier without the ramp, which compiles no light with one) leaves `ramp` out of the code:
+    /// a ramp would then be lit to cutOffAngle.
     #[inline(always)]
-    pub(crate) fn spot(&self, p: E::Point, one: u64, ramp: impl FnOnce(i32, Scaled) -> u64) -> u64 {
+    pub(crate) fn spot(
+        &self,
+        p: E::Point,
+        one: u64,
+        ramps: bool,
+        ramp: impl FnOnce(i32, Scaled) -> u64,
+    ) -> u64 {
         match *self {
             Beam::Hard { cut_off } => {
                 if cut_off.inside(p) {
@@ -108,7 +116,7 @@ impl<E: Edge> Beam<E> {
                 if !cut_off.inside(p) {
                     return 0;
                 }
-                if beam_width.lit(p) {
+                if !ramps || beam_width.lit(p) {
                     return one;
                 }
                 ramp(cut_off_angle, inverse_penumbra)

@@ -51,6 +51,7 @@ mod falloff;
 mod level;
 pub(crate) mod narrow;
 mod offset;
+mod only;
 mod radius;
 mod raw;
 pub(crate) mod screen;
@@ -60,6 +61,7 @@ pub(crate) mod wide;
 
 pub use arith::Tier;
 pub use level::Level;
+pub use only::Only;
 
 use crate::format::{point_on_line, Point, I16F16};
 use crate::light::{check_direction, check_location};
@@ -100,6 +102,29 @@ pub struct Kernel {
     pub ramp: bool,
     /// The attenuation can be below 1 inside the radius; otherwise no distance is computed.
     pub attenuation: bool,
+}
+
+impl Kernel {
+    /// [`ramp`](Kernel::ramp) as a bit of [`Only`]'s parts.
+    pub const RAMP: u8 = arith::RAMP;
+    /// [`attenuation`](Kernel::attenuation) as a bit of [`Only`]'s parts.
+    pub const ATTENUATION: u8 = arith::ATTENUATION;
+    /// [`affine`](Kernel::affine) (points mapped into the light's local frame) as a bit of
+    /// [`Only`]'s parts.
+    pub const LOCAL_FRAME: u8 = arith::LOCAL_FRAME;
+    /// Every part: what the tiers themselves evaluate.
+    pub const ALL: u8 = arith::ALL;
+
+    /// The parts this light needs, as [`Only`]'s bits.
+    pub const fn parts(&self) -> u8 {
+        (if self.ramp { Self::RAMP } else { 0 })
+            | (if self.attenuation {
+                Self::ATTENUATION
+            } else {
+                0
+            })
+            | (if self.affine { Self::LOCAL_FRAME } else { 0 })
+    }
 }
 
 /// Spot factor, attenuation and light arriving at one point, as levels.
@@ -236,7 +261,7 @@ impl<T: Tier> Light<T> {
             }
             Frame::Local { .. } => None,
         };
-        Ok(Light {
+        let light = Light {
             ancestors: *ancestors,
             frame,
             location,
@@ -257,7 +282,13 @@ impl<T: Tier> Light<T> {
             ),
             apex_attenuation,
             tier: PhantomData,
-        })
+        };
+        // A part the tier leaves out is never evaluated: refused rather than left dark.
+        let missing = light.kernel().parts() & !T::PARTS;
+        if missing != 0 {
+            return Err(CompileError::PartsLeftOut { missing });
+        }
+        Ok(light)
     }
 
     /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
@@ -508,7 +539,7 @@ impl<T: Tier> Light<T> {
         if spot == 0 || !T::Radius::contains(&self.radius, &n) {
             return 0;
         }
-        let attenuated = if self.falloff.within_radius {
+        let attenuated = if arith::has::<T>(arith::ATTENUATION) && self.falloff.within_radius {
             T::mul_frac(spot, T::Falloff::attenuation::<T>(&self.falloff, &n))
         } else {
             spot
@@ -534,7 +565,13 @@ impl<T: Tier> Light<T> {
             // points every multiply.
             Located::Outside
         } else {
-            Located::At(self.frame.normalised(&v, largest, T::OPERAND_BITS))
+            // A tier without the local frame has no light in one: its code is left out.
+            let frame = if arith::has::<T>(arith::LOCAL_FRAME) {
+                &self.frame
+            } else {
+                &Frame::World
+            };
+            Located::At(frame.normalised(&v, largest, T::OPERAND_BITS))
         }
     }
 }

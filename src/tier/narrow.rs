@@ -5,7 +5,7 @@
 //! distance, one reciprocal square root of |u|² serves both: θ is the arcsine of the smaller of
 //! sin θ and cos θ, each one product with 1/|u|, and |u| is |u|² times it.
 
-use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
+use super::arith::{half_pi, has, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth, RAMP};
 use super::cone::{self, Cone};
 use super::falloff::{self, Falloff};
 use super::offset::Normalised;
@@ -73,19 +73,24 @@ impl ConeWidth for Narrow {
         let s = s as i32;
         let (w2, s2) = fixmath::cone_squares(&n.u, d, s, PRODUCT_SHIFT);
         let x = s as u32 >> PRODUCT_SHIFT;
-        beam.spot((w2, s2), one::<A>(), |cut_off_angle, inverse_penumbra| {
-            let angle = ramp_angle(
-                w2,
-                s2,
-                x,
-                n,
-                const { &fixmath::series_q15(A::ARC) },
-                const { half_pi::<A>() as i32 },
-            );
-            let below_cut_off = (cut_off_angle - angle).max(0) as u32;
-            let fixmath::Scaled { mant, exp } = inverse_penumbra;
-            fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
-        })
+        beam.spot(
+            (w2, s2),
+            one::<A>(),
+            has::<A>(RAMP),
+            |cut_off_angle, inverse_penumbra| {
+                let angle = ramp_angle(
+                    w2,
+                    s2,
+                    x,
+                    n,
+                    const { &fixmath::series_q15(A::ARC) },
+                    const { half_pi::<A>() as i32 },
+                );
+                let below_cut_off = (cut_off_angle - angle).max(0) as u32;
+                let fixmath::Scaled { mant, exp } = inverse_penumbra;
+                fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
+            },
+        )
     }
 }
 

@@ -4,7 +4,7 @@
 //! root of |u|² serves the ramp's angle (the arcsine of the smaller of sin θ and cos θ) and the
 //! attenuation's distance.
 
-use super::arith::{half_pi, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth};
+use super::arith::{half_pi, has, one, Arithmetic, ConeWidth, FalloffWidth, RadiusWidth, RAMP};
 use super::cone::{self, Cone, Tops};
 use super::falloff::{self, Falloff};
 use super::offset::Normalised;
@@ -100,6 +100,7 @@ impl ConeWidth for Wide {
         beam.spot(
             Tops::new(w2, s2),
             one::<A>(),
+            has::<A>(RAMP),
             |cut_off_angle, inverse_penumbra| {
                 let angle = ramp_angle::<A>(w2, s2, x, n);
                 let below_cut_off = (cut_off_angle as i64 - angle).max(0) as u64;

@@ -6,6 +6,7 @@
 //! - [`stage_precise`]: the same scene in the `precise` tier;
 //! - [`inline`]: an X3D (XML) scene that inlines a gzip-compressed copy of the stage under a
 //!   non-uniform scale, beside a light of its own, with a JSON map in millimetres scaled by 2;
+//! - [`hard`]: two hard cones that do not attenuate, `fast`: its tier has no part of the model;
 //! - [`hostile`]: a scene whose paths, urls and names hold newlines, `cargo:` lines, `*/`, quotes
 //!   and escape sequences, with a map whose path does too.
 
@@ -22,6 +23,11 @@ pub mod stage_precise {
 /// `inline.x3d` (written by the build script), `fast`, with `inline.json`.
 pub mod inline {
     include!(concat!(env!("OUT_DIR"), "/inline.rs"));
+}
+
+/// `hard.wrl` (written by the build script), `fast`.
+pub mod hard {
+    include!(concat!(env!("OUT_DIR"), "/hard.rs"));
 }
 
 /// The build script's hostile scene (two lights, two points): its source declares the baked

@@ -5,7 +5,7 @@
 use spotlight::Rig;
 use spotlight::{Point, Tier};
 use spotlight_bake::{Files, LedMap, Unit};
-use spotlight_bake_roundtrip::{inline, stage, stage_precise};
+use spotlight_bake_roundtrip::{hard, inline, stage, stage_precise};
 use spotlight_scene::{Options, Scene, Workspace};
 
 /// The file's lights loaded and compiled at run time: each light's fields and ancestors as
@@ -62,15 +62,33 @@ fn the_baked_stage_equals_the_stage_compiled_at_run_time() {
     let map = LedMap::new(concat!(env!("OUT_DIR"), "/stage.csv")).unit(Unit::Centimetre);
     let points: Vec<Point> = map.read().unwrap();
     assert_eq!(stage::POINTS.as_slice(), points);
-    let mut baked = [[spotlight::fast::Level::ZERO; 3]; 16];
+    let mut baked = [[spotlight::Level::<stage::Tier>::ZERO; 3]; 16];
     let mut loaded = baked;
     stage::RIG.render(&stage::POINTS, &mut baked);
     rig.render(&points, &mut loaded);
     assert_eq!(baked, loaded);
-    assert!(baked
-        .iter()
-        .flatten()
-        .any(|l| *l > spotlight::fast::Level::ZERO));
+    assert!(baked.iter().flatten().any(|l| *l > spotlight::Level::ZERO));
+}
+
+#[test]
+fn a_baked_tier_has_only_the_parts_its_lights_need() {
+    let name = std::any::type_name::<stage::Tier>();
+    assert!(name.ends_with("Only<spotlight::fast::Fast, 7>"), "{name}");
+    let name = std::any::type_name::<hard::Tier>();
+    assert!(name.ends_with("Only<spotlight::fast::Fast, 0>"), "{name}");
+    check!(hard, concat!(env!("OUT_DIR"), "/hard.wrl"), true);
+    // A light that needs a part the tier left out does not compile in it.
+    let soft = spotlight::SpotLight {
+        beam_width: 0.3,
+        cut_off_angle: 0.6,
+        ..spotlight::SpotLight::VRML97
+    };
+    let error = spotlight::Light::<hard::Tier>::compile(&soft).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        "the light needs a ramp (beamWidth below cutOffAngle), which its tier leaves out; \
+         allowed: a tier whose parts include them"
+    );
 }
 
 #[test]

@@ -62,16 +62,36 @@ pub fn run() -> Result<(), &'static str> {
     Ok(())
 }
 
-/// The `fast` light of one kind, known when the firmware is built (a `const`, not hidden behind
-/// `black_box`), so that the compiler keeps only the parts of the evaluator the light needs:
-/// what a firmware whose lights are all of that kind links.
+/// The parts of the model each kind of light needs ([`spotlight::Kernel::parts`]).
 #[cfg(any(
     feature = "kind-hard",
     feature = "kind-soft",
     feature = "kind-attenuated",
     feature = "kind-affine"
 ))]
-const KIND: spotlight::fast::Light = {
+const PARTS: u8 = {
+    use spotlight::Kernel;
+    if cfg!(feature = "kind-hard") {
+        0
+    } else if cfg!(feature = "kind-soft") {
+        Kernel::RAMP
+    } else if cfg!(feature = "kind-attenuated") {
+        Kernel::RAMP | Kernel::ATTENUATION
+    } else {
+        Kernel::RAMP | Kernel::LOCAL_FRAME
+    }
+};
+
+/// A `fast` light of one kind in the tier with only the parts it needs (`Only`, as
+/// `spotlight-bake` writes a scene's tier), behind `black_box` as a baked rig's lights are to
+/// the code that lights them: what a firmware whose lights are all of that kind links.
+#[cfg(any(
+    feature = "kind-hard",
+    feature = "kind-soft",
+    feature = "kind-attenuated",
+    feature = "kind-affine"
+))]
+static KIND: spotlight::Light<spotlight::Only<spotlight::fast::Fast, PARTS>> = {
     use spotlight::{Affine, SpotLight};
     let soft = SpotLight {
         attenuation: [1.0, 0.0, 0.0],
@@ -86,14 +106,14 @@ const KIND: spotlight::fast::Light = {
     } else {
         // Scale (1, 1, 2): a non-uniform scale, evaluated in the light's local frame.
         (
-            scenes::SOFT,
+            soft,
             Affine {
                 linear: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2.0]],
                 translation: [0.0; 3],
             },
         )
     };
-    match spotlight::fast::Light::compile_placed(&light, &ancestors) {
+    match spotlight::Light::compile_placed(&light, &ancestors) {
         Ok(light) => light,
         Err(_) => panic!("invalid light"),
     }
@@ -106,8 +126,9 @@ const KIND: spotlight::fast::Light = {
     feature = "kind-affine"
 ))]
 pub fn run() -> Result<(), &'static str> {
+    let light = black_box(&KIND);
     for p in black_box(&scenes::GRID) {
-        black_box(KIND.at(*p));
+        black_box(light.at(*p));
     }
     Ok(())
 }
