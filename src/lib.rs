@@ -46,6 +46,7 @@ mod placement;
 pub mod precise;
 pub mod reference;
 mod rig;
+mod run;
 mod text;
 mod tier;
 mod transform;
@@ -65,6 +66,7 @@ pub use light::{Allowed, Field, InvalidField, SpotLight};
 pub use placed::Placed;
 pub use placement::{CompileError, CONDITION_LIMIT, LOCATION_LIMIT};
 pub use rig::{Rig, RigError};
+pub use run::{Run, Runs};
 pub use tier::{Kernel, Level, Light, Sample, Tier};
 pub use transform::{Affine, TransformError};
 
@@ -100,6 +102,7 @@ const _: fn() = || {
     format::<reference::Geometry>();
     format::<Rig<fast::Fast, 1>>();
     format::<RigError>();
+    format::<Run>();
     format::<output::Gamma>();
     format::<output::Carry>();
     format::<output::Linear>();

@@ -8,7 +8,7 @@ use crate::placed::Placed;
 use crate::placement::CompileError;
 use crate::text::message;
 use crate::tier::{Level, Light, Tier};
-use crate::Point;
+use crate::{Point, Run};
 use heapless::Vec;
 
 /// Up to `N` lights compiled for tier `T`.
@@ -110,28 +110,28 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     /// exactly, for as many points as both slices hold.
     ///
     /// A run of equally spaced points (a strip, a row of a matrix, either way of a serpentine)
-    /// is lit as a row by [`render_line`](Self::render_line): the map's order is its rows.
+    /// is lit as a row by [`render_line`](Self::render_line): the map's order is its rows
+    /// ([`Run::split`]'s runs; those shorter than 6 points are lit point by point).
     pub fn render(&self, points: &[Point], out: &mut [[Level<T>; 3]]) {
-        let (mut points, mut out) = (points, out);
-        while let Some(&start) = points.first() {
-            let (run, step) = run(points);
-            // Slices taken with `split_at_checked`: no panic path, whatever the lengths.
-            let (Some((now, rest)), Some((lit, more))) = (
-                points.split_at_checked(run),
-                core::mem::take(&mut out).split_at_mut_checked(run),
-            ) else {
-                // The last points, past the end of `out`: as many as it holds.
+        let mut out = out;
+        for run in Run::split(points) {
+            // The last run lit only as far as `out` reaches; `split_at_mut_checked`, so no panic
+            // path whatever the lengths.
+            let n = run.len.min(out.len());
+            let Some((lit, more)) = core::mem::take(&mut out).split_at_mut_checked(n) else {
                 break;
             };
-            match step.filter(|_| run >= ROW_POINTS) {
-                Some(step) => self.render_line(start, step, lit),
-                None => {
-                    for (o, p) in lit.iter_mut().zip(now) {
-                        *o = self.color(*p);
-                    }
+            if lit.len() >= ROW_POINTS {
+                self.render_line(run.start, run.step, lit);
+            } else {
+                for (o, p) in lit.iter_mut().zip(run.points()) {
+                    *o = self.color(p);
                 }
             }
-            (points, out) = (rest, more);
+            if more.is_empty() {
+                break;
+            }
+            out = more;
         }
     }
 
@@ -161,27 +161,6 @@ impl<T: Tier, const N: usize> Rig<T, N> {
 
 /// Runs shorter than this are lit point by point: a row's plan costs more than their looks.
 const ROW_POINTS: usize = 6;
-
-/// The run of equally spaced points at the start of `points` (at least one, for a non-empty
-/// slice): its length and, for two points or more, its step.
-fn run(points: &[Point]) -> (usize, Option<Point>) {
-    let difference = |a: &Point, b: &Point| -> Option<Point> {
-        let mut d = *b;
-        for i in 0..3 {
-            d[i] = b[i].checked_sub(a[i])?;
-        }
-        Some(d)
-    };
-    let Some(step) = points.get(..2).and_then(|p| difference(&p[0], &p[1])) else {
-        return (points.len().min(1), None);
-    };
-    let more = points
-        .windows(2)
-        .skip(1)
-        .take_while(|w| difference(&w[0], &w[1]) == Some(step))
-        .count();
-    (2 + more, Some(step))
-}
 
 impl<T: Tier, const N: usize> Default for Rig<T, N> {
     fn default() -> Self {

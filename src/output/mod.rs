@@ -17,9 +17,11 @@
 //! levels (2⁻¹⁶ steps); `fast` levels have 257 values, which the curve still spreads over
 //! 16-bit duties.
 //!
-//! With the `smart-leds` feature, `Rig::pixels` and `Rig::pixels_line` (with `Pixels`,
-//! `Dithered` and `Pixels16` here) give the stage as an iterator of `RGB8` or `RGB16` that a
-//! driver's `SmartLedsWrite::write` pulls pixel by pixel:
+//! With the `smart-leds` feature, `Rig::pixels`, `Rig::pixels_line` and `Rig::pixels_runs` (with
+//! `Pixels`, `Dithered` and `Pixels16` here) give the stage as an iterator of `RGB8` or `RGB16`
+//! that a driver's `SmartLedsWrite::write` pulls pixel by pixel. `pixels_runs` lights a map by
+//! its runs of equally spaced points ([`Run`](crate::Run), baked as `RUNS`), a row of up to
+//! [`ROW_CHUNK`] points at a time ([`Rows`]); `pixels` lights each point by itself:
 //!
 //! ```
 //! # #[cfg(feature = "smart-leds")] {
@@ -53,10 +55,12 @@ mod dither;
 mod gamma;
 #[cfg(feature = "smart-leds")]
 mod pixels;
+mod rows;
 
 pub use curve::{Curve, Linear};
 pub use dither::{nearest_u8, Carry};
 pub use gamma::{Gamma, GAMMA_2_2, GAMMA_2_8, SRGB};
+pub use rows::{Rows, ROW_CHUNK};
 #[cfg(feature = "smart-leds")]
 pub use pixels::{Dithered, Line, Pixels, Pixels16, Points};
 /// The pixel types the smart-leds drivers take (the `rgb` crate's, as `smart_leds::RGB8`).

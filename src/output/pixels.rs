@@ -4,9 +4,10 @@
 use super::curve::{Curve, Linear};
 use super::dither::Carry;
 use super::gamma::Gamma;
+use super::rows::Rows;
 use crate::rig::Rig;
 use crate::tier::{Level, Tier};
-use crate::Point;
+use crate::{Point, Run};
 use core::borrow::Borrow;
 use core::iter::FusedIterator;
 use core::slice;
@@ -32,7 +33,7 @@ pub struct Line<'r, T: Tier, const N: usize> {
 /// duties (`RGB8`, 1.0 → 255), the curve `C` ([`Linear`] or `&`[`Gamma`]) rounded to nearest.
 /// [`dither`](Self::dither) and [`rgb16`](Self::rgb16) change the quantizer.
 ///
-/// Made by [`Rig::pixels`], [`Rig::pixels_line`] or [`Pixels::new`]; nothing is computed until
+/// Made by [`Rig::pixels`], [`Rig::pixels_line`], [`Rig::pixels_runs`] or [`Pixels::new`]; nothing is computed until
 /// the driver pulls a pixel, and nothing the size of the strip is stored.
 #[derive(Clone, Debug)]
 pub struct Pixels<S, C = Linear> {
@@ -99,6 +100,37 @@ impl<T: Tier, const N: usize> Rig<T, N> {
             step,
             left: count,
         })
+    }
+    /// [`pixels`](Self::pixels) of a map given as its runs of equally spaced points (a baked
+    /// map's `RUNS`, or [`Run::split`]'s), lit by rows: the colours [`rows`](Self::rows) gives
+    /// (one [`render_line`](Self::render_line) per [`ROW_CHUNK`](super::ROW_CHUNK) points of a
+    /// run, into a buffer of that many colours on the stack), as `RGB8` pixels. Nothing the
+    /// size of the strip is stored.
+    ///
+    /// ```
+    /// use spotlight::output::{Carry, SRGB, RGB8};
+    /// use spotlight::{point, precise, Rig, Run, SpotLight};
+    ///
+    /// let mut rig = Rig::<precise::Precise, 1>::new();
+    /// rig.push(precise::Light::compile(&SpotLight::VRML97)?).ok();
+    /// // A strip of 40 LEDs 0.25 apart, and one more elsewhere.
+    /// let runs = [
+    ///     Run { start: point(-5, 0, -1), step: point(0.25, 0, 0), len: 40 },
+    ///     Run { start: point(9, 9, 9), step: point(0, 0, 0), len: 1 },
+    /// ];
+    /// let mut carry = [Carry::START; 41];
+    /// // What a firmware passes to `ws2812.write(..)`, once per frame.
+    /// let frame: Vec<RGB8> = rig.pixels_runs(&runs).gamma(&SRGB).dither(&mut carry).collect();
+    /// assert_eq!(frame.len(), 41);
+    /// assert_eq!(frame[20], RGB8::new(255, 255, 255)); // (0, 0, -1), under the light
+    /// # Ok::<(), spotlight::CompileError>(())
+    /// ```
+    pub fn pixels_runs<R>(&self, runs: R) -> Pixels<Rows<'_, T, N, R::IntoIter>>
+    where
+        R: IntoIterator,
+        R::Item: Borrow<Run>,
+    {
+        Pixels::new(self.rows(runs))
     }
 }
 

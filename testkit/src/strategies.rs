@@ -367,3 +367,72 @@ pub fn wide_ramp(min_penumbra: f64) -> impl Strategy<Value = SpotLight> {
         }
     })
 }
+
+/// A coordinate as I16F16 bits: anywhere in the format, near its limits, or small.
+fn coordinate_bits() -> impl Strategy<Value = i32> {
+    prop_oneof![
+        any::<i32>(),
+        prop::sample::select(vec![i32::MIN, i32::MIN + 1, -1, 0, 1, i32::MAX - 1, i32::MAX]),
+        -(1i32 << 20)..(1 << 20),
+    ]
+}
+
+/// A point anywhere in the format, its limits included.
+fn any_point() -> impl Strategy<Value = Point> {
+    [coordinate_bits(), coordinate_bits(), coordinate_bits()]
+        .prop_map(|bits| bits.map(spotlight::I16F16::from_bits))
+}
+
+/// A displacement: zero (duplicate points), small, a large part of the format's range (a few
+/// steps reach its limits), or any.
+fn any_step() -> impl Strategy<Value = Point> {
+    let bits = |range: std::ops::Range<i32>| {
+        [range.clone(), range.clone(), range].prop_map(|b| b.map(spotlight::I16F16::from_bits))
+    };
+    prop_oneof![
+        Just([spotlight::I16F16::ZERO; 3]),
+        bits(-4096..4096),
+        bits(-(1 << 30)..(1 << 30)),
+        any_point(),
+    ]
+}
+
+/// An LED map as mapping tools lay them out, in its order: pieces of strips (`start + t·step`,
+/// saturating at the format's limits), serpentine and row-by-row matrices, duplicated LEDs,
+/// stray single LEDs and LEDs at the format's limits, up to about 300 points.
+pub fn led_map() -> impl Strategy<Value = Vec<Point>> {
+    let on_line = |start: Point, step: Point, t: usize| spotlight::point_on_line(start, step, t);
+    let piece = prop_oneof![
+        // A strip.
+        (any_point(), any_step(), 0usize..40).prop_map(move |(start, step, n)| {
+            (0..n).map(|t| on_line(start, step, t)).collect::<Vec<_>>()
+        }),
+        // A matrix, its rows alternating in direction or not.
+        (
+            any_point(),
+            any_step(),
+            any_step(),
+            1usize..9,
+            1usize..6,
+            any::<bool>()
+        )
+            .prop_map(move |(origin, across, down, width, height, serpentine)| {
+                let mut points = Vec::new();
+                for row in 0..height {
+                    let first = on_line(origin, down, row);
+                    for col in 0..width {
+                        let col = if serpentine && row % 2 == 1 {
+                            width - 1 - col
+                        } else {
+                            col
+                        };
+                        points.push(on_line(first, across, col));
+                    }
+                }
+                points
+            }),
+        // One LED, repeated.
+        (any_point(), 1usize..4).prop_map(|(p, n)| vec![p; n]),
+    ];
+    prop::collection::vec(piece, 0..8).prop_map(|pieces| pieces.concat())
+}
