@@ -45,7 +45,12 @@
 //! - `NAMES: [Option<&str>; N]`: the lights' DEF names;
 //! - `RIG: Rig<Tier, N>`: the lights as a rig ([`Rig::from_lights`](spotlight::Rig::from_lights));
 //! - with a map, `POINTS: [Point; M]`: the LEDs' positions (see [`map`] for the forms read, the
-//!   units and the errors), exactly as `try_point_from_f64` rounds them.
+//!   units and the errors), exactly as `try_point_from_f64` rounds them;
+//! - with a map, `RUNS: [Run; K]`: its runs of equally spaced LEDs (a strip, a matrix row, one
+//!   way of a serpentine; a single LED where its neighbours are not so spaced), as
+//!   [`Run::split`](spotlight::Run::split) finds them in the map's order, for
+//!   `RIG.pixels_runs(&RUNS)` (lit by rows). A firmware links only what it uses: `POINTS` and
+//!   `RUNS` are `const`s.
 //!
 //! [`Bake::write`] puts the file in `OUT_DIR`, tells cargo to rerun the build script when a file
 //! it read changes, and passes the loader's warnings on as cargo warnings.
@@ -66,8 +71,8 @@ mod text;
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
 
-use source::{scene_source, write_points};
-use spotlight::{fast, precise, CompileError, Point};
+use source::{scene_source, write_points, write_runs};
+use spotlight::{fast, precise, CompileError, Point, Run};
 use spotlight_scene::{Options, PlacedLight, Scene, SceneError, WarningKind, Workspace};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -150,6 +155,8 @@ pub struct Baked {
     pub lights: usize,
     /// The map's points (empty without a map).
     pub points: Vec<Point>,
+    /// The map's runs of equally spaced points, [`Run::split`]'s (empty without a map).
+    pub runs: Vec<Run>,
     /// The files read: the scene's, the files it includes and the map; and the files it
     /// includes that were not there (so a build reruns when one appears).
     pub paths: Vec<PathBuf>,
@@ -248,7 +255,7 @@ impl Bake {
         }
     }
 
-    /// Bakes `map`'s points too, as `POINTS`.
+    /// Bakes `map`'s points and their runs too, as `POINTS` and `RUNS`.
     pub fn map(self, map: LedMap) -> Self {
         Bake {
             map: Some(map),
@@ -301,8 +308,10 @@ impl Bake {
         })?;
         if let Some(map) = &self.map {
             baked.points = map.read()?;
+            baked.runs = Run::split(&baked.points).collect();
             baked.paths.push(map.path().to_path_buf());
             write_points(&mut baked.source, &baked.points, map);
+            write_runs(&mut baked.source, &baked.runs);
         }
         Ok(baked)
     }
@@ -382,6 +391,7 @@ impl Bake {
             source: scene_source(&self.scene, self.tier, scene.lights()),
             lights: scene.lights().len(),
             points: Vec::new(),
+            runs: Vec::new(),
             paths: files.paths(),
             warnings,
         })

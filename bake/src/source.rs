@@ -3,7 +3,7 @@
 
 use crate::text;
 use crate::{LedMap, Tier};
-use spotlight::Point;
+use spotlight::{Point, Run};
 use spotlight_scene::PlacedLight;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -143,12 +143,52 @@ pub(crate) fn write_points(s: &mut String, points: &[Point], map: &LedMap) {
         points.len()
     );
     for (i, p) in points.iter().enumerate() {
-        let bits = p.map(|c| format!("::spotlight::I16F16::from_bits({})", c.to_bits()));
         let _ = writeln!(
             s,
-            "    // {i}: ({}, {}, {})\n    [{}, {}, {}],",
-            p[0], p[1], p[2], bits[0], bits[1], bits[2]
+            "    // {i}: ({}, {}, {})\n    {},",
+            p[0],
+            p[1],
+            p[2],
+            point_bits(p)
         );
+    }
+    let _ = writeln!(s, "];");
+}
+
+/// A point as the source writes it: `[I16F16::from_bits(x), …]`, numbers only.
+fn point_bits(p: &Point) -> String {
+    let [x, y, z] = p.map(|c| format!("::spotlight::I16F16::from_bits({})", c.to_bits()));
+    format!("[{x}, {y}, {z}]")
+}
+
+/// The map's runs: `RUNS`, each with the LEDs it covers and its start and step in a comment.
+pub(crate) fn write_runs(s: &mut String, runs: &[Run]) {
+    let _ = writeln!(
+        s,
+        "\n/// The map's runs of equally spaced LEDs (`Run::split(&POINTS)`), in the map's order: \
+         `rig.pixels_runs(&RUNS)` lights them by rows.\n\
+         #[allow(dead_code)]\npub const RUNS: [::spotlight::Run; {}] = [",
+        runs.len()
+    );
+    let mut first = 0usize;
+    for run in runs {
+        let last = first.saturating_add(run.len).saturating_sub(1);
+        let (start, step) = (run.start, run.step);
+        let _ = writeln!(
+            s,
+            "    // LEDs {first}..={last}: ({}, {}, {}) + t·({}, {}, {})\n    \
+             ::spotlight::Run {{ start: {}, step: {}, len: {} }},",
+            start[0],
+            start[1],
+            start[2],
+            step[0],
+            step[1],
+            step[2],
+            point_bits(&start),
+            point_bits(&step),
+            run.len
+        );
+        first = first.saturating_add(run.len);
     }
     let _ = writeln!(s, "];");
 }

@@ -3,7 +3,7 @@
 //! against the loader, the tiers and the map reader run here.
 
 use spotlight::Rig;
-use spotlight::{Point, Tier};
+use spotlight::{Point, Run, Tier};
 use spotlight_bake::{Files, LedMap, Unit};
 use spotlight_bake_roundtrip::{inline, stage, stage_precise};
 use spotlight_scene::{Options, Scene, Workspace};
@@ -71,6 +71,11 @@ fn the_baked_stage_equals_the_stage_compiled_at_run_time() {
         .iter()
         .flatten()
         .any(|l| *l > spotlight::fast::Level::ZERO));
+    // The map's runs, as `Run::split` finds them in the points read, lit alike by rows.
+    let runs: Vec<Run> = Run::split(&points).collect();
+    assert_eq!(stage::RUNS.as_slice(), runs);
+    assert!(stage::RUNS.iter().flat_map(Run::points).eq(points.iter().copied()));
+    assert!(stage::RIG.rows(&stage::RUNS).eq(rig.rows(&runs)));
 }
 
 #[test]
@@ -88,6 +93,10 @@ fn an_xml_scene_inlining_a_gzipped_one_bakes_as_it_loads() {
         .unit(Unit::Millimetre)
         .scale(2.0);
     assert_eq!(inline::POINTS.as_slice(), map.read().unwrap());
+    assert!(inline::RUNS
+        .iter()
+        .flat_map(Run::points)
+        .eq(inline::POINTS.iter().copied()));
     assert_eq!(
         inline::POINTS[8],
         spotlight::point_from_f64([1.0, 1.0, 0.001])
