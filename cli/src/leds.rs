@@ -1,7 +1,8 @@
-//! `strip` and `map`: what each LED shows under the scene's `fast` rig.
+//! `strip` and `map`: what each LED shows under the scene's `fast` rig, lit by rows as a firmware
+//! lights a baked map.
 
 use crate::{Loaded, LIGHTS};
-use spotlight::{fast, Point, Rig};
+use spotlight::{fast, Point, Rig, Run};
 use spotlight_scene::PlacedLight;
 use std::io::{self, Write};
 
@@ -26,19 +27,26 @@ fn describe(placed: &PlacedLight<'_>) -> String {
     }
 }
 
-/// `led,red,green,blue`: what each LED shows, as raw levels or (`rgb8`) as bytes.
+/// `led,red,green,blue`: what each LED shows, as raw levels or (`rgb8`) as bytes, lit as a
+/// firmware lights a baked map: by the runs of equally spaced points `Run::split` finds (the
+/// bake's `RUNS`), through `Rig::rows` (raw levels) or `Rig::pixels_runs` (bytes, what a
+/// smart-leds driver receives).
 pub fn print(
     out: &mut impl Write,
     rig: &Rig<fast::Fast, LIGHTS>,
-    points: impl Iterator<Item = Point>,
+    points: &[Point],
     rgb8: bool,
 ) -> io::Result<()> {
+    let runs: Vec<Run> = Run::split(points).collect();
     writeln!(out, "led,red,green,blue")?;
-    for (i, point) in points.enumerate() {
-        let [r, g, b] = rig
-            .color(point)
-            .map(|c| if rgb8 { c.to_u8().into() } else { c.raw() });
-        writeln!(out, "{i},{r},{g},{b}")?;
+    if rgb8 {
+        for (i, p) in rig.pixels_runs(&runs).enumerate() {
+            writeln!(out, "{i},{},{},{}", p.r, p.g, p.b)?;
+        }
+    } else {
+        for (i, [r, g, b]) in rig.rows(&runs).enumerate() {
+            writeln!(out, "{i},{},{},{}", r.raw(), g.raw(), b.raw())?;
+        }
     }
     Ok(())
 }

@@ -23,6 +23,9 @@
 //! - `map` prints the same for the LEDs of an LED map (a JSON array of `[x, y, z]` or a CSV with
 //!   columns `x,y,z`, as `spotlight_bake::LedMap` reads it), in `--unit` (metres by default)
 //!   times `--scale`, in the map's order.
+//! - Both light the LEDs as a firmware lights a baked map: by the runs of equally spaced points
+//!   `spotlight::Run::split` finds in them (the bake's `RUNS`), through `Rig::rows` and
+//!   `Rig::pixels_runs` (`RIG.pixels_runs(&RUNS)`), a row of up to `ROW_CHUNK` points at a time.
 //! - `--rgb8` prints each channel as the byte a smart-leds driver receives (1.0 is 255).
 //! - `--aim LIGHT,X,Y,Z` re-aims the rig's light LIGHT (0-based, in scene order) along (X, Y, Z)
 //!   in its local frame, in the point format, with `Light::aim` as a firmware does each frame
@@ -96,12 +99,13 @@ fn run(args: &[String]) -> Result<(), String> {
         None => lights::print(&mut out, &scene),
         Some(Leds::Strip(strip)) => {
             let rig = aimed(leds::compile(&scene)?, &command.aims)?;
-            leds::print(&mut out, &rig, strip.points(), command.rgb8)
+            let points: Vec<_> = strip.points().collect();
+            leds::print(&mut out, &rig, &points, command.rgb8)
         }
         Some(Leds::Map(map)) => {
             let points = map.read().map_err(|e| e.to_string())?;
             let rig = aimed(leds::compile(&scene)?, &command.aims)?;
-            leds::print(&mut out, &rig, points.into_iter(), command.rgb8)
+            leds::print(&mut out, &rig, &points, command.rgb8)
         }
     }
     .and_then(|()| out.flush())

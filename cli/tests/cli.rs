@@ -493,3 +493,59 @@ fn latin1_and_utf16_files_are_read_with_a_note() {
     assert!(run.stderr.contains("UTF-16"), "{}", run.stderr);
     assert_eq!(Table::parse(&run.stdout).world(0), [4.0, 5.0, 6.0]);
 }
+
+/// `map` lights a map as a firmware lights the baked one: by the runs `Run::split` finds in its
+/// points, through `Rig::rows` (raw levels) and `Rig::pixels_runs` (`--rgb8`).
+#[test]
+fn map_lights_a_serpentine_by_its_runs_as_a_firmware_does() {
+    use spotlight::{fast, Rig};
+    let dir = Dir::new("serpentine");
+    let scene = format!(
+        "{HEAD}SpotLight {{ location 0 0 2 direction 0 0 -1 color 1 0.5 0.25 }}\n\
+         SpotLight {{ location 1 -1 3 direction 0 0 -1 cutOffAngle 0.5 }}\n"
+    );
+    let stage = dir.write("stage.wrl", &scene);
+    // A 48 × 3 serpentine (rows longer than a chunk), then two stray LEDs, in millimetres.
+    let mut entries = Vec::new();
+    for row in 0..3 {
+        for c in 0..48 {
+            let c = if row % 2 == 1 { 47 - c } else { c };
+            entries.push(format!("[{}, {}, 0]", -3000 + 125 * c, 1000 - 500 * row));
+        }
+    }
+    entries.push("[7, 7, 7]".into());
+    entries.push("[-300, 1100, 0]".into());
+    let json = dir.write("leds.json", format!("[{}]", entries.join(",\n")));
+    let points = spotlight_bake::LedMap::new(&json)
+        .unit(spotlight_bake::Unit::Millimetre)
+        .read()
+        .unwrap();
+    let runs: Vec<spotlight::Run> = spotlight::Run::split(&points).collect();
+    assert_eq!(runs.len(), 4);
+    let loaded = spotlight_scene::Scene::<4>::load(&scene).unwrap();
+    let rig = Rig::<fast::Fast, 4>::compile(loaded.lights()).unwrap();
+    let expect = |lines: Vec<String>| {
+        let mut text = String::from("led,red,green,blue\n");
+        for (i, line) in lines.iter().enumerate() {
+            text += &format!("{i},{line}\n");
+        }
+        text
+    };
+    let raw = spotlight(&["map", &stage, &json, "--unit", "mm"]);
+    assert_eq!(raw.code, Some(0), "{}", raw.stderr);
+    let rows: Vec<String> = rig
+        .rows(&runs)
+        .map(|[r, g, b]| format!("{},{},{}", r.raw(), g.raw(), b.raw()))
+        .collect();
+    assert_eq!(raw.stdout, expect(rows));
+    let bytes = spotlight(&["map", &stage, &json, "--unit", "mm", "--rgb8"]);
+    assert_eq!(bytes.code, Some(0), "{}", bytes.stderr);
+    let pixels: Vec<String> = rig
+        .pixels_runs(&runs)
+        .map(|p| format!("{},{},{}", p.r, p.g, p.b))
+        .collect();
+    assert_eq!(bytes.stdout, expect(pixels));
+    // Some LEDs are lit, some dark.
+    let lines = || bytes.stdout.lines().skip(1);
+    assert!(lines().any(|l| l.ends_with(",0,0,0")) && lines().any(|l| !l.ends_with(",0,0,0")));
+}
