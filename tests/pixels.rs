@@ -2,9 +2,9 @@
 //! rig's colours through the output stage, pixel by pixel, computed as the driver pulls them.
 
 use smart_leds_trait::{SmartLedsWrite, RGB16, RGB8};
-use spotlight::output::{nearest_u8, Carry, Gamma, Pixels, GAMMA_2_2, GAMMA_2_8, SRGB};
-use spotlight::Rig;
+use spotlight::output::{nearest_u8, Carry, Gamma, Pixels, GAMMA_2_2, GAMMA_2_8, ROW_CHUNK, SRGB};
 use spotlight::{fast, point, point_from_f64, precise, Level, Point, Tier};
+use spotlight::{Rig, Run};
 use spotlight_scene::Scene;
 use std::cell::Cell;
 
@@ -145,6 +145,70 @@ fn fast_lines_are_render_line() {
 #[test]
 fn precise_lines_are_render_line() {
     lines_are_render_line::<precise::Precise>();
+}
+
+/// `pixels_runs` is `rows` through the output stage: the floor's 41 runs of 41 points (each
+/// longer than a chunk), and a serpentine with stray points, in every stage.
+fn runs_are_rows<T: Tier>() {
+    let rig = rig::<T>();
+    let mut serpentine: Vec<Point> = (0..7)
+        .flat_map(|row| {
+            (0..45).map(move |c| {
+                let c = if row % 2 == 1 { 44 - c } else { c };
+                point_from_f64([-5.5 + 0.25 * c as f64, -3.0 + row as f64, 0.0])
+            })
+        })
+        .collect();
+    serpentine.extend([point(1, 1, 0), point(-2, 0.5, 0), point(-2, 0.5, 0)]);
+    for map in [floor(), serpentine] {
+        let runs: Vec<Run> = Run::split(&map).collect();
+        assert!(runs.iter().any(|r| r.len > ROW_CHUNK));
+        let colors: Vec<[Level<T>; 3]> = rig.rows(&runs).collect();
+        assert_eq!(colors.len(), map.len());
+        assert!(colors.iter().any(|c| c.iter().any(|&l| l > Level::ZERO)));
+
+        let mut driver = Mock::<RGB8>::new();
+        driver.write(rig.pixels_runs(&runs)).unwrap();
+        let want: Vec<RGB8> = colors.iter().map(|c| rgb8(c.map(Level::to_u8))).collect();
+        assert_eq!(driver.sent, want);
+        // Runs by value, from the iterator itself, give the same.
+        driver.write(rig.pixels_runs(Run::split(&map))).unwrap();
+        assert_eq!(driver.sent, want);
+
+        driver.write(rig.pixels_runs(&runs).gamma(&SRGB)).unwrap();
+        let want: Vec<RGB8> = colors
+            .iter()
+            .map(|c| rgb8(SRGB.apply_color(*c).map(nearest_u8)))
+            .collect();
+        assert_eq!(driver.sent, want);
+
+        let mut wide = Mock::<RGB16>::new();
+        wide.write(rig.pixels_runs(&runs).rgb16()).unwrap();
+        let want: Vec<RGB16> = colors.iter().map(|c| rgb16(c.map(Level::to_u16))).collect();
+        assert_eq!(wide.sent, want);
+
+        let mut carry = vec![Carry::START; map.len()];
+        let mut by_hand = carry.clone();
+        for _ in 0..3 {
+            driver
+                .write(rig.pixels_runs(&runs).gamma(&SRGB).dither(&mut carry))
+                .unwrap();
+            for (i, sent) in driver.sent.iter().enumerate() {
+                assert_eq!(*sent, rgb8(by_hand[i].dither(SRGB.apply_color(colors[i]))));
+            }
+        }
+        assert_eq!(carry, by_hand);
+    }
+}
+
+#[test]
+fn fast_runs_are_rows() {
+    runs_are_rows::<fast::Fast>();
+}
+
+#[test]
+fn precise_runs_are_rows() {
+    runs_are_rows::<precise::Precise>();
 }
 
 /// Frames dithered through the driver: pixel i's frames are `carry[i].dither` of the curve's

@@ -52,7 +52,11 @@ fn check_split(points: &[Point]) {
     for run in &runs {
         assert!(run.len >= 1, "an empty run: {run:?}");
         if run.len == 1 {
-            assert_eq!(run.step, [I16F16::ZERO; 3], "a single point's step: {run:?}");
+            assert_eq!(
+                run.step,
+                [I16F16::ZERO; 3],
+                "a single point's step: {run:?}"
+            );
         }
     }
     for pair in runs.windows(2) {
@@ -61,8 +65,7 @@ fn check_split(points: &[Point]) {
         let continues = match a.len {
             1 => difference(a.start, b.start).is_some(),
             _ => {
-                difference(last, b.start) == Some(a.step)
-                    && difference(a.start, b.start).is_some()
+                difference(last, b.start) == Some(a.step) && difference(a.start, b.start).is_some()
             }
         };
         assert!(!continues, "{b:?} continues {a:?}");
@@ -139,11 +142,7 @@ fn steps_outside_the_format_end_a_run() {
     // A step of the format's largest value is a run while the offsets from its start fit:
     // MIN + 1 → 0 → MAX has steps of MAX, but its last point's offset, 2·MAX, does not fit (and
     // `point_on_line`, as rows light it, saturates 2·MAX first): two runs.
-    let edge = [
-        p([i32::MIN + 1, 0, 0]),
-        p([0, 0, 0]),
-        p([i32::MAX, 0, 0]),
-    ];
+    let edge = [p([i32::MIN + 1, 0, 0]), p([0, 0, 0]), p([i32::MAX, 0, 0])];
     let runs: Vec<Run> = Run::split(&edge).collect();
     assert_eq!(runs.len(), 2);
     assert_eq!(runs[0].step, p([i32::MAX, 0, 0]));
@@ -233,11 +232,13 @@ fn rows_light_each_chunk_as_render_line_does() {
     check_rows::<precise::Precise>(&runs);
     // No runs, only empty runs.
     check_rows::<fast::Fast>(&[]);
-    check_rows::<fast::Fast>(&[Run {
-        start: point(0, 0, 0),
-        step: point(1, 0, 0),
-        len: 0,
-    }; 3]);
+    check_rows::<fast::Fast>(
+        &[Run {
+            start: point(0, 0, 0),
+            step: point(1, 0, 0),
+            len: 0,
+        }; 3],
+    );
 }
 
 /// A run that leaves the point format saturates as `render_line` does, chunk after chunk.
@@ -259,5 +260,24 @@ proptest! {
     fn rows_of_any_map_are_render_line_per_chunk(points in testkit::strategies::led_map()) {
         let runs: Vec<Run> = Run::split(&points).collect();
         check_rows::<fast::Fast>(&runs);
+    }
+}
+
+/// Six points 8192 apart from the format's lowest x, the fifth at the stage's centre: its offset
+/// from the first, 32768, leaves the format, so they are not one row (`point_on_line` would
+/// saturate the offset, not the point), and `render` lights each where it is.
+#[test]
+fn render_lights_a_map_spanning_the_format_where_its_points_are() {
+    let map: Vec<Point> = (0..6).map(|t| p([i32::MIN + t * (1 << 29), 0, 0])).collect();
+    assert_eq!(map[4], point(0, 0, 0));
+    let runs: Vec<Run> = Run::split(&map).collect();
+    assert_eq!(runs.iter().map(|r| r.len).collect::<Vec<_>>(), [4, 2]);
+    check_split(&map);
+    let rig = rig::<fast::Fast>();
+    let mut out = [[fast::Level::ZERO; 3]; 6];
+    rig.render(&map, &mut out);
+    assert!(out[4].iter().any(|&l| l > fast::Level::ZERO));
+    for (o, q) in out.iter().zip(&map) {
+        assert_eq!(*o, rig.color(*q));
     }
 }

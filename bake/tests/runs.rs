@@ -22,7 +22,14 @@ fn json(points: &[Point]) -> String {
     let coordinate = |c: spotlight::I16F16| format!("{:.16}", f64::from(c.to_bits()) / 65536.0);
     let entries: Vec<String> = points
         .iter()
-        .map(|p| format!("[{}, {}, {}]", coordinate(p[0]), coordinate(p[1]), coordinate(p[2])))
+        .map(|p| {
+            format!(
+                "[{}, {}, {}]",
+                coordinate(p[0]),
+                coordinate(p[1]),
+                coordinate(p[2])
+            )
+        })
         .collect();
     format!("[{}]", entries.join(",\n"))
 }

@@ -3,7 +3,7 @@
 # its 25 LEDs get through smart-leds match what the host checker computes (`--rgb8`) for the
 # same map from the same scene file, in every frame of its sweep (one light re-aimed in fixed
 # point each frame; the host re-aims its rig with `--aim` as the firmware logs it), that it links
-# no loader, f64 or soft-float code, and that it fits in 16 KiB of flash:
+# no loader, f64 or soft-float code, and that it fits in 20 KiB of flash:
 #
 #   bash examples/firmware-microbit/run.sh
 #
@@ -17,6 +17,11 @@ readonly TARGET=thumbv6m-none-eabi
 readonly NAME=spotlight-firmware-microbit
 readonly MACHINE=microbit
 readonly ROOT=../..
+# 20 KiB, not firmware.sh's 16: lit by rows (`Rig::pixels_runs`), the firmware links the row
+# kernel (`Light::line_frac`'s span planner) beside the per-point one, about 4.9 KB of .text on
+# the M0. Issue 18's item 6 (a baked rig links only the kernels its lights use) is to bring it
+# back down.
+FLASH_LIMIT=20480
 source ../firmware.sh
 
 firmware_tools

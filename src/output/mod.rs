@@ -60,9 +60,9 @@ mod rows;
 pub use curve::{Curve, Linear};
 pub use dither::{nearest_u8, Carry};
 pub use gamma::{Gamma, GAMMA_2_2, GAMMA_2_8, SRGB};
-pub use rows::{Rows, ROW_CHUNK};
 #[cfg(feature = "smart-leds")]
 pub use pixels::{Dithered, Line, Pixels, Pixels16, Points};
 /// The pixel types the smart-leds drivers take (the `rgb` crate's, as `smart_leds::RGB8`).
 #[cfg(feature = "smart-leds")]
 pub use rgb::{RGB16, RGB8};
+pub use rows::{Rows, ROW_CHUNK};

@@ -372,7 +372,15 @@ pub fn wide_ramp(min_penumbra: f64) -> impl Strategy<Value = SpotLight> {
 fn coordinate_bits() -> impl Strategy<Value = i32> {
     prop_oneof![
         any::<i32>(),
-        prop::sample::select(vec![i32::MIN, i32::MIN + 1, -1, 0, 1, i32::MAX - 1, i32::MAX]),
+        prop::sample::select(vec![
+            i32::MIN,
+            i32::MIN + 1,
+            -1,
+            0,
+            1,
+            i32::MAX - 1,
+            i32::MAX
+        ]),
         -(1i32 << 20)..(1 << 20),
     ]
 }

@@ -74,7 +74,10 @@ fn the_baked_stage_equals_the_stage_compiled_at_run_time() {
     // The map's runs, as `Run::split` finds them in the points read, lit alike by rows.
     let runs: Vec<Run> = Run::split(&points).collect();
     assert_eq!(stage::RUNS.as_slice(), runs);
-    assert!(stage::RUNS.iter().flat_map(Run::points).eq(points.iter().copied()));
+    assert!(stage::RUNS
+        .iter()
+        .flat_map(Run::points)
+        .eq(points.iter().copied()));
     assert!(stage::RIG.rows(&stage::RUNS).eq(rig.rows(&runs)));
 }
 

@@ -5,8 +5,10 @@
 //! millimetres, scaled by 400 onto the stage floor) with `spotlight-bake` into constants that
 //! rustc compiles: the `fast` rig of the stage's five lights and the map's 25 points. The image
 //! holds no loader, no decimal parser and no float code (the M0 has no FPU). The firmware
-//! writes the rig's pixels (`Rig::pixels`, computed as the driver pulls them) to a smart-leds
-//! driver that keeps them in a buffer, as a WS2812 driver would shift them out; then it logs,
+//! writes the rig's pixels to a smart-leds driver that keeps them in a buffer, as a WS2812
+//! driver would shift them out: `Rig::pixels_runs` over the map's baked `RUNS` (its five rows of
+//! five equally spaced LEDs), each row lit by one `render_line` as the driver pulls its first
+//! pixel; then it logs,
 //! with defmt over semihosting, the line `led,red,green,blue` and one line `i,r,g,b` per LED,
 //! the bytes the driver received. Then it sweeps one light, a moving head: for each of four
 //! frames it re-aims the truss's left spot with `Light::aim` (fixed point, no float code),
@@ -19,8 +21,8 @@
 //!
 //! builds it for `thumbv6m-none-eabi`, runs it under `qemu-system-arm -M microbit`, decodes the
 //! log with `defmt-print` and diffs it against the host (`spotlight map
-//! examples/scenes/stage.wrl examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8`
-//! for frame 0, and for each swept frame the same with `--aim LIGHT,X,Y,Z`: the host re-aims its
+//! examples/scenes/stage.wrl examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8`,
+//! which lights the map by the same runs, for frame 0, and for each swept frame the same with `--aim LIGHT,X,Y,Z`: the host re-aims its
 //! rig with the same library code, so the bytes must match exactly).
 #![no_std]
 #![no_main]
@@ -113,7 +115,8 @@ fn main() -> ! {
 /// Lights the LEDs under `rig` through the driver and logs what it received: the line
 /// `led,red,green,blue`, then `i,r,g,b` per LED.
 fn frame(rig: &Rig<stage::Tier, { stage::LIGHTS.len() }>, strip: &mut Captured) {
-    if strip.write(rig.pixels(&stage::POINTS)).is_err() {
+    // By rows: the map's runs of equally spaced LEDs, baked as RUNS.
+    if strip.write(rig.pixels_runs(&stage::RUNS)).is_err() {
         exit(debug::EXIT_FAILURE)
     }
     defmt::println!("led,red,green,blue");

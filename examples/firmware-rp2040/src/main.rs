@@ -54,9 +54,10 @@ fn main() -> ! {
 
     let mut carry = [Carry::START; stage::POINTS.len()];
     loop {
-        // Pixels computed as the driver pulls them, gamma-corrected and dithered to 8 bits, with
-        // no frame buffer. A frame the driver fails is dropped: the next one redraws it.
-        let frame = RIG.pixels(&stage::POINTS).gamma(&SRGB).dither(&mut carry);
-        ws.write(frame).ok();
+        // Pixels computed as the driver pulls them, a row of the map's equally spaced LEDs at a
+        // time (its baked RUNS), gamma-corrected and dithered to 8 bits, with no frame buffer.
+        // A frame the driver fails is dropped: the next one redraws it.
+        let rows = RIG.pixels_runs(&stage::RUNS);
+        ws.write(rows.gamma(&SRGB).dither(&mut carry)).ok();
     }
 }

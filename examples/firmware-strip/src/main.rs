@@ -3,8 +3,9 @@
 //!
 //! `build.rs` bakes `examples/scenes/stage.wrl` with `spotlight-bake` into constants that rustc
 //! compiles (the `fast` rig of its five lights), so the image holds no loader, no decimal parser
-//! and no f64 code. The firmware renders the strip whose pixel `i` sits at (−4 + 0.25·i, 0, 0),
-//! logs, with defmt over semihosting, the line `led,red,green,blue` and then one line `i,r,g,b`
+//! and no f64 code. The firmware lights the strip whose pixel `i` sits at (−4 + 0.25·i, 0, 0),
+//! one run of equally spaced points (`Rig::rows`, a row of up to `ROW_CHUNK` pixels at a time,
+//! with no buffer the size of the strip), logs, with defmt over semihosting, the line `led,red,green,blue` and then one line `i,r,g,b`
 //! per pixel in raw `fast` levels (256 is full scale), then exits QEMU.
 //!
 //! ```text
@@ -22,10 +23,7 @@ use core::panic::PanicInfo;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use defmt_semihosting as _;
-use spotlight::fast::Level;
-use spotlight::Point;
-use spotlight::Rig;
-use spotlight::I16F16;
+use spotlight::{Rig, Run, I16F16};
 
 /// The stage's lights, baked by `build.rs`.
 mod stage {
@@ -38,20 +36,17 @@ static RIG: Rig<stage::Tier, { stage::LIGHTS.len() }> = stage::RIG;
 /// The strip's pixel count.
 const PIXELS: usize = 32;
 
-/// Pixel `i` at (−4 + 0.25·i, 0, 0), built from raw I16F16 bits (exact, no float rounding).
-fn pixel(i: usize) -> Point {
-    let x = (-4 << 16) + i as i32 * (1 << 14);
-    [I16F16::from_bits(x), I16F16::ZERO, I16F16::ZERO]
-}
+/// The strip: pixel `i` at (−4 + 0.25·i, 0, 0), from raw I16F16 bits (exact, no float rounding).
+const STRIP: Run = Run {
+    start: [I16F16::from_bits(-4 << 16), I16F16::ZERO, I16F16::ZERO],
+    step: [I16F16::from_bits(1 << 14), I16F16::ZERO, I16F16::ZERO],
+    len: PIXELS,
+};
 
 #[entry]
 fn main() -> ! {
-    let points: [Point; PIXELS] = core::array::from_fn(pixel);
-    let mut out = [[Level::ZERO; 3]; PIXELS];
-    RIG.render(&points, &mut out);
-
     defmt::println!("led,red,green,blue");
-    for (i, [r, g, b]) in out.iter().enumerate() {
+    for (i, [r, g, b]) in RIG.rows([STRIP]).enumerate() {
         let (r, g, b) = (r.raw(), g.raw(), b.raw());
         defmt::println!("{=usize},{=u32},{=u32},{=u32}", i, r, g, b);
     }
