@@ -120,9 +120,9 @@ impl defmt::Format for Run {
     fn format(&self, f: defmt::Formatter<'_>) {
         defmt::write!(
             f,
-            "Run {{ start: {=[i32]}, step: {=[i32]}, len: {=usize} }} (I16F16 bits)",
-            self.start.map(I16F16::to_bits).as_slice(),
-            self.step.map(I16F16::to_bits).as_slice(),
+            "Run {{ start: {}, step: {}, len: {=usize} }} (I16F16 bits)",
+            self.start.map(I16F16::to_bits),
+            self.step.map(I16F16::to_bits),
             self.len
         )
     }
