@@ -268,7 +268,8 @@ proptest! {
 /// saturate the offset, not the point), and `render` lights each where it is.
 #[test]
 fn render_lights_a_map_spanning_the_format_where_its_points_are() {
-    let map: Vec<Point> = (0..6).map(|t| p([i32::MIN + t * (1 << 29), 0, 0])).collect();
+    let x = |t: i64| i32::try_from(i64::from(i32::MIN) + t * (1 << 29)).unwrap();
+    let map: Vec<Point> = (0..6).map(|t| p([x(t), 0, 0])).collect();
     assert_eq!(map[4], point(0, 0, 0));
     let runs: Vec<Run> = Run::split(&map).collect();
     assert_eq!(runs.iter().map(|r| r.len).collect::<Vec<_>>(), [4, 2]);
