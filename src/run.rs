@@ -24,8 +24,9 @@ pub struct Run {
 impl Run {
     /// The runs of `points`, in their order: each as long as the points stay exactly equally
     /// spaced (the step between neighbours is the same, and it and each point's offset from the
-    /// run's start are representable in [`I16F16`]), the next starting at the point after it. A point whose neighbours are not so spaced is a run
-    /// of one. Expanding the runs in order gives back `points` exactly.
+    /// run's start are representable in [`I16F16`]), the next starting at the point after it.
+    /// A point whose neighbours are not so spaced is a run of one. Expanding the runs in order
+    /// gives back `points` exactly.
     ///
     /// The fewest runs that cover `points` in order, in one pass (linear in `points`, no
     /// allocation).

@@ -33,8 +33,9 @@ pub struct Line<'r, T: Tier, const N: usize> {
 /// duties (`RGB8`, 1.0 → 255), the curve `C` ([`Linear`] or `&`[`Gamma`]) rounded to nearest.
 /// [`dither`](Self::dither) and [`rgb16`](Self::rgb16) change the quantizer.
 ///
-/// Made by [`Rig::pixels`], [`Rig::pixels_line`], [`Rig::pixels_runs`] or [`Pixels::new`]; nothing is computed until
-/// the driver pulls a pixel, and nothing the size of the strip is stored.
+/// Made by [`Rig::pixels`], [`Rig::pixels_line`], [`Rig::pixels_runs`] or [`Pixels::new`];
+/// nothing is computed until the driver pulls a pixel, and nothing the size of the strip is
+/// stored.
 #[derive(Clone, Debug)]
 pub struct Pixels<S, C = Linear> {
     levels: S,

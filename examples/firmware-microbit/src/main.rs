@@ -8,12 +8,11 @@
 //! writes the rig's pixels to a smart-leds driver that keeps them in a buffer, as a WS2812
 //! driver would shift them out: `Rig::pixels_runs` over the map's baked `RUNS` (its five rows of
 //! five equally spaced LEDs), each row lit by one `render_line` as the driver pulls its first
-//! pixel; then it logs,
-//! with defmt over semihosting, the line `led,red,green,blue` and one line `i,r,g,b` per LED,
-//! the bytes the driver received. Then it sweeps one light, a moving head: for each of four
-//! frames it re-aims the truss's left spot with `Light::aim` (fixed point, no float code),
-//! logs the aim as `aim,LIGHT,X,Y,Z` (the direction's I16F16 bits) and the frame's LEDs as
-//! before, and exits QEMU.
+//! pixel. Then it logs, with defmt over semihosting, the line `led,red,green,blue` and one line
+//! `i,r,g,b` per LED, the bytes the driver received. Then it sweeps one light, a moving head:
+//! for each of four frames it re-aims the truss's left spot with `Light::aim` (fixed point, no
+//! float code), logs the aim as `aim,LIGHT,X,Y,Z` (the direction's I16F16 bits) and the frame's
+//! LEDs as before, and exits QEMU.
 //!
 //! ```text
 //! bash examples/firmware-microbit/run.sh
@@ -22,8 +21,9 @@
 //! builds it for `thumbv6m-none-eabi`, runs it under `qemu-system-arm -M microbit`, decodes the
 //! log with `defmt-print` and diffs it against the host (`spotlight map
 //! examples/scenes/stage.wrl examples/firmware-microbit/leds.json --unit mm --scale 400 --rgb8`,
-//! which lights the map by the same runs, for frame 0, and for each swept frame the same with `--aim LIGHT,X,Y,Z`: the host re-aims its
-//! rig with the same library code, so the bytes must match exactly).
+//! which lights the map by the same runs, for frame 0, and for each swept frame the same with
+//! `--aim LIGHT,X,Y,Z`: the host re-aims its rig with the same library code, so the bytes must
+//! match exactly).
 #![no_std]
 #![no_main]
 #![forbid(unsafe_code)]

@@ -5,8 +5,9 @@
 //! compiles (the `fast` rig of its five lights), so the image holds no loader, no decimal parser
 //! and no f64 code. The firmware lights the strip whose pixel `i` sits at (−4 + 0.25·i, 0, 0),
 //! one run of equally spaced points (`Rig::rows`, a row of up to `ROW_CHUNK` pixels at a time,
-//! with no buffer the size of the strip), logs, with defmt over semihosting, the line `led,red,green,blue` and then one line `i,r,g,b`
-//! per pixel in raw `fast` levels (256 is full scale), then exits QEMU.
+//! with no buffer the size of the strip). It logs, with defmt over semihosting, the line
+//! `led,red,green,blue` and then one line `i,r,g,b` per pixel in raw `fast` levels (256 is full
+//! scale), then exits QEMU.
 //!
 //! ```text
 //! bash examples/firmware-strip/run.sh
