@@ -40,7 +40,7 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     /// what [`render_line`](Self::render_line) gives each chunk, computed a chunk at a time as
     /// the colours are pulled. Nothing the size of the strip is stored.
     ///
-    /// With the `smart-leds` feature, [`pixels_runs`](Self::pixels_runs) gives them as pixels.
+    /// With the `smart-leds` feature, `pixels_runs` gives them as pixels.
     ///
     /// ```
     /// use spotlight::{fast, point, Rig, Run, SpotLight};
