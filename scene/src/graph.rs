@@ -31,6 +31,11 @@ enum Node<'a> {
         len: u32,
         /// The depth of the deepest light below, counting this node.
         depth: u8,
+        /// How many lights it places (saturating).
+        lights: u32,
+        /// Whether it only wraps its one child to keep that link's step ([`Graph::node_of`]):
+        /// the same node as the child, for naming.
+        wrapper: bool,
     },
 }
 
@@ -40,6 +45,22 @@ fn node_depth(node: &Node<'_>) -> u8 {
         Node::Light { .. } => 1,
         Node::Group { depth, .. } => *depth,
     }
+}
+
+/// How many lights `node` places (saturating).
+fn node_lights(node: &Node<'_>) -> u32 {
+    match node {
+        Node::Light { .. } => 1,
+        Node::Group { lights, .. } => *lights,
+    }
+}
+
+/// What a child left out by a Switch or an LOD holds: how many lights it places, and the first
+/// of them (its name and where it is written).
+pub(crate) struct Held<'a> {
+    pub lights: u32,
+    pub name: Option<&'a str>,
+    pub at: Origin<'a>,
 }
 
 /// An edge of the graph: a child, and the USE, PROTO instance or Inline that put it there.
@@ -161,11 +182,26 @@ impl<'a, const G: usize> Graph<'a, G> {
         transform: Affine,
         at: Origin<'a>,
     ) -> Result<Option<NodeId>, SceneError> {
+        self.close_as(open, keep, transform, at, false)
+    }
+
+    /// [`close`](Self::close), the node marked as a wrapper or not.
+    fn close_as(
+        &mut self,
+        open: Open,
+        keep: impl Fn(usize) -> bool,
+        transform: Affine,
+        at: Origin<'a>,
+        wrapper: bool,
+    ) -> Result<Option<NodeId>, SceneError> {
         let first = self.links.len();
         let mut depth = 0u8;
+        let mut lights = 0u32;
         for (index, link) in collected(&self.pending[open.start..]) {
             if keep(index) {
-                depth = depth.max(node_depth(&self.nodes[link.node as usize]));
+                let node = &self.nodes[link.node as usize];
+                depth = depth.max(node_depth(node));
+                lights = lights.saturating_add(node_lights(node));
                 self.links.push(*link).map_err(|_| full::<G>(at))?;
             }
         }
@@ -187,9 +223,59 @@ impl<'a, const G: usize> Graph<'a, G> {
             first: first as u32,
             len: len as u32,
             depth: depth + 1,
+            lights,
+            wrapper,
         };
         self.nodes.push(node).map_err(|_| full::<G>(at))?;
         Ok(Some(id))
+    }
+
+    /// The children collected since `open` that `keep` leaves out, each with what it holds.
+    pub(crate) fn left_out<'g>(
+        &'g self,
+        open: Open,
+        keep: impl Fn(usize) -> bool + 'g,
+    ) -> impl Iterator<Item = (usize, Held<'a>)> + 'g {
+        self.collected(open)
+            .filter(move |(index, _)| !keep(*index))
+            .map(|(index, link)| (index, self.held(link.node)))
+    }
+
+    /// What `node` holds: its lights and the first of them, found by its first children.
+    fn held(&self, mut node: NodeId) -> Held<'a> {
+        let lights = node_lights(&self.nodes[node as usize]);
+        loop {
+            match &self.nodes[node as usize] {
+                Node::Light { name, at, .. } => {
+                    return Held {
+                        lights,
+                        name: *name,
+                        at: *at,
+                    }
+                }
+                Node::Group { first, .. } => node = self.links[*first as usize].node,
+            }
+        }
+    }
+
+    /// Names the light `link` places, if it is one (through the wrappers that keep steps):
+    /// a PROTO instance's DEF names the light that is its body's first node.
+    pub(crate) fn name_light(&mut self, link: Link<'a>, def: &'a str) {
+        let mut node = link.node;
+        loop {
+            match &mut self.nodes[node as usize] {
+                Node::Light { name, .. } => {
+                    *name = Some(def);
+                    return;
+                }
+                Node::Group {
+                    wrapper: true,
+                    first,
+                    ..
+                } => node = self.links[*first as usize].node,
+                Node::Group { .. } => return,
+            }
+        }
     }
 
     /// The first child collected since `open` (a PROTO body's first node is its instance).
@@ -227,7 +313,7 @@ impl<'a, const G: usize> Graph<'a, G> {
         let open = self.open();
         self.child(Some(link), at)?;
         // The link holds a light, so the wrapper does too.
-        let wrapper = self.close(open, |_| true, Affine::IDENTITY, at)?;
+        let wrapper = self.close_as(open, |_| true, Affine::IDENTITY, at, true)?;
         Ok(wrapper.unwrap_or(link.node))
     }
 

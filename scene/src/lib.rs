@@ -170,5 +170,5 @@ pub use placed::PlacedLight;
 pub use scene::Scene;
 pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind};
 pub use version::Version;
-pub use warning::{Warning, WarningKind, Warnings};
+pub use warning::{LeftOutBy, Warning, WarningKind, Warnings};
 pub use workspace::{DefaultWorkspace, Workspace};

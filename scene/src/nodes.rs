@@ -3,6 +3,7 @@
 use crate::error::FieldType;
 use crate::units::Units;
 use crate::version::Version;
+use crate::warning::LeftOutBy;
 use spotlight::{Affine, Field};
 
 /// A grouping node type the loader descends into.
@@ -21,6 +22,19 @@ pub(crate) struct Grouping {
     /// Whether its other fields (many, none of them placing anything) are skipped without a
     /// warning.
     quiet: bool,
+}
+
+impl Grouping {
+    /// Why its child `index` is left out under `choice` (its whichChoice, or an LOD's 0).
+    pub(crate) fn left_out_by(&self, index: usize, choice: i32) -> LeftOutBy {
+        match self.name {
+            "LOD" => LeftOutBy::Lod { level: index },
+            _ => LeftOutBy::Switch {
+                child: index,
+                which: choice,
+            },
+        }
+    }
 }
 
 /// A node type the loader reads.

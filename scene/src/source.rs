@@ -121,7 +121,7 @@ pub enum StepKind {
 }
 
 /// One step of a light's placement chain: what it was, its name (the DEF name, the PROTO's
-/// name or the Inline's url) and where it is written.
+/// name or the Inline's url), the DEF name of a PROTO instance, and where it is written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub struct Step<'a> {
@@ -129,6 +129,8 @@ pub struct Step<'a> {
     pub kind: StepKind,
     /// The name USEd, the PROTO's name, or the url inlined.
     pub name: &'a str,
+    /// A PROTO instance's own DEF name (`P1` in `DEF P1 Lamp { }`), if it has one.
+    pub def: Option<&'a str>,
     /// Where the USE, the instance or the Inline is written.
     pub at: Origin<'a>,
 }
@@ -139,7 +141,11 @@ message!(Step<'_>, |step, f| {
         StepKind::Proto => "PROTO",
         StepKind::Inline => "Inline",
     };
-    out!(f, "{} {} at {}", kind, step.name, step.at);
+    out!(f, "{} {}", kind, step.name);
+    if let Some(def) = step.def {
+        out!(f, " DEF {}", def);
+    }
+    out!(f, " at {}", step.at);
 });
 
 /// The USEs, PROTO instances and Inlines that placed a light, outermost first.

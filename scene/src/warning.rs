@@ -81,7 +81,59 @@ pub enum WarningKind<'a> {
         /// The enclosing node's type.
         inside: &'a str,
     },
+    /// A child holding SpotLights that a Switch does not choose, or an LOD level other than the
+    /// first: its lights are not placed there (a USE of a DEF inside it elsewhere places them).
+    /// The warning is at its first light.
+    LeftOut {
+        /// The first light's name, if it has one.
+        name: Option<&'a str>,
+        /// How many lights the child would place (saturating).
+        lights: u32,
+        /// Which node left it out, and which child it is.
+        by: LeftOutBy,
+    },
 }
+
+/// Why a child of a Switch or an LOD is left out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+#[non_exhaustive]
+pub enum LeftOutBy {
+    /// The Switch places only the child its whichChoice names (none for −1 or one beyond its
+    /// children).
+    Switch {
+        /// The child's index among the Switch's children.
+        child: usize,
+        /// The Switch's whichChoice.
+        which: i32,
+    },
+    /// The LOD places its first, most detailed level: a scene file fixes no viewer distance.
+    Lod {
+        /// The level's index.
+        level: usize,
+    },
+}
+
+/// `SpotLight `NAME``, or `3 SpotLights (the first `NAME`)`, as a warning names what it is about.
+struct Lights<'a> {
+    name: Option<&'a str>,
+    count: u32,
+}
+
+message!(Lights<'_>, |lights, f| {
+    match lights.count {
+        1 => out!(f, "SpotLight"),
+        n => out!(f, "{} SpotLights (the first", n),
+    }
+    match lights.name {
+        Some(name) => out!(f, " `{}`", name),
+        None if lights.count == 1 => out!(f, " (no DEF name)"),
+        None => out!(f, " with no DEF name"),
+    }
+    if lights.count != 1 {
+        out!(f, ")");
+    }
+});
 
 message!(WarningKind<'_>, |kind, f| {
     match kind {
@@ -127,6 +179,32 @@ message!(WarningKind<'_>, |kind, f| {
             "a SpotLight inside {}, which places no lights, is not placed here",
             inside
         ),
+        WarningKind::LeftOut { name, lights, by } => {
+            let what = Lights {
+                name: *name,
+                count: *lights,
+            };
+            match by {
+                LeftOutBy::Switch { child, which } => {
+                    out!(
+                        f,
+                        "{} in child {} of a Switch whose whichChoice is {}: not placed (a \
+                         Switch places only the child whichChoice names, counted from 0; -1 \
+                         places none)",
+                        what,
+                        child,
+                        which
+                    )
+                }
+                LeftOutBy::Lod { level } => out!(
+                    f,
+                    "{} in level {} of an LOD: not placed (an LOD places only its first, most \
+                     detailed level, level 0: a scene file fixes no viewer distance)",
+                    what,
+                    level
+                ),
+            }
+        }
     }
 });
 

@@ -19,7 +19,7 @@ use heapless::Vec;
 /// [`TooManyNodes`](crate::SceneErrorKind::TooManyNodes)), never a silent drop.
 pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
     pub(crate) graph: Graph<'a, NODES>,
-    pub(crate) names: FnvIndexMap<(u32, &'a str), Option<NodeId>, NAMES>,
+    pub(crate) names: FnvIndexMap<(u32, &'a str), Defined, NAMES>,
     pub(crate) protos: Vec<Proto<'a>, MAX_PROTOS>,
     pub(crate) files: Vec<Included<'a>, MAX_FILES>,
 }
@@ -64,6 +64,15 @@ impl<const NAMES: usize, const NODES: usize> defmt::Format for Workspace<'_, NAM
             NODES
         )
     }
+}
+
+/// What a DEF name in scope stands for.
+#[derive(Clone, Copy)]
+pub(crate) enum Defined {
+    /// Its node is being read: a USE of the name now is inside its own DEF, a cycle.
+    Open,
+    /// Its node, or `None` if it places no light.
+    Node(Option<NodeId>),
 }
 
 /// A PROTO in scope (an EXTERNPROTO that resolved is the PROTO it names).

@@ -635,11 +635,15 @@ fn undefined_names_are_rejected() {
         message(&e),
         "USE of `Nowhere`, which no earlier DEF defines"
     );
-    // A DEF after the USE does not define it, nor does a DEF inside its own body.
+    // A DEF after the USE does not define it; a USE inside its own DEF is a cycle.
     at(&format!("{VRML}USE Later\nDEF Later Group {{ }}"), 2, 5);
     let e = at(&format!("{VRML}DEF Me Group {{ children USE Me }}"), 2, 29);
-    assert_eq!(e.kind(), SceneErrorKind::UndefinedName);
-    assert_eq!(message(&e), "USE of `Me`, which no earlier DEF defines");
+    assert_eq!(e.kind(), SceneErrorKind::UseCycle);
+    assert_eq!(
+        message(&e),
+        "USE of `Me` inside its own DEF: a cycle (a node cannot hold itself); USE a name after \
+         its DEF's node ends"
+    );
 }
 
 #[test]
@@ -889,7 +893,10 @@ Transform {{ translation 10 0 0 children USE K }}"
     let chains: Vec<String> = scene.lights().iter().map(|l| l.chain.to_string()).collect();
     assert_eq!(
         chains,
-        ["PROTO Holder at 3:7", "USE K at 4:41 > PROTO Holder at 3:7"]
+        [
+            "PROTO Holder DEF K at 3:7",
+            "USE K at 4:41 > PROTO Holder DEF K at 3:7"
+        ]
     );
     assert!(close(scene.lights()[1].world_location(), [10.0, 1.0, 0.0]));
 }

@@ -24,7 +24,6 @@ use crate::values::{
 use crate::version::Version;
 use heapless::Vec;
 use proto::declaration;
-use spotlight::Affine;
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
     Loader<'a, 'w, R, NAMES, NODES, W>
@@ -132,6 +131,9 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         } else {
             (None, t)
         };
+        if let Some(name) = def {
+            self.open_def(ctx.scope, name.text, lex.origin(name.start))?;
+        }
         let link = self.node(lex, ty, def.map(|d| d.text), ctx)?;
         if let Some(name) = def {
             self.define(ctx.scope, name.text, link, lex.origin(name.start))?;
@@ -157,7 +159,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         };
         let at = lex.origin(ty.start);
         if let Some(proto) = self.find_proto(ty.text, ctx.protos) {
-            return self.instance(lex, proto, ty, inner);
+            return self.instance(lex, proto, ty, def, inner);
         }
         match NodeType::from_name(ty.text, ctx.file.version) {
             Some(NodeType::SpotLight) => self.spot_light(lex, def, inner, at),
@@ -298,13 +300,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 _ => skip_value(lex),
             }
         })?;
-        let affine = match group.transform {
-            true => transform.compose(ctx.file.units),
-            false => Affine::IDENTITY,
-        };
-        let keep = |i: usize| choice.is_none_or(|c| usize::try_from(c) == Ok(i));
-        let node = self.ws.graph.close(open, keep, affine, at)?;
-        Ok(node.map(|node| Link { node, via: None }))
+        self.close_group(open, group, choice, &transform, ctx, at)
     }
 
     /// An MFNode or SFNode value: `[ node… ]` or one node statement; each node's link is added

@@ -143,13 +143,15 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         Ok(self.find_proto(name, ctx.protos))
     }
 
-    /// An instance of the PROTO `proto`, after its `{`: its fields checked against the interface,
-    /// then the body read in a scope of its own. The body's first node is the instance.
+    /// An instance of the PROTO `proto` (DEF'd as `def`), after its `{`: its fields checked
+    /// against the interface, then the body read in a scope of its own. The body's first node
+    /// is the instance ([`Loader::instanced`]).
     pub(super) fn instance(
         &mut self,
         lex: &mut Lexer<'a>,
         proto: u16,
         ty: Token<'a>,
+        def: Option<&'a str>,
         ctx: Ctx<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
         let fields = lex.pos();
@@ -193,17 +195,15 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let (names, protos) = (self.ws.names.len(), self.ws.protos.len());
         let open = self.ws.graph.open();
         self.statements(file.lexer(body), inner, Kind::CloseBrace)?;
-        let first = self.ws.graph.first(open);
-        self.ws.graph.discard(open);
         self.leave_scope(inner.scope, names);
         self.ws.protos.truncate(protos);
-        self.frames.pop();
         let step = Step {
             kind: StepKind::Proto,
             name: ty.text,
+            def,
             at: lex.origin(ty.start),
         };
-        self.ws.graph.via(first, step, lex.origin(ty.start))
+        self.instanced(open, step)
     }
 }
 

@@ -48,6 +48,8 @@ pub(crate) enum Detail {
     TransformOverflow,
     /// `USE` of a name that no earlier `DEF` defines.
     UndefinedName(Found),
+    /// `USE` of a name inside its own `DEF`'s node, which no earlier `DEF` defines: a cycle.
+    UseCycle(Found),
     /// A string without its closing quote (the position is the opening quote).
     UnterminatedString,
     /// More SpotLights than the scene holds.
@@ -198,6 +200,7 @@ impl Detail {
             Detail::BadIs(_) => SceneErrorKind::BadIs,
             Detail::TransformOverflow => SceneErrorKind::TransformOverflow,
             Detail::UndefinedName(_) => SceneErrorKind::UndefinedName,
+            Detail::UseCycle(_) => SceneErrorKind::UseCycle,
             Detail::UnterminatedString => SceneErrorKind::UnterminatedString,
             Detail::TooManyLights { .. } => SceneErrorKind::TooManyLights,
             Detail::TooManyNames { .. } => SceneErrorKind::TooManyNames,
@@ -259,6 +262,12 @@ message!(Detail, |detail, f| {
         Detail::UndefinedName(name) => {
             out!(f, "USE of {}, which no earlier DEF defines", name)
         }
+        Detail::UseCycle(name) => out!(
+            f,
+            "USE of {} inside its own DEF: a cycle (a node cannot hold itself); USE a name \
+             after its DEF's node ends",
+            name
+        ),
         Detail::UnterminatedString => out!(f, "a string without its closing quote"),
         Detail::TooManyLights { capacity } => out!(
             f,

@@ -34,6 +34,9 @@ pub enum SceneErrorKind {
     TransformOverflow,
     /// `USE` of a name that no earlier `DEF` defines (the position is the name's).
     UndefinedName,
+    /// `USE` of a name inside the node its own `DEF` names, which would hold itself: a cycle
+    /// (the position is the name's).
+    UseCycle,
     /// A string without its closing quote (the position is the opening quote).
     UnterminatedString,
     /// More SpotLights than the scene holds ([`capacity`](crate::SceneError::capacity): its

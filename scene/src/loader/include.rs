@@ -66,6 +66,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             let step = Step {
                 kind: StepKind::Inline,
                 name: url,
+                def: None,
                 at,
             };
             let link = node.map(|node| Link { node, via: None });

@@ -1,13 +1,15 @@
 //! The loader's state, shared by both encodings and importing neither: where the walk is, the
 //! PROTO instances being read, the warnings, and the workspace it builds in. Its parts continue
 //! `impl Loader` in the files below: a SpotLight's values ([`light`]), DEF and PROTO names in
-//! scope ([`names`]) and the files an Inline or EXTERNPROTO brings in ([`include`]). A file is
+//! scope ([`names`]), what grouping nodes and PROTO instances place ([`place`]) and the files an
+//! Inline or EXTERNPROTO brings in ([`include`]). A file is
 //! opened and read in its encoding through `open_file`, `read` and `declarations_in`, which
 //! [`crate::encoding`], the one module above both encodings, adds to `Loader`.
 
 mod include;
 mod light;
 mod names;
+mod place;
 
 use crate::error::{Detail, Found, SceneError};
 use crate::file::File;

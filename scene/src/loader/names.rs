@@ -6,7 +6,7 @@ use crate::error::{Detail, Found, SceneError};
 use crate::graph::Link;
 use crate::limits::MAX_PROTOS;
 use crate::source::{Origin, Resolver, Step, StepKind};
-use crate::workspace::Proto;
+use crate::workspace::{Defined, Proto};
 
 impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
     Loader<'a, 'w, R, NAMES, NODES, W>
@@ -24,7 +24,8 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     }
 
     /// `USE name` written at `at` (the name at `name_at`) in `scope`: a link to the node of the
-    /// most recent DEF of `name` (`None` if it places no light), or an error if there is none.
+    /// most recent DEF of `name` (`None` if it places no light), or an error if there is none
+    /// or the USE is inside that DEF's own node (a cycle).
     pub(crate) fn use_name(
         &self,
         scope: u32,
@@ -32,16 +33,43 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         at: Origin<'a>,
         name_at: Origin<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
-        let Some(node) = self.ws.names.get(&(scope, name)) else {
-            let kind = Detail::UndefinedName(Found::text(name));
-            return Err(SceneError::at_origin(name_at, kind));
+        let node = match self.ws.names.get(&(scope, name)) {
+            Some(Defined::Node(node)) => *node,
+            Some(Defined::Open) => {
+                let kind = Detail::UseCycle(Found::text(name));
+                return Err(SceneError::at_origin(name_at, kind));
+            }
+            None => {
+                let kind = Detail::UndefinedName(Found::text(name));
+                return Err(SceneError::at_origin(name_at, kind));
+            }
         };
         let via = Some(Step {
             kind: StepKind::Use,
             name,
+            def: None,
             at,
         });
         Ok(node.map(|node| Link { node, via }))
+    }
+
+    /// `DEF name` (written at `at`) in `scope` begins: until [`define`](Self::define) ends it, a
+    /// USE of `name` that no earlier DEF defines is inside this one, a cycle.
+    pub(crate) fn open_def(
+        &mut self,
+        scope: u32,
+        name: &'a str,
+        at: Origin<'a>,
+    ) -> Result<(), SceneError> {
+        if self.ws.names.contains_key(&(scope, name)) {
+            // A USE inside refers to the earlier DEF, as before this one.
+            return Ok(());
+        }
+        if self.ws.names.insert((scope, name), Defined::Open).is_err() {
+            let kind = Detail::TooManyNames { capacity: NAMES };
+            return Err(SceneError::at_origin(at, kind));
+        }
+        Ok(())
     }
 
     /// `DEF name` (written at `at`) in `scope` for what `link` places.
@@ -56,7 +84,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             Some(link) => Some(self.ws.graph.node_of(link, at)?),
             None => None,
         };
-        if self.ws.names.insert((scope, name), node).is_err() {
+        if self.ws.names.insert((scope, name), Defined::Node(node)).is_err() {
             let kind = Detail::TooManyNames { capacity: NAMES };
             return Err(SceneError::at_origin(at, kind));
         }

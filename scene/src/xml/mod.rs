@@ -37,7 +37,6 @@ use crate::version::Version;
 use container::default_container;
 use cursor::{children, error, skip, stray, Attr, Cursor, Element, Item};
 use heapless::Vec;
-use spotlight::Affine;
 use value::{Value, Written};
 
 /// Attributes of the XML encoding that are not fields.
@@ -147,6 +146,9 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             return self.use_name(ctx.scope, name.text(text), at, name_at);
         }
         let def = el.def;
+        if let Some(name) = def {
+            self.open_def(ctx.scope, name.text(text), cur.origin(name.start()))?;
+        }
         let link = self.xml_node(cur, el, ctx)?;
         if let Some(name) = def {
             let at = cur.origin(name.start());
@@ -349,13 +351,7 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
                 _ => Ok(()),
             }
         })?;
-        let affine = match group.transform {
-            true => transform.compose(ctx.file.units),
-            false => Affine::IDENTITY,
-        };
-        let keep = |i: usize| choice.is_none_or(|c| usize::try_from(c) == Ok(i));
-        let node = self.ws.graph.close(open, keep, affine, at)?;
-        Ok(node.map(|node| Link { node, via: None }))
+        self.close_group(open, group, choice, &transform, ctx, at)
     }
 
     /// An element of a node type the loader does not descend into for placement: its child

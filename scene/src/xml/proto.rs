@@ -323,7 +323,8 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
     }
 
     /// `<ProtoInstance name="…">`: its `fieldValue`s checked against the interface, then the
-    /// body read in a scope of its own. The body's first node is the instance.
+    /// body read in a scope of its own. The body's first node is the instance
+    /// ([`Loader::instanced`]).
     pub(super) fn xml_instance(
         &mut self,
         cur: &mut Cursor<'a>,
@@ -392,16 +393,14 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         if let Some((mut body, el)) = Cursor::element_at(file, body)? {
             self.xml_statements(&mut body, &el, inner)?;
         }
-        let first = self.ws.graph.first(open);
-        self.ws.graph.discard(open);
         self.leave_scope(inner.scope, names);
         self.ws.protos.truncate(protos);
-        self.frames.pop();
         let step = Step {
             kind: StepKind::Proto,
             name: name.value,
+            def: el.def.map(|d| d.text(cur.file.text)),
             at,
         };
-        self.ws.graph.via(first, step, at)
+        self.instanced(open, step)
     }
 }
