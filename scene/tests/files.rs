@@ -2,158 +2,22 @@
 //! unknown fields, DEF/USE, PROTO, EXTERNPROTO, Inline, X3D versions and errors.
 //!
 //! Every expected world placement is computed independently of the crate's `Affine`: by the
-//! f64 4×4 matrices of the `oracle` module below (Rodrigues' formula written out from the
+//! f64 4×4 matrices of the `oracle` module (`support/oracle.rs`) (Rodrigues' formula written out from the
 //! cross-product matrix, ISO/IEC 14772-1 §6.52 for the Transform), or by hand.
 #![allow(clippy::approx_constant)] // the spec's literal angles
 
-use spotlight::{Placed, SpotLight};
+use spotlight::SpotLight;
 use spotlight_scene::{
-    Options, PlacedLight, Resolver, Scene, SceneError, SceneErrorKind, Source, StepKind, Version,
+    Options, PlacedLight, Scene, SceneError, SceneErrorKind, Source, StepKind, Version,
     WarningKind, Workspace,
 };
-use std::collections::HashMap;
 
-/// Independent f64 geometry: 4×4 homogeneous matrices, row-major, acting on column vectors.
-mod oracle {
-    pub type M = [[f64; 4]; 4];
-
-    pub const IDENTITY: M = [
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ];
-
-    /// `a · b` (apply `b` first).
-    pub fn mul(a: &M, b: &M) -> M {
-        let mut m = [[0.0; 4]; 4];
-        for (r, row) in m.iter_mut().enumerate() {
-            for (c, entry) in row.iter_mut().enumerate() {
-                *entry = (0..4).map(|k| a[r][k] * b[k][c]).sum();
-            }
-        }
-        m
-    }
-
-    /// The product of `ms`, left to right (the rightmost applies first).
-    pub fn product(ms: &[M]) -> M {
-        ms.iter().fold(IDENTITY, |acc, m| mul(&acc, m))
-    }
-
-    pub fn translate(t: [f64; 3]) -> M {
-        let mut m = IDENTITY;
-        for i in 0..3 {
-            m[i][3] = t[i];
-        }
-        m
-    }
-
-    pub fn scale(s: [f64; 3]) -> M {
-        let mut m = IDENTITY;
-        for i in 0..3 {
-            m[i][i] = s[i];
-        }
-        m
-    }
-
-    /// Rotation by `angle` about `axis` (right-handed), by Rodrigues' formula
-    /// R = I + sin θ · K + (1 − cos θ) · K², K the cross-product matrix of the unit axis.
-    pub fn rotate([x, y, z, angle]: [f64; 4]) -> M {
-        let n = (x * x + y * y + z * z).sqrt();
-        if n == 0.0 {
-            return IDENTITY;
-        }
-        let (x, y, z) = (x / n, y / n, z / n);
-        let k = [[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]];
-        let mut k2 = [[0.0; 3]; 3];
-        for r in 0..3 {
-            for c in 0..3 {
-                k2[r][c] = (0..3).map(|i| k[r][i] * k[i][c]).sum();
-            }
-        }
-        let (s, c1) = (angle.sin(), 1.0 - angle.cos());
-        let mut m = IDENTITY;
-        for r in 0..3 {
-            for c in 0..3 {
-                m[r][c] += s * k[r][c] + c1 * k2[r][c];
-            }
-        }
-        m
-    }
-
-    /// A VRML97 Transform's fields, defaulting to the identity.
-    #[derive(Clone, Copy)]
-    pub struct Tf {
-        pub translation: [f64; 3],
-        pub rotation: [f64; 4],
-        pub scale: [f64; 3],
-        pub scale_orientation: [f64; 4],
-        pub center: [f64; 3],
-    }
-
-    pub const TF: Tf = Tf {
-        translation: [0.0; 3],
-        rotation: [0.0, 0.0, 1.0, 0.0],
-        scale: [1.0; 3],
-        scale_orientation: [0.0, 0.0, 1.0, 0.0],
-        center: [0.0; 3],
-    };
-
-    fn neg3([x, y, z]: [f64; 3]) -> [f64; 3] {
-        [-x, -y, -z]
-    }
-
-    impl Tf {
-        /// §6.52: P' = T × C × R × SR × S × −SR × −C × P.
-        pub fn matrix(&self) -> M {
-            let [ax, ay, az, a] = self.scale_orientation;
-            product(&[
-                translate(self.translation),
-                translate(self.center),
-                rotate(self.rotation),
-                rotate(self.scale_orientation),
-                scale(self.scale),
-                rotate([ax, ay, az, -a]),
-                translate(neg3(self.center)),
-            ])
-        }
-    }
-
-    pub fn point(m: &M, p: [f64; 3]) -> [f64; 3] {
-        let mut out = [0.0; 3];
-        for (r, o) in out.iter_mut().enumerate() {
-            *o = m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3];
-        }
-        out
-    }
-
-    /// The linear part applied to `v`, normalised (a light's direction).
-    pub fn direction(m: &M, v: [f64; 3]) -> [f64; 3] {
-        let mut out = [0.0; 3];
-        for (r, o) in out.iter_mut().enumerate() {
-            *o = m[r][0] * v[0] + m[r][1] * v[1] + m[r][2] * v[2];
-        }
-        unit(out)
-    }
-
-    pub fn unit(v: [f64; 3]) -> [f64; 3] {
-        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        [v[0] / n, v[1] / n, v[2] / n]
-    }
-}
-
+mod support;
 use oracle::{Tf, TF};
+use support::{assert_oracle, assert_placed, close, load, load_files, oracle, position_of, Files};
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
-
-/// Loads `text` leniently without a resolver; panics with the error and the text.
-fn load(text: &str) -> Scene<'_, 16, 16> {
-    match Scene::<16, 16>::load(text) {
-        Ok(scene) => scene,
-        Err(e) => panic!("{e}\n{text}"),
-    }
-}
 
 /// The error of loading `text` leniently.
 fn error(text: &str) -> SceneError {
@@ -161,96 +25,6 @@ fn error(text: &str) -> SceneError {
         Ok(scene) => panic!("loaded {} lights from\n{text}", scene.lights().len()),
         Err(e) => e,
     }
-}
-
-/// A resolver serving fixed texts by url, recording every (base, url) it is asked for.
-#[derive(Default)]
-struct Files<'a> {
-    files: HashMap<&'a str, &'a str>,
-    asked: Vec<(String, String)>,
-}
-
-impl<'a> Files<'a> {
-    fn new(files: &[(&'a str, &'a str)]) -> Self {
-        Files {
-            files: files.iter().copied().collect(),
-            asked: Vec::new(),
-        }
-    }
-}
-
-impl<'a> Resolver<'a> for Files<'a> {
-    fn resolve(&mut self, base: &str, url: &str) -> Option<Source<'a>> {
-        self.asked.push((base.to_string(), url.to_string()));
-        let (&name, &text) = self.files.get_key_value(url)?;
-        Some(Source {
-            name,
-            bytes: text.as_bytes(),
-        })
-    }
-}
-
-/// Loads `main` (named `main.wrl`) with `files` resolvable and the given strictness.
-#[allow(clippy::result_large_err)] // SceneError is the crate's
-fn load_files<'a>(
-    main: &'a str,
-    files: &mut Files<'a>,
-    strict: bool,
-) -> Result<Scene<'a, 16, 16>, SceneError> {
-    Scene::<16, 16>::load_with(
-        Source {
-            name: "main.wrl",
-            bytes: main.as_bytes(),
-        },
-        Options::new().strict(strict),
-        files,
-        &mut Workspace::<64, 64>::new(),
-    )
-}
-
-/// Component-wise closeness, 1e-5 relative (absolute below magnitude 1).
-fn close(a: [f64; 3], b: [f64; 3]) -> bool {
-    a.iter()
-        .zip(b)
-        .all(|(x, y)| (x - y).abs() <= 1e-5 * y.abs().max(1.0))
-}
-
-/// Asserts a placed light's world location and direction.
-#[track_caller]
-fn assert_placed(light: &PlacedLight, location: [f64; 3], direction: [f64; 3]) {
-    let (l, d) = (light.world_location(), light.world_direction());
-    assert!(
-        close(l, location),
-        "world location {l:?}, want {location:?}"
-    );
-    assert!(
-        close(d, direction),
-        "world direction {d:?}, want {direction:?}"
-    );
-}
-
-/// Asserts a placed light against the oracle: `m` applied to the light's own location and
-/// direction, as written in the file (`location`, `direction`).
-#[track_caller]
-fn assert_oracle(light: &PlacedLight, m: &oracle::M, location: [f64; 3], direction: [f64; 3]) {
-    assert_placed(
-        light,
-        oracle::point(m, location),
-        oracle::direction(m, direction),
-    );
-}
-
-/// The 1-based line and character column of the first occurrence of `needle` in `text`.
-#[track_caller]
-fn position_of(text: &str, needle: &str) -> (u32, u32) {
-    let at = text
-        .find(needle)
-        .unwrap_or_else(|| panic!("{needle:?} not in text"));
-    let before = &text[..at];
-    let line = 1 + before.matches('\n').count();
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    let column = 1 + before[line_start..].chars().count();
-    (line as u32, column as u32)
 }
 
 /// `(line, column)` of an error.

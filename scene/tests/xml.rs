@@ -5,22 +5,13 @@
 
 use spotlight::{Placed, SpotLight};
 use spotlight_scene::{
-    Options, Resolver, Scene, SceneError, SceneErrorKind, Source, StepKind, Version, WarningKind,
-    Workspace,
+    LeftOutBy, Options, Resolver, Scene, SceneError, SceneErrorKind, Source, StepKind, Version,
+    WarningKind, Workspace,
 };
 use std::collections::HashMap;
 
-/// A document of `version` whose Scene holds `scene`.
-fn x3d(version: &str, scene: &str) -> String {
-    format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
-         <!DOCTYPE X3D PUBLIC \"ISO//Web3D//DTD X3D 3.3//EN\" \"https://www.web3d.org/specifications/x3d-3.3.dtd\">\n\
-         <X3D profile='Immersive' version='{version}' xmlns:xsd='http://www.w3.org/2001/XMLSchema-instance' \
-         xsd:noNamespaceSchemaLocation='https://www.web3d.org/specifications/x3d-3.3.xsd'>\n\
-         <head><meta name='title' content='test'/><component name='Lighting' level='3'/></head>\n\
-         <Scene>\n{scene}\n</Scene>\n</X3D>\n"
-    )
-}
+mod support;
+use support::x3d;
 
 fn load(text: &str) -> Scene<'_, 16> {
     match Scene::load(text) {
@@ -348,7 +339,45 @@ fn container_field_decides_which_field_a_child_fills() {
             ([7.0, 0.0, 0.0], down),
         ],
     );
-    assert!(scene.warnings().kept().is_empty(), "{:?}", scene.warnings());
+    // The unchosen child, the Switch choosing none and the LOD's second level each say so.
+    let left_out: Vec<_> = scene
+        .warnings()
+        .kept()
+        .iter()
+        .map(|w| (w.at.line_column(), w.kind))
+        .collect();
+    assert_eq!(
+        left_out,
+        [
+            (
+                position(&text, "<SpotLight location='2"),
+                WarningKind::LeftOut {
+                    name: None,
+                    lights: 1,
+                    by: LeftOutBy::Switch { child: 2, which: 1 }
+                }
+            ),
+            (
+                position(&text, "<SpotLight location='3"),
+                WarningKind::LeftOut {
+                    name: None,
+                    lights: 1,
+                    by: LeftOutBy::Switch {
+                        child: 0,
+                        which: -1
+                    }
+                }
+            ),
+            (
+                position(&text, "<SpotLight location='5"),
+                WarningKind::LeftOut {
+                    name: None,
+                    lights: 1,
+                    by: LeftOutBy::Lod { level: 1 }
+                }
+            ),
+        ]
+    );
     // VRML97's field names work as containerFields too.
     let text = x3d(
         "3.3",

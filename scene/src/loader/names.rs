@@ -84,7 +84,12 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             Some(link) => Some(self.ws.graph.node_of(link, at)?),
             None => None,
         };
-        if self.ws.names.insert((scope, name), Defined::Node(node)).is_err() {
+        if self
+            .ws
+            .names
+            .insert((scope, name), Defined::Node(node))
+            .is_err()
+        {
             let kind = Detail::TooManyNames { capacity: NAMES };
             return Err(SceneError::at_origin(at, kind));
         }
