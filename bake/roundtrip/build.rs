@@ -21,12 +21,26 @@ const INLINE: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 </X3D>
 "#;
 
+/// Lights named as a designer names them: PROTO instances by their DEF, the body's DEF where
+/// the instance has none (twice: one name, two lights), and names that make one identifier.
+const NAMED: &str = "#VRML V2.0 utf8
+PROTO Lamp [ field SFVec3f at 0 0 2 ] { DEF Body SpotLight { location IS at } }
+DEF Left Lamp { at -1 0 2 }
+DEF right Lamp { at 1 0 2 }
+DEF RIGHT SpotLight { location 0 1 2 }
+DEF leftSpot SpotLight { location 0 -1 2 }
+Lamp { }
+Transform { translation 0 0 1 children Lamp { } }
+DEF Spot-1 SpotLight { location 2 2 2 }
+";
+
 fn main() -> Result<(), spotlight_bake::Error> {
     let out = PathBuf::from(env::var_os("OUT_DIR").unwrap());
     let mut gz = GzEncoder::new(Vec::new(), Compression::default());
     gz.write_all(&fs::read(STAGE).unwrap()).unwrap();
     fs::write(out.join("stage.wrz"), gz.finish().unwrap()).unwrap();
     fs::write(out.join("inline.x3d"), INLINE).unwrap();
+    fs::write(out.join("named.wrl"), NAMED).unwrap();
     // A CSV map as spreadsheet exports write it: a byte-order mark, CRLF, an index column.
     let mut csv = String::from("\u{feff}led,x,y,z\r\n");
     for i in 0..16 {
@@ -64,6 +78,7 @@ fn main() -> Result<(), spotlight_bake::Error> {
                 .scale(2.0),
         )
         .write("inline.rs")?;
+    Bake::new(out.join("named.wrl")).write("named.rs")?;
     hostile(&out)?;
     println!("cargo:rerun-if-changed=build.rs");
     // What a scene that injects build instructions would set (see `hostile`), declared so that

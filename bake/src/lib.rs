@@ -42,7 +42,13 @@
 //! - `LIGHTS: [Light<Tier>; N]`: each compiled by `Light::compile_placed`, a `const fn`, so
 //!   rustc evaluates it while building the firmware: the result equals the light compiled at
 //!   run time from the same file;
-//! - `NAMES: [Option<&str>; N]`: the lights' DEF names;
+//! - `NAMES: [Option<&str>; N]`: the lights' names (a SpotLight's DEF, or the DEF of the PROTO
+//!   instance it is the first node of: see [`PlacedLight::name`]);
+//! - `mod lights`: each distinct name as a constant index into the arrays, so that firmware
+//!   addresses a light by its designer's name (`stage::lights::LEFT` for `DEF Left`), as
+//!   [`Names`] makes identifiers of them (upper-case ASCII words, never colliding, nothing else
+//!   of the name in the source); two lights of one name, or two names of one identifier, are
+//!   warnings;
 //! - `RIG: Rig<Tier, N>`: the lights as a rig ([`Rig::from_lights`](spotlight::Rig::from_lights));
 //! - with a map, `POINTS: [Point; M]`: the LEDs' positions (see [`map`] for the forms read, the
 //!   units and the errors), exactly as `try_point_from_f64` rounds them.
@@ -60,11 +66,13 @@
 
 pub mod files;
 pub mod map;
+pub mod names;
 mod source;
 mod text;
 
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
+pub use names::Names;
 
 use source::{scene_source, write_points};
 use spotlight::{fast, precise, CompileError, Point};
@@ -264,7 +272,9 @@ impl Bake {
     /// Loads strictly: unknown fields of known nodes, unreadable Inline files and SpotLight
     /// values that browsers clamp are errors ([`Options::strict`]), and so is every other
     /// warning of the loader (an Inline or EXTERNPROTO url that does not resolve, one outside
-    /// the allowed folders, a cycle, …): [`Error::Warnings`].
+    /// the allowed folders, a cycle, …) and of the [names](Names) (two lights of one name):
+    /// [`Error::Warnings`]. A light a Switch or an LOD leaves out
+    /// ([`WarningKind::LeftOut`]) stays a warning: it is the scene's choice.
     pub fn strict(self, strict: bool) -> Self {
         Bake { strict, ..self }
     }
@@ -340,9 +350,17 @@ impl Bake {
             })?;
         }
         let kept = scene.warnings().kept();
-        let loader: Vec<String> = kept.iter().map(|w| w.to_string()).collect();
+        let names = Names::of(scene.lights());
+        let mut loader: Vec<String> = kept.iter().map(|w| w.to_string()).collect();
+        loader.extend(names.warnings().iter().cloned());
         let dropped = scene.warnings().dropped();
-        if self.strict && !loader.is_empty() {
+        // What a Switch or an LOD leaves out is the scene's choice, said, not a fault.
+        let faults = kept
+            .iter()
+            .any(|w| !matches!(w.kind, WarningKind::LeftOut { .. }))
+            || !names.warnings().is_empty()
+            || dropped > 0;
+        if self.strict && faults {
             // The files' notes first: why a url did not resolve.
             let mut all = files.notes();
             all.extend(loader);
@@ -379,7 +397,7 @@ impl Bake {
             n => warnings.push(format!("{n} more warnings not shown")),
         }
         Ok(Baked {
-            source: scene_source(&self.scene, self.tier, scene.lights()),
+            source: scene_source(&self.scene, self.tier, scene.lights(), &names),
             lights: scene.lights().len(),
             points: Vec::new(),
             paths: files.paths(),

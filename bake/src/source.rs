@@ -2,6 +2,7 @@
 //! items whose every value is a literal that reads back bit for bit.
 
 use crate::text;
+use crate::names::Names;
 use crate::{LedMap, Tier};
 use spotlight::Point;
 use spotlight_scene::PlacedLight;
@@ -36,8 +37,14 @@ pub(crate) fn describe(placed: &PlacedLight<'_>) -> String {
     s
 }
 
-/// The source of the scene's items: `Tier`, `PLACED`, `LIGHTS`, `NAMES` and `RIG`.
-pub(crate) fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>]) -> String {
+/// The source of the scene's items: `Tier`, `PLACED`, `LIGHTS`, `NAMES`, `lights` (the
+/// constants of `names`) and `RIG`.
+pub(crate) fn scene_source(
+    scene: &Path,
+    tier: Tier,
+    lights: &[PlacedLight<'_>],
+    names: &Names,
+) -> String {
     let n = lights.len();
     let mut s = String::new();
     let tier_path = tier.type_path();
@@ -111,7 +118,7 @@ pub(crate) fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>])
         );
     }
     let _ = writeln!(s, "];");
-    let names: Vec<String> = lights
+    let names_literals: Vec<String> = lights
         .iter()
         .map(|l| match l.name {
             Some(name) => format!("Some({name:?})"),
@@ -121,8 +128,25 @@ pub(crate) fn scene_source(scene: &Path, tier: Tier, lights: &[PlacedLight<'_>])
     let _ = writeln!(
         s,
         "\n/// The lights' DEF names.\n#[allow(dead_code)]\npub const NAMES: [Option<&str>; {n}] = [{}];",
-        names.join(", ")
+        names_literals.join(", ")
     );
+    let _ = writeln!(
+        s,
+        "\n/// Each named light's index in `PLACED`, `LIGHTS`, `NAMES` and `RIG.lights()`, by its \
+         name in the scene\n/// as an identifier (upper case, words split by `_`: `Left` is \
+         `LEFT`, `leftSpot` `LEFT_SPOT`);\n/// a name several lights have is its first light's.\n\
+         #[allow(dead_code)]\npub mod lights {{"
+    );
+    for constant in names.constants() {
+        let _ = writeln!(
+            s,
+            "    /// {}\n    pub const {}: usize = {};",
+            describe(&lights[constant.index]),
+            constant.ident,
+            constant.index
+        );
+    }
+    let _ = writeln!(s, "}}");
     let _ = writeln!(
         s,
         "\n/// The lights as a rig.\n#[allow(dead_code)]\n\

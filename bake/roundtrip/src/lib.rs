@@ -6,6 +6,7 @@
 //! - [`stage_precise`]: the same scene in the `precise` tier;
 //! - [`inline`]: an X3D (XML) scene that inlines a gzip-compressed copy of the stage under a
 //!   non-uniform scale, beside a light of its own, with a JSON map in millimetres scaled by 2;
+//! - [`named`]: lights named by PROTO instances' DEFs, and names that make one identifier;
 //! - [`hostile`]: a scene whose paths, urls and names hold newlines, `cargo:` lines, `*/`, quotes
 //!   and escape sequences, with a map whose path does too.
 
@@ -22,6 +23,11 @@ pub mod stage_precise {
 /// `inline.x3d` (written by the build script), `fast`, with `inline.json`.
 pub mod inline {
     include!(concat!(env!("OUT_DIR"), "/inline.rs"));
+}
+
+/// `named.wrl` (written by the build script), `fast`.
+pub mod named {
+    include!(concat!(env!("OUT_DIR"), "/named.rs"));
 }
 
 /// The build script's hostile scene (two lights, two points): its source declares the baked

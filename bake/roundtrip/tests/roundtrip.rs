@@ -5,7 +5,7 @@
 use spotlight::Rig;
 use spotlight::{Point, Tier};
 use spotlight_bake::{Files, LedMap, Unit};
-use spotlight_bake_roundtrip::{inline, stage, stage_precise};
+use spotlight_bake_roundtrip::{hostile, inline, named, stage, stage_precise};
 use spotlight_scene::{Options, Scene, Workspace};
 
 /// The file's lights loaded and compiled at run time: each light's fields and ancestors as
@@ -92,4 +92,31 @@ fn an_xml_scene_inlining_a_gzipped_one_bakes_as_it_loads() {
         inline::POINTS[8],
         spotlight::point_from_f64([1.0, 1.0, 0.001])
     );
+}
+
+#[test]
+fn named_lights_are_constants_firmware_addresses_them_by() {
+    check!(named, concat!(env!("OUT_DIR"), "/named.wrl"), false);
+    use named::lights;
+    // An instance's DEF names its light; `right` and `RIGHT` make one identifier, the second
+    // suffixed; the two unnamed instances are both `Body`, whose constant is the first's.
+    let constants = [
+        (lights::LEFT, "Left"),
+        (lights::RIGHT, "right"),
+        (lights::RIGHT_2, "RIGHT"),
+        (lights::LEFT_SPOT, "leftSpot"),
+        (lights::BODY, "Body"),
+        (lights::SPOT_1, "Spot-1"),
+    ];
+    for (index, name) in constants {
+        assert_eq!(named::NAMES[index], Some(name));
+    }
+    assert_eq!(lights::BODY, 4);
+    assert_eq!(named::NAMES[5], Some("Body"));
+    assert_eq!(lights::SPOT_1, 6);
+    // The rig's light of a name is the light placed where the file puts it.
+    assert_eq!(named::RIG.lights()[lights::LEFT], named::LIGHTS[0]);
+    // A hostile name is an identifier of its letters only.
+    assert_eq!(hostile::NAMES[hostile::lights::FN_X], Some("*/fn_x()/*\u{202e}"));
+    assert_eq!(hostile::NAMES[hostile::lights::OWN], Some("Own"));
 }
