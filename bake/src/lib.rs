@@ -80,6 +80,14 @@ use spotlight_scene::{Options, PlacedLight, Scene, SceneError, WarningKind, Work
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+/// `s` on one line, as the bake writes what a file holds into cargo's lines and the source's
+/// comments: control characters (line feeds, carriage returns, terminal escapes), the line and
+/// paragraph separators and the bidirectional overrides shown escaped (`\n`, `\u{1b}`), so
+/// that a terminal shows the text as written and runs none of it.
+pub fn escape(s: &str) -> String {
+    text::escape(s)
+}
+
 /// The most lights a baked scene holds.
 pub const MAX_LIGHTS: usize = 1024;
 

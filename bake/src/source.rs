@@ -1,8 +1,8 @@
 //! The generated source: the scene's lights, their rig and names, and the map's points, as Rust
 //! items whose every value is a literal that reads back bit for bit.
 
-use crate::text;
 use crate::names::Names;
+use crate::text;
 use crate::{LedMap, Tier};
 use spotlight::Point;
 use spotlight_scene::PlacedLight;

@@ -2,6 +2,7 @@
 
 use crate::Loaded;
 use spotlight::Placed;
+use spotlight_bake::escape;
 use spotlight_scene::PlacedLight;
 use std::borrow::Cow;
 use std::io::{self, Write};
@@ -32,7 +33,8 @@ pub fn print(out: &mut impl Write, scene: &Loaded) -> io::Result<()> {
 /// A light's CSV fields, unquoted.
 fn fields(placed: &PlacedLight<'_>) -> Vec<String> {
     let l = &placed.light;
-    let mut row = vec![placed.name.unwrap_or("").to_string()];
+    // What the file holds is shown escaped: a terminal runs none of it.
+    let mut row = vec![escape(placed.name.unwrap_or(""))];
     let mut push = |xs: &[f32]| row.extend(xs.iter().map(|x| x.to_string()));
     push(&[l.ambient_intensity]);
     push(&l.attenuation);
@@ -53,10 +55,10 @@ fn fields(placed: &PlacedLight<'_>) -> Vec<String> {
     let direction = placed.world_direction();
     row.extend(world.iter().chain(&direction).map(|x| format!("{x:.6}")));
     let (line, column) = placed.origin.line_column();
-    row.push(placed.origin.file.to_string());
+    row.push(escape(placed.origin.file));
     row.push(line.to_string());
     row.push(column.to_string());
-    row.push(placed.chain.to_string());
+    row.push(escape(&placed.chain.to_string()));
     row
 }
 

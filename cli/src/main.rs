@@ -14,10 +14,10 @@
 //! warning); files above `spotlight_bake::SIZE_LIMIT` refused. `--strict` makes unknown fields
 //! of known nodes errors.
 //!
-//! - `check` prints one CSV row per placed SpotLight: DEF name, fields as read (the version's
+//! - `check` prints one CSV row per placed SpotLight: its name, fields as read (the version's
 //!   defaults filled in), the composed ancestor transform (row-major 3×4), world location and
-//!   unit direction, `file,line,column` of its node and `placed_by` (the USEs, PROTO instances
-//!   and Inlines that placed it).
+//!   unit direction, `file,line,column` of its node and `placed_by` (the USEs, PROTO instances,
+//!   each with its DEF, and Inlines that placed it).
 //! - `strip` prints what COUNT LEDs at `X,Y,Z + i·(DX,DY,DZ)` show under the scene's `fast` rig,
 //!   `led,red,green,blue` in raw levels (256 is full scale), as firmware computes them.
 //! - `map` prints the same for the LEDs of an LED map (a JSON array of `[x, y, z]` or a CSV with
@@ -28,6 +28,10 @@
 //!   in its local frame, in the point format, with `Light::aim` as a firmware does each frame
 //!   (the micro:bit example's sweep is checked this way); repeatable, applied in order.
 //!
+//! The names are the lights' DEF names, a PROTO instance's DEF naming the light that is its
+//! first node, as the bake names them; two lights of one name are a warning. What a file holds
+//! (names, paths, urls) is printed with its control characters escaped, as the bake escapes it.
+//!
 //! Warnings go to stderr, one a line. An error prints `FILE:line:column: message` where it has
 //! a position, and exits 1.
 
@@ -36,7 +40,7 @@ mod leds;
 mod lights;
 
 use args::{Command, Leds};
-use spotlight_bake::Files;
+use spotlight_bake::{escape, Files, Names};
 use spotlight_scene::{Options, Scene, Workspace};
 use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
@@ -72,7 +76,7 @@ fn main() -> ExitCode {
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("{message}");
+            eprintln!("{}", escape(&message));
             ExitCode::FAILURE
         }
     }
@@ -87,7 +91,7 @@ fn run(args: &[String]) -> Result<(), String> {
     let loaded = Loaded::load_with(source, options, &mut files.resolver(), &mut *workspace);
     // On None the loader warns that the url was not resolved, with its position.
     for note in files.notes() {
-        eprintln!("note: {note}");
+        eprintln!("note: {}", escape(&note));
     }
     let scene = loaded.map_err(|e| e.to_string())?;
     print_warnings(&scene);
@@ -125,11 +129,15 @@ fn aimed(
     Ok(rig)
 }
 
-/// The load's warnings on stderr, one a line, and how many were not kept.
+/// The load's warnings and the names' ([`Names`]: a name several lights share) on stderr, one
+/// a line, escaped, and how many were not kept.
 fn print_warnings(scene: &Loaded) {
     let warnings = scene.warnings();
     for warning in warnings.kept() {
-        eprintln!("{warning}");
+        eprintln!("{}", escape(&warning.to_string()));
+    }
+    for warning in Names::of(scene.lights()).warnings() {
+        eprintln!("warning: {}", escape(warning));
     }
     match warnings.dropped() {
         0 => {}

@@ -493,3 +493,87 @@ fn latin1_and_utf16_files_are_read_with_a_note() {
     assert!(run.stderr.contains("UTF-16"), "{}", run.stderr);
     assert_eq!(Table::parse(&run.stdout).world(0), [4.0, 5.0, 6.0]);
 }
+
+#[test]
+fn check_names_instances_by_their_def_in_both_encodings() {
+    let dir = Dir::new("names");
+    let classic = dir.write(
+        "stage.wrl",
+        format!(
+            "{HEAD}PROTO Lamp [ field SFVec3f at 0 0 0 ] {{ DEF Body SpotLight {{ location IS at }} }}\n\
+             DEF Left Lamp {{ at -1 0 2 }}\n\
+             Transform {{ translation 0 1 0 children DEF Right Lamp {{ at 1 0 2 }} }}\n\
+             Lamp {{ }}\nLamp {{ }}\n"
+        ),
+    );
+    let xml = dir.write(
+        "stage.x3d",
+        "<X3D version='3.3'><Scene>\n\
+         <ProtoDeclare name='Lamp'><ProtoInterface>\
+         <field name='at' type='SFVec3f' accessType='initializeOnly' value='0 0 0'/></ProtoInterface>\
+         <ProtoBody><SpotLight DEF='Body'><IS><connect nodeField='location' protoField='at'/></IS>\
+         </SpotLight></ProtoBody></ProtoDeclare>\n\
+         <ProtoInstance DEF='Left' name='Lamp'><fieldValue name='at' value='-1 0 2'/></ProtoInstance>\n\
+         <Transform translation='0 1 0'><ProtoInstance DEF='Right' name='Lamp'>\
+         <fieldValue name='at' value='1 0 2'/></ProtoInstance></Transform>\n\
+         <ProtoInstance name='Lamp'/>\n<ProtoInstance name='Lamp'/>\n</Scene></X3D>\n",
+    );
+    for (path, [left, right, unnamed]) in [
+        (&classic, ["3:10", "4:50", "5:1"]),
+        (&xml, ["3:1", "4:32", "5:1"]),
+    ] {
+        let run = spotlight(&["check", path]);
+        assert_eq!(run.code, Some(0), "{}", run.stderr);
+        let table = Table::parse(&run.stdout);
+        let names: Vec<&str> = (0..4).map(|r| table.get(r, "name")).collect();
+        assert_eq!(names, ["Left", "Right", "Body", "Body"]);
+        assert_eq!(
+            table.get(0, "placed_by"),
+            format!("PROTO Lamp DEF Left at {path}:{left}")
+        );
+        assert_eq!(
+            table.get(1, "placed_by"),
+            format!("PROTO Lamp DEF Right at {path}:{right}")
+        );
+        assert_eq!(
+            table.get(2, "placed_by"),
+            format!("PROTO Lamp at {path}:{unnamed}")
+        );
+        assert_eq!(table.world(1), [1.0, 1.0, 2.0]);
+        // Two lights of one name: said, with the light the name addresses.
+        let said: Vec<&str> = run
+            .stderr
+            .lines()
+            .filter(|l| l.contains("placed SpotLights are named"))
+            .collect();
+        assert_eq!(said.len(), 1, "{}", run.stderr);
+        assert!(
+            said[0].starts_with(
+                "warning: 2 placed SpotLights are named `Body`: lights::BODY addresses the first"
+            ),
+            "{}",
+            said[0]
+        );
+    }
+}
+
+#[test]
+fn check_shows_names_escaped() {
+    let dir = Dir::new("escaped");
+    let path = dir.write(
+        "stage.wrl",
+        format!("{HEAD}DEF A\u{9b}2J\u{202e}B SpotLight {{ }}\nDEF A\u{9b}2J\u{202e}B SpotLight {{ }}\n"),
+    );
+    let run = spotlight(&["check", &path]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    for out in [&run.stdout, &run.stderr] {
+        assert!(!out.contains(['\u{9b}', '\u{202e}']), "{out}");
+    }
+    let table = Table::parse(&run.stdout);
+    assert_eq!(table.get(0, "name"), "A\\u{9b}2J\\u{202e}B");
+    assert!(
+        run.stderr.contains("named `A\\u{9b}2J\\u{202e}B`"),
+        "{}",
+        run.stderr
+    );
+}

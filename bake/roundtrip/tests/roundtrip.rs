@@ -117,6 +117,9 @@ fn named_lights_are_constants_firmware_addresses_them_by() {
     // The rig's light of a name is the light placed where the file puts it.
     assert_eq!(named::RIG.lights()[lights::LEFT], named::LIGHTS[0]);
     // A hostile name is an identifier of its letters only.
-    assert_eq!(hostile::NAMES[hostile::lights::FN_X], Some("*/fn_x()/*\u{202e}"));
+    assert_eq!(
+        hostile::NAMES[hostile::lights::FN_X],
+        Some("*/fn_x()/*\u{202e}")
+    );
     assert_eq!(hostile::NAMES[hostile::lights::OWN], Some("Own"));
 }
