@@ -1,5 +1,5 @@
 //! The `scene` target: any bytes into the loader; an error inside the input, or lights that
-//! evaluate.
+//! evaluate and whose names (DEF names, PROTO instances' DEFs) are the input's.
 
 use super::edge::Seed;
 use crate::contract::within_contract;
@@ -13,7 +13,9 @@ pub const SCENE_LIGHTS: usize = 8;
 
 /// Any bytes: the loader never panics; it returns either an error whose line and column lie
 /// inside the input (its Display works), or lights that compile in every tier (unless their
-/// transform is singular or puts them beyond ±2^30) and evaluate within contract near them.
+/// transform is singular or puts them beyond ±2^30) and evaluate within contract near them,
+/// each named (if at all) by a name the input writes, as is each PROTO instance's DEF in its
+/// chain.
 pub fn scene(data: &[u8]) {
     // Every url resolves to the input itself, so that Inline, EXTERNPROTO and their cycles run.
     struct Itself<'a>(&'a [u8]);
@@ -36,6 +38,7 @@ pub fn scene(data: &[u8]) {
         Err(e) => error_inside(data, &e),
         Ok(scene) => {
             for placed in scene.lights() {
+                names_written(data, placed);
                 evaluates::<Light<Fast>>(placed);
                 evaluates::<Light<Precise>>(placed);
                 evaluates::<LibmLight>(placed);
@@ -64,6 +67,16 @@ fn error_inside(data: &[u8], e: &SceneError) {
         "{e}: column beyond the line's {columns}"
     );
     assert!(!e.to_string().is_empty());
+}
+
+/// The light's name and its chain's instance DEFs are non-empty names the input writes.
+fn names_written(data: &[u8], placed: &PlacedLight<'_>) {
+    let defs = placed.chain.steps().iter().filter_map(|s| s.def);
+    for name in placed.name.into_iter().chain(defs) {
+        assert!(!name.is_empty(), "an empty name for {placed:?}");
+        let written = data.windows(name.len()).any(|w| w == name.as_bytes());
+        assert!(written, "{name:?} is not in the input");
+    }
 }
 
 fn evaluates<E: Evaluate>(placed: &PlacedLight<'_>) {
@@ -104,7 +117,7 @@ pub(super) fn seeds(out: &mut Vec<Seed>) {
 /// Scenes in the classic encoding (.wrl, .x3dv): the example stage, every SpotLight field,
 /// transforms, DEF/USE, grouping nodes, PROTO and Inline, X3D headers, skipped nodes and
 /// statements, and broken input.
-fn classic() -> [(&'static str, &'static str); 16] {
+fn classic() -> [(&'static str, &'static str); 17] {
     [
         ("stage.wrl", include_str!("../../../examples/scenes/stage.wrl")),
         ("default.wrl", "#VRML V2.0 utf8\nSpotLight { }\n"),
@@ -171,6 +184,16 @@ fn classic() -> [(&'static str, &'static str); 16] {
              Transform { translation 1 0 0 children USE L }\n",
         ),
         (
+            "names.wrl",
+            "#VRML V2.0 utf8\nPROTO Inner [ field SFVec3f at 0 0 0 ] { DEF IL SpotLight { location IS at } }\n\
+             PROTO Outer [ field SFVec3f at 0 0 1 ] { DEF MID Inner { at IS at } Group { } }\n\
+             PROTO Rig [ ] { Transform { translation 1 0 0 children DEF R SpotLight { } } }\n\
+             DEF TOP Outer { at 1 2 3 } Outer { } DEF Left Inner { } DEF R1 Rig { }\n\
+             Transform { translation 0 5 0 children [ USE TOP USE R1 ] }\n\
+             Switch { whichChoice 0 choice [ DEF A Outer { } DEF B Inner { } ] }\n\
+             LOD { level [ Group { } DEF Far SpotLight { } ] }\n",
+        ),
+        (
             "x3d32.x3dv",
             "#X3D V3.2 utf8\nIMPORT inline.Lamp\nEXPORT Lamp\nDEF Lamp SpotLight { }\nEXPORT Lamp AS Other\n",
         ),
@@ -179,7 +202,7 @@ fn classic() -> [(&'static str, &'static str); 16] {
 
 /// Scenes in the XML encoding (.x3d): transforms, containers, prototypes, skipped content, and
 /// broken input.
-fn xml() -> [(&'static str, &'static str); 6] {
+fn xml() -> [(&'static str, &'static str); 7] {
     [
         (
             "transforms.x3d",
@@ -211,6 +234,19 @@ fn xml() -> [(&'static str, &'static str); 6] {
              </ProtoInstance></ProtoBody></ProtoDeclare>\
              <ProtoInstance name='Lamp' DEF='A'><fieldValue name='at' value='1 2 3'/></ProtoInstance>\
              <ProtoInstance name='Two'/><Transform><ProtoInstance USE='A'/></Transform></Scene></X3D>",
+        ),
+        (
+            "names.x3d",
+            "<X3D version='3.3'><Scene><ProtoDeclare name='Lamp'><ProtoInterface>\
+             <field name='at' type='SFVec3f' accessType='initializeOnly' value='0 0 0'/></ProtoInterface>\
+             <ProtoBody><SpotLight DEF='BL'><IS><connect nodeField='location' protoField='at'/></IS>\
+             </SpotLight></ProtoBody></ProtoDeclare>\
+             <ProtoDeclare name='Outer'><ProtoBody><ProtoInstance DEF='MID' name='Lamp'/></ProtoBody></ProtoDeclare>\
+             <ProtoInstance DEF='P1' name='Lamp'><fieldValue name='at' value='1 0 0'/></ProtoInstance>\
+             <ProtoInstance DEF='TOP' name='Outer'/><ProtoInstance name='Outer'/>\
+             <Transform translation='0 2 0'><ProtoInstance USE='P1'/></Transform>\
+             <Switch whichChoice='1'><ProtoInstance DEF='S0' name='Lamp'/><SpotLight DEF='S1'/></Switch>\
+             </Scene></X3D>",
         ),
         (
             "skipped.x3d",
