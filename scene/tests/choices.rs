@@ -2,6 +2,8 @@
 //! other than the first or a Switch's unchosen child leaves out, and why; a USE inside its own
 //! DEF is a cycle, said as one. Placements are checked against the f64 oracle.
 
+#![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
+
 mod support;
 use oracle::{Tf, TF};
 use spotlight_scene::{LeftOutBy, Scene, SceneErrorKind, WarningKind};

@@ -3,6 +3,7 @@
 //! DEF is a cycle, said as one. Placements are checked against the f64 oracle. (The classic
 //! rules: `choices.rs`.)
 #![cfg(feature = "xml")]
+#![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
 
 mod support;
 use oracle::{Tf, TF};

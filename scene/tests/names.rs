@@ -4,6 +4,8 @@
 //! own DEF only where no instance is named. `placed_by` (the chain) names each instance with its
 //! DEF. Placements are checked against the f64 oracle.
 
+#![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
+
 mod support;
 use oracle::{Tf, TF};
 use support::{assert_oracle, at, chains, load, load_files, names, oracle, Files};

@@ -3,6 +3,7 @@
 //! own DEF only where no instance is named. `placed_by` (the chain) names each instance with its
 //! DEF. Placements are checked against the f64 oracle. (The classic rules: `names.rs`.)
 #![cfg(feature = "xml")]
+#![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
 
 mod support;
 use oracle::{Tf, TF};
