@@ -7,6 +7,11 @@
 //! monotone in angle and the attenuation (with `on`) monotone in distance, so the exact values at
 //! the ends of the perturbation bracket every value in between.
 //!
+//! A light brighter than 1 (X3D 4's intensity in [0, ∞)) saturates at full output: the exact
+//! light arriving is min(1, on × attenuation × spot × intensity), and the tolerance of the light
+//! arriving (and of its colour) is `output_step` × intensity, as the product carries the
+//! arithmetic's error of spot × attenuation up with it; spot and attenuation keep theirs.
+//!
 //! For a light under an ancestor transform A the angle and distance are the light's own (in its
 //! local frame) and the position tolerance is the world one carried into that frame by A⁻¹
 //! ([`Contract::bracket_placed`]). The contracts hold under every transform a light compiles
@@ -60,7 +65,7 @@ pub struct Bracket {
     pub spot: Interval,
     /// Attenuation factor.
     pub attenuation: Interval,
-    /// Light arriving (on × attenuation × spot × intensity).
+    /// Light arriving (on × attenuation × spot × intensity, saturating at 1).
     pub light: Interval,
 }
 
@@ -94,7 +99,7 @@ impl Contract {
         };
         let arriving = |d: f64, s: f64, a: f64| {
             if reference::on_at_distance(light, d) {
-                a * s * light.intensity as f64
+                (a * s * light.intensity as f64).min(1.0)
             } else {
                 0.0
             }

@@ -23,7 +23,11 @@ pub struct SpotLight {
     pub cut_off_angle: f32,
     /// `direction` of the cone's axis: any finite, non-zero vector (it is normalised).
     pub direction: [f32; 3],
-    /// `intensity`, in [0, 1].
+    /// `intensity`: VRML97's and X3D 3's range is [0, 1], X3D 4's [0, ∞). Every evaluator
+    /// takes any finite intensity ≥ 0: the light arriving is min(1, on × attenuation × spot ×
+    /// intensity), so a light brighter than 1 saturates at full output where the product
+    /// reaches 1 (X3D 4: it "saturates the surfaces it lights") and keeps its relative
+    /// brightness below that.
     pub intensity: f32,
     /// `location` of the cone's apex: any finite vector.
     pub location: [f32; 3],
@@ -73,7 +77,8 @@ impl SpotLight {
             check_vector(Color, self.color, UnitInterval),
             check(CutOffAngle, None, self.cut_off_angle, Angle),
             check_direction(self.direction),
-            check(Intensity, None, self.intensity, UnitInterval),
+            // X3D 4's [0, ∞): saturating at full output (see the field).
+            check(Intensity, None, self.intensity, NonNegative),
             check_location(self.location),
             check(Radius, None, self.radius, NonNegative),
         ];
@@ -246,6 +251,20 @@ pub struct InvalidField {
     pub value: f32,
     /// What the field allows.
     pub allowed: Allowed,
+}
+
+impl InvalidField {
+    /// `value` of `field` (or of its `component`) outside what `allowed` names: for a loader
+    /// checking a file version's own range, such as VRML97's intensity in [0, 1] where
+    /// [`SpotLight::validate`] takes X3D 4's [0, ∞).
+    pub const fn new(field: Field, component: Option<u8>, value: f32, allowed: Allowed) -> Self {
+        InvalidField {
+            field,
+            component,
+            value,
+            allowed,
+        }
+    }
 }
 
 message!(InvalidField, |e, f| {

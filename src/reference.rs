@@ -87,13 +87,15 @@ pub fn attenuation(light: &SpotLight, point: [f64; 3]) -> f64 {
     attenuation_at_distance(light, geometry(light, point).distance)
 }
 
-/// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1].
+/// The light arriving at `point`: on × attenuation × spot × intensity, in [0, 1] (saturating
+/// at 1, full output, for an intensity above 1).
 pub fn light_arriving(light: &SpotLight, point: [f64; 3]) -> f64 {
     let g = geometry(light, point);
     if !on_at_distance(light, g.distance) {
         return 0.0;
     }
-    attenuation_at_distance(light, g.distance) * spot_factor(light, point) * light.intensity as f64
+    let lit = attenuation_at_distance(light, g.distance) * spot_factor(light, point);
+    (lit * light.intensity as f64).min(1.0)
 }
 
 /// The light arriving at `point` in colour: [`light_arriving`] × color.

@@ -304,7 +304,8 @@ fn cut_off_angle_range() {
 
 #[test]
 fn intensity_range() {
-    unit_interval(Field::Intensity, None);
+    // X3D 4's [0, ∞): above 1 the light saturates at full output.
+    non_negative(Field::Intensity, None);
 }
 
 #[test]
@@ -467,7 +468,7 @@ fn first_offending_field_in_node_order() {
             Field::Color => (field, Some(0), 2.0),
             Field::CutOffAngle => (field, None, 0.0),
             Field::Direction => (field, Some(0), f32::INFINITY),
-            Field::Intensity => (field, None, 2.0),
+            Field::Intensity => (field, None, -1.0),
             Field::Location => (field, Some(0), f32::NAN),
             Field::Radius => (field, None, -1.0),
             Field::On => unreachable!(),

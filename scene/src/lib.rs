@@ -62,10 +62,11 @@
 //!   error is in [`WarningKind::Unreadable`]): skipped as browsers skip them, and the url list's
 //!   next entry is tried. Under [`Options::strict`] they are errors.
 //! - **SpotLight values above a range that browsers clamp** (beamWidth or cutOffAngle above π/2;
-//!   intensity, ambientIntensity or a colour component above 1): read as the range's end. Under
-//!   [`Options::strict`] they are errors, except X3D 4's intensities above 1, which are valid
-//!   there and are clamped to the 1 the tiers model. An angle written as π/2 rounded (up to
-//!   1e-4 above it, as in `1.5708`) is π/2, without a warning.
+//!   ambientIntensity or a colour component above 1, and in VRML97 and X3D 3 intensity above
+//!   1): read as the range's end. Under [`Options::strict`] they are errors. X3D 4's
+//!   intensity is in [0, ∞) and read as written (the tiers saturate a light brighter than 1 at
+//!   full output). An angle written as π/2 rounded (up to 1e-4 above it, as in `1.5708`) is
+//!   π/2, without a warning.
 //! - **A SpotLight with any other value out of range** (a negative radius or attenuation, a
 //!   zero angle or direction): not placed, as a browser renders the rest of the scene. Under
 //!   [`Options::strict`] it is an error at the value.

@@ -763,9 +763,10 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
             }
         }
     }
-    // X3D 4 allows intensities above 1; the tiers model [0, 1], so they are read as 1.
+    // X3D 4 allows intensities above 1: read as written (the tiers saturate them).
     let scene = load("#X3D V4.0 utf8\nSpotLight { intensity 2 }");
-    assert_eq!(scene.lights()[0].light.intensity, 1.0);
+    assert_eq!(scene.lights()[0].light.intensity, 2.0);
+    assert!(scene.warnings().kept().is_empty());
     // Unchosen children are validated too.
     let text = format!("{VRML}Switch {{ choice SpotLight {{ radius -1 }} }}");
     let e = strict(&text).unwrap_err();

@@ -264,7 +264,8 @@ impl<M: FloatMath> Light<M> {
         } else {
             1.0
         };
-        spot * attenuation * self.intensity
+        // An intensity above 1 (X3D 4) saturates at full output.
+        (spot * attenuation * self.intensity).min(1.0)
     }
 
     /// The light arriving at `point` in colour: [`at`](Self::at) × color.

@@ -99,10 +99,21 @@ pub(crate) const fn fraction<A: Arithmetic>(x: f64) -> u64 {
     math::round(math::ldexp(x, A::FRAC_BITS as i32)) as u64
 }
 
-/// a·b for a, b in Q`FRAC_BITS` ≤ 1, truncated, for a `const fn`: what
-/// [`Arithmetic::mul_frac`] gives, by a product wide enough for every tier.
-pub(crate) const fn mul_frac_wide<A: Arithmetic>(a: u64, b: u64) -> u64 {
-    fixmath::mul_wide(a as u32, b as u32) >> A::FRAC_BITS
+/// x·g for x in Q`FRAC_BITS` ≤ 1 and a gain g ≥ 0 in Q`FRAC_BITS` (above 1 for an X3D 4
+/// intensity above 1), truncated and saturating at 1 (full output): what
+/// [`Arithmetic::mul_frac`] gives for g ≤ 1.
+///
+/// By 32 × 32-bit products only (g's whole and fractional parts, each below 2^32 for g at most
+/// 2^`FRAC_BITS`), as the kernel multiplies on a Cortex-M0.
+pub(crate) const fn gain<A: Arithmetic>(x: u64, g: u64) -> u64 {
+    let whole = fixmath::mul_wide(x as u32, (g >> A::FRAC_BITS) as u32);
+    let part = fixmath::mul_wide(x as u32, (g & (one::<A>() - 1)) as u32) >> A::FRAC_BITS;
+    let p = whole.saturating_add(part);
+    if p < one::<A>() {
+        p
+    } else {
+        one::<A>()
+    }
 }
 
 /// A Q`FRAC_BITS` factor ≤ 1 rounded to the level's bits.

@@ -67,7 +67,7 @@ use crate::math;
 use crate::placement::{placement, world_location, world_location_fixed, CompileError};
 use crate::transform::{Affine, Shape};
 use crate::SpotLight;
-use arith::{fraction, level_bits, mul_frac_wide, one, ConeWidth, FalloffWidth, RadiusWidth};
+use arith::{fraction, gain, level_bits, one, ConeWidth, FalloffWidth, RadiusWidth};
 use cone::Cone;
 use core::marker::PhantomData;
 use falloff::Falloff;
@@ -162,7 +162,8 @@ pub struct Light<T: Tier> {
     radius: Radius,
     cone: Cone,
     falloff: Falloff,
-    /// on × intensity in Q`FRAC_BITS`; 0 when the light is dark.
+    /// on × intensity in Q`FRAC_BITS`, above 1 for an X3D 4 intensity above 1 (at most
+    /// 2^`FRAC_BITS`, beyond which every lit point is at full output); 0 when the light is dark.
     intensity: u64,
     color: Tint,
     /// The attenuation at the apex, 1 / max(c1, 1), Q`FRAC_BITS`.
@@ -203,9 +204,11 @@ impl<T: Tier> Light<T> {
         );
         let apex_attenuation = fraction::<T>(1.0 / if c1 > 1.0 { c1 } else { 1.0 });
         // The apex is the brightest point; a light that rounds to 0 there is dark everywhere.
-        let intensity = fraction::<T>(light.intensity as f64);
-        let dark =
-            !light.on || level_bits::<T>(mul_frac_wide::<T>(intensity, apex_attenuation)) == 0;
+        // Above 2^FRAC_BITS an intensity saturates every point whose light is not 0 in Q.
+        let cap = math::ldexp(1.0, T::FRAC_BITS as i32);
+        let intensity = light.intensity as f64;
+        let intensity = fraction::<T>(if intensity < cap { intensity } else { cap });
+        let dark = !light.on || level_bits::<T>(gain::<T>(apex_attenuation, intensity)) == 0;
         let intensity = if dark { 0 } else { intensity };
         let c = math::widen(light.color);
         let (beam, cut_off) = light.evaluated_angles(T::CONTRACT.angle / 2.0);
@@ -407,7 +410,7 @@ impl<T: Tier> Light<T> {
             (verdict, self.settle(verdict, p))
         };
         match screen.plan(&row, n) {
-            span::Plan::Walk(spans) => span::walk(n, spans, self.intensity, look, f),
+            span::Plan::Walk(spans) => span::walk(n, spans, self.full(), look, f),
             span::Plan::Dark => (0..n).for_each(|t| f(t, 0)),
             span::Plan::Each => (0..n).for_each(|t| f(t, look(t).1)),
         }
@@ -485,7 +488,7 @@ impl<T: Tier> Light<T> {
     fn settle(&self, verdict: Verdict, point: Point) -> u64 {
         match verdict {
             Verdict::Dark => 0,
-            Verdict::Lit => self.intensity,
+            Verdict::Lit => self.full(),
             Verdict::Unknown => self.kernel_light_frac(point),
         }
     }
@@ -495,7 +498,7 @@ impl<T: Tier> Light<T> {
     #[inline(never)]
     fn kernel_light_frac(&self, point: Point) -> u64 {
         let n = match self.locate(point, true) {
-            Located::Apex => return T::mul_frac(self.apex_attenuation, self.intensity),
+            Located::Apex => return self.intensified(self.apex_attenuation),
             Located::Outside => return 0,
             Located::At(n) => n,
         };
@@ -513,7 +516,25 @@ impl<T: Tier> Light<T> {
         } else {
             spot
         };
-        T::mul_frac(attenuated, self.intensity)
+        self.intensified(attenuated)
+    }
+
+    /// The light arriving where spot × attenuation is 1: on × intensity, saturating at full
+    /// output.
+    #[inline(always)]
+    fn full(&self) -> u64 {
+        self.intensity.min(one::<T>())
+    }
+
+    /// `x` (spot × attenuation, Q`FRAC_BITS` ≤ 1) × on × intensity: the tier's product for an
+    /// intensity up to 1, and above it (X3D 4) a 64-bit one saturating at full output.
+    #[inline(always)]
+    fn intensified(&self, x: u64) -> u64 {
+        if self.intensity <= one::<T>() {
+            T::mul_frac(x, self.intensity)
+        } else {
+            gain::<T>(x, self.intensity)
+        }
     }
 
     /// Where `point` is: the apex, outside the radius's box (only when `boxed`, for a world-frame

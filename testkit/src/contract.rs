@@ -39,7 +39,9 @@ pub fn compile<T: Tier>(light: &SpotLight) -> Light<T> {
 
 /// The contract check: every output of `compiled` at `point` lies in [0, 1] and within the
 /// bracket `b` widened by the output step q (colour: `b.light` × each channel of the light's
-/// colour). Returns the outputs, or what lies outside.
+/// colour); the light and colour by q × intensity for an intensity above 1, whose product
+/// scales the arithmetic's error with it (the library's `Contract` docs). Returns the outputs,
+/// or what lies outside.
 pub fn within_bracket<E: Evaluate>(
     compiled: &E,
     light: &SpotLight,
@@ -48,10 +50,11 @@ pub fn within_bracket<E: Evaluate>(
 ) -> Result<Out, String> {
     let q = E::CONTRACT.output_step;
     let out = Out::of(compiled, point);
+    let gain = (light.intensity as f64).max(1.0);
     let mut checks = vec![
-        ("light".to_string(), out.light, b.light),
-        ("spot".to_string(), out.spot, b.spot),
-        ("attenuation".to_string(), out.attenuation, b.attenuation),
+        ("light".to_string(), out.light, b.light, q * gain),
+        ("spot".to_string(), out.spot, b.spot, q),
+        ("attenuation".to_string(), out.attenuation, b.attenuation, q),
     ];
     for (k, value) in out.color.into_iter().enumerate() {
         let c = light.color[k] as f64;
@@ -59,9 +62,9 @@ pub fn within_bracket<E: Evaluate>(
             lo: b.light.lo * c,
             hi: b.light.hi * c,
         };
-        checks.push((format!("color[{k}]"), value, interval));
+        checks.push((format!("color[{k}]"), value, interval, q * gain));
     }
-    for (what, value, interval) in checks {
+    for (what, value, interval, q) in checks {
         if !(0.0..=1.0).contains(&value) || !interval.admits(value, q) {
             return Err(format!(
                 "{}: {what} = {value} is outside [{} - q, {} + q] ∩ [0, 1] (q = {q}, excess {} q)",

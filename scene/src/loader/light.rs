@@ -8,7 +8,7 @@ use crate::source::{Origin, Resolver};
 use crate::version::Version;
 use crate::warning::WarningKind;
 use core::f32::consts::FRAC_PI_2;
-use spotlight::{Field, SpotLight};
+use spotlight::{Allowed, Field, InvalidField, SpotLight};
 
 /// How far above π/2 an angle written as π/2 rounded may be (`1.5708` is 3.7e-6 above it).
 const ROUNDED_HALF_PI: f32 = 1e-4;
@@ -22,8 +22,9 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     /// - The file's UNIT statements convert what is written to metres and radians.
     /// - Values above the range the tiers model are clamped with a warning where browsers
     ///   clamp them: beamWidth and cutOffAngle above π/2 (silently when written as π/2 rounded,
-    ///   as in `1.5708`), intensity, ambientIntensity and colour components above 1. Under
-    ///   strict loading they are errors, except X3D 4's intensities above 1, which are valid.
+    ///   as in `1.5708`), ambientIntensity and colour components above 1, and intensity above
+    ///   1 in VRML97 and X3D 3. Under strict loading they are errors. X3D 4's intensity is in
+    ///   [0, ∞) and read as written: the tiers saturate it at full output.
     /// - Any other value out of range is an error under strict loading; otherwise the light
     ///   is not placed, with a warning (as a browser renders the rest of the scene).
     pub(crate) fn spot_light_node(
@@ -39,32 +40,30 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         ctx.file.units.convert(&mut light, is_written);
         let strict = self.options.is_strict();
         let x3d4 = matches!(ctx.file.version, Version::X3d4 { .. });
+        // X3D 4's intensity has no end above.
+        let intensity_limit = if x3d4 { f32::INFINITY } else { 1.0 };
         let [r, g, b] = &mut light.color;
-        for (field, value, limit, valid_above) in [
-            (Field::BeamWidth, &mut light.beam_width, FRAC_PI_2, false),
-            (
-                Field::CutOffAngle,
-                &mut light.cut_off_angle,
-                FRAC_PI_2,
-                false,
-            ),
-            (Field::Intensity, &mut light.intensity, 1.0, x3d4),
-            (
-                Field::AmbientIntensity,
-                &mut light.ambient_intensity,
-                1.0,
-                false,
-            ),
-            (Field::Color, r, 1.0, false),
-            (Field::Color, g, 1.0, false),
-            (Field::Color, b, 1.0, false),
+        for (field, value, limit) in [
+            (Field::BeamWidth, &mut light.beam_width, FRAC_PI_2),
+            (Field::CutOffAngle, &mut light.cut_off_angle, FRAC_PI_2),
+            (Field::Intensity, &mut light.intensity, intensity_limit),
+            (Field::AmbientIntensity, &mut light.ambient_intensity, 1.0),
+            (Field::Color, r, 1.0),
+            (Field::Color, g, 1.0),
+            (Field::Color, b, 1.0),
         ] {
             if *value <= limit {
                 continue;
             }
             let rounded = limit == FRAC_PI_2 && *value <= limit + ROUNDED_HALF_PI;
             if !rounded {
-                if strict && !valid_above {
+                if strict && field == Field::Intensity {
+                    // VRML97's and X3D 3's [0, 1]: validation allows X3D 4's [0, ∞).
+                    let e = InvalidField::new(field, None, *value, Allowed::UnitInterval);
+                    let kind = Detail::InvalidLight(e);
+                    return Err(SceneError::at_origin(value_at(field), kind));
+                }
+                if strict {
                     continue; // validation reports it
                 }
                 let kind = WarningKind::Clamped {
