@@ -130,3 +130,34 @@ pub fn x3d(version: &str, scene: &str) -> String {
          <Scene>\n{scene}\n</Scene>\n</X3D>\n"
     )
 }
+
+/// Checks a loaded light's evaluation at world points whose light arriving is known by hand
+/// (`expected`: point, min(1, on × attenuation × spot × intensity)): the f64 reference gives it,
+/// and every tier and float backend lies within its contract there (`testkit::within_contract`,
+/// whose light tolerance is q × intensity above 1) and saturates at full output where it is 1.
+#[track_caller]
+pub fn assert_evaluates(placed: &PlacedLight, expected: &[([f64; 3], f64)]) {
+    use spotlight::float::{LibmLight, MicromathLight};
+    use spotlight::{fast::Fast, precise::Precise, Evaluate, Light};
+    fn tier<E: Evaluate>(placed: &PlacedLight, p: [f64; 3], want: f64) {
+        let compiled = E::compile_placed(&placed.light, &placed.ancestors)
+            .unwrap_or_else(|e| panic!("{}: {e}", E::NAME));
+        testkit::within_contract(&compiled, &placed.light, &placed.ancestors, p)
+            .unwrap_or_else(|why| panic!("{why} at {p:?}"));
+        let got = E::to_f64(compiled.at(spotlight::point_from_f64(p)));
+        if want == 1.0 {
+            assert_eq!(got, 1.0, "{}: saturated at {p:?}", E::NAME);
+        }
+    }
+    for &(p, want) in expected {
+        let reference = placed.reference_color(p).unwrap()[0];
+        assert!(
+            (reference - want).abs() < 1e-6,
+            "reference {reference} at {p:?}, want {want}"
+        );
+        tier::<Light<Fast>>(placed, p, want);
+        tier::<Light<Precise>>(placed, p, want);
+        tier::<LibmLight>(placed, p, want);
+        tier::<MicromathLight>(placed, p, want);
+    }
+}
