@@ -23,7 +23,9 @@
 //!   cutOffAngle π/2. An inlined file's own header decides its lights' defaults.
 //! - **SpotLight** with all its fields; **Transform** (translation, rotation, scale,
 //!   scaleOrientation and center, composed in the VRML97 order T·C·R·SR·S·−SR·−C); **Group**,
-//!   **Anchor**, **Collision**, **Switch** (only the chosen child), **Billboard**, **LOD** and,
+//!   **Anchor**, **Collision**, **Switch** (only the chosen child), **Billboard**, **LOD** (its
+//!   first level; each child holding lights that a Switch or an LOD leaves out is a
+//!   [`WarningKind::LeftOut`] naming its first light and why) and,
 //!   in X3D, **StaticGroup**, the layers (**LayerSet**, **Layer**, **LayoutLayer**,
 //!   **LayoutGroup**, **Viewport**: each layer's lights placed as if it were the only one),
 //!   **PickableGroup**, **ScreenGroup** (read as a Group), the CAD nodes (**CADAssembly**,
@@ -34,6 +36,10 @@
 //! - **DEF and USE:** every DEF is recorded where it stands, inside nodes that place nothing
 //!   (a Shape's Appearance, a Script's field, an unchosen Switch child) too; a USE refers to the
 //!   most recent DEF of its name before it and places that node again under the USE's ancestors.
+//! - **Names:** a light's name ([`PlacedLight::name`]) is the DEF of the PROTO instance
+//!   whose body's first node it is (for nested instances the outermost instance's DEF), else
+//!   its own DEF; each instance step of [`PlacedLight::chain`] carries the instance's DEF
+//!   ([`Step::def`]).
 //! - **PROTO** (VRML97 §4.8): an instance is its body's first node; `IS` takes the instance's
 //!   value or the interface's default (for SpotLight and Transform fields and for children);
 //!   PROTOs nest, a body sees the PROTOs declared before its own, and DEF names in a body are
@@ -121,7 +127,8 @@
 //! ([`SceneErrorKind::Gzip`]: decompress them first), bytes that are not UTF-8, unbalanced
 //! brackets, truncated input, malformed numbers, values of the wrong type, a field name one edit
 //! away from a field of its node (`cutoffAngle`: "did you mean `cutOffAngle`?", in both modes),
-//! `USE` of an undefined name, `IS` outside a PROTO body, a UNIT factor that is not above 0, a
+//! `USE` of an undefined name, `USE` of a name inside its own DEF's node
+//! ([`SceneErrorKind::UseCycle`]), `IS` outside a PROTO body, a UNIT factor that is not above 0, a
 //! Transform whose composition overflows `f32` ([`SceneErrorKind::TransformOverflow`]), and
 //! capacities exceeded: lights
 //! ([`SceneErrorKind::TooManyLights`]), DEF names and graph nodes ([`Workspace`]), PROTOs in

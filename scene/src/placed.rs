@@ -8,7 +8,10 @@ use spotlight::{Affine, Placed, SpotLight};
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct PlacedLight<'a> {
-    /// The SpotLight's DEF name, if it has one.
+    /// The light's name, as the spec gives it (VRML97 §4.6.2, §4.8.3): the DEF of the PROTO
+    /// instance whose body's first node it is (through nested instances, the outermost
+    /// instance's DEF, the name the scene gives it), else the SpotLight's own DEF; `None` if
+    /// neither names it. A USE places it again under the same name.
     pub name: Option<&'a str>,
     /// The light's fields as read, with the version's defaults filled in.
     pub light: SpotLight,
