@@ -21,7 +21,8 @@ pub trait Evaluate: Sized + Copy + PartialEq + core::fmt::Debug {
 
     /// Compiles `light` placed by `ancestors`.
     fn compile_placed(light: &SpotLight, ancestors: &Affine) -> Result<Self, CompileError>;
-    /// On × attenuation × spot × intensity at `point`.
+    /// On × attenuation × spot × intensity at `point`, saturating at full output (an X3D 4
+    /// intensity above 1).
     fn at(&self, point: Point) -> Self::Level;
     /// [`at`](Self::at) × color.
     fn color(&self, point: Point) -> [Self::Level; 3];

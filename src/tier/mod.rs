@@ -362,7 +362,8 @@ impl<T: Tier> Light<T> {
         }
     }
 
-    /// The light arriving at `point`: on × attenuation × spot × intensity.
+    /// The light arriving at `point`: on × attenuation × spot × intensity, saturating at full
+    /// output for an intensity above 1.
     pub fn at(&self, point: Point) -> Level<T> {
         Level::new(level_bits::<T>(self.light_frac(point)))
     }
