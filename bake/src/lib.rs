@@ -362,12 +362,14 @@ impl Bake {
         let mut loader: Vec<String> = kept.iter().map(|w| w.to_string()).collect();
         loader.extend(names.warnings().iter().cloned());
         let dropped = scene.warnings().dropped();
-        // What a Switch or an LOD leaves out is the scene's choice, said, not a fault.
+        // What a Switch or an LOD leaves out is the scene's choice, said, not a fault; of the
+        // warnings not kept, only those others may hide one.
+        let unknown = dropped - scene.warnings().dropped_left_out();
         let faults = kept
             .iter()
             .any(|w| !matches!(w.kind, WarningKind::LeftOut { .. }))
             || !names.warnings().is_empty()
-            || dropped > 0;
+            || unknown > 0;
         if self.strict && faults {
             // The files' notes first: why a url did not resolve.
             let mut all = files.notes();
@@ -388,12 +390,13 @@ impl Bake {
                     });
                 }
             }
-            if dropped > 0 {
+            if unknown > 0 {
                 let mut all = loader;
                 all.push(format!(
-                    "{dropped} more warnings than the {WARNINGS} the bake keeps: it cannot tell \
-                     whether a light that does not compile was left out (fix the warnings, or \
-                     let it skip such lights with Bake::skip_invalid_lights)"
+                    "{unknown} more warnings than the {WARNINGS} the bake keeps (besides lights \
+                     a Switch or an LOD left out): it cannot tell whether a light that does not \
+                     compile was left out (fix the warnings, or let it skip such lights with \
+                     Bake::skip_invalid_lights)"
                 ));
                 return Err(Error::Warnings(all));
             }

@@ -131,3 +131,34 @@ fn names_of_one_identifier_are_told_apart_and_nothing_else_of_a_name_is_code() {
     }
     fs::remove_dir_all(path.parent().unwrap()).unwrap();
 }
+
+#[test]
+fn lights_left_out_by_a_switch_in_every_instance_do_not_fail_the_bake() {
+    // A fixture PROTO whose spare light is off in every one of 1 100 instances: more warnings
+    // than the bake keeps, all of them choices, not faults.
+    let mut text = String::from(
+        "#VRML V2.0 utf8\nPROTO Spare [ ] { Switch { choice SpotLight { } } }\nDEF Key SpotLight { }\n",
+    );
+    for _ in 0..1100 {
+        text += "Spare { }\n";
+    }
+    let path = scene("spares", "stage.wrl", &text);
+    for strict in [false, true] {
+        let baked = Bake::new(&path)
+            .strict(strict)
+            .generate()
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(baked.lights, 1);
+        assert_eq!(constants(&baked.source), [("KEY".to_string(), 0)]);
+        assert!(
+            baked
+                .warnings
+                .last()
+                .unwrap()
+                .ends_with("more warnings not shown"),
+            "{:?}",
+            baked.warnings.last()
+        );
+    }
+    fs::remove_dir_all(path.parent().unwrap()).unwrap();
+}

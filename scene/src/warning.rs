@@ -217,13 +217,21 @@ message!(Warning<'_>, |warning, f| {
 pub struct Warnings<'a, const W: usize> {
     kept: Vec<Warning<'a>, W>,
     dropped: usize,
+    /// How many of those not kept are [`WarningKind::LeftOut`].
+    dropped_left_out: usize,
 }
 
 /// The warnings kept, and how many were not.
 #[cfg(feature = "defmt")]
 impl<const W: usize> defmt::Format for Warnings<'_, W> {
     fn format(&self, f: defmt::Formatter<'_>) {
-        defmt::write!(f, "{} (+{=usize})", self.kept(), self.dropped());
+        defmt::write!(
+            f,
+            "{} (+{=usize}, {=usize} of them LeftOut)",
+            self.kept(),
+            self.dropped(),
+            self.dropped_left_out()
+        );
     }
 }
 
@@ -232,12 +240,16 @@ impl<'a, const W: usize> Warnings<'a, W> {
         Warnings {
             kept: Vec::new(),
             dropped: 0,
+            dropped_left_out: 0,
         }
     }
 
     pub(crate) fn push(&mut self, warning: Warning<'a>) {
         if self.kept.push(warning).is_err() {
             self.dropped = self.dropped.saturating_add(1);
+            if matches!(warning.kind, WarningKind::LeftOut { .. }) {
+                self.dropped_left_out = self.dropped_left_out.saturating_add(1);
+            }
         }
     }
 
@@ -249,6 +261,13 @@ impl<'a, const W: usize> Warnings<'a, W> {
     /// How many more warnings there were than the `W` kept.
     pub fn dropped(&self) -> usize {
         self.dropped
+    }
+
+    /// How many of the warnings not kept are [`WarningKind::LeftOut`]: what a Switch or an LOD
+    /// chose, not a fault (a Switch in a PROTO body warns for each instance), so that a caller
+    /// can tell whether the others hold anything else.
+    pub fn dropped_left_out(&self) -> usize {
+        self.dropped_left_out
     }
 
     /// Every warning, kept or not.

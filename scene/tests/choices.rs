@@ -174,3 +174,16 @@ fn a_use_inside_its_own_def_is_a_cycle() {
     let e = Scene::<16>::load(&text).unwrap_err();
     assert_eq!(e.kind(), SceneErrorKind::UndefinedName, "{e}");
 }
+
+#[test]
+fn left_out_warnings_not_kept_are_counted_apart() {
+    let text = format!(
+        "{VRML}Switch {{ choice [ SpotLight {{ }} SpotLight {{ }} SpotLight {{ }} ] }}\n\
+         Group {{ children SpotLight {{ unknownField 1 }} }}\n"
+    );
+    let scene = Scene::<4, 2>::load(&text).unwrap();
+    let warnings = scene.warnings();
+    assert_eq!((warnings.kept().len(), warnings.dropped()), (2, 2));
+    // Of the two not kept, one is the third light left out, one the unknown field.
+    assert_eq!(warnings.dropped_left_out(), 1);
+}
