@@ -15,6 +15,7 @@ const BRIGHT: &str =
     "<Transform translation='1 0 0'><SpotLight intensity='2.5' attenuation='0 1 0' \
                       cutOffAngle='0.5' beamWidth='0.2'/></Transform>";
 
+#[allow(clippy::result_large_err)] // SceneError is the crate's
 fn strict(text: &str) -> Result<Scene<'_, 4>, spotlight_scene::SceneError> {
     let mut ws = Workspace::<64, 64>::new();
     Scene::load_with(
