@@ -10,7 +10,10 @@
 //! A light brighter than 1 (X3D 4's intensity in [0, ∞)) saturates at full output: the exact
 //! light arriving is min(1, on × attenuation × spot × intensity), and the tolerance of the light
 //! arriving (and of its colour) is `output_step` × intensity, as the product carries the
-//! arithmetic's error of spot × attenuation up with it; spot and attenuation keep theirs.
+//! arithmetic's error of spot × attenuation up with it; spot and attenuation keep theirs. The
+//! bound so weakens with the intensity (from 1/`output_step` on it bounds nothing beyond [0, 1]);
+//! where the exact product is at least twice full output, every tier gives full output exactly
+//! (`tests/intensity.rs`).
 //!
 //! For a light under an ancestor transform A the angle and distance are the light's own (in its
 //! local frame) and the position tolerance is the world one carried into that frame by A⁻¹
