@@ -42,7 +42,13 @@
 //! - `LIGHTS: [Light<Tier>; N]`: each compiled by `Light::compile_placed`, a `const fn`, so
 //!   rustc evaluates it while building the firmware: the result equals the light compiled at
 //!   run time from the same file;
-//! - `NAMES: [Option<&str>; N]`: the lights' DEF names;
+//! - `NAMES: [Option<&str>; N]`: the lights' names (a SpotLight's DEF, or the DEF of the PROTO
+//!   instance it is the first node of: see [`PlacedLight::name`]);
+//! - `mod lights`: each distinct name as a constant index into the arrays, so that firmware
+//!   addresses a light by its designer's name (`stage::lights::LEFT` for `DEF Left`), as
+//!   [`Names`] makes identifiers of them (upper-case ASCII words, never colliding, nothing else
+//!   of the name in the source); two lights of one name, or two names of one identifier, are
+//!   warnings;
 //! - `RIG: Rig<Tier, N>`: the lights as a rig ([`Rig::from_lights`](spotlight::Rig::from_lights));
 //! - with a map, `POINTS: [Point; M]`: the LEDs' positions (see [`map`] for the forms read, the
 //!   units and the errors), exactly as `try_point_from_f64` rounds them;
@@ -65,17 +71,27 @@
 
 pub mod files;
 pub mod map;
+pub mod names;
 mod source;
 mod text;
 
 pub use files::{FileResolver, Files, SIZE_LIMIT};
 pub use map::{LedMap, MapError, Unit};
+pub use names::Names;
 
 use source::{scene_source, write_points, write_runs};
 use spotlight::{fast, precise, CompileError, Point, Run};
 use spotlight_scene::{Options, PlacedLight, Scene, SceneError, WarningKind, Workspace};
 use std::fmt;
 use std::path::{Path, PathBuf};
+
+/// `s` on one line, as the bake writes what a file holds into cargo's lines and the source's
+/// comments: control characters (line feeds, carriage returns, terminal escapes), the line and
+/// paragraph separators and the bidirectional overrides shown escaped (`\n`, `\u{1b}`), so
+/// that a terminal shows the text as written and runs none of it.
+pub fn escape(s: &str) -> String {
+    text::escape(s)
+}
 
 /// The most lights a baked scene holds.
 pub const MAX_LIGHTS: usize = 1024;
@@ -273,7 +289,9 @@ impl Bake {
     /// Loads strictly: unknown fields of known nodes, unreadable Inline files and SpotLight
     /// values that browsers clamp are errors ([`Options::strict`]), and so is every other
     /// warning of the loader (an Inline or EXTERNPROTO url that does not resolve, one outside
-    /// the allowed folders, a cycle, …): [`Error::Warnings`].
+    /// the allowed folders, a cycle, …) and of the [names](Names) (two lights of one name):
+    /// [`Error::Warnings`]. A light a Switch or an LOD leaves out
+    /// ([`WarningKind::LeftOut`]) stays a warning: it is the scene's choice.
     pub fn strict(self, strict: bool) -> Self {
         Bake { strict, ..self }
     }
@@ -352,9 +370,19 @@ impl Bake {
             })?;
         }
         let kept = scene.warnings().kept();
-        let loader: Vec<String> = kept.iter().map(|w| w.to_string()).collect();
+        let names = Names::of(scene.lights());
+        let mut loader: Vec<String> = kept.iter().map(|w| w.to_string()).collect();
+        loader.extend(names.warnings().iter().cloned());
         let dropped = scene.warnings().dropped();
-        if self.strict && !loader.is_empty() {
+        // What a Switch or an LOD leaves out is the scene's choice, said, not a fault; of the
+        // warnings not kept, only those others may hide one.
+        let unknown = dropped - scene.warnings().dropped_left_out();
+        let faults = kept
+            .iter()
+            .any(|w| !matches!(w.kind, WarningKind::LeftOut { .. }))
+            || !names.warnings().is_empty()
+            || unknown > 0;
+        if self.strict && faults {
             // The files' notes first: why a url did not resolve.
             let mut all = files.notes();
             all.extend(loader);
@@ -374,12 +402,13 @@ impl Bake {
                     });
                 }
             }
-            if dropped > 0 {
+            if unknown > 0 {
                 let mut all = loader;
                 all.push(format!(
-                    "{dropped} more warnings than the {WARNINGS} the bake keeps: it cannot tell \
-                     whether a light that does not compile was left out (fix the warnings, or \
-                     let it skip such lights with Bake::skip_invalid_lights)"
+                    "{unknown} more warnings than the {WARNINGS} the bake keeps (besides lights \
+                     a Switch or an LOD left out): it cannot tell whether a light that does not \
+                     compile was left out (fix the warnings, or let it skip such lights with \
+                     Bake::skip_invalid_lights)"
                 ));
                 return Err(Error::Warnings(all));
             }
@@ -391,7 +420,7 @@ impl Bake {
             n => warnings.push(format!("{n} more warnings not shown")),
         }
         Ok(Baked {
-            source: scene_source(&self.scene, self.tier, parts, scene.lights()),
+            source: scene_source(&self.scene, self.tier, parts, scene.lights(), &names),
             lights: scene.lights().len(),
             points: Vec::new(),
             runs: Vec::new(),

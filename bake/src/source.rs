@@ -1,6 +1,7 @@
 //! The generated source: the scene's lights, their rig and names, and the map's points, as Rust
 //! items whose every value is a literal that reads back bit for bit.
 
+use crate::names::Names;
 use crate::text;
 use crate::{LedMap, Tier};
 use spotlight::{Kernel, Point, Run};
@@ -44,12 +45,13 @@ const PARTS: [(u8, &str); 3] = [
 ];
 
 /// The source of the scene's items: `Tier` (the tier with only `parts`, the lights' parts of
-/// the model), `PLACED`, `LIGHTS`, `NAMES` and `RIG`.
+/// the model), `PLACED`, `LIGHTS`, `NAMES`, `lights` (the constants of `names`) and `RIG`.
 pub(crate) fn scene_source(
     scene: &Path,
     tier: Tier,
     parts: u8,
     lights: &[PlacedLight<'_>],
+    names: &Names,
 ) -> String {
     let n = lights.len();
     let mut s = String::new();
@@ -135,7 +137,7 @@ pub(crate) fn scene_source(
         );
     }
     let _ = writeln!(s, "];");
-    let names: Vec<String> = lights
+    let names_literals: Vec<String> = lights
         .iter()
         .map(|l| match l.name {
             Some(name) => format!("Some({name:?})"),
@@ -145,8 +147,25 @@ pub(crate) fn scene_source(
     let _ = writeln!(
         s,
         "\n/// The lights' DEF names.\n#[allow(dead_code)]\npub const NAMES: [Option<&str>; {n}] = [{}];",
-        names.join(", ")
+        names_literals.join(", ")
     );
+    let _ = writeln!(
+        s,
+        "\n/// Each named light's index in `PLACED`, `LIGHTS`, `NAMES` and `RIG.lights()`, by its \
+         name in the scene\n/// as an identifier (upper case, words split by `_`: `Left` is \
+         `LEFT`, `leftSpot` `LEFT_SPOT`);\n/// a name several lights have is its first light's.\n\
+         #[allow(dead_code)]\npub mod lights {{"
+    );
+    for constant in names.constants() {
+        let _ = writeln!(
+            s,
+            "    /// {}\n    pub const {}: usize = {};",
+            describe(&lights[constant.index]),
+            constant.ident,
+            constant.index
+        );
+    }
+    let _ = writeln!(s, "}}");
     let _ = writeln!(
         s,
         "\n/// The lights as a rig.\n#[allow(dead_code)]\n\

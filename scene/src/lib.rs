@@ -23,7 +23,9 @@
 //!   cutOffAngle π/2. An inlined file's own header decides its lights' defaults.
 //! - **SpotLight** with all its fields; **Transform** (translation, rotation, scale,
 //!   scaleOrientation and center, composed in the VRML97 order T·C·R·SR·S·−SR·−C); **Group**,
-//!   **Anchor**, **Collision**, **Switch** (only the chosen child), **Billboard**, **LOD** and,
+//!   **Anchor**, **Collision**, **Switch** (only the chosen child), **Billboard**, **LOD** (its
+//!   first level; each child holding lights that a Switch or an LOD leaves out is a
+//!   [`WarningKind::LeftOut`] naming its first light and why) and,
 //!   in X3D, **StaticGroup**, the layers (**LayerSet**, **Layer**, **LayoutLayer**,
 //!   **LayoutGroup**, **Viewport**: each layer's lights placed as if it were the only one),
 //!   **PickableGroup**, **ScreenGroup** (read as a Group), the CAD nodes (**CADAssembly**,
@@ -34,6 +36,10 @@
 //! - **DEF and USE:** every DEF is recorded where it stands, inside nodes that place nothing
 //!   (a Shape's Appearance, a Script's field, an unchosen Switch child) too; a USE refers to the
 //!   most recent DEF of its name before it and places that node again under the USE's ancestors.
+//! - **Names:** a light's name ([`PlacedLight::name`]) is the DEF of the PROTO instance
+//!   whose body's first node it is (for nested instances the outermost instance's DEF), else
+//!   its own DEF; each instance step of [`PlacedLight::chain`] carries the instance's DEF
+//!   ([`Step::def`]).
 //! - **PROTO** (VRML97 §4.8): an instance is its body's first node; `IS` takes the instance's
 //!   value or the interface's default (for SpotLight and Transform fields and for children);
 //!   PROTOs nest, a body sees the PROTOs declared before its own, and DEF names in a body are
@@ -62,10 +68,11 @@
 //!   error is in [`WarningKind::Unreadable`]): skipped as browsers skip them, and the url list's
 //!   next entry is tried. Under [`Options::strict`] they are errors.
 //! - **SpotLight values above a range that browsers clamp** (beamWidth or cutOffAngle above π/2;
-//!   intensity, ambientIntensity or a colour component above 1): read as the range's end. Under
-//!   [`Options::strict`] they are errors, except X3D 4's intensities above 1, which are valid
-//!   there and are clamped to the 1 the tiers model. An angle written as π/2 rounded (up to
-//!   1e-4 above it, as in `1.5708`) is π/2, without a warning.
+//!   ambientIntensity or a colour component above 1, and in VRML97 and X3D 3 intensity above
+//!   1): read as the range's end. Under [`Options::strict`] they are errors. X3D 4's
+//!   intensity is in [0, ∞) and read as written (the tiers saturate a light brighter than 1 at
+//!   full output). An angle written as π/2 rounded (up to 1e-4 above it, as in `1.5708`) is
+//!   π/2, without a warning.
 //! - **A SpotLight with any other value out of range** (a negative radius or attenuation, a
 //!   zero angle or direction): not placed, as a browser renders the rest of the scene. Under
 //!   [`Options::strict`] it is an error at the value.
@@ -120,7 +127,8 @@
 //! ([`SceneErrorKind::Gzip`]: decompress them first), bytes that are not UTF-8, unbalanced
 //! brackets, truncated input, malformed numbers, values of the wrong type, a field name one edit
 //! away from a field of its node (`cutoffAngle`: "did you mean `cutOffAngle`?", in both modes),
-//! `USE` of an undefined name, `IS` outside a PROTO body, a UNIT factor that is not above 0, a
+//! `USE` of an undefined name, `USE` of a name inside its own DEF's node
+//! ([`SceneErrorKind::UseCycle`]), `IS` outside a PROTO body, a UNIT factor that is not above 0, a
 //! Transform whose composition overflows `f32` ([`SceneErrorKind::TransformOverflow`]), and
 //! capacities exceeded: lights
 //! ([`SceneErrorKind::TooManyLights`]), DEF names and graph nodes ([`Workspace`]), PROTOs in
@@ -170,5 +178,5 @@ pub use placed::PlacedLight;
 pub use scene::Scene;
 pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind};
 pub use version::Version;
-pub use warning::{Warning, WarningKind, Warnings};
+pub use warning::{LeftOutBy, Warning, WarningKind, Warnings};
 pub use workspace::{DefaultWorkspace, Workspace};

@@ -635,11 +635,15 @@ fn undefined_names_are_rejected() {
         message(&e),
         "USE of `Nowhere`, which no earlier DEF defines"
     );
-    // A DEF after the USE does not define it, nor does a DEF inside its own body.
+    // A DEF after the USE does not define it; a USE inside its own DEF is a cycle.
     at(&format!("{VRML}USE Later\nDEF Later Group {{ }}"), 2, 5);
     let e = at(&format!("{VRML}DEF Me Group {{ children USE Me }}"), 2, 29);
-    assert_eq!(e.kind(), SceneErrorKind::UndefinedName);
-    assert_eq!(message(&e), "USE of `Me`, which no earlier DEF defines");
+    assert_eq!(e.kind(), SceneErrorKind::UseCycle);
+    assert_eq!(
+        message(&e),
+        "USE of `Me` inside its own DEF: a cycle (a node cannot hold itself); USE a name after \
+         its DEF's node ends"
+    );
 }
 
 #[test]
@@ -759,9 +763,10 @@ fn out_of_range_values_give_the_lights_validation_error_at_the_value() {
             }
         }
     }
-    // X3D 4 allows intensities above 1; the tiers model [0, 1], so they are read as 1.
+    // X3D 4 allows intensities above 1: read as written (the tiers saturate them).
     let scene = load("#X3D V4.0 utf8\nSpotLight { intensity 2 }");
-    assert_eq!(scene.lights()[0].light.intensity, 1.0);
+    assert_eq!(scene.lights()[0].light.intensity, 2.0);
+    assert!(scene.warnings().kept().is_empty());
     // Unchosen children are validated too.
     let text = format!("{VRML}Switch {{ choice SpotLight {{ radius -1 }} }}");
     let e = strict(&text).unwrap_err();
@@ -889,7 +894,10 @@ Transform {{ translation 10 0 0 children USE K }}"
     let chains: Vec<String> = scene.lights().iter().map(|l| l.chain.to_string()).collect();
     assert_eq!(
         chains,
-        ["PROTO Holder at 3:7", "USE K at 4:41 > PROTO Holder at 3:7"]
+        [
+            "PROTO Holder DEF K at 3:7",
+            "USE K at 4:41 > PROTO Holder DEF K at 3:7"
+        ]
     );
     assert!(close(scene.lights()[1].world_location(), [10.0, 1.0, 0.0]));
 }

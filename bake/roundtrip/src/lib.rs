@@ -7,6 +7,7 @@
 //! - [`inline`]: an X3D (XML) scene that inlines a gzip-compressed copy of the stage under a
 //!   non-uniform scale, beside a light of its own, with a JSON map in millimetres scaled by 2;
 //! - [`hard`]: two hard cones that do not attenuate, `fast`: its tier has no part of the model;
+//! - [`named`]: lights named by PROTO instances' DEFs, and names that make one identifier;
 //! - [`hostile`]: a scene whose paths, urls and names hold newlines, `cargo:` lines, `*/`, quotes
 //!   and escape sequences, with a map whose path does too.
 
@@ -28,6 +29,11 @@ pub mod inline {
 /// `hard.wrl` (written by the build script), `fast`.
 pub mod hard {
     include!(concat!(env!("OUT_DIR"), "/hard.rs"));
+}
+
+/// `named.wrl` (written by the build script), `fast`.
+pub mod named {
+    include!(concat!(env!("OUT_DIR"), "/named.rs"));
 }
 
 /// The build script's hostile scene (two lights, two points): its source declares the baked
