@@ -7,6 +7,7 @@ use crate::file::{Encoding, File};
 use crate::lex::Kind;
 use crate::loader::{Ctx, Loader};
 use crate::source::{Origin, Resolver, Source};
+use crate::store::Storage;
 #[cfg(feature = "xml")]
 use crate::xml;
 
@@ -27,9 +28,7 @@ fn decode<'a>(source: Source<'a>) -> Result<&'a str, SceneError> {
     }
 }
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     /// The text of `source`, its encoding and its version (from its header line or its `X3D`
     /// element).
     pub(crate) fn open_file(&mut self, source: Source<'a>) -> Result<File<'a>, SceneError> {
@@ -37,14 +36,14 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         if text.trim_start().starts_with('<') {
             #[cfg(feature = "xml")]
-            return xml::open(source.name, text);
+            return xml::open(source.name, text, self.depth_limit());
             #[cfg(not(feature = "xml"))]
             return Err(SceneError::at_origin(
                 Origin::new(source.name, text, 0),
                 Detail::XmlNotEnabled,
             ));
         }
-        classic::open(source.name, text)
+        classic::open(source.name, text, self.depth_limit())
     }
 
     /// Reads the statements of `file`, in its encoding, into the innermost open node.
@@ -64,7 +63,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         file: File<'a>,
         depth: usize,
         name: &str,
-    ) -> Result<Option<u16>, SceneError> {
+    ) -> Result<Option<u32>, SceneError> {
         match file.encoding {
             Encoding::Classic => self.declarations(file, depth, name),
             #[cfg(feature = "xml")]

@@ -24,10 +24,13 @@ pub(crate) struct File<'a> {
     pub(crate) encoding: Encoding,
     /// Its UNIT statements so far.
     pub(crate) units: Units,
+    /// How deep its skipped values' brackets and skipped elements may nest (the load's
+    /// [`Options::depth`](crate::Options::depth)).
+    pub(crate) depth: usize,
 }
 
 impl<'a> File<'a> {
     pub(crate) fn lexer(&self, at: usize) -> Lexer<'a> {
-        Lexer::at(self.name, self.text, at)
+        Lexer::at(self.name, self.text, at).nesting(self.depth)
     }
 }

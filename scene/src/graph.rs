@@ -8,10 +8,9 @@
 //! composing transforms on the way down ([`Graph::place`]).
 
 use crate::error::{Detail, SceneError};
-use crate::limits::MAX_DEPTH;
 use crate::placed::PlacedLight;
 use crate::source::{Chain, Origin, Step};
-use heapless::Vec;
+use crate::store::{Buf, Storage};
 use spotlight::{Affine, SpotLight};
 
 /// A built node's index.
@@ -30,7 +29,7 @@ enum Node<'a> {
         first: u32,
         len: u32,
         /// The depth of the deepest light below, counting this node.
-        depth: u8,
+        depth: u32,
         /// How many lights it places (saturating).
         lights: u32,
         /// Whether it only wraps its one child to keep that link's step ([`Graph::node_of`]):
@@ -40,7 +39,7 @@ enum Node<'a> {
 }
 
 /// How deep the lights below `node` are, counting it.
-fn node_depth(node: &Node<'_>) -> u8 {
+fn node_depth(node: &Node<'_>) -> u32 {
     match node {
         Node::Light { .. } => 1,
         Node::Group { depth, .. } => *depth,
@@ -97,28 +96,57 @@ impl Pending<'_> {
     }
 }
 
-/// The graph under construction, holding at most `G` nodes and `G` links.
-pub(crate) struct Graph<'a, const G: usize> {
-    nodes: Vec<Node<'a>, G>,
-    links: Vec<Link<'a>, G>,
+/// The graph under construction, in the storage `S` gives (holding at most its capacity of
+/// nodes and of links).
+pub(crate) struct Graph<'a, S: Storage<'a>> {
+    nodes: S::Graph<Node<'a>>,
+    links: S::Graph<Link<'a>>,
     /// The children of the open grouping nodes, innermost last.
-    pending: Vec<Pending<'a>, G>,
+    pending: S::Graph<Pending<'a>>,
     /// Where the innermost open node's children start.
     floor: usize,
+    /// The deepest a node may be (its lights' depth below it, counting it): the load's
+    /// [`Options::depth`](crate::Options::depth).
+    limit: usize,
 }
 
-fn full<const G: usize>(at: Origin<'_>) -> SceneError {
-    SceneError::at_origin(at, Detail::TooManyNodes { capacity: G })
+fn full<'a, S: Storage<'a>>(at: Origin<'_>) -> SceneError {
+    let capacity = <S::Graph<Node<'a>> as Buf<Node<'a>>>::CAPACITY;
+    SceneError::at_origin(at, Detail::TooManyNodes { capacity })
 }
 
-impl<'a, const G: usize> Graph<'a, G> {
+impl<'a, const NAMES: usize, const NODES: usize> Graph<'a, crate::store::Fixed<NAMES, NODES>> {
     pub(crate) const fn new() -> Self {
         Graph {
-            nodes: Vec::new(),
-            links: Vec::new(),
-            pending: Vec::new(),
+            nodes: heapless::Vec::new(),
+            links: heapless::Vec::new(),
+            pending: heapless::Vec::new(),
             floor: 0,
+            limit: crate::limits::MAX_DEPTH,
         }
+    }
+}
+
+impl<'a, S: Storage<'a>> Graph<'a, S> {
+    /// An empty graph, in storage that starts empty.
+    #[cfg_attr(not(feature = "alloc"), allow(dead_code))]
+    pub(crate) fn empty() -> Self {
+        Graph {
+            nodes: Buf::empty(),
+            links: Buf::empty(),
+            pending: Buf::empty(),
+            floor: 0,
+            limit: crate::limits::MAX_DEPTH,
+        }
+    }
+
+    /// Empties the graph for a load nesting at most `limit` deep.
+    pub(crate) fn reset(&mut self, limit: usize) {
+        self.nodes.truncate(0);
+        self.links.truncate(0);
+        self.pending.truncate(0);
+        self.floor = 0;
+        self.limit = limit;
     }
 
     /// Builds a SpotLight node.
@@ -131,7 +159,7 @@ impl<'a, const G: usize> Graph<'a, G> {
         let id = self.nodes.len() as NodeId;
         self.nodes
             .push(Node::Light { name, light, at })
-            .map_err(|_| full::<G>(at))?;
+            .map_err(|_| full::<S>(at))?;
         Ok(id)
     }
 
@@ -160,7 +188,7 @@ impl<'a, const G: usize> Graph<'a, G> {
             }
             (None, _) => Pending::Nothing(1),
         };
-        self.pending.push(entry).map_err(|_| full::<G>(at))
+        self.pending.push(entry).map_err(|_| full::<S>(at))
     }
 
     /// The links collected since `open`, with each child's index among its siblings.
@@ -195,14 +223,14 @@ impl<'a, const G: usize> Graph<'a, G> {
         wrapper: bool,
     ) -> Result<Option<NodeId>, SceneError> {
         let first = self.links.len();
-        let mut depth = 0u8;
+        let mut depth = 0u32;
         let mut lights = 0u32;
         for (index, link) in collected(&self.pending[open.start..]) {
             if keep(index) {
                 let node = &self.nodes[link.node as usize];
                 depth = depth.max(node_depth(node));
                 lights = lights.saturating_add(node_lights(node));
-                self.links.push(*link).map_err(|_| full::<G>(at))?;
+                self.links.push(*link).map_err(|_| full::<S>(at))?;
             }
         }
         self.discard(open);
@@ -210,11 +238,9 @@ impl<'a, const G: usize> Graph<'a, G> {
         if len == 0 {
             return Ok(None);
         }
-        if depth as usize >= MAX_DEPTH {
-            return Err(SceneError::at_origin(
-                at,
-                Detail::TooDeep { limit: MAX_DEPTH },
-            ));
+        if depth as usize >= self.limit {
+            let limit = self.limit;
+            return Err(SceneError::at_origin(at, Detail::TooDeep { limit }));
         }
         let id = self.nodes.len() as NodeId;
         let node = Node::Group {
@@ -226,7 +252,7 @@ impl<'a, const G: usize> Graph<'a, G> {
             lights,
             wrapper,
         };
-        self.nodes.push(node).map_err(|_| full::<G>(at))?;
+        self.nodes.push(node).map_err(|_| full::<S>(at))?;
         Ok(Some(id))
     }
 
@@ -325,10 +351,10 @@ impl<'a, const G: usize> Graph<'a, G> {
     }
 
     /// The children collected since `open`, placed at the top of the scene, into `lights`.
-    pub(crate) fn place<const N: usize>(
+    pub(crate) fn place<L: Buf<PlacedLight<'a>>>(
         &self,
         open: Open,
-        lights: &mut Vec<PlacedLight<'a>, N>,
+        lights: &mut L,
     ) -> Result<(), SceneError> {
         let mut chain = Chain::default();
         for (_, link) in self.collected(open) {
@@ -337,12 +363,12 @@ impl<'a, const G: usize> Graph<'a, G> {
         Ok(())
     }
 
-    fn walk<const N: usize>(
+    fn walk<L: Buf<PlacedLight<'a>>>(
         &self,
         link: &Link<'a>,
         ancestors: Affine,
         chain: &mut Chain<'a>,
-        lights: &mut Vec<PlacedLight<'a>, N>,
+        lights: &mut L,
     ) -> Result<(), SceneError> {
         let outer = chain.mark();
         if let Some(step) = link.via {
@@ -361,7 +387,9 @@ impl<'a, const G: usize> Graph<'a, G> {
                     let at = chain.steps().first().map_or(*at, |s| s.at);
                     return Err(SceneError::at_origin(
                         at,
-                        Detail::TooManyLights { capacity: N },
+                        Detail::TooManyLights {
+                            capacity: L::CAPACITY,
+                        },
                     ));
                 }
             }

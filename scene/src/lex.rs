@@ -65,7 +65,13 @@ pub(crate) struct Lexer<'a> {
     end: usize,
     /// Whether this is an XML attribute value.
     xml: bool,
+    /// How deep [`skip_balanced`](Self::skip_balanced) follows brackets.
+    depth: usize,
 }
+
+/// How many brackets [`Lexer::skip_balanced`] follows in one frame (one bit each); deeper
+/// brackets are followed by a frame per this many.
+const BRACKETS: u32 = u128::BITS;
 
 /// How an XML attribute value may write a string's quote: as itself, or as an entity.
 const XML_QUOTES: [&str; 5] = ["\"", "&quot;", "&#34;", "&#x22;", "&#X22;"];
@@ -109,7 +115,13 @@ impl<'a> Lexer<'a> {
             pos,
             end: text.len(),
             xml: false,
+            depth: crate::limits::MAX_DEPTH,
         }
+    }
+
+    /// This lexer, its skipped values nesting at most `depth` brackets deep.
+    pub fn nesting(self, depth: usize) -> Self {
+        Lexer { depth, ..self }
     }
 
     /// A lexer over the XML attribute value at `range` of `text`, the file named `file`: its
@@ -123,6 +135,7 @@ impl<'a> Lexer<'a> {
             pos: range.start.min(end),
             end,
             xml: true,
+            depth: crate::limits::MAX_DEPTH,
         }
     }
 
@@ -281,8 +294,17 @@ impl<'a> Lexer<'a> {
     }
 
     /// Skips a bracketed region whose opening token was just read, up to its matching closing
-    /// token, checking that every bracket closes with its own kind.
+    /// token, checking that every bracket closes with its own kind. Brackets may nest as deep
+    /// as the lexer's [`nesting`](Self::nesting) or 128, whichever is more.
     pub fn skip_balanced(&mut self, open: Token<'a>) -> Result<(), SceneError> {
+        let limit = self.depth.max(BRACKETS as usize);
+        self.skip_from(open, 0, limit)
+    }
+
+    /// [`skip_balanced`](Self::skip_balanced) from `open`, inside `outer` brackets: up to
+    /// [`BRACKETS`] levels in this frame, each further [`BRACKETS`] in a frame of their own (so
+    /// the stack grows by one small frame per 128 levels), `limit` levels in all.
+    fn skip_from(&mut self, open: Token<'a>, outer: usize, limit: usize) -> Result<(), SceneError> {
         // One bit per open bracket: 1 for `{`, 0 for `[`.
         let mut stack: u128 = (open.kind == Kind::OpenBrace) as u128;
         let mut depth = 1u32;
@@ -290,13 +312,13 @@ impl<'a> Lexer<'a> {
             let t = self.next()?;
             match t.kind {
                 Kind::OpenBrace | Kind::OpenBracket => {
-                    if depth == u128::BITS {
-                        return Err(self.error(
-                            t.start,
-                            Detail::TooDeep {
-                                limit: u128::BITS as usize,
-                            },
-                        ));
+                    let level = outer + depth as usize;
+                    if level >= limit {
+                        return Err(self.error(t.start, Detail::TooDeep { limit }));
+                    }
+                    if depth == BRACKETS {
+                        self.skip_from(t, level, limit)?;
+                        continue;
                     }
                     stack = (stack << 1) | (t.kind == Kind::OpenBrace) as u128;
                     depth += 1;

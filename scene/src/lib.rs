@@ -144,6 +144,9 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
+#[cfg(feature = "alloc")]
+extern crate alloc;
+
 /// The README's example, compiled and run as a doctest.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
@@ -162,6 +165,7 @@ mod options;
 mod placed;
 mod scene;
 mod source;
+mod store;
 mod units;
 mod url;
 mod values;
@@ -176,7 +180,11 @@ pub use limits::{MAX_DEPTH, MAX_FILES, MAX_INSTANCES, MAX_NESTING, MAX_PROTOS};
 pub use options::Options;
 pub use placed::PlacedLight;
 pub use scene::Scene;
+#[cfg(feature = "alloc")]
+pub use scene::VecScene;
 pub use source::{Chain, NoResolver, Origin, Resolver, Source, Step, StepKind};
 pub use version::Version;
 pub use warning::{LeftOutBy, Warning, WarningKind, Warnings};
+#[cfg(feature = "alloc")]
+pub use workspace::VecWorkspace;
 pub use workspace::{DefaultWorkspace, Workspace};

@@ -7,6 +7,8 @@ use crate::placed::PlacedLight;
 use crate::source::{NoResolver, Resolver, Source};
 use crate::version::Version;
 use crate::warning::Warnings;
+#[cfg(feature = "alloc")]
+use crate::workspace::VecWorkspace;
 use crate::workspace::{DefaultWorkspace, Workspace};
 use heapless::Vec;
 
@@ -62,11 +64,80 @@ impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
         resolver: &mut R,
         workspace: &mut Workspace<'a, NAMES, NODES>,
     ) -> Result<Self, SceneError> {
-        let mut loader = Loader::new(options, resolver, workspace);
+        let mut loader = Loader::new(options, resolver, &mut workspace.work);
         let version = loader.main(source)?;
         let mut lights = Vec::new();
         loader.place(&mut lights)?;
         Ok(Scene {
+            version,
+            lights,
+            warnings: loader.into_warnings(),
+        })
+    }
+
+    /// The main file's version.
+    pub fn version(&self) -> Version {
+        self.version
+    }
+
+    /// The lights, in the order the scene places them.
+    pub fn lights(&self) -> &[PlacedLight<'a>] {
+        &self.lights
+    }
+
+    /// What the loader skipped or could not follow.
+    pub fn warnings(&self) -> &Warnings<'a, W> {
+        &self.warnings
+    }
+}
+
+/// The SpotLights of a scene in a vector (feature `alloc`, for a host: the bake, the command):
+/// as many as the scene places, in the order the scene graph places them, and up to `W` of the
+/// load's warnings (the rest counted). Loaded by the same reader as [`Scene`], in a
+/// [`VecWorkspace`], so no capacity of the loader stops it; nesting is bounded by
+/// [`Options::depth`] ([`Options::HOST`]: 1 024 levels).
+#[cfg(feature = "alloc")]
+#[derive(Clone, Debug, PartialEq)]
+pub struct VecScene<'a, const W: usize = 8> {
+    version: Version,
+    lights: alloc::vec::Vec<PlacedLight<'a>>,
+    warnings: Warnings<'a, W>,
+}
+
+#[cfg(feature = "alloc")]
+impl<'a, const W: usize> VecScene<'a, W> {
+    /// Loads a scene from the text of a `.wrl` or `.x3d` file: leniently, with
+    /// [`Options::HOST`]'s limits, without a resolver (an Inline or EXTERNPROTO is a warning).
+    ///
+    /// Returns the first error, with its line and column.
+    pub fn load(text: &'a str) -> Result<Self, SceneError> {
+        Self::load_bytes(text.as_bytes())
+    }
+
+    /// [`load`](Self::load) from bytes, which must be UTF-8.
+    pub fn load_bytes(bytes: &'a [u8]) -> Result<Self, SceneError> {
+        let source = Source { name: "", bytes };
+        Self::load_with(
+            source,
+            Options::HOST,
+            &mut NoResolver,
+            &mut VecWorkspace::new(),
+        )
+    }
+
+    /// Loads the scene in `source` with `options`, resolving Inline and EXTERNPROTO urls with
+    /// `resolver`, in `workspace`.
+    pub fn load_with<R: Resolver<'a>>(
+        source: Source<'a>,
+        options: Options,
+        resolver: &mut R,
+        workspace: &mut VecWorkspace<'a>,
+    ) -> Result<Self, SceneError> {
+        let mut loader = Loader::new(options, resolver, &mut workspace.work);
+        let version = loader.main(source)?;
+        let mut lights = alloc::vec::Vec::new();
+        loader.place(&mut lights)?;
+        Ok(VecScene {
             version,
             lights,
             warnings: loader.into_warnings(),

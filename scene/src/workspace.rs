@@ -3,10 +3,9 @@
 
 use crate::file::File;
 use crate::graph::{Graph, NodeId};
-use crate::limits::{MAX_FILES, MAX_PROTOS};
+use crate::store::{Fixed, Storage};
 use core::fmt;
 use heapless::index_map::FnvIndexMap;
-use heapless::Vec;
 
 /// The loader's working memory, which the caller may size and place (a `static`, a `Box`):
 /// up to `NAMES` DEF names in scope at once (a power of two) and `NODES` entries of the light
@@ -16,12 +15,68 @@ use heapless::Vec;
 /// Transform and USEd once about `4·N`.
 ///
 /// Exceeding either is an error ([`TooManyNames`](crate::SceneErrorKind::TooManyNames),
-/// [`TooManyNodes`](crate::SceneErrorKind::TooManyNodes)), never a silent drop.
+/// [`TooManyNodes`](crate::SceneErrorKind::TooManyNodes)), never a silent drop. On a host,
+/// [`VecWorkspace`](crate::VecWorkspace) (feature `alloc`) grows instead.
 pub struct Workspace<'a, const NAMES: usize = 64, const NODES: usize = 128> {
-    pub(crate) graph: Graph<'a, NODES>,
-    pub(crate) names: FnvIndexMap<(u32, &'a str), Defined, NAMES>,
-    pub(crate) protos: Vec<Proto<'a>, MAX_PROTOS>,
-    pub(crate) files: Vec<Included<'a>, MAX_FILES>,
+    pub(crate) work: Work<'a, Fixed<NAMES, NODES>>,
+}
+
+/// The working memory in the storage `S` gives.
+pub(crate) struct Work<'a, S: Storage<'a>> {
+    pub(crate) graph: Graph<'a, S>,
+    pub(crate) names: S::Names,
+    pub(crate) protos: S::Protos<Proto<'a>>,
+    pub(crate) files: S::Files<Included<'a>>,
+}
+
+impl<'a, S: Storage<'a>> Work<'a, S> {
+    /// Empties it for a load nesting at most `depth` deep.
+    pub(crate) fn reset(&mut self, depth: usize) {
+        use crate::store::{Buf, Names};
+        self.graph.reset(depth);
+        self.names.truncate(0);
+        self.protos.truncate(0);
+        self.files.truncate(0);
+    }
+}
+
+/// The loader's working memory on a host (feature `alloc`): every part grows as the scene
+/// needs, so a scene loads whatever its number of lights, DEF names, graph nodes, PROTOs and
+/// included files, as far as memory holds. Nesting stays bounded by
+/// [`Options::depth`](crate::Options::depth).
+#[cfg(feature = "alloc")]
+pub struct VecWorkspace<'a> {
+    pub(crate) work: Work<'a, crate::store::Grow>,
+}
+
+#[cfg(feature = "alloc")]
+impl VecWorkspace<'_> {
+    /// An empty workspace (it allocates as a load fills it).
+    pub fn new() -> Self {
+        use crate::store::{Buf, Names};
+        VecWorkspace {
+            work: Work {
+                graph: Graph::empty(),
+                names: Names::empty(),
+                protos: Buf::empty(),
+                files: Buf::empty(),
+            },
+        }
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl Default for VecWorkspace<'_> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+#[cfg(feature = "alloc")]
+impl fmt::Debug for VecWorkspace<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("VecWorkspace")
+    }
 }
 
 /// The workspace [`Scene::load`](crate::Scene::load) and
@@ -32,10 +87,12 @@ impl<const NAMES: usize, const NODES: usize> Workspace<'_, NAMES, NODES> {
     /// An empty workspace.
     pub const fn new() -> Self {
         Workspace {
-            graph: Graph::new(),
-            names: FnvIndexMap::new(),
-            protos: Vec::new(),
-            files: Vec::new(),
+            work: Work {
+                graph: Graph::new(),
+                names: FnvIndexMap::new(),
+                protos: heapless::Vec::new(),
+                files: heapless::Vec::new(),
+            },
         }
     }
 }
@@ -86,9 +143,9 @@ pub(crate) struct Proto<'a> {
     /// did not resolve.
     pub(crate) body: Option<usize>,
     /// The PROTO declared before it where it is declared (the lookup chain).
-    pub(crate) prev: Option<u16>,
+    pub(crate) prev: Option<u32>,
     /// The latest PROTO its body sees.
-    pub(crate) sees: Option<u16>,
+    pub(crate) sees: Option<u32>,
 }
 
 /// A file an Inline brought in, by its resolved name: its node, once read.

@@ -12,10 +12,10 @@ use crate::error::{Detail, Expected, Found, SceneError};
 use crate::file::{Encoding, File};
 use crate::graph::Link;
 use crate::lex::{Kind, Lexer, Token};
-use crate::limits::MAX_DEPTH;
 use crate::loader::{Ctx, Loader, Value};
 use crate::nodes::{Grouping, NodeType, Role, TransformFields};
 use crate::source::{Origin, Resolver};
+use crate::store::Storage;
 use crate::units::Units;
 use crate::values::{
     check, keyword, light_field, sf_bool, sf_int32, skip_value, starts_node, strings,
@@ -25,9 +25,7 @@ use crate::version::Version;
 use heapless::Vec;
 use proto::declaration;
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     /// Statements up to `end` (the end of the file, or a PROTO body's `}`): each node's link is
     /// added to the innermost open node.
     pub(super) fn statements(
@@ -149,8 +147,9 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         def: Option<&'a str>,
         ctx: Ctx<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
-        if ctx.depth >= MAX_DEPTH {
-            return Err(lex.error(ty.start, Detail::TooDeep { limit: MAX_DEPTH }));
+        let limit = self.depth_limit();
+        if ctx.depth >= limit {
+            return Err(lex.error(ty.start, Detail::TooDeep { limit }));
         }
         lex.expect(Kind::OpenBrace, Expected::OpenBrace)?;
         let inner = Ctx {
@@ -426,10 +425,12 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     }
 }
 
-/// The file `name` holding the classic-encoded `text`: its version, from the header line.
-pub(crate) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneError> {
+/// The file `name` holding the classic-encoded `text`: its version, from the header line;
+/// its skipped values nest at most `depth` deep.
+pub(crate) fn open<'a>(name: &'a str, text: &'a str, depth: usize) -> Result<File<'a>, SceneError> {
     let version = header(name, text)?;
     Ok(File {
+        depth,
         name,
         text,
         version,

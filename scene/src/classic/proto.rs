@@ -5,17 +5,15 @@ use crate::error::{Detail, Expected, Found, SceneError};
 use crate::file::File;
 use crate::graph::Link;
 use crate::lex::{Kind, Lexer, Token};
-use crate::limits::{MAX_DEPTH, MAX_NESTING};
 use crate::loader::{Ctx, Frame, Loader, Value};
 use crate::nodes::near_miss;
 use crate::source::{Resolver, Step, StepKind};
+use crate::store::{Buf, Names, Storage};
 use crate::values::{skip_value, starts_node, strings};
 use crate::workspace::Proto;
 use heapless::Vec;
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     /// Where `IS name` in `ctx` takes its value: the instance's field, or the interface's default.
     pub(super) fn resolve_is(
         &mut self,
@@ -114,10 +112,11 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         file: File<'a>,
         depth: usize,
         name: &str,
-    ) -> Result<Option<u16>, SceneError> {
+    ) -> Result<Option<u32>, SceneError> {
         let mut lex = file.lexer(0);
-        if depth >= MAX_DEPTH {
-            return Err(lex.error(0, Detail::TooDeep { limit: MAX_DEPTH }));
+        let limit = self.depth_limit();
+        if depth >= limit {
+            return Err(lex.error(0, Detail::TooDeep { limit }));
         }
         let mut ctx = Ctx {
             depth,
@@ -149,7 +148,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     pub(super) fn instance(
         &mut self,
         lex: &mut Lexer<'a>,
-        proto: u16,
+        proto: u32,
         ty: Token<'a>,
         def: Option<&'a str>,
         ctx: Ctx<'a>,
@@ -183,7 +182,12 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             outer: ctx,
         };
         if self.frames.push(frame).is_err() {
-            return Err(lex.error(ty.start, Detail::TooDeep { limit: MAX_NESTING }));
+            return Err(lex.error(
+                ty.start,
+                Detail::TooDeep {
+                    limit: <S::Nesting<Frame<'a>> as Buf<_>>::CAPACITY,
+                },
+            ));
         }
         let inner = Ctx {
             file,

@@ -7,8 +7,8 @@ use crate::error::{Detail, SceneError, SceneErrorKind};
 use crate::file::Encoding;
 use crate::file::File;
 use crate::graph::{Link, NodeId};
-use crate::limits::{MAX_FILES, MAX_NESTING};
 use crate::source::{Origin, Resolver, Source, Step, StepKind};
+use crate::store::{Buf, Names, Storage};
 use crate::url::split_fragment;
 #[cfg(feature = "xml")]
 use crate::url::{decode_entities, URL_BUFFER};
@@ -16,9 +16,7 @@ use crate::warning::WarningKind;
 use crate::workspace::{Included, Proto};
 use spotlight::Affine;
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     /// Whether the file named `name` is being read (an Inline or EXTERNPROTO of it now would be
     /// a cycle).
     pub(crate) fn is_being_read(&self, name: &str) -> bool {
@@ -121,7 +119,8 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
                 continue;
             }
             if self.scanning.push(source.name).is_err() {
-                let kind = Detail::TooDeep { limit: MAX_NESTING };
+                let limit = <S::Nesting<&'a str> as Buf<_>>::CAPACITY;
+                let kind = Detail::TooDeep { limit };
                 return Err(SceneError::at_origin(name_at, kind));
             }
             let protos = self.ws.protos.len();
@@ -196,7 +195,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         };
         if self.ws.files.push(included).is_err() {
             let kind = Detail::TooManyProtos {
-                capacity: MAX_FILES,
+                capacity: <S::Files<Included<'a>> as Buf<_>>::CAPACITY,
             };
             return Err(SceneError::at_origin(at, kind));
         }

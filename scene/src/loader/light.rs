@@ -5,6 +5,7 @@ use super::{Ctx, Loader};
 use crate::error::{Detail, SceneError};
 use crate::graph::Link;
 use crate::source::{Origin, Resolver};
+use crate::store::Storage;
 use crate::version::Version;
 use crate::warning::WarningKind;
 use core::f32::consts::FRAC_PI_2;
@@ -13,9 +14,7 @@ use spotlight::{Allowed, Field, InvalidField, SpotLight};
 /// How far above π/2 an angle written as π/2 rounded may be (`1.5708` is 3.7e-6 above it).
 const ROUNDED_HALF_PI: f32 = 1e-4;
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     /// A SpotLight read at `at` in `file` (DEF'd as `def`), its fields' values written at
     /// `written` (indexed by [`Field`]), built into the graph; `None` if it is not placed.
     ///

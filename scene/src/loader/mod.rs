@@ -15,14 +15,14 @@ use crate::error::{Detail, Found, SceneError};
 use crate::file::File;
 use crate::graph::Open;
 use crate::lex::Lexer;
-use crate::limits::{MAX_FILES, MAX_INSTANCES, MAX_NESTING};
 use crate::options::Options;
 use crate::placed::PlacedLight;
 use crate::source::{Origin, Resolver, Source};
+use crate::store::Buf;
+use crate::store::Storage;
 use crate::version::Version;
 use crate::warning::{Warning, WarningKind, Warnings};
-use crate::workspace::{Included, Workspace};
-use heapless::Vec;
+use crate::workspace::{Included, Work};
 
 /// Where the walk is.
 #[derive(Clone, Copy)]
@@ -33,7 +33,7 @@ pub(crate) struct Ctx<'a> {
     /// The PROTO instance whose body this is (an index into the frames).
     pub(crate) frame: Option<usize>,
     /// The latest PROTO visible here.
-    pub(crate) protos: Option<u16>,
+    pub(crate) protos: Option<u32>,
     pub(crate) depth: usize,
     /// The type of the skipped node this is inside, whose lights are not placed here.
     pub(crate) inside: Option<&'a str>,
@@ -43,7 +43,7 @@ pub(crate) struct Ctx<'a> {
 /// is written in (where its field values are read).
 #[derive(Clone, Copy)]
 pub(crate) struct Frame<'a> {
-    pub(crate) proto: u16,
+    pub(crate) proto: u32,
     /// After the instance's `{` (XML: the `<` of its `ProtoInstance`).
     pub(crate) fields: usize,
     pub(crate) outer: Ctx<'a>,
@@ -59,36 +59,31 @@ pub(crate) struct Value<'a> {
 
 /// The loader: the caller's options, resolver and workspace, the warnings so far and the PROTO
 /// instances being read.
-pub(crate) struct Loader<'a, 'w, R, const NAMES: usize, const NODES: usize, const W: usize> {
+pub(crate) struct Loader<'a, 'w, R, S: Storage<'a>, const W: usize> {
     options: Options,
     resolver: &'w mut R,
-    pub(crate) ws: &'w mut Workspace<'a, NAMES, NODES>,
+    pub(crate) ws: &'w mut Work<'a, S>,
     warnings: Warnings<'a, W>,
-    pub(crate) frames: Vec<Frame<'a>, MAX_NESTING>,
+    pub(crate) frames: S::Nesting<Frame<'a>>,
     /// The files whose declarations an EXTERNPROTO is reading, innermost last.
-    scanning: Vec<&'a str, MAX_NESTING>,
+    scanning: S::Nesting<&'a str>,
     /// The PROTO instances read so far.
     instances: usize,
     scopes: u32,
     top: Open,
 }
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
-    pub(crate) fn new(
-        options: Options,
-        resolver: &'w mut R,
-        ws: &'w mut Workspace<'a, NAMES, NODES>,
-    ) -> Self {
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
+    pub(crate) fn new(options: Options, resolver: &'w mut R, ws: &'w mut Work<'a, S>) -> Self {
+        ws.reset(options.depth_limit());
         let top = ws.graph.open();
         Loader {
             options,
             resolver,
             ws,
             warnings: Warnings::new(),
-            frames: Vec::new(),
-            scanning: Vec::new(),
+            frames: Buf::empty(),
+            scanning: Buf::empty(),
             instances: 0,
             scopes: 0,
             top,
@@ -107,7 +102,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             return Err(SceneError::at_origin(
                 Origin::new(source.name, file.text, 0),
                 Detail::TooManyProtos {
-                    capacity: MAX_FILES,
+                    capacity: <S::Files<Included<'a>> as Buf<_>>::CAPACITY,
                 },
             ));
         }
@@ -118,10 +113,7 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     }
 
     /// The scene's lights, from the roots read by [`main`](Self::main).
-    pub(crate) fn place<const N: usize>(
-        &self,
-        lights: &mut Vec<PlacedLight<'a>, N>,
-    ) -> Result<(), SceneError> {
+    pub(crate) fn place<L: Buf<PlacedLight<'a>>>(&self, lights: &mut L) -> Result<(), SceneError> {
         self.ws.graph.place(self.top, lights)
     }
 
@@ -143,6 +135,11 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
     pub(crate) fn fresh_scope(&mut self) -> u32 {
         self.scopes = self.scopes.saturating_add(1);
         self.scopes
+    }
+
+    /// The deepest the load nests ([`Options::depth`]).
+    pub(crate) fn depth_limit(&self) -> usize {
+        self.options.depth_limit()
     }
 
     pub(crate) fn warn(&mut self, at: Origin<'a>, kind: WarningKind<'a>) {
@@ -171,14 +168,13 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
         Ok(())
     }
 
-    /// Counts one more PROTO instance read, at `at`: at most [`MAX_INSTANCES`] per load, so
-    /// that PROTOs instancing each other cannot multiply the work without bound.
+    /// Counts one more PROTO instance read, at `at`: at most [`Options::instances`] per load,
+    /// so that PROTOs instancing each other cannot multiply the work without bound.
     pub(crate) fn expand(&mut self, at: Origin<'a>) -> Result<(), SceneError> {
         self.instances += 1;
-        if self.instances > MAX_INSTANCES {
-            let kind = Detail::TooManyInstances {
-                limit: MAX_INSTANCES,
-            };
+        let limit = self.options.instance_limit();
+        if self.instances > limit {
+            let kind = Detail::TooManyInstances { limit };
             return Err(SceneError::at_origin(at, kind));
         }
         Ok(())

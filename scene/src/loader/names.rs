@@ -4,17 +4,15 @@
 use super::Loader;
 use crate::error::{Detail, Found, SceneError};
 use crate::graph::Link;
-use crate::limits::MAX_PROTOS;
 use crate::source::{Origin, Resolver, Step, StepKind};
+use crate::store::{Buf, Names, Storage};
 use crate::workspace::{Defined, Proto};
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
-    pub(crate) fn declare(&mut self, at: Origin<'a>, proto: Proto<'a>) -> Result<u16, SceneError> {
-        let index = self.ws.protos.len() as u16;
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
+    pub(crate) fn declare(&mut self, at: Origin<'a>, proto: Proto<'a>) -> Result<u32, SceneError> {
+        let index = self.ws.protos.len() as u32;
         let kind = Detail::TooManyProtos {
-            capacity: MAX_PROTOS,
+            capacity: <S::Protos<Proto<'a>> as Buf<_>>::CAPACITY,
         };
         self.ws
             .protos
@@ -66,7 +64,9 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             return Ok(());
         }
         if self.ws.names.insert((scope, name), Defined::Open).is_err() {
-            let kind = Detail::TooManyNames { capacity: NAMES };
+            let kind = Detail::TooManyNames {
+                capacity: <S::Names as Names<'a>>::CAPACITY,
+            };
             return Err(SceneError::at_origin(at, kind));
         }
         Ok(())
@@ -90,14 +90,16 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
             .insert((scope, name), Defined::Node(node))
             .is_err()
         {
-            let kind = Detail::TooManyNames { capacity: NAMES };
+            let kind = Detail::TooManyNames {
+                capacity: <S::Names as Names<'a>>::CAPACITY,
+            };
             return Err(SceneError::at_origin(at, kind));
         }
         Ok(())
     }
 
     /// The PROTO `name` visible from `latest`.
-    pub(crate) fn find_proto(&self, name: &str, mut latest: Option<u16>) -> Option<u16> {
+    pub(crate) fn find_proto(&self, name: &str, mut latest: Option<u32>) -> Option<u32> {
         while let Some(i) = latest {
             let p = &self.ws.protos[i as usize];
             if p.name == name {
@@ -110,11 +112,6 @@ impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: u
 
     /// Forgets the DEF names of `scope`, all recorded since the names table held `mark`.
     pub(crate) fn leave_scope(&mut self, scope: u32, mark: usize) {
-        for i in (mark..self.ws.names.len()).rev() {
-            let key = self.ws.names.get_index(i).map(|(k, _)| *k);
-            if let Some(key) = key.filter(|k| k.0 == scope) {
-                self.ws.names.swap_remove(&key);
-            }
-        }
+        self.ws.names.leave_scope(scope, mark);
     }
 }

@@ -7,12 +7,11 @@ use crate::error::SceneError;
 use crate::graph::{Link, Open};
 use crate::nodes::{Grouping, TransformFields};
 use crate::source::{Origin, Resolver, Step};
+use crate::store::{Buf, Storage};
 use crate::warning::{Warning, WarningKind};
 use spotlight::Affine;
 
-impl<'a, 'w, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, 'w, R, NAMES, NODES, W>
-{
+impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     /// Closes the grouping node `group` opened at `open` (written at `at`), its children under
     /// its `transform` and its `choice` (a Switch's whichChoice, an LOD's first level). Each
     /// child holding lights that the choice leaves out is a [`WarningKind::LeftOut`] at its

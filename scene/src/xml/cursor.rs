@@ -429,7 +429,21 @@ fn name_at(text: &str, at: usize) -> &str {
 }
 
 /// Skips the content of `el` up to its close tag, checking that every element closes.
+/// Elements may nest as deep as the file's [`depth`](File::depth) or [`SKIP_DEPTH`], whichever
+/// is more.
 pub(super) fn skip<'a>(cur: &mut Cursor<'a>, el: &Element<'a>) -> Result<(), SceneError> {
+    let limit = cur.file.depth.max(SKIP_DEPTH);
+    skip_from(cur, el, 0, limit)
+}
+
+/// [`skip`] from `el`, inside `outer` skipped elements: up to [`SKIP_DEPTH`] levels in this
+/// frame, each further [`SKIP_DEPTH`] in a frame of their own, `limit` levels in all.
+fn skip_from<'a>(
+    cur: &mut Cursor<'a>,
+    el: &Element<'a>,
+    outer: usize,
+    limit: usize,
+) -> Result<(), SceneError> {
     if !el.open {
         return Ok(());
     }
@@ -441,9 +455,15 @@ pub(super) fn skip<'a>(cur: &mut Cursor<'a>, el: &Element<'a>) -> Result<(), Sce
         let name = name_at(text, last as usize);
         match cur.next()? {
             Item::Start(child) if child.open => {
-                if open.push(child.at as u32).is_err() {
-                    let kind = Detail::TooDeep { limit: SKIP_DEPTH };
+                let level = outer + open.len();
+                if level >= limit {
+                    let kind = Detail::TooDeep { limit };
                     return Err(error(&cur.file, child.at, kind));
+                }
+                if open.is_full() {
+                    skip_from(cur, &child, level, limit)?;
+                } else {
+                    let _ = open.push(child.at as u32);
                 }
             }
             Item::Start(_) => {}

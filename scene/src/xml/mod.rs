@@ -27,10 +27,10 @@ mod value;
 use crate::error::{Detail, FieldType, Found, SceneError};
 use crate::file::{Encoding, File};
 use crate::graph::Link;
-use crate::limits::MAX_DEPTH;
 use crate::loader::{Ctx, Loader};
 use crate::nodes::{Grouping, NodeType, Role, TransformFields};
 use crate::source::{Origin, Resolver};
+use crate::store::Storage;
 use crate::units::Units;
 use crate::values::{light_field, sf_bool, sf_int32, strings, transform_field, unit_factor};
 use crate::version::Version;
@@ -48,9 +48,7 @@ fn xml_only(a: &Attr<'_>) -> bool {
         )
 }
 
-impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, '_, R, NAMES, NODES, W>
-{
+impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W> {
     /// Reads an XML document's scene into the innermost open node.
     pub(super) fn xml_document(&mut self, file: File<'a>, ctx: Ctx<'a>) -> Result<(), SceneError> {
         let mut cur = Cursor::document(file);
@@ -164,8 +162,9 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         el: Element<'a>,
         ctx: Ctx<'a>,
     ) -> Result<Option<Link<'a>>, SceneError> {
-        if ctx.depth >= MAX_DEPTH {
-            let kind = Detail::TooDeep { limit: MAX_DEPTH };
+        let limit = self.depth_limit();
+        if ctx.depth >= limit {
+            let kind = Detail::TooDeep { limit };
             return Err(error(&cur.file, el.at, kind));
         }
         let inner = Ctx {
@@ -411,8 +410,9 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
 }
 
 /// The file `name` holding the XML document `text`: its version, from the `X3D` element.
-pub(crate) fn open<'a>(name: &'a str, text: &'a str) -> Result<File<'a>, SceneError> {
+pub(crate) fn open<'a>(name: &'a str, text: &'a str, depth: usize) -> Result<File<'a>, SceneError> {
     let mut file = File {
+        depth,
         name,
         text,
         version: Version::X3d3 { minor: 0 },

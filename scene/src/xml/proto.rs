@@ -7,10 +7,10 @@ use super::value::{Value, Written};
 use crate::error::{Detail, Found, SceneError};
 use crate::file::{Encoding, File};
 use crate::graph::Link;
-use crate::limits::{MAX_DEPTH, MAX_NESTING};
 use crate::loader::{Ctx, Frame, Loader};
 use crate::nodes::{near_miss, NodeType, Role};
 use crate::source::{Origin, Resolver, Step, StepKind};
+use crate::store::{Buf, Names, Storage};
 use crate::values::strings;
 use crate::workspace::Proto;
 use heapless::Vec;
@@ -150,9 +150,7 @@ fn instance_field<'a>(
     Ok(found)
 }
 
-impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize>
-    Loader<'a, '_, R, NAMES, NODES, W>
-{
+impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W> {
     /// The `connect`s of an `IS` element inside a node of type `ty`: each connected field takes
     /// the instance's value or the interface's default ([`xml_resolve_is`](Self::xml_resolve_is)).
     pub(super) fn xml_connects(
@@ -289,9 +287,10 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
         file: File<'a>,
         depth: usize,
         name: &str,
-    ) -> Result<Option<u16>, SceneError> {
-        if depth >= MAX_DEPTH {
-            return Err(error(&file, 0, Detail::TooDeep { limit: MAX_DEPTH }));
+    ) -> Result<Option<u32>, SceneError> {
+        let limit = self.depth_limit();
+        if depth >= limit {
+            return Err(error(&file, 0, Detail::TooDeep { limit }));
         }
         let mut ctx = Ctx {
             depth,
@@ -378,7 +377,9 @@ impl<'a, R: Resolver<'a>, const NAMES: usize, const NODES: usize, const W: usize
             outer: ctx,
         };
         if self.frames.push(frame).is_err() {
-            let kind = Detail::TooDeep { limit: MAX_NESTING };
+            let kind = Detail::TooDeep {
+                limit: <S::Nesting<Frame<'a>> as Buf<_>>::CAPACITY,
+            };
             return Err(error(&cur.file, el.at, kind));
         }
         let inner = Ctx {
