@@ -81,7 +81,7 @@ pub use names::Names;
 
 use source::{scene_source, write_points, write_runs};
 use spotlight::{fast, precise, CompileError, Point, Run};
-use spotlight_scene::{Options, PlacedLight, Scene, SceneError, WarningKind, Workspace};
+use spotlight_scene::{Options, PlacedLight, SceneError, VecScene, VecWorkspace, WarningKind};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -93,23 +93,17 @@ pub fn escape(s: &str) -> String {
     text::escape(s)
 }
 
-/// The most lights a baked scene holds.
-pub const MAX_LIGHTS: usize = 1024;
-
 /// The most warnings kept from a load (the rest are counted; a load with more fails unless
 /// lights that do not compile may be skipped, as the bake cannot tell whether one was).
 const WARNINGS: usize = 1024;
 
-/// The loader's workspace: DEF names in scope at once (a power of two) and light-graph nodes.
-const NAMES: usize = 4096;
-const NODES: usize = 8192;
-
-/// The loading thread's stack: the scene lives on it, and the workspace passes through it into
-/// its `Box`.
+/// The loading thread's stack: the readers recurse once per nesting level, up to
+/// [`Options::HOST`]'s 1 024 levels (a few KiB each, more in a build script's unoptimised
+/// build).
 const STACK: usize = 256 << 20;
 
 /// The scene as the bake loads it.
-type BakedScene<'a> = Scene<'a, MAX_LIGHTS, WARNINGS>;
+type BakedScene<'a> = VecScene<'a, WARNINGS>;
 
 /// The tier the lights are compiled for.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -357,9 +351,9 @@ impl Bake {
     fn bake_scene(&self) -> Result<Baked, Error> {
         let files = self.folders.iter().fold(Files::new(), Files::allow);
         let source = files.read(&self.scene).map_err(Error::Read)?;
-        let options = Options::new().strict(self.strict);
-        let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
-        let scene = BakedScene::load_with(source, options, &mut files.resolver(), &mut *workspace)
+        let options = Options::HOST.strict(self.strict);
+        let mut workspace = VecWorkspace::new();
+        let scene = BakedScene::load_with(source, options, &mut files.resolver(), &mut workspace)
             .map_err(|e| Error::Scene(Box::new(e)))?;
         let mut parts = 0;
         for placed in scene.lights() {

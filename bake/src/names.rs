@@ -3,7 +3,7 @@
 //! two placed lights share a name or two names would make one identifier.
 
 use crate::source::describe;
-use spotlight_scene::PlacedLight;
+use spotlight_scene::{PlacedLight, Positions};
 use std::collections::HashMap;
 
 /// A named light's constant: `lights::IDENT`, its index among the scene's lights.
@@ -46,6 +46,7 @@ impl Names {
             }
         }
         let mut names = Names::default();
+        let positions = Positions::new();
         // Each identifier given, and the name it was given for.
         let mut taken: HashMap<String, &str> = HashMap::new();
         let mut suffixes: HashMap<String, usize> = HashMap::new();
@@ -70,7 +71,7 @@ impl Names {
                 names.warnings.push(format!(
                     "{count} placed SpotLights are named `{name}`: lights::{ident} addresses the \
                      first, {} (give each light a DEF name of its own to address it)",
-                    describe(&lights[index])
+                    describe(&lights[index], &positions)
                 ));
             }
             taken.insert(ident.clone(), name);

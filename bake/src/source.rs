@@ -5,7 +5,7 @@ use crate::names::Names;
 use crate::text;
 use crate::{LedMap, Tier};
 use spotlight::{Kernel, Point, Run};
-use spotlight_scene::PlacedLight;
+use spotlight_scene::{PlacedLight, Positions};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -24,15 +24,17 @@ fn vector(v: [f32; 3]) -> String {
 
 /// A light's description for comments and panics: `SpotLight Name at file:line:column`, and
 /// what placed it, on one line (its control characters [escaped](text::escape)).
-pub(crate) fn describe(placed: &PlacedLight<'_>) -> String {
+pub(crate) fn describe(placed: &PlacedLight<'_>, positions: &Positions) -> String {
     let mut s = String::from("SpotLight");
     if let Some(name) = placed.name {
         s += " ";
         s += &text::escape(name);
     }
-    let _ = write!(s, " at {}", text::escape(&placed.origin.to_string()));
+    let origin = positions.origin(&placed.origin).to_string();
+    let _ = write!(s, " at {}", text::escape(&origin));
     if !placed.chain.steps().is_empty() {
-        let _ = write!(s, ", placed by {}", text::escape(&placed.chain.to_string()));
+        let chain = positions.chain(&placed.chain).to_string();
+        let _ = write!(s, ", placed by {}", text::escape(&chain));
     }
     s
 }
@@ -55,6 +57,8 @@ pub(crate) fn scene_source(
 ) -> String {
     let n = lights.len();
     let mut s = String::new();
+    // Each file's lines found once, for every light's description.
+    let positions = Positions::new();
     let tier_path = tier.type_path();
     let _ = writeln!(
         s,
@@ -89,7 +93,7 @@ pub(crate) fn scene_source(
     for placed in lights {
         let l = &placed.light;
         let a = &placed.ancestors;
-        let _ = writeln!(s, "    // {}", describe(placed));
+        let _ = writeln!(s, "    // {}", describe(placed, &positions));
         let _ = writeln!(s, "    (\n        ::spotlight::SpotLight {{");
         let _ = writeln!(
             s,
@@ -131,7 +135,7 @@ pub(crate) fn scene_source(
             "    match ::spotlight::Light::<Tier>::compile_placed(&PLACED[{i}].0, &PLACED[{i}].1) {{\n        \
              Ok(light) => light,\n        Err(_) => panic!({:?}),\n    }},",
             // A panic message is a format string: its braces doubled.
-            format!("{} does not compile", describe(placed))
+            format!("{} does not compile", describe(placed, &positions))
                 .replace('{', "{{")
                 .replace('}', "}}")
         );
@@ -160,7 +164,7 @@ pub(crate) fn scene_source(
         let _ = writeln!(
             s,
             "    /// {}\n    pub const {}: usize = {};",
-            describe(&lights[constant.index]),
+            describe(&lights[constant.index], &positions),
             constant.ident,
             constant.index
         );

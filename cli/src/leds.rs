@@ -7,13 +7,20 @@ use spotlight_scene::PlacedLight;
 use std::io::{self, Write};
 
 /// The scene's lights compiled for the `fast` tier, or the first that does not compile, named by
-/// where it is written.
+/// where it is written; more than the rig's [`LIGHTS`] is an error.
 pub fn compile(scene: &Loaded) -> Result<Box<Rig<fast::Fast, LIGHTS>>, String> {
+    let count = scene.lights().len();
+    if count > LIGHTS {
+        return Err(format!(
+            "the scene places {count} lights; strip and map evaluate at most {LIGHTS} \
+             (the listing, without --strip or --map, takes any number)"
+        ));
+    }
     let mut rig = Box::new(Rig::new());
     for placed in scene.lights() {
         let light = fast::Light::compile_placed(&placed.light, &placed.ancestors)
             .map_err(|e| format!("{}: {}: {e}", placed.origin, describe(placed)))?;
-        // The scene holds at most LIGHTS lights, as the rig does.
+        // At most LIGHTS lights, as the rig holds.
         let _ = rig.push(light);
     }
     Ok(rig)

@@ -3,7 +3,7 @@
 use crate::Loaded;
 use spotlight::Placed;
 use spotlight_bake::escape;
-use spotlight_scene::PlacedLight;
+use spotlight_scene::{PlacedLight, Positions};
 use std::borrow::Cow;
 use std::io::{self, Write};
 
@@ -22,8 +22,10 @@ pub fn print(out: &mut impl Write, scene: &Loaded) -> io::Result<()> {
     header += ",world_x,world_y,world_z,world_direction_x,world_direction_y,world_direction_z";
     header += ",file,line,column,placed_by";
     writeln!(out, "{header}")?;
+    // Each file's lines found once, for every light's line and column.
+    let positions = Positions::new();
     for placed in scene.lights() {
-        let row = fields(placed);
+        let row = fields(placed, &positions);
         let quoted: Vec<Cow<str>> = row.iter().map(|f| csv_field(f)).collect();
         writeln!(out, "{}", quoted.join(","))?;
     }
@@ -31,7 +33,7 @@ pub fn print(out: &mut impl Write, scene: &Loaded) -> io::Result<()> {
 }
 
 /// A light's CSV fields, unquoted.
-fn fields(placed: &PlacedLight<'_>) -> Vec<String> {
+fn fields(placed: &PlacedLight<'_>, positions: &Positions) -> Vec<String> {
     let l = &placed.light;
     // What the file holds is shown escaped: a terminal runs none of it.
     let mut row = vec![escape(placed.name.unwrap_or(""))];
@@ -54,11 +56,11 @@ fn fields(placed: &PlacedLight<'_>) -> Vec<String> {
     let world = placed.world_location();
     let direction = placed.world_direction();
     row.extend(world.iter().chain(&direction).map(|x| format!("{x:.6}")));
-    let (line, column) = placed.origin.line_column();
+    let (line, column) = positions.line_column(&placed.origin);
     row.push(escape(placed.origin.file));
     row.push(line.to_string());
     row.push(column.to_string());
-    row.push(escape(&placed.chain.to_string()));
+    row.push(escape(&positions.chain(&placed.chain).to_string()));
     row
 }
 

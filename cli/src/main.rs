@@ -44,26 +44,22 @@ mod lights;
 
 use args::{Command, Leds};
 use spotlight_bake::{escape, Files, Names};
-use spotlight_scene::{Options, Scene, Workspace};
+use spotlight_scene::{Options, VecScene, VecWorkspace};
 use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
 
-/// The most lights a scene may place: the bake's limit.
-const LIGHTS: usize = spotlight_bake::MAX_LIGHTS;
+/// The most lights the `strip` and `map` rig evaluates (the listing takes any number).
+const LIGHTS: usize = 1024;
 
 /// The most warnings shown (the rest are counted).
 const WARNINGS: usize = 64;
-
-/// The most DEF names in scope at once (a power of two), and nodes of the light graph.
-const NAMES: usize = 4096;
-const NODES: usize = 8192;
 
 /// The worker thread's stack: the scene lives on it, and the workspace and the rig pass through
 /// it on their way into a `Box`.
 const STACK: usize = 256 << 20;
 
 /// The scene as the command loads it, borrowing its files.
-type Loaded<'a> = Scene<'a, LIGHTS, WARNINGS>;
+type Loaded<'a> = VecScene<'a, WARNINGS>;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -89,9 +85,9 @@ fn run(args: &[String]) -> Result<(), String> {
     let command = Command::parse(args)?;
     let files = command.allow.iter().fold(Files::new(), Files::allow);
     let source = files.read(&command.file)?;
-    let options = Options::new().strict(command.strict);
-    let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
-    let loaded = Loaded::load_with(source, options, &mut files.resolver(), &mut *workspace);
+    let options = Options::HOST.strict(command.strict);
+    let mut workspace = VecWorkspace::new();
+    let loaded = Loaded::load_with(source, options, &mut files.resolver(), &mut workspace);
     // On None the loader warns that the url was not resolved, with its position.
     for note in files.notes() {
         eprintln!("note: {}", escape(&note));

@@ -633,3 +633,68 @@ fn check_shows_names_escaped() {
         run.stderr
     );
 }
+
+/// A stage of `n` fixtures on a grid 1 m apart, each a PROTO instance DEF'd `F{i}` whose body is
+/// its SpotLight.
+fn big_stage(n: usize) -> String {
+    let mut s = format!(
+        "{HEAD}PROTO Fixture [ field SFVec3f at 0 0 0 ] {{\n  \
+         SpotLight {{ location IS at direction 0 0 -1 }}\n}}\n"
+    );
+    for i in 0..n {
+        s += &format!("DEF F{i} Fixture {{ at {} {} 5 }}\n", i % 100, i / 100);
+    }
+    s
+}
+
+/// The same stage in the XML encoding, each fixture a DEF'd Transform.
+fn big_stage_xml(n: usize) -> String {
+    let mut s = String::from("<X3D version='3.3'><Scene>\n");
+    for i in 0..n {
+        s += &format!(
+            "<Transform DEF='F{i}' translation='{} {} 5'><SpotLight direction='0 0 -1'/></Transform>\n",
+            i % 100,
+            i / 100
+        );
+    }
+    s + "</Scene></X3D>\n"
+}
+
+/// The checker lists every light of an `n`-light stage, named and placed.
+fn lists_every_light(dir: &Dir, name: &str, text: String, n: usize) {
+    let stage = dir.write(name, text);
+    let run = spotlight(&["check", &stage, "--strict"]);
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert_eq!(run.stderr, "");
+    let table = Table::parse(&run.stdout);
+    assert_eq!(table.rows.len(), n);
+    for i in [0, 1, 99, 100, n / 2, n - 1] {
+        assert_eq!(table.get(i, "name"), format!("F{i}"));
+        let expected = [(i % 100) as f64, (i / 100) as f64, 5.0];
+        assert_eq!(table.world(i), expected, "light {i}");
+    }
+}
+
+#[test]
+fn a_2000_light_stage_loads_in_both_encodings() {
+    let dir = Dir::new("stage-2000");
+    lists_every_light(&dir, "stage.wrl", big_stage(2000), 2000);
+    lists_every_light(&dir, "stage.x3d", big_stage_xml(2000), 2000);
+}
+
+#[test]
+fn a_100_000_light_stage_loads() {
+    // Its load time is measured in scene/benches/stage.rs, not here.
+    let dir = Dir::new("stage-100000");
+    lists_every_light(&dir, "stage.wrl", big_stage(100_000), 100_000);
+}
+
+#[test]
+fn strip_and_map_refuse_a_rig_larger_than_they_evaluate() {
+    let dir = Dir::new("stage-rig");
+    let stage = dir.write("stage.wrl", big_stage(1025));
+    let run = spotlight(&["strip", &stage, "0,0,0", "1,0,0", "2"]);
+    assert_eq!(run.code, Some(1), "{}", run.stdout);
+    assert!(run.stderr.contains("1025 lights"), "{}", run.stderr);
+    assert!(run.stderr.contains("at most 1024"), "{}", run.stderr);
+}

@@ -376,22 +376,7 @@ impl<'a, S: Storage<'a>> Graph<'a, S> {
         }
         match &self.nodes[link.node as usize] {
             Node::Light { name, light, at } => {
-                let placed = PlacedLight {
-                    name: *name,
-                    light: *light,
-                    ancestors,
-                    origin: *at,
-                    chain: chain.clone(),
-                };
-                if lights.push(placed).is_err() {
-                    let at = chain.steps().first().map_or(*at, |s| s.at);
-                    return Err(SceneError::at_origin(
-                        at,
-                        Detail::TooManyLights {
-                            capacity: L::CAPACITY,
-                        },
-                    ));
-                }
+                place_light(*name, light, ancestors, *at, chain, lights)?;
             }
             Node::Group {
                 transform,
@@ -413,6 +398,32 @@ impl<'a, S: Storage<'a>> Graph<'a, S> {
         chain.reset(outer);
         Ok(())
     }
+}
+
+/// Adds the light placed under `ancestors` through `chain` to `lights` (kept out of
+/// [`Graph::walk`], which recurses per level, so that its frame stays small).
+#[inline(never)]
+fn place_light<'a, L: Buf<PlacedLight<'a>>>(
+    name: Option<&'a str>,
+    light: &SpotLight,
+    ancestors: Affine,
+    at: Origin<'a>,
+    chain: &Chain<'a>,
+    lights: &mut L,
+) -> Result<(), SceneError> {
+    let placed = PlacedLight {
+        name,
+        light: *light,
+        ancestors,
+        origin: at,
+        chain: chain.clone(),
+    };
+    if lights.push(placed).is_err() {
+        let at = chain.steps().first().map_or(at, |s| s.at);
+        let capacity = L::CAPACITY;
+        return Err(SceneError::at_origin(at, Detail::TooManyLights { capacity }));
+    }
+    Ok(())
 }
 
 /// The links among `pending`, with each child's index among its siblings.

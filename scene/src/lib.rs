@@ -163,6 +163,8 @@ mod loader;
 mod nodes;
 mod options;
 mod placed;
+#[cfg(feature = "alloc")]
+mod positions;
 mod scene;
 mod source;
 mod store;
@@ -179,6 +181,8 @@ pub use error::{SceneError, SceneErrorKind};
 pub use limits::{MAX_DEPTH, MAX_FILES, MAX_INSTANCES, MAX_NESTING, MAX_PROTOS};
 pub use options::Options;
 pub use placed::PlacedLight;
+#[cfg(feature = "alloc")]
+pub use positions::Positions;
 pub use scene::Scene;
 #[cfg(feature = "alloc")]
 pub use scene::VecScene;

@@ -71,7 +71,13 @@ impl<'a> Origin<'a> {
         self.offset as usize
     }
 
-    /// The 1-based line and column (in characters), counted from the start of the file.
+    /// The text of the file.
+    pub fn text(&self) -> &'a str {
+        self.text
+    }
+
+    /// The 1-based line and column (in characters), counted from the start of the file (for
+    /// many origins, [`Positions`](crate::Positions) finds each file's lines once).
     pub fn line_column(&self) -> (u32, u32) {
         line_column(self.text, self.offset as usize)
     }

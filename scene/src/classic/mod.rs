@@ -52,6 +52,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
 
     /// A ROUTE, PROTO or EXTERNPROTO statement, or X3D's header statements, IMPORT and EXPORT,
     /// whose first word is `t`; returns whether `t` began one. A PROTO becomes visible in `ctx`.
+    #[inline(never)]
     fn statement(
         &mut self,
         lex: &mut Lexer<'a>,
@@ -209,6 +210,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
 
     /// An unknown field `t` of a node of type `node`: an error if it nearly spells one of the
     /// node's fields or loading is strict, otherwise a warning and its value skipped.
+    #[inline(never)]
     fn unknown_field(
         &mut self,
         lex: &mut Lexer<'a>,
@@ -222,6 +224,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
 
     /// The value of the field just named: here, or through `IS` (`None` if the IS'd field has
     /// no value).
+    #[inline(never)]
     fn value(
         &mut self,
         lex: &mut Lexer<'a>,
@@ -240,6 +243,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
     }
 
     /// A SpotLight's body, after its `{`.
+    #[inline(never)]
     fn spot_light(
         &mut self,
         lex: &mut Lexer<'a>,
@@ -395,6 +399,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
 
     /// An Inline's body, after its `{`: the first of its urls that resolves, read as a file of
     /// its own (once, however often it is inlined).
+    #[inline(never)]
     fn inline(
         &mut self,
         lex: &mut Lexer<'a>,

@@ -15,6 +15,7 @@ use heapless::Vec;
 
 impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     /// Where `IS name` in `ctx` takes its value: the instance's field, or the interface's default.
+    #[inline(never)]
     pub(super) fn resolve_is(
         &mut self,
         lex: &Lexer<'a>,
@@ -61,6 +62,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
 
     /// `PROTO name [ interface ] { body }`, after `PROTO`: recorded, its body read for each
     /// instance.
+    #[inline(never)]
     pub(super) fn proto(
         &mut self,
         lex: &mut Lexer<'a>,
@@ -87,6 +89,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
 
     /// `EXTERNPROTO name [ interface ] urls`, after `EXTERNPROTO`: the first url that resolves
     /// to a file declaring the PROTO (`file#Name`, or its first PROTO) stands for it.
+    #[inline(never)]
     pub(super) fn extern_proto(
         &mut self,
         lex: &mut Lexer<'a>,

@@ -26,6 +26,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
     ///   [0, ∞) and read as written: the tiers saturate it at full output.
     /// - Any other value out of range is an error under strict loading; otherwise the light
     ///   is not placed, with a warning (as a browser renders the rest of the scene).
+    #[inline(never)]
     pub(crate) fn spot_light_node(
         &mut self,
         mut light: SpotLight,

@@ -16,6 +16,7 @@ impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, 
     /// its `transform` and its `choice` (a Switch's whichChoice, an LOD's first level). Each
     /// child holding lights that the choice leaves out is a [`WarningKind::LeftOut`] at its
     /// first light.
+    #[inline(never)]
     pub(crate) fn close_group(
         &mut self,
         open: Open,

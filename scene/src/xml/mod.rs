@@ -112,6 +112,7 @@ impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W
 
     /// A ROUTE, ProtoDeclare or ExternProtoDeclare element, or X3D's head, IMPORT and EXPORT;
     /// returns whether `el` is one. A PROTO becomes visible in `ctx`.
+    #[inline(never)]
     fn xml_statement(
         &mut self,
         cur: &mut Cursor<'a>,
@@ -276,6 +277,7 @@ impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W
     }
 
     /// A SpotLight element.
+    #[inline(never)]
     fn xml_spot_light(
         &mut self,
         cur: &mut Cursor<'a>,
@@ -377,6 +379,7 @@ impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W
 
     /// An Inline element: the first of its urls that resolves, read as a file of its own (once,
     /// however often it is inlined), in either encoding.
+    #[inline(never)]
     fn xml_inline(
         &mut self,
         cur: &mut Cursor<'a>,

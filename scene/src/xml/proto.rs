@@ -184,6 +184,7 @@ impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W
 
     /// Where the interface field `name`, connected at `at` in `ctx`, takes its value: the
     /// instance's `fieldValue` (or its own `IS`, followed outwards), or the interface's default.
+    #[inline(never)]
     fn xml_resolve_is(
         &mut self,
         name: &'a str,
@@ -232,6 +233,7 @@ impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W
     }
 
     /// `<ProtoDeclare name="…">`: recorded, its body read for each instance.
+    #[inline(never)]
     pub(super) fn xml_proto(
         &mut self,
         cur: &mut Cursor<'a>,
@@ -260,6 +262,7 @@ impl<'a, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, '_, R, S, W
 
     /// `<ExternProtoDeclare name="…" url='"file.x3d#Name"'>`: the first url that resolves to an
     /// XML file declaring the PROTO (`file#Name`, or its first PROTO) stands for it.
+    #[inline(never)]
     pub(super) fn xml_extern_proto(
         &mut self,
         cur: &mut Cursor<'a>,
