@@ -91,7 +91,11 @@ fn time(text: &str, n: usize, runs: usize) -> Duration {
 fn main() {
     let sizes: Vec<usize> = std::env::var("SPOTLIGHT_BENCH_LIGHTS")
         .ok()
-        .map(|s| s.split(',').map(|n| n.trim().parse().expect("a size")).collect())
+        .map(|s| {
+            s.split(',')
+                .map(|n| n.trim().parse().expect("a size"))
+                .collect()
+        })
         .unwrap_or_else(|| vec![2_000, 10_000, 100_000]);
     let runs: usize = std::env::var("SPOTLIGHT_BENCH_RUNS")
         .ok()

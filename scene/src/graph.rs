@@ -421,7 +421,10 @@ fn place_light<'a, L: Buf<PlacedLight<'a>>>(
     if lights.push(placed).is_err() {
         let at = chain.steps().first().map_or(at, |s| s.at);
         let capacity = L::CAPACITY;
-        return Err(SceneError::at_origin(at, Detail::TooManyLights { capacity }));
+        return Err(SceneError::at_origin(
+            at,
+            Detail::TooManyLights { capacity },
+        ));
     }
     Ok(())
 }

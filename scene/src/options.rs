@@ -34,14 +34,21 @@ impl Options {
 
     /// The host's default: as [`new`](Self::new), nesting up to [`HOST_DEPTH`](Self::HOST_DEPTH)
     /// levels deep and up to [`HOST_INSTANCES`](Self::HOST_INSTANCES) PROTO instances. The
-    /// readers recurse once per level: a load this deep needs about 2 MiB of stack in an
-    /// optimised build (a test thread's default); the bake and the command give theirs more.
+    /// readers recurse once per level, about 3 KiB a level in the classic encoding and 4 KiB in
+    /// the XML one in an optimised build (several times that unoptimised): a load this deep
+    /// needs [`HOST_STACK`](Self::HOST_STACK), a Linux main thread's stack, not a test
+    /// thread's 2 MiB (which holds about 256 levels with room to spare). The bake and the
+    /// command load on a 256 MiB thread.
     pub const HOST: Options = Options::new()
         .depth(Self::HOST_DEPTH)
         .instances(Self::HOST_INSTANCES);
 
     /// [`HOST`](Self::HOST)'s nesting limit.
     pub const HOST_DEPTH: usize = 1024;
+
+    /// The stack a load with [`HOST`](Self::HOST)'s limits needs in an optimised build, with
+    /// room to spare: 8 MiB.
+    pub const HOST_STACK: usize = 8 << 20;
 
     /// [`HOST`](Self::HOST)'s PROTO instance limit.
     pub const HOST_INSTANCES: usize = 1 << 24;

@@ -1,19 +1,25 @@
 //! Nesting on the host: bounded only by [`Options::depth`], whose host default
-//! ([`Options::HOST`]) is 1 024 levels, loaded on a 2 MiB stack (a test thread's default) at
-//! the limit and refused cleanly, never overflowing, at 10 000 levels: grouping nodes in both
-//! encodings, PROTO instances nesting through their bodies, a DEF/USE chain in the graph,
-//! skipped values' brackets and skipped XML elements.
+//! ([`Options::HOST`]) is 1 024 levels: loaded at the limit and refused cleanly, never
+//! overflowing, at 10 000 levels, on the stack [`Options::HOST_STACK`] states (8 MiB, a main
+//! thread's); on a 2 MiB stack (a test thread's default) with the limit that stack holds
+//! (256). Grouping nodes in both encodings, PROTO instances nesting through their bodies, a
+//! DEF/USE chain in the graph, skipped values' brackets and skipped XML elements.
 #![cfg(feature = "alloc")]
 
 use spotlight_scene::{Options, SceneError, SceneErrorKind, VecScene};
 
 /// A test thread's default stack.
-const STACK: usize = 2 << 20;
+const TEST_STACK: usize = 2 << 20;
 
-/// Loads `text` with `options` on a thread with a 2 MiB stack: its lights, or the error.
+/// Loads `text` with `options` on a thread with the stack [`Options::HOST`] needs.
 fn load(text: String, options: Options) -> Result<usize, SceneError> {
+    load_on(Options::HOST_STACK, text, options)
+}
+
+/// Loads `text` with `options` on a thread with a `stack`-byte stack: its lights, or the error.
+fn load_on(stack: usize, text: String, options: Options) -> Result<usize, SceneError> {
     std::thread::Builder::new()
-        .stack_size(STACK)
+        .stack_size(stack)
         .spawn(move || {
             let source = spotlight_scene::Source {
                 name: "deep",
@@ -63,7 +69,10 @@ fn xml(levels: usize) -> String {
 fn protos(levels: usize) -> String {
     let mut s = String::from("#VRML V2.0 utf8\nPROTO P0 [] { SpotLight {} }\n");
     for i in 1..levels {
-        s += &format!("PROTO P{i} [] {{ Transform {{ children P{} {{}} }} }}\n", i - 1);
+        s += &format!(
+            "PROTO P{i} [] {{ Transform {{ children P{} {{}} }} }}\n",
+            i - 1
+        );
     }
     s + &format!("P{} {{}}\n", levels - 1)
 }
@@ -85,12 +94,12 @@ fn brackets(levels: usize) -> String {
     s + "}\n"
 }
 
-/// A light and `levels` nested elements the loader skips.
+/// A light and `levels` elements nested in the head's `meta`, which the loader skips.
 fn elements(levels: usize) -> String {
-    let mut s = String::from("<X3D version='3.3'><Scene><SpotLight/>\n");
-    s += &"<MadeUp>".repeat(levels);
-    s += &"</MadeUp>".repeat(levels);
-    s + "</Scene></X3D>\n"
+    let mut s = String::from("<X3D version='3.3'><head><meta>\n");
+    s += &"<madeUp>".repeat(levels);
+    s += &"</madeUp>".repeat(levels);
+    s + "</meta></head><Scene><SpotLight/></Scene></X3D>\n"
 }
 
 fn too_deep(result: Result<usize, SceneError>, limit: usize) {
@@ -114,6 +123,23 @@ fn grouping_nodes_load_to_the_limit_and_are_refused_beyond_it_in_both_encodings(
     assert_eq!(load(xml(1024), host).unwrap(), 1);
     too_deep(load(xml(1025), host), 1024);
     too_deep(load(xml(10_000), host), 1024);
+}
+
+#[test]
+fn a_test_threads_stack_holds_256_levels_and_refuses_deeper_cleanly() {
+    let small = Options::HOST.depth(256);
+    let on_2_mib = |text| load_on(TEST_STACK, text, small);
+    assert_eq!(on_2_mib(classic(256)).unwrap(), 1);
+    too_deep(on_2_mib(classic(10_000)), 256);
+    assert_eq!(on_2_mib(xml(256)).unwrap(), 1);
+    too_deep(on_2_mib(xml(10_000)), 256);
+    too_deep(on_2_mib(protos(10_000)), 256);
+    too_deep(on_2_mib(chain(10_000)), 256);
+    too_deep(on_2_mib(elements(10_000)), 256);
+    assert_eq!(
+        on_2_mib(brackets(10_000)).unwrap_err().kind(),
+        SceneErrorKind::TooDeep
+    );
 }
 
 #[test]
@@ -151,24 +177,4 @@ fn skipped_brackets_and_elements_nest_to_the_limit() {
     assert_eq!(load(elements(1023), Options::HOST).unwrap(), 1);
     too_deep(load(elements(10_000), Options::HOST), 1024);
     assert_eq!(load(elements(20_000), deeper).unwrap(), 1);
-}
-
-#[test]
-fn probe() {
-    let Ok(case) = std::env::var("PROBE") else { return };
-    let n: usize = std::env::var("N").unwrap().parse().unwrap();
-    let text = match case.as_str() {
-        "classic" => classic(n),
-        "xml" => xml(n),
-        "protos" => protos(n),
-        "chain" => chain(n),
-        "brackets" => brackets(n),
-        _ => elements(n),
-    };
-    let r = load(text, Options::HOST.depth(1_000_000));
-    println!("PROBE {case} {n} {:?}", r.map_err(|e| e.kind()));
-}
-#[test]
-fn sizes() {
-    println!("SIZE SceneError {} PlacedLight {} Options {}", std::mem::size_of::<SceneError>(), std::mem::size_of::<spotlight_scene::PlacedLight>(), std::mem::size_of::<Options>());
 }
