@@ -162,3 +162,25 @@ fn lights_left_out_by_a_switch_in_every_instance_do_not_fail_the_bake() {
     }
     fs::remove_dir_all(path.parent().unwrap()).unwrap();
 }
+
+#[test]
+fn a_2000_light_stage_bakes_with_every_light_named() {
+    let mut text = String::from(
+        "#VRML V2.0 utf8\nPROTO Fixture [ field SFVec3f at 0 0 0 ] { SpotLight { location IS at } }\n",
+    );
+    for i in 0..2000 {
+        text += &format!("DEF F{i} Fixture {{ at {} {} 5 }}\n", i % 100, i / 100);
+    }
+    let path = scene("stage-2000", "stage.wrl", &text);
+    let baked = Bake::new(&path)
+        .strict(true)
+        .generate()
+        .unwrap_or_else(|e| panic!("{e}"));
+    let constants = constants(&baked.source);
+    assert_eq!(constants.len(), 2000);
+    assert_eq!(constants[0], ("F0".to_string(), 0));
+    assert_eq!(constants[1999], ("F1999".to_string(), 1999));
+    assert!(baked
+        .source
+        .contains("pub const PLACED: [(::spotlight::SpotLight, ::spotlight::Affine); 2000]"));
+}

@@ -647,12 +647,12 @@ fn big_stage(n: usize) -> String {
     s
 }
 
-/// The same stage in the XML encoding, each fixture a DEF'd Transform.
+/// The same stage in the XML encoding, each fixture a DEF'd SpotLight.
 fn big_stage_xml(n: usize) -> String {
     let mut s = String::from("<X3D version='3.3'><Scene>\n");
     for i in 0..n {
         s += &format!(
-            "<Transform DEF='F{i}' translation='{} {} 5'><SpotLight direction='0 0 -1'/></Transform>\n",
+            "<SpotLight DEF='F{i}' location='{} {} 5' direction='0 0 -1'/>\n",
             i % 100,
             i / 100
         );

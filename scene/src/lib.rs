@@ -6,6 +6,11 @@
 //! [`Scene::load_with`] adds strict loading ([`Options`]), a [`Resolver`] for Inline and
 //! EXTERNPROTO urls, and a caller-sized [`Workspace`].
 //!
+//! On a host, feature `alloc` adds `VecScene` and `VecWorkspace`: the same reader, in storage that
+//! grows, so a scene of any size that fits memory loads (the bake and the checker load 10⁵
+//! lights in about a second). Nesting is bounded by [`Options::depth`] alone, whatever the
+//! storage; [`Options::HOST`] allows 1 024 levels.
+//!
 //! # How a file is read
 //!
 //! The loader walks each file once and builds a graph of the nodes that hold lights: each
@@ -132,8 +137,8 @@
 //! Transform whose composition overflows `f32` ([`SceneErrorKind::TransformOverflow`]), and
 //! capacities exceeded: lights
 //! ([`SceneErrorKind::TooManyLights`]), DEF names and graph nodes ([`Workspace`]), PROTOs in
-//! scope ([`MAX_PROTOS`]), PROTO instances ([`MAX_INSTANCES`]), included files
-//! ([`MAX_FILES`]) and nesting ([`MAX_DEPTH`], [`MAX_NESTING`]). These hold in the main file;
+//! scope ([`MAX_PROTOS`]), PROTO instances ([`Options::instances`]), included files
+//! ([`MAX_FILES`]) and nesting ([`Options::depth`], [`MAX_NESTING`]). These hold in the main file;
 //! in an included file (an Inline's, an EXTERNPROTO's) all but the capacities make it
 //! [unreadable](WarningKind::Unreadable), as browsers skip a broken Inline.
 

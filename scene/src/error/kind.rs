@@ -53,11 +53,14 @@ pub enum SceneErrorKind {
     /// ([`capacity`](crate::SceneError::capacity): [`MAX_PROTOS`](crate::MAX_PROTOS) or
     /// [`MAX_FILES`](crate::MAX_FILES)).
     TooManyProtos,
-    /// More PROTO instances in one load than [`MAX_INSTANCES`](crate::MAX_INSTANCES)
-    /// ([`limit`](crate::SceneError::limit)).
+    /// More PROTO instances in one load than [`Options::instances`](crate::Options::instances)
+    /// allows ([`limit`](crate::SceneError::limit); [`MAX_INSTANCES`](crate::MAX_INSTANCES) by
+    /// default).
     TooManyInstances,
     /// Nodes, brackets, PROTO instances or Inlines nested deeper than the loader follows
-    /// ([`limit`](crate::SceneError::limit): the deepest nesting allowed).
+    /// ([`limit`](crate::SceneError::limit): the deepest nesting allowed, the load's
+    /// [`Options::depth`](crate::Options::depth), or a heapless workspace's
+    /// [`MAX_NESTING`](crate::MAX_NESTING) for PROTO instances and Inlines).
     TooDeep,
     /// A number beyond the range of `f32` (or of `i32` for an SFInt32).
     NumberOutOfRange,

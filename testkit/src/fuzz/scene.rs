@@ -6,16 +6,23 @@ use crate::contract::within_contract;
 use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::Placed;
 use spotlight::{fast::Fast, precise::Precise, CompileError, Evaluate, Light};
-use spotlight_scene::{Options, PlacedLight, Resolver, Scene, SceneError, Source, Workspace};
+use spotlight_scene::{
+    Options, PlacedLight, Resolver, Scene, SceneError, Source, VecScene, VecWorkspace, Workspace,
+};
 
 /// The scene capacity the `scene` target loads with.
 pub const SCENE_LIGHTS: usize = 8;
+
+/// The nesting limit of the target's host load: deeper than the firmware's 32 and than the 128
+/// brackets a skipped value takes in one frame, shallow enough for a sanitised build's stack.
+pub const HOST_DEPTH: usize = 256;
 
 /// Any bytes: the loader never panics; it returns either an error whose line and column lie
 /// inside the input (its Display works), or lights that compile in every tier (unless their
 /// transform is singular or puts them beyond ±2^30) and evaluate within contract near them,
 /// each named (if at all) by a name the input writes, as is each PROTO instance's DEF in its
-/// chain.
+/// chain. The host's loader ([`VecScene`], nesting up to [`HOST_DEPTH`]) holds to the same,
+/// and places exactly the firmware's lights wherever the firmware's capacities hold them.
 pub fn scene(data: &[u8]) {
     // Every url resolves to the input itself, so that Inline, EXTERNPROTO and their cycles run.
     struct Itself<'a>(&'a [u8]);
@@ -34,8 +41,11 @@ pub fn scene(data: &[u8]) {
     };
     let loaded =
         Scene::<SCENE_LIGHTS>::load_with(source, Options::new(), &mut Itself(data), &mut workspace);
-    match loaded {
-        Err(e) => error_inside(data, &e),
+    let host = Options::HOST.depth(HOST_DEPTH);
+    let mut grown = VecWorkspace::new();
+    let hosted = VecScene::<8>::load_with(source, host, &mut Itself(data), &mut grown);
+    match &loaded {
+        Err(e) => error_inside(data, e),
         Ok(scene) => {
             for placed in scene.lights() {
                 names_written(data, placed);
@@ -45,6 +55,25 @@ pub fn scene(data: &[u8]) {
                 evaluates::<MicromathLight>(placed);
             }
         }
+    }
+    match (&loaded, &hosted) {
+        (_, Err(e)) => error_inside(data, e),
+        (Ok(firmware), Ok(scene)) => {
+            assert_eq!(
+                firmware.lights(),
+                scene.lights(),
+                "the host placed other lights"
+            );
+        }
+        (Err(_), Ok(scene)) => {
+            for placed in scene.lights().iter().take(SCENE_LIGHTS) {
+                names_written(data, placed);
+                evaluates::<Light<Fast>>(placed);
+            }
+        }
+    }
+    if let (Ok(_), Err(e)) = (&loaded, &hosted) {
+        panic!("the firmware loads what the host refuses: {e}");
     }
 }
 
@@ -117,8 +146,10 @@ pub(super) fn seeds(out: &mut Vec<Seed>) {
 /// Scenes in the classic encoding (.wrl, .x3dv): the example stage, every SpotLight field,
 /// transforms, DEF/USE, grouping nodes, PROTO and Inline, X3D headers, skipped nodes and
 /// statements, and broken input.
-fn classic() -> [(&'static str, &'static str); 17] {
+fn classic() -> [(&'static str, &'static str); 19] {
     [
+        ("deep.wrl", include_str!("../../../fuzz/seeds/scene/deep.wrl")),
+        ("brackets.wrl", include_str!("../../../fuzz/seeds/scene/brackets.wrl")),
         ("stage.wrl", include_str!("../../../examples/scenes/stage.wrl")),
         ("default.wrl", "#VRML V2.0 utf8\nSpotLight { }\n"),
         (
@@ -202,8 +233,9 @@ fn classic() -> [(&'static str, &'static str); 17] {
 
 /// Scenes in the XML encoding (.x3d): transforms, containers, prototypes, skipped content, and
 /// broken input.
-fn xml() -> [(&'static str, &'static str); 7] {
+fn xml() -> [(&'static str, &'static str); 8] {
     [
+        ("deep.x3d", include_str!("../../../fuzz/seeds/scene/deep.x3d")),
         (
             "transforms.x3d",
             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
