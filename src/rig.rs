@@ -106,8 +106,8 @@ impl<T: Tier, const N: usize> Rig<T, N> {
         sum.map(|s| Level::new(s.min(Level::<T>::ONE.raw())))
     }
 
-    /// Lights a batch of points (an LED map): `out[i]` = [`color`](Self::color)`(points[i])`,
-    /// exactly, for as many points as both slices hold.
+    /// Lights a batch of points (an LED map): `out[i]` within the contract of
+    /// [`color`](Self::color)`(points[i])`, for as many points as both slices hold.
     ///
     /// A run of equally spaced points (a strip, a row of a matrix, either way of a serpentine)
     /// is lit as a row by [`render_line`](Self::render_line): the map's order is its rows.
@@ -136,8 +136,9 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     }
 
     /// Lights a line of points (an LED strip, a row of a pixel map): `out[t]` =
-    /// [`color`](Self::color)`(start + t·step)` for every `t < out.len()`, exactly, by
-    /// [`Light::along`]'s stepping, one light at a time.
+    /// [`color`](Self::color)`(start + t·step)` for every `t < out.len()`, each light's term
+    /// within its contract as [`Light::along`]'s are (not bit for bit `color`), one light at a
+    /// time.
     pub fn render_line(&self, start: Point, step: Point, out: &mut [[Level<T>; 3]]) {
         // By index: a fill's trip count is a division by the element size at opt-level "s".
         for t in 0..out.len() {

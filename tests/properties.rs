@@ -18,7 +18,7 @@ use testkit::contract::{bracket_placed, within_bracket, within_contract};
 use testkit::geometry::point_at;
 use testkit::strategies::{
     ancestors, light, light_and_point, line_near, location, log_uniform, placed_light_and_point,
-    unit_vector, wide_ramp,
+    row_near, unit_vector, wide_ramp,
 };
 
 fn world_contract<E: Evaluate>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
@@ -136,17 +136,31 @@ proptest! {
     }
 }
 
-/// `along` gives what `light` gives at each point of the line.
-fn line_equals_points<T: Tier>(
+/// Every point `along` lights is within the contract's bracket at that point (the points of a
+/// row are exact in the point format, so the bracket is centred on them).
+fn line_within_contract<T: Tier>(
     light: &SpotLight,
     (start, step, n): (Point, Point, usize),
 ) -> Result<(), TestCaseError> {
     let compiled = Light::<T>::compile(light).expect("a valid light compiles");
     let mut out = vec![spotlight::Level::<T>::ZERO; n];
     compiled.along(start, step, &mut out);
+    let q = T::CONTRACT.output_step;
     for (t, got) in out.iter().enumerate() {
-        let p = point_on_line(start, step, t);
-        prop_assert_eq!(*got, compiled.at(p), "t = {} at {:?}", t, point_to_f64(p));
+        let p = point_to_f64(point_on_line(start, step, t));
+        let b = T::CONTRACT.bracket(light, p);
+        let value = got.to_f64();
+        prop_assert!(
+            (0.0..=1.0).contains(&value) && b.light.admits(value, q),
+            "{}: t = {} at {:?}: {} outside [{}, {}] ± q (at gives {})",
+            T::NAME,
+            t,
+            p,
+            value,
+            b.light.lo,
+            b.light.hi,
+            compiled.at(point_on_line(start, step, t)).to_f64()
+        );
     }
     Ok(())
 }
@@ -155,11 +169,21 @@ proptest! {
     #![proptest_config(testkit::config())]
 
     #[test]
-    fn lines_equal_points(
+    fn lines_within_the_contract(
         (light, line) in light().prop_flat_map(|l| (Just(l), line_near(l))),
     ) {
-        line_equals_points::<Fast>(&light, line)?;
-        line_equals_points::<Precise>(&light, line)?;
+        line_within_contract::<Fast>(&light, line)?;
+        line_within_contract::<Precise>(&light, line)?;
+    }
+
+    /// Rows of 1–1 024 points: across the cone, along its axis, tangent to its edge, through
+    /// the apex and at the edge of the point range.
+    #[test]
+    fn rows_within_the_contract(
+        (light, line) in light().prop_flat_map(|l| (Just(l), row_near(l))),
+    ) {
+        line_within_contract::<Fast>(&light, line)?;
+        line_within_contract::<Precise>(&light, line)?;
     }
 }
 

@@ -33,13 +33,14 @@
 //!    dL = |v|² · 1/|v|;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
 //!
-//! [`Light::color`] takes the same steps. [`Light::along`] (and [`Rig::render_line`]) takes them
-//! for a row's points at one scale, and settles whole runs of the row without looking at their
-//! points: a row's quadratics in t guess where it crosses the cone, and the screen's looks at the
-//! runs' ends certify them (a dark look with a lit point beyond it, or two lit looks, by the
-//! convexity of the cone and the ball; a row whose plane through the apex misses the cone is
-//! dark whole); see `span.rs`. [`Light::spot`] and [`Light::attenuation`] take steps 3–7 and
-//! 3–5 with 9 alone, without the box test, whatever the radius and `on`.
+//! [`Light::color`] takes the same steps. [`Light::along`] (and [`Rig::render_line`]) is within
+//! the same contract but not bit for bit `at`: along a row the edge functions
+//! sin²α·(v·d)² − cos²α·|v × d|², the offset's dot product with the axis and its squared length
+//! are stepped by exact integer differences, dark and fully lit points are settled by their
+//! signs, and only the others are evaluated (see `row.rs` for the proven range; rows outside it
+//! take the screen's spans, `span.rs`, exactly as `at`). [`Light::spot`] and
+//! [`Light::attenuation`] take steps 3–7 and 3–5 with 9 alone, without the box test, whatever
+//! the radius and `on`.
 //!
 //! [`Rig::render_line`]: crate::Rig::render_line
 //!
@@ -53,6 +54,7 @@ pub(crate) mod narrow;
 mod offset;
 mod radius;
 mod raw;
+mod row;
 pub(crate) mod screen;
 mod span;
 mod verdict;
@@ -71,7 +73,7 @@ use arith::{fraction, level_bits, mul_frac_wide, one, ConeWidth, FalloffWidth, R
 use cone::Cone;
 use core::marker::PhantomData;
 use falloff::Falloff;
-use offset::{Frame, Located, Near};
+use offset::{Frame, Located, Near, Normalised};
 use radius::Radius;
 use screen::Screen;
 use verdict::Verdict;
@@ -402,15 +404,50 @@ impl<T: Tier> Light<T> {
             (0..n).for_each(|t| f(t, self.light_frac(point_on_line(start, step, t))));
             return;
         };
+        // The narrow width's rows step their offsets (`row.rs`); the wide width's points take
+        // the kernel.
+        let steps = if T::OPERAND_BITS <= row::OPERAND_BITS {
+            self.near
+                .rounded()
+                .and_then(|apex| row::Steps::new(&apex, start, step, n))
+        } else {
+            None
+        };
+        let evaluate = |t: usize, p: Point| match &steps {
+            Some(steps) => self.row_light_frac(steps, t, p),
+            None => self.kernel_light_frac(p),
+        };
         let look = |t| {
             let (verdict, p) = screen.look(&row, t);
-            (verdict, self.settle(verdict, p))
+            let x = match verdict {
+                Verdict::Dark => 0,
+                Verdict::Lit => self.intensity,
+                Verdict::Unknown => evaluate(t, p),
+            };
+            (verdict, x)
+        };
+        // A point that certifies nothing: by its row offset where there is one.
+        let value = |t| match &steps {
+            Some(_) => evaluate(t, point_on_line(start, step, t)),
+            None => look(t).1,
         };
         match screen.plan(&row, n) {
-            span::Plan::Walk(spans) => span::walk(n, spans, self.intensity, look, f),
+            span::Plan::Walk(spans) => span::walk(n, spans, self.intensity, &look, &value, f),
             span::Plan::Dark => (0..n).for_each(|t| f(t, 0)),
-            span::Plan::Each => (0..n).for_each(|t| f(t, look(t).1)),
+            span::Plan::Each => (0..n).for_each(|t| f(t, value(t))),
         }
+    }
+
+    /// The light arriving at point `t` of a row (`p`), from its offset in `steps`: the
+    /// kernel's cone, radius and attenuation at that offset, or the kernel at `p` for a point
+    /// nearer the apex than the row's scale resolves (`row.rs`).
+    #[inline(never)]
+    fn row_light_frac(&self, steps: &row::Steps, t: usize, p: Point) -> u64 {
+        let c = steps.at(t);
+        if crate::fixmath::norm2_32(&c) < row::NEAR {
+            return self.kernel_light_frac(p);
+        }
+        self.normalised_light_frac(&Normalised::new(c, steps.exp()))
     }
 
     /// A light arriving `x` (Q`FRAC_BITS`) times the light's colour, as levels: what
@@ -499,17 +536,23 @@ impl<T: Tier> Light<T> {
             Located::Outside => return 0,
             Located::At(n) => n,
         };
+        self.normalised_light_frac(&n)
+    }
+
+    /// The light arriving at the offset `n` (not the apex): steps 6–10.
+    #[inline(always)]
+    fn normalised_light_frac(&self, n: &Normalised) -> u64 {
         let s = T::dot(&n.u, &self.direction);
         if s <= 0 {
             return 0;
         }
         // The cone first: it rejects more points than the radius in most scenes.
-        let spot = T::Cone::spot::<T>(&self.cone, &n, &self.direction, s);
-        if spot == 0 || !T::Radius::contains(&self.radius, &n) {
+        let spot = T::Cone::spot::<T>(&self.cone, n, &self.direction, s);
+        if spot == 0 || !T::Radius::contains(&self.radius, n) {
             return 0;
         }
         let attenuated = if self.falloff.within_radius {
-            T::mul_frac(spot, T::Falloff::attenuation::<T>(&self.falloff, &n))
+            T::mul_frac(spot, T::Falloff::attenuation::<T>(&self.falloff, n))
         } else {
             spot
         };

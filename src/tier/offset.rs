@@ -341,6 +341,19 @@ impl Near {
         near
     }
 
+    /// The location rounded to the nearest point unit (a half up), in point units: within
+    /// √3/2 point units of it; `None` for a far location or one that rounds beyond an i32.
+    pub(crate) fn rounded(&self) -> Option<[i32; 3]> {
+        if !self.usable {
+            return None;
+        }
+        let mut r = [0; 3];
+        for i in 0..3 {
+            r[i] = self.hi[i].checked_add((self.lo[i] >> 15) as i32)?;
+        }
+        Some(r)
+    }
+
     /// The world-frame offset of `point` in 32-bit pieces, normalised to `bits` (≤ 30) as
     /// [`normalise32`] would, exactly; `None` where this path does not apply (a far location, an
     /// offset beyond an i32 in point units, or one below 2^-16 world units). With `bound` (the

@@ -264,6 +264,7 @@ pub(crate) fn walk(
     spans: Spans,
     lit: u64,
     mut look: impl FnMut(usize) -> (Verdict, u64),
+    mut value: impl FnMut(usize) -> u64,
     mut f: impl FnMut(usize, u64),
 ) {
     // Whether some point looked at so far gets light (it is inside K).
@@ -303,7 +304,8 @@ pub(crate) fn walk(
         }
     }
     while t <= last {
-        let (_, x) = see(t, &mut witness);
+        let x = value(t);
+        witness |= x != 0;
         f(t, x);
         t += 1;
     }
@@ -395,7 +397,7 @@ mod tests {
         #[test]
         fn walk_gives_every_point_its_look((n, model, spans) in case()) {
             let mut got: Vec<Option<u64>> = std::vec![None; n];
-            walk(n, spans, LIT, |t| model.look(t), |t, x| {
+            walk(n, spans, LIT, |t| model.look(t), |t| model.look(t).1, |t, x| {
                 assert!(got[t].is_none(), "point {t} twice");
                 got[t] = Some(x);
             });

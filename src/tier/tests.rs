@@ -94,8 +94,33 @@ proptest! {
     }
 }
 
+/// What the row path gives point `t` of the row `start + t·step` of `n` points from its
+/// offset, or `None` for a row outside its range (or a tier without one).
+fn row_value<T: Tier>(
+    compiled: &Light<T>,
+    start: Point,
+    step: Point,
+    n: usize,
+    t: usize,
+) -> Option<u64> {
+    let apex = compiled.near.rounded()?;
+    let steps = row::Steps::new(&apex, start, step, n)?;
+    (T::OPERAND_BITS <= row::OPERAND_BITS)
+        .then(|| compiled.row_light_frac(&steps, t, point_on_line(start, step, t)))
+}
+
+/// Whether the light `x` (Q`FRAC_BITS`), as a level, is within `T`'s contract at `p`.
+fn admitted<T: Tier>(light: &SpotLight, p: Point, x: u64) -> bool {
+    let level = Level::<T>::new(level_bits::<T>(x)).to_f64();
+    T::CONTRACT
+        .bracket(light, format::point_to_f64(p))
+        .light
+        .admits(level, T::CONTRACT.output_step)
+}
+
 /// A row through a point near one of `light`'s edges (or anywhere), in any direction, with
-/// the point at any index: every point of the row visited once, with its per-point value.
+/// the point at any index: every point of the row visited once, with its per-point value or,
+/// where the walk evaluates it, its row value within the contract.
 fn row_equals_points<T: Tier>(
     light: &SpotLight,
     p: Point,
@@ -111,10 +136,13 @@ fn row_equals_points<T: Tier>(
     let mut seen = std::vec![0u32; n];
     compiled.line_frac(start, step, n, |t, x| {
         seen[t] += 1;
-        assert_eq!(
-            x,
-            compiled.light_frac(point_on_line(start, step, t)),
-            "t = {t}"
+        let p = point_on_line(start, step, t);
+        assert!(
+            x == compiled.light_frac(p)
+                || (Some(x) == row_value(&compiled, start, step, n, t)
+                    && admitted::<T>(light, p, x)),
+            "t = {t}: {x} (at gives {})",
+            compiled.light_frac(p)
         );
     });
     prop_assert!(seen.iter().all(|&c| c == 1), "{:?}", seen);
@@ -197,35 +225,38 @@ fn grid_rows<T: Tier>(light: &SpotLight) -> std::vec::Vec<(f64, bool, usize)> {
             let y = -4.0 + 0.5 * j as f64;
             let start = format::point_from_f64([-4.0, y, 0.0]);
             let row = screen.row(start, step, 16).unwrap();
-            let (mut looks, mut seen) = (0, [0u8; 16]);
+            let (looks, mut seen) = (core::cell::Cell::new(0), [0u8; 16]);
             let look = |t| {
-                looks += 1;
+                looks.set(looks.get() + 1);
                 let (v, p) = screen.look(&row, t);
                 (v, compiled.settle(v, p))
             };
+            let value = |t| look(t).1;
             let mut visit = |t: usize, x: u64| {
                 seen[t] += 1;
                 assert_eq!(x, compiled.light_frac(point_on_line(start, step, t)));
             };
             let plan = screen.plan(&row, 16);
             match plan {
-                span::Plan::Walk(spans) => span::walk(16, spans, compiled.intensity, look, visit),
+                span::Plan::Walk(spans) => {
+                    span::walk(16, spans, compiled.intensity, &look, &value, &mut visit)
+                }
                 span::Plan::Dark => (0..16).for_each(|t| visit(t, 0)),
                 span::Plan::Each => {
-                    looks += 16;
+                    looks.set(looks.get() + 16);
                     (0..16)
                         .for_each(|t| visit(t, compiled.light_frac(point_on_line(start, step, t))));
                 }
             }
             assert_eq!(seen, [1; 16], "row {j}");
-            (y, plan == span::Plan::Dark, looks)
+            (y, plan == span::Plan::Dark, looks.get())
         })
         .collect()
 }
 
 /// Rows one point unit in front of and behind the plane of a cone that opens almost to
-/// π/2, next to its apex, and rows beyond its radius on one axis: `along` is `at` point
-/// by point, and the rows behind the plane and beyond the radius are certified dark whole.
+/// π/2, next to its apex, and rows beyond its radius on one axis: `along` is within the
+/// contract point by point, and the rows behind the plane and beyond the radius are certified dark whole.
 #[test]
 fn rows_at_the_half_spaces() {
     let light = SpotLight {
@@ -240,9 +271,7 @@ fn rows_at_the_half_spaces() {
     let check = |z: f64, y: f64, dark: bool| {
         for_each_tier(
             &light,
-            |start, step, n, along, at, plan| {
-                let _ = (start, step, n);
-                assert_eq!(along, at, "z = {z}, y = {y}");
+            |plan| {
                 assert_eq!(plan == span::Plan::Dark, dark, "z = {z}, y = {y}");
             },
             [-8.0 * unit, y, z],
@@ -259,27 +288,30 @@ fn rows_at_the_half_spaces() {
 /// For each tier: the row's levels by `along` and by `at`, and the plan.
 fn for_each_tier(
     light: &SpotLight,
-    check: impl Fn(Point, Point, usize, std::vec::Vec<u64>, std::vec::Vec<u64>, span::Plan),
+    check: impl Fn(span::Plan),
     start: [f64; 3],
     step: [f64; 3],
     n: usize,
 ) {
     fn one<T: Tier>(
         light: &SpotLight,
-        check: &impl Fn(Point, Point, usize, std::vec::Vec<u64>, std::vec::Vec<u64>, span::Plan),
+        check: &impl Fn(span::Plan),
         start: Point,
         step: Point,
         n: usize,
     ) {
         let compiled = Light::<T>::compile(light).unwrap();
-        let mut along = std::vec![0; n];
-        compiled.line_frac(start, step, n, |t, x| along[t] = x);
-        let at = (0..n)
-            .map(|t| compiled.light_frac(point_on_line(start, step, t)))
-            .collect();
+        compiled.line_frac(start, step, n, |t, x| {
+            let p = point_on_line(start, step, t);
+            assert!(
+                x == compiled.light_frac(p) || admitted::<T>(light, p, x),
+                "{}: t = {t}",
+                T::NAME
+            );
+        });
         let screen = compiled.screen.as_ref().unwrap();
         let plan = screen.plan(&screen.row(start, step, n).unwrap(), n);
-        check(start, step, n, along, at, plan);
+        check(plan);
     }
     let (start, step) = (format::point_from_f64(start), format::point_from_f64(step));
     one::<Fast>(light, &check, start, step, n);

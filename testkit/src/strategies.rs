@@ -355,6 +355,46 @@ pub fn line_near(light: SpotLight) -> impl Strategy<Value = (Point, Point, usize
         })
 }
 
+/// A row near `light` for the row path: 1–1 024 points, from a point around the light in a
+/// random direction, along the axis (from the apex side or through it), tangent to the cut-off
+/// cone, through the apex, or running to the edge of the point format.
+pub fn row_near(light: SpotLight) -> impl Strategy<Value = (Point, Point, usize)> {
+    let step = prop_oneof![log_uniform(1e-4, 0.9), log_uniform(0.9, 3e4), Just(0.5),];
+    (
+        point_near(light, 1e3),
+        unit_vector(),
+        step,
+        0u8..5,
+        1usize..=1024,
+        -1.0f64..1.0,
+    )
+        .prop_map(move |(p, u, length, kind, n, x)| {
+            let l = light.location.map(f64::from);
+            let d = crate::geometry::unit(light.direction.map(f64::from));
+            let (start, dir) = match kind {
+                // Along the axis, from beside the apex.
+                1 => ([0, 1, 2].map(|i| l[i] + d[i] * length * x), d),
+                // Tangent to the cut-off cone: along a generator, from near the apex.
+                2 => {
+                    let (s, c) = (light.cut_off_angle as f64).min(1.5).sin_cos();
+                    let w = crate::geometry::unit(crate::geometry::cross(d, u));
+                    let g = [0, 1, 2].map(|i| c * d[i] + s * w[i]);
+                    ([0, 1, 2].map(|i| l[i] + g[i] * length * x.abs()), g)
+                }
+                // Through the apex.
+                3 => ([0, 1, 2].map(|i| l[i] - u[i] * length * (n / 2) as f64), u),
+                // Towards the edge of the point format.
+                4 => (p.map(|c| c.signum() * 32767.0 + c * 1e-3), u),
+                _ => (p, u),
+            };
+            (
+                point_from_f64(start),
+                point_from_f64(dir.map(|c| c * length)),
+                n,
+            )
+        })
+}
+
 /// Lights whose ramp is wide enough that each tier's angle error moves the spot factor by less
 /// than half an output step: 0.1 rad for `fast`, 2e-3 rad for `precise`.
 pub fn wide_ramp(min_penumbra: f64) -> impl Strategy<Value = SpotLight> {

@@ -48,6 +48,10 @@ pub fn run() -> Result<(), &'static str> {
         bench.reaims::<Fast>("fast reaim")?;
         bench.reaims::<Precise>("precise reaim")?;
         bench.moves::<Fast>("fast move")?;
+        let hard = Light::<Fast>::compile(&scenes::DEFAULT).map_err(|_| "(a) does not compile")?;
+        bench.long_rows("fast lines", "(f)", &light);
+        bench.long_rows("fast lines", "(g)", &hard);
+        bench.long_rows("precise lines", "(f)", &precise);
         return Ok(());
     }
     check_ramp::<Fast>()?;
@@ -254,11 +258,40 @@ fn scene<L: Eval>(light: &L, points: &[Point; POINTS]) {
     }
 }
 
-/// One light over the grid, a row at a time.
+/// One light over the grid, a row at a time (start and step through `black_box`, as a
+/// firmware's map gives them).
 #[inline(never)]
 fn rows<T: Tier>(light: &Light<T>, out: &mut [spotlight::Level<T>; POINTS]) {
     for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
-        light.along(*start, ROW_STEP, row);
+        light.along(black_box(*start), black_box(ROW_STEP), row);
+    }
+}
+
+/// Points per row of scenes (f) and (g).
+const LONG_ROW: usize = 144;
+
+/// Rows of scenes (f) and (g).
+const LONG_ROWS: usize = 16;
+
+/// The step of scenes (f) and (g): 8/144 in x, spanning (b)'s floor.
+const LONG_STEP: Point = [
+    spotlight::I16F16::from_bits(8 * 65536 / LONG_ROW as i32),
+    spotlight::I16F16::ZERO,
+    spotlight::I16F16::ZERO,
+];
+
+/// One light over 16 rows of 144 points spanning the grid's floor (scenes (f), (g)), start
+/// and step through `black_box`.
+#[inline(never)]
+fn long_rows<T: Tier>(light: &Light<T>, out: &mut [spotlight::Level<T>; LONG_ROW]) {
+    for r in 0..LONG_ROWS {
+        let start = [
+            spotlight::I16F16::from_bits(-4 * 65536),
+            spotlight::I16F16::from_bits(-4 * 65536 + r as i32 * 32768),
+            spotlight::I16F16::ZERO,
+        ];
+        light.along(black_box(start), black_box(LONG_STEP), out);
+        black_box(&*out);
     }
 }
 
@@ -266,7 +299,7 @@ fn rows<T: Tier>(light: &Light<T>, out: &mut [spotlight::Level<T>; POINTS]) {
 #[inline(never)]
 fn rig_rows<T: Tier>(rig: &Rig<T, RIG_LIGHTS>, out: &mut [[spotlight::Level<T>; 3]; POINTS]) {
     for (start, row) in GRID.iter().step_by(ROW).zip(out.chunks_exact_mut(ROW)) {
-        rig.render_line(*start, ROW_STEP, row);
+        rig.render_line(black_box(*start), black_box(ROW_STEP), row);
     }
 }
 
@@ -290,7 +323,7 @@ fn panel<R: Frame>(rig: &R, out: &mut [R::Out; PANEL_SIDE]) {
 #[inline(never)]
 fn panel_rows<T: Tier>(rig: &Rig<T, RIG_LIGHTS>, out: &mut [[spotlight::Level<T>; 3]; PANEL_SIDE]) {
     for start in &PANEL_STARTS {
-        rig.render_line(*start, PANEL_STEP, out);
+        rig.render_line(black_box(*start), black_box(PANEL_STEP), out);
         black_box(&*out);
     }
 }
@@ -366,6 +399,15 @@ impl Bench {
         Ok(())
     }
 
+    /// Scene (f) or (g): `light` over 16 rows of 144 points, a row at a time.
+    fn long_rows<T: Tier>(&mut self, backend: &str, name: &str, light: &Light<T>) {
+        let mut out = [spotlight::Level::<T>::ZERO; LONG_ROW];
+        self.region("lines", backend, name, LONG_ROW * LONG_ROWS, || {
+            long_rows(black_box(light), black_box(&mut out))
+        });
+        black_box(&out);
+    }
+
     /// Scenes (a), (b), (c), (d) and (e) for backend `B`.
     // Not inlined: each backend's lights and output buffer live in its own frame, popped before
     // the next backend runs (inlined, they add up past the micro:bit's 16 KiB of RAM).
@@ -419,6 +461,8 @@ impl Bench {
             });
         }
         black_box(&out);
+        self.long_rows(backend, "(f)", &b);
+        self.long_rows(backend, "(g)", &a);
         let rig = <Fixed<T>>::rig(&scenes::rig()).ok_or("(d) does not compile")?;
         let mut out = [[spotlight::Level::<T>::ZERO; 3]; POINTS];
         self.region("lines", backend, "(d)", RIG_LIGHTS * POINTS, || {
