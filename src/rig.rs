@@ -135,10 +135,14 @@ impl<T: Tier, const N: usize> Rig<T, N> {
         }
     }
 
-    /// Lights a line of points (an LED strip, a row of a pixel map): `out[t]` =
-    /// [`color`](Self::color)`(start + t·step)` for every `t < out.len()`, each light's term
-    /// within its contract as [`Light::along`]'s are (not bit for bit `color`), one light at a
-    /// time.
+    /// Lights a line of points (an LED strip, a row of a pixel map): `out[t]` is the colour
+    /// arriving at `start + t·step` for every `t < out.len()`, by [`Light::along`]'s stepping,
+    /// one light at a time.
+    ///
+    /// `Light::along` and `Rig::render_line` give every point of a row a value within the
+    /// tier's contract (`Contract::bracket`), as `at` does at each point, but not necessarily
+    /// bit for bit `at`'s value: here each light's term (see [`Light::along`] for the rows the
+    /// stepped path covers), summed and saturated as [`color`](Self::color) sums them.
     pub fn render_line(&self, start: Point, step: Point, out: &mut [[Level<T>; 3]]) {
         // By index: a fill's trip count is a division by the element size at opt-level "s".
         for t in 0..out.len() {

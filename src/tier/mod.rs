@@ -33,12 +33,17 @@
 //!    dL = |v|² · 1/|v|;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
 //!
-//! [`Light::color`] takes the same steps. [`Light::along`] (and [`Rig::render_line`]) is within
-//! the same contract but not bit for bit `at`: along a row the edge functions
-//! sin²α·(v·d)² − cos²α·|v × d|², the offset's dot product with the axis and its squared length
-//! are stepped by exact integer differences, dark and fully lit points are settled by their
-//! signs, and only the others are evaluated (see `row.rs` for the proven range; rows outside it
-//! take the screen's spans, `span.rs`, exactly as `at`). [`Light::spot`] and
+//! [`Light::color`] takes the same steps. [`Light::along`] and [`Rig::render_line`] give every
+//! point of a row a value within the tier's contract (`Contract::bracket`), as `at` does at each
+//! point, but not necessarily bit for bit `at`'s value. They settle whole runs of the row
+//! without looking at their points: a row's quadratics in t guess where it crosses the cone, and
+//! the screen's looks at the runs' ends certify them (a dark look with a lit point beyond it, or
+//! two lit looks, by the convexity of the cone and the ball; a row whose plane through the apex
+//! misses the cone is dark whole); see `span.rs`. In `fast`, the points between are lit from
+//! their offsets stepped exactly along the row at one scale (`row.rs`, which states the proven
+//! range: rows of at most 2^15 points, steps below one world unit, ends within 2^14 world units
+//! of the light on each axis, points at least 2^(k − 3) world units from the apex, 2^k being the
+//! row's scale); every other point is looked at as `at` does. [`Light::spot`] and
 //! [`Light::attenuation`] take steps 3–7 and 3–5 with 9 alone, without the box test, whatever
 //! the radius and `on`.
 //!
@@ -366,15 +371,22 @@ impl<T: Tier> Light<T> {
         Level::new(level_bits::<T>(self.light_frac(point)))
     }
 
-    /// The light arriving along a line: `out[t]` = [`at`](Self::at)`(start + t·step)` for
-    /// every `t < out.len()`, each coordinate saturating at the point format's limits (as
+    /// The light arriving along a line, at `start + t·step` for every `t < out.len()`, each
+    /// coordinate saturating at the point format's limits (as
     /// [`point_from_f64`](crate::point_from_f64) does). `step` is a displacement in the point
     /// format.
     ///
-    /// Exactly the values of [`at`](Self::at) point by point, in less time: on a line of at most
-    /// 2^15 points with steps below one world unit (an LED strip, a row of a pixel map) that
-    /// stays inside the format, the runs certainly outside the cone or certainly fully lit get
-    /// their value without a look at each point, and the rest are looked at as `at` does.
+    /// `Light::along` and `Rig::render_line` give every point of a row a value within the
+    /// tier's contract (`Contract::bracket`), as `at` does at each point, but not necessarily
+    /// bit for bit `at`'s value. On a line of at most 2^15 points with steps below one world
+    /// unit (an LED strip, a row of a pixel map) that stays inside the format, the runs
+    /// certainly outside the cone or certainly fully lit get their value without a look at
+    /// each point (exactly `at`'s); in `fast`, for a world-frame light within 2^15 world units
+    /// and a row whose ends lie within 2^14 world units of it on each axis, the other points
+    /// are lit from their offsets stepped along the row (the kernel's cone, radius and
+    /// attenuation at one scale for the whole row, without locating each point), except those
+    /// nearer the apex than 2^13 units of that scale, which, with every point of every other
+    /// row, are looked at as `at` does.
     pub fn along(&self, start: Point, step: Point, out: &mut [Level<T>]) {
         self.line_frac(start, step, out.len(), |t, x| {
             if let Some(o) = out.get_mut(t) {
@@ -414,7 +426,7 @@ impl<T: Tier> Light<T> {
             None
         };
         let evaluate = |t: usize, p: Point| match &steps {
-            Some(steps) => self.row_light_frac(steps, t, p),
+            Some(steps) => self.row_light_frac(steps, t, start, step),
             None => self.kernel_light_frac(p),
         };
         let look = |t| {
@@ -428,7 +440,7 @@ impl<T: Tier> Light<T> {
         };
         // A point that certifies nothing: by its row offset where there is one.
         let value = |t| match &steps {
-            Some(_) => evaluate(t, point_on_line(start, step, t)),
+            Some(steps) => self.row_light_frac(steps, t, start, step),
             None => look(t).1,
         };
         match screen.plan(&row, n) {
@@ -438,14 +450,14 @@ impl<T: Tier> Light<T> {
         }
     }
 
-    /// The light arriving at point `t` of a row (`p`), from its offset in `steps`: the
+    /// The light arriving at point `t` of the row `start + t·step`, from its offset in `steps`: the
     /// kernel's cone, radius and attenuation at that offset, or the kernel at `p` for a point
     /// nearer the apex than the row's scale resolves (`row.rs`).
     #[inline(never)]
-    fn row_light_frac(&self, steps: &row::Steps, t: usize, p: Point) -> u64 {
+    fn row_light_frac(&self, steps: &row::Steps, t: usize, start: Point, step: Point) -> u64 {
         let c = steps.at(t);
         if crate::fixmath::norm2_32(&c) < row::NEAR {
-            return self.kernel_light_frac(p);
+            return self.kernel_light_frac(point_on_line(start, step, t));
         }
         self.normalised_light_frac(&Normalised::new(c, steps.exp()))
     }

@@ -23,7 +23,9 @@
 //! roots are taken in 32-bit products with the coefficients to 14 bits, a table square root and
 //! a table reciprocal. The guess decides only which points are looked at: a wrong one costs
 //! looks (the walk moves point by point until a look certifies), never a value, so every point
-//! gets exactly what its own look and the kernel give it.
+//! gets what its own look and the kernel give it, or, in the runs between those the walk
+//! certifies from, its value alone (`fast` rows: from the row's stepped offsets, within the
+//! contract, and non-zero only inside K, whose margin is far wider than that path's errors).
 
 use super::verdict::Verdict;
 use crate::fixmath;
@@ -255,9 +257,10 @@ fn clamp((t1, t2): (i64, i64), last: i32) -> Option<(usize, usize)> {
 }
 
 /// Lights the points 0..n of a row through `look(t)` (the screen's verdict on point t and the
-/// light it gets, as the per-point path gives them), calling `f(t, light)` once for each: from
-/// the guessed `spans`, the runs certified dark or lit (see the module) get 0 or `lit` without a
-/// look; every other point gets its look.
+/// light it gets) and `value(t)` (the light alone, non-zero only inside K), calling
+/// `f(t, light)` once for each: from the guessed `spans`, the runs certified dark or lit (see
+/// the module) get 0 or `lit` without a look; the points of `spans.outer` get their value, and
+/// every other point its look.
 #[inline(always)]
 pub(crate) fn walk(
     n: usize,

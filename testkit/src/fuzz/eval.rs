@@ -1,5 +1,5 @@
 //! The `eval` target: every tier within its contract, in [0, 1], monotone along rays and in
-//! angle, and `along` equal to `at`.
+//! angle, and `along` within the contract at every point of rows of every length.
 
 use super::edge::{edge_lights, Seed, SQUASH};
 use super::input::{fields, fold, EvalInput, Where};
@@ -44,27 +44,36 @@ pub fn eval(data: &[u8]) {
     eval_tier::<Light<Precise>>(&light, &ancestors, world, MONOTONE[1]);
     eval_tier::<LibmLight>(&light, &ancestors, world, MONOTONE[2]);
     eval_tier::<MicromathLight>(&light, &ancestors, world, MONOTONE[3]);
-    line_equals_points::<Fast>(&light, &ancestors, world);
-    line_equals_points::<Precise>(&light, &ancestors, world);
+    let n = 1 + data
+        .iter()
+        .fold(0usize, |h, &b| h.wrapping_mul(31) ^ b as usize)
+        % 1024;
+    line_within_contract::<Fast>(&light, &ancestors, world, n);
+    line_within_contract::<Precise>(&light, &ancestors, world, n);
 }
 
-/// The line from `world` through the light's apex and beyond, in 32 steps to the apex: each
-/// fixed tier's `along` is its `light` at every point.
-fn line_equals_points<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [f64; 3]) {
+/// The line from `world` through the light's apex and beyond, in 32 steps to the apex, of `n`
+/// points (1–1 024): each fixed tier's `along` is within its contract's bracket at every point
+/// (the points of a row are exact in the point format, so the bracket is centred on them).
+fn line_within_contract<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [f64; 3], n: usize) {
     let compiled = Light::<T>::compile_placed(light, ancestors).expect("compiles");
     let apex = ancestors.apply(light.location.map(f64::from));
     let start = point_from_f64(world);
     let step = point_from_f64(std::array::from_fn(|i| (apex[i] - world[i]) / 32.0));
-    let mut out = [spotlight::Level::<T>::ZERO; 48];
+    let mut out = vec![spotlight::Level::<T>::ZERO; n];
     compiled.along(start, step, &mut out);
+    let q = T::CONTRACT.output_step;
     for (t, got) in out.iter().enumerate() {
-        let p = spotlight::point_on_line(start, step, t);
-        assert_eq!(
-            *got,
-            compiled.at(p),
-            "{}: along differs from light at t = {t} ({:?})\nlight: {light:?}\nancestors: {ancestors:?}\nstart: {world:?}",
+        let p = point_to_f64(spotlight::point_on_line(start, step, t));
+        let b = crate::contract::bracket_placed(&T::CONTRACT, light, ancestors, p);
+        let value = got.to_f64();
+        assert!(
+            (0.0..=1.0).contains(&value) && b.light.admits(value, q),
+            "{}: along outside the contract at t = {t} ({p:?}): {value} not in [{}, {}] ± q (at gives {})\nlight: {light:?}\nancestors: {ancestors:?}\nstart: {world:?}",
             T::NAME,
-            point_to_f64(p),
+            b.light.lo,
+            b.light.hi,
+            compiled.at(spotlight::point_on_line(start, step, t)).to_f64(),
         );
     }
 }
