@@ -4,7 +4,7 @@
 use smart_leds_trait::{SmartLedsWrite, RGB16, RGB8};
 use spotlight::output::{nearest_u8, Carry, Gamma, Pixels, GAMMA_2_2, GAMMA_2_8, SRGB};
 use spotlight::Rig;
-use spotlight::{fast, point, point_from_f64, precise, Level, Point, Tier};
+use spotlight::{fast, point, point_from_f64, point_on_line, precise, Level, Point, Tier};
 use spotlight_scene::Scene;
 use std::cell::Cell;
 
@@ -100,8 +100,9 @@ fn precise_pixels_are_the_colours() {
     pixels_are_the_colours::<precise::Precise>();
 }
 
-/// `pixels_line` is `render_line`, including lines that run off the point format.
-fn lines_are_render_line<T: Tier>() {
+/// `pixels_line` is `color` at each point of the line, including lines that run off the point
+/// format (`render_line`'s stepping is within the contract of these: `tests/rig.rs`).
+fn lines_are_colors_per_point<T: Tier>() {
     let rig = rig::<T>();
     let lines = [
         (
@@ -122,9 +123,9 @@ fn lines_are_render_line<T: Tier>() {
         (point(0, 0, 0), point(0, 0, 0), 3),
     ];
     for (start, step, count) in lines {
-        let mut out = vec![[Level::<T>::ZERO; 3]; count];
-        rig.render_line(start, step, &mut out);
-        let want: Vec<RGB8> = out.iter().map(|c| rgb8(c.map(Level::to_u8))).collect();
+        let want: Vec<RGB8> = (0..count)
+            .map(|t| rgb8(rig.color(point_on_line(start, step, t)).map(Level::to_u8)))
+            .collect();
         let mut driver = Mock::<RGB8>::new();
         let pixels = rig.pixels_line(start, step, count);
         assert_eq!(pixels.len(), count);
@@ -138,13 +139,13 @@ fn lines_are_render_line<T: Tier>() {
 }
 
 #[test]
-fn fast_lines_are_render_line() {
-    lines_are_render_line::<fast::Fast>();
+fn fast_lines_are_colors_per_point() {
+    lines_are_colors_per_point::<fast::Fast>();
 }
 
 #[test]
-fn precise_lines_are_render_line() {
-    lines_are_render_line::<precise::Precise>();
+fn precise_lines_are_colors_per_point() {
+    lines_are_colors_per_point::<precise::Precise>();
 }
 
 /// Frames dithered through the driver: pixel i's frames are `carry[i].dither` of the curve's

@@ -187,6 +187,57 @@ proptest! {
     }
 }
 
+/// The largest |output − reference| over the points of `rows` rows drawn as
+/// `rows_within_the_contract` draws them, where the reference's light is in (0, 1) and its
+/// bracket narrower than one output step (inside the beam, away from its edges), by `along`
+/// and by `at`; both within the contract's q + the bracket's width there.
+fn row_and_point_errors<T: Tier>(rows: usize) -> (f64, f64) {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = light().prop_flat_map(|l| (Just(l), row_near(l)));
+    let (mut row_worst, mut at_worst) = (0.0f64, 0.0f64);
+    for _ in 0..rows {
+        let (light, (start, step, n)) = strategy.new_tree(&mut runner).unwrap().current();
+        let compiled = Light::<T>::compile(&light).unwrap();
+        let mut out = vec![spotlight::Level::<T>::ZERO; n];
+        compiled.along(start, step, &mut out);
+        for (t, got) in out.iter().enumerate() {
+            let p = point_on_line(start, step, t);
+            let x = point_to_f64(p);
+            let b = T::CONTRACT.bracket(&light, x);
+            let exact = reference::light_arriving(&light, x);
+            if exact <= 0.0 || exact >= 1.0 || b.light.hi - b.light.lo >= T::CONTRACT.output_step {
+                continue;
+            }
+            row_worst = row_worst.max((got.to_f64() - exact).abs());
+            at_worst = at_worst.max((compiled.at(p).to_f64() - exact).abs());
+        }
+    }
+    (row_worst, at_worst)
+}
+
+/// Inside the beam, rows are as close to the reference as points are (within the contract's q
+/// and the bracket's width): printed, as the README's accuracy column reports them.
+#[test]
+fn rows_are_as_close_as_points_inside_the_beam() {
+    let rows = testkit::strategies::cases() as usize / 10;
+    for (name, q, (row, at)) in [
+        (
+            "fast",
+            Fast::CONTRACT.output_step,
+            row_and_point_errors::<Fast>(rows),
+        ),
+        (
+            "precise",
+            Precise::CONTRACT.output_step,
+            row_and_point_errors::<Precise>(rows),
+        ),
+    ] {
+        println!("{name}: inside the beam, |along − reference| ≤ {row:e} ({:.3} q), |at − reference| ≤ {at:e} ({:.3} q)", row / q, at / q);
+        assert!(row <= 2.0 * q && at <= 2.0 * q, "{name}: {row} {at}");
+    }
+}
+
 /// Spot factors at two points the same distance from the apex: the one the reference puts at
 /// the larger angle is never brighter by more than one output step.
 fn angle_monotone<E: Evaluate>(

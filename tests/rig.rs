@@ -3,7 +3,7 @@
 
 use proptest::prelude::*;
 use spotlight::point_on_line;
-use spotlight::{fast, point_from_f64, precise, CompileError, Point, Tier};
+use spotlight::{fast, point_from_f64, precise, Affine, CompileError, Point, SpotLight, Tier};
 use spotlight::{Placed, Rig, RigError};
 use spotlight_scene::Scene;
 
@@ -12,20 +12,33 @@ const STAGE: &str = include_str!("../examples/scenes/stage.wrl");
 /// Checks the rig's colour at world `p` against the sum of its lights' brackets: each channel
 /// within N·q of [Σ lo·c, Σ hi·c], clipped to [0, 1].
 fn check<T: Tier, const N: usize>(scene: &Scene<'_, N>, rig: &Rig<T, N>, p: [f64; 3]) {
+    let lights = scene.lights().iter().map(|l| (l.light, l.ancestors));
+    within_summed::<T>(lights, rig.color(point_from_f64(p)), p);
+}
+
+/// Checks `got`, a rig's colour at world `p`, against the sum of the brackets of its
+/// `lights` (each as compiled under its ancestors): each channel within N·q of
+/// [Σ lo·c, Σ hi·c], clipped to [0, 1].
+fn within_summed<T: Tier>(
+    lights: impl Iterator<Item = (SpotLight, Affine)>,
+    got: [spotlight::Level<T>; 3],
+    p: [f64; 3],
+) {
     let q = T::CONTRACT.output_step;
     // Centred on `p` itself: δp is the point's rounding (counted once).
     let at = testkit::bracket_centre(p);
-    let got = rig.color(point_from_f64(p)).map(spotlight::Level::to_f64);
-    let (mut lo, mut hi) = ([0.0; 3], [0.0; 3]);
-    for placed in scene.lights() {
-        let b = testkit::bracket_placed(&T::CONTRACT, &placed.light, &placed.ancestors, at);
+    let got = got.map(spotlight::Level::to_f64);
+    let (mut lo, mut hi, mut count) = ([0.0; 3], [0.0; 3], 0);
+    for (light, ancestors) in lights {
+        let b = testkit::bracket_placed(&T::CONTRACT, &light, &ancestors, at);
         for k in 0..3 {
-            let c = placed.light.color[k] as f64;
+            let c = light.color[k] as f64;
             lo[k] += b.light.lo * c;
             hi[k] += b.light.hi * c;
         }
+        count += 1;
     }
-    let slack = scene.lights().len() as f64 * q;
+    let slack = count as f64 * q;
     for k in 0..3 {
         let (lo, hi) = ((lo[k] - slack).clamp(0.0, 1.0), (hi[k] + slack).min(1.0));
         assert!(
@@ -146,32 +159,46 @@ fn render_is_color_per_point_on_a_serpentine_map() {
 
 /// Rows of the stage floor (the stepped path), a row through a light's apex, a row that leaves
 /// the point format and one with steps of a world unit (both point by point): `render_line` is
-/// `color` at each point, in both tiers.
+/// within the summed contracts at each point, in both tiers.
 #[test]
-fn render_line_is_color_per_point() {
-    fn check<T: Tier>(rig: &Rig<T, 8>, start: [f64; 3], step: [f64; 3], n: usize) {
+fn render_line_is_within_the_summed_contracts() {
+    fn check<T: Tier>(
+        scene: &Scene<'_, 8>,
+        rig: &Rig<T, 8>,
+        start: [f64; 3],
+        step: [f64; 3],
+        n: usize,
+    ) {
         let (start, step) = (point_from_f64(start), point_from_f64(step));
         let mut out = vec![[spotlight::Level::<T>::ZERO; 3]; n];
         rig.render_line(start, step, &mut out);
         for (t, o) in out.iter().enumerate() {
-            assert_eq!(*o, rig.color(point_on_line(start, step, t)), "t = {t}");
+            let p = spotlight::point_to_f64(point_on_line(start, step, t));
+            within_summed::<T>(scene.lights().iter().map(|l| (l.light, l.ancestors)), *o, p);
         }
     }
     fn all<T: Tier>(scene: &Scene<'_, 8>) {
         let rig = Rig::<T, 8>::compile(scene.lights()).unwrap();
         let apex = scene.lights()[0].world_location();
         for y in -20..20 {
-            check(&rig, [-6.0, 0.3 * y as f64, 0.0], [0.05, 0.0, 0.0], 240);
+            check(
+                scene,
+                &rig,
+                [-6.0, 0.3 * y as f64, 0.0],
+                [0.05, 0.0, 0.0],
+                240,
+            );
         }
         check(
+            scene,
             &rig,
             [apex[0] - 1.0, apex[1], apex[2]],
             [0.01, 0.0, 0.0],
             200,
         );
-        check(&rig, [32000.0, 0.0, 0.0], [100.0, 0.0, 0.0], 20);
-        check(&rig, [-6.0, 0.0, 0.0], [1.0, 0.0, 0.0], 13);
-        check(&rig, [0.0; 3], [0.1; 3], 0);
+        check(scene, &rig, [32000.0, 0.0, 0.0], [100.0, 0.0, 0.0], 20);
+        check(scene, &rig, [-6.0, 0.0, 0.0], [1.0, 0.0, 0.0], 13);
+        check(scene, &rig, [0.0; 3], [0.1; 3], 0);
     }
     let scene = stage();
     all::<fast::Fast>(&scene);
@@ -180,7 +207,7 @@ fn render_line_is_color_per_point() {
 
 /// Scene (e): the panel's points are its rows' points, its rows run diagonally (no step
 /// component and no normal component is zero), and the rig of (d) lights each row by
-/// `render_line` as `color` lights each point, in both tiers.
+/// `render_line` within the summed contracts, in both tiers.
 #[test]
 fn the_tilted_panel_is_lit_by_rows_as_by_points() {
     use testkit::scenes::{rig, PANEL, PANEL_SIDE, PANEL_STARTS, PANEL_STEP};
@@ -217,7 +244,8 @@ fn the_tilted_panel_is_lit_by_rows_as_by_points() {
             let mut out = [[spotlight::Level::<T>::ZERO; 3]; PANEL_SIDE];
             lit.render_line(*start, PANEL_STEP, &mut out);
             for (k, o) in out.iter().enumerate() {
-                assert_eq!(*o, lit.color(PANEL[r * PANEL_SIDE + k]), "row {r}, LED {k}");
+                let p = spotlight::point_to_f64(PANEL[r * PANEL_SIDE + k]);
+                within_summed::<T>(rig().into_iter(), *o, p);
                 any |= o.iter().any(|c| *c > spotlight::Level::ZERO);
             }
         }

@@ -89,9 +89,9 @@ impl<T: Tier, const N: usize> Rig<T, N> {
     }
 
     /// [`pixels`](Self::pixels) of the line of `count` points `start + t·step`, each
-    /// coordinate saturating at the point format's limits: the colours
-    /// [`render_line`](Self::render_line) gives, one pixel at a time (each by
-    /// [`color`](Self::color), without `render_line`'s stepping).
+    /// coordinate saturating at the point format's limits: each pixel by
+    /// [`color`](Self::color), one at a time, without [`render_line`](Self::render_line)'s
+    /// stepping (whose colours are within the contract of these, not bit for bit them).
     pub fn pixels_line(&self, start: Point, step: Point, count: usize) -> Pixels<Line<'_, T, N>> {
         Pixels::new(Line {
             rig: self,

@@ -348,8 +348,8 @@ impl Near {
             return None;
         }
         let mut r = [0; 3];
-        for i in 0..3 {
-            r[i] = self.hi[i].checked_add((self.lo[i] >> 15) as i32)?;
+        for ((r, &hi), &lo) in r.iter_mut().zip(&self.hi).zip(&self.lo) {
+            *r = hi.checked_add((lo >> 15) as i32)?;
         }
         Some(r)
     }

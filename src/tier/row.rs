@@ -90,7 +90,7 @@ impl Steps {
     /// The exponent of c in raw units (2^-RAW_BITS world units): v ≈ c · 2^exp.
     #[inline(always)]
     pub(crate) fn exp(&self) -> i32 {
-        self.k as i32 + RAW_BITS as i32 - 16
+        self.k as i32 + RAW_BITS - 16
     }
 }
 
