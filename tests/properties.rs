@@ -314,6 +314,59 @@ fn ray_monotone<E: Evaluate>(
     Ok(())
 }
 
+/// A row along a ray from the apex (exact points: the location on a 2⁻⁸ grid, the step a
+/// multiple of 2⁻⁸): the angle is the same at every point and the distance grows, so `along`
+/// never brightens by more than one output step from one point to the next (for ramps wide
+/// enough that the tier's angle error moves the spot factor by less than half a step).
+fn row_from_the_apex<T: Tier>(
+    light: &SpotLight,
+    step: [i32; 3],
+    first: i64,
+    n: usize,
+) -> Result<(), TestCaseError> {
+    let located = SpotLight {
+        location: light.location.map(|c| (c * 256.0).round() / 256.0),
+        ..*light
+    };
+    let compiled = Light::<T>::compile(&located).unwrap();
+    let point = |j: i64| -> [f64; 3] {
+        std::array::from_fn(|i| located.location[i] as f64 + (j * step[i] as i64) as f64 / 256.0)
+    };
+    prop_assume!(point(first + n as i64).iter().all(|c| c.abs() < 32767.0));
+    let start = point_from_f64(point(first));
+    let step = point_from_f64(step.map(|c| c as f64 / 256.0));
+    let mut out = vec![spotlight::Level::<T>::ZERO; n];
+    compiled.along(start, step, &mut out);
+    let q = T::CONTRACT.output_step;
+    for t in 1..n {
+        prop_assert!(
+            out[t].to_f64() <= out[t - 1].to_f64() + q,
+            "{}: along rose from the apex at t = {} ({} after {})",
+            T::NAME,
+            t,
+            out[t].to_f64(),
+            out[t - 1].to_f64()
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(testkit::config())]
+
+    #[test]
+    fn rows_from_the_apex_do_not_brighten(
+        (coarse, fine) in (wide_ramp(0.1), wide_ramp(2e-3)),
+        step in prop::array::uniform3(-64i32..64),
+        first in 1i64..20_000,
+        n in 1usize..300,
+    ) {
+        prop_assume!(step != [0, 0, 0]);
+        row_from_the_apex::<Fast>(&coarse, step, first, n)?;
+        row_from_the_apex::<Precise>(&fine, step, first, n)?;
+    }
+}
+
 /// A light whose axis passes through points of the format: its location on a 2⁻⁸ grid and an
 /// integer direction, with a cone from the narrowest valid cutOffAngle (the least subnormal
 /// `f32`) to π/2, hard or with a ramp, unattenuated and reaching far.
