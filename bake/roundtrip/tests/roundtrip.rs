@@ -3,9 +3,9 @@
 //! against the loader, the tiers and the map reader run here.
 
 use spotlight::Rig;
-use spotlight::{Point, Tier};
+use spotlight::{Point, Run, Tier};
 use spotlight_bake::{Files, LedMap, Unit};
-use spotlight_bake_roundtrip::{inline, stage, stage_precise};
+use spotlight_bake_roundtrip::{hard, inline, stage, stage_precise};
 use spotlight_scene::{Options, Scene, Workspace};
 
 /// The file's lights loaded and compiled at run time: each light's fields and ancestors as
@@ -62,15 +62,41 @@ fn the_baked_stage_equals_the_stage_compiled_at_run_time() {
     let map = LedMap::new(concat!(env!("OUT_DIR"), "/stage.csv")).unit(Unit::Centimetre);
     let points: Vec<Point> = map.read().unwrap();
     assert_eq!(stage::POINTS.as_slice(), points);
-    let mut baked = [[spotlight::fast::Level::ZERO; 3]; 16];
+    let mut baked = [[spotlight::Level::<stage::Tier>::ZERO; 3]; 16];
     let mut loaded = baked;
     stage::RIG.render(&stage::POINTS, &mut baked);
     rig.render(&points, &mut loaded);
     assert_eq!(baked, loaded);
-    assert!(baked
+    assert!(baked.iter().flatten().any(|l| *l > spotlight::Level::ZERO));
+    // The map's runs, as `Run::split` finds them in the points read, lit alike by rows.
+    let runs: Vec<Run> = Run::split(&points).collect();
+    assert_eq!(stage::RUNS.as_slice(), runs);
+    assert!(stage::RUNS
         .iter()
-        .flatten()
-        .any(|l| *l > spotlight::fast::Level::ZERO));
+        .flat_map(Run::points)
+        .eq(points.iter().copied()));
+    assert!(stage::RIG.rows(&stage::RUNS).eq(rig.rows(&runs)));
+}
+
+#[test]
+fn a_baked_tier_has_only_the_parts_its_lights_need() {
+    let name = std::any::type_name::<stage::Tier>();
+    assert!(name.ends_with("Only<spotlight::fast::Fast, 7>"), "{name}");
+    let name = std::any::type_name::<hard::Tier>();
+    assert!(name.ends_with("Only<spotlight::fast::Fast, 0>"), "{name}");
+    check!(hard, concat!(env!("OUT_DIR"), "/hard.wrl"), true);
+    // A light that needs a part the tier left out does not compile in it.
+    let soft = spotlight::SpotLight {
+        beam_width: 0.3,
+        cut_off_angle: 0.6,
+        ..spotlight::SpotLight::VRML97
+    };
+    let error = spotlight::Light::<hard::Tier>::compile(&soft).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        "the light needs a ramp (beamWidth below cutOffAngle), which its tier leaves out; \
+         allowed: a tier whose parts include them"
+    );
 }
 
 #[test]
@@ -88,6 +114,10 @@ fn an_xml_scene_inlining_a_gzipped_one_bakes_as_it_loads() {
         .unit(Unit::Millimetre)
         .scale(2.0);
     assert_eq!(inline::POINTS.as_slice(), map.read().unwrap());
+    assert!(inline::RUNS
+        .iter()
+        .flat_map(Run::points)
+        .eq(inline::POINTS.iter().copied()));
     assert_eq!(
         inline::POINTS[8],
         spotlight::point_from_f64([1.0, 1.0, 0.001])
