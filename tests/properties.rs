@@ -18,7 +18,7 @@ use testkit::contract::{bracket_placed, within_bracket, within_contract};
 use testkit::geometry::point_at;
 use testkit::strategies::{
     ancestors, light, light_and_point, line_near, location, log_uniform, placed_light_and_point,
-    unit_vector, wide_ramp,
+    row_near, unit_vector, wide_ramp,
 };
 
 fn world_contract<E: Evaluate>(light: &SpotLight, p: [f64; 3]) -> Result<(), TestCaseError> {
@@ -136,17 +136,31 @@ proptest! {
     }
 }
 
-/// `along` gives what `light` gives at each point of the line.
-fn line_equals_points<T: Tier>(
+/// Every point `along` lights is within the contract's bracket at that point (the points of a
+/// row are exact in the point format, so the bracket is centred on them).
+fn line_within_contract<T: Tier>(
     light: &SpotLight,
     (start, step, n): (Point, Point, usize),
 ) -> Result<(), TestCaseError> {
     let compiled = Light::<T>::compile(light).expect("a valid light compiles");
     let mut out = vec![spotlight::Level::<T>::ZERO; n];
     compiled.along(start, step, &mut out);
+    let q = T::CONTRACT.output_step;
     for (t, got) in out.iter().enumerate() {
-        let p = point_on_line(start, step, t);
-        prop_assert_eq!(*got, compiled.at(p), "t = {} at {:?}", t, point_to_f64(p));
+        let p = point_to_f64(point_on_line(start, step, t));
+        let b = T::CONTRACT.bracket(light, p);
+        let value = got.to_f64();
+        prop_assert!(
+            (0.0..=1.0).contains(&value) && b.light.admits(value, q),
+            "{}: t = {} at {:?}: {} outside [{}, {}] ± q (at gives {})",
+            T::NAME,
+            t,
+            p,
+            value,
+            b.light.lo,
+            b.light.hi,
+            compiled.at(point_on_line(start, step, t)).to_f64()
+        );
     }
     Ok(())
 }
@@ -155,11 +169,72 @@ proptest! {
     #![proptest_config(testkit::config())]
 
     #[test]
-    fn lines_equal_points(
+    fn lines_within_the_contract(
         (light, line) in light().prop_flat_map(|l| (Just(l), line_near(l))),
     ) {
-        line_equals_points::<Fast>(&light, line)?;
-        line_equals_points::<Precise>(&light, line)?;
+        line_within_contract::<Fast>(&light, line)?;
+        line_within_contract::<Precise>(&light, line)?;
+    }
+
+    /// Rows of 1–1 024 points: across the cone, along its axis, tangent to its edge, through
+    /// the apex and at the edge of the point range.
+    #[test]
+    fn rows_within_the_contract(
+        (light, line) in light().prop_flat_map(|l| (Just(l), row_near(l))),
+    ) {
+        line_within_contract::<Fast>(&light, line)?;
+        line_within_contract::<Precise>(&light, line)?;
+    }
+}
+
+/// The largest |output − reference| over the points of `rows` rows drawn as
+/// `rows_within_the_contract` draws them, where the reference's light is in (0, 1) and its
+/// bracket narrower than one output step (inside the beam, away from its edges), by `along`
+/// and by `at`; both within the contract's q + the bracket's width there.
+fn row_and_point_errors<T: Tier>(rows: usize) -> (f64, f64) {
+    use proptest::strategy::ValueTree;
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let strategy = light().prop_flat_map(|l| (Just(l), row_near(l)));
+    let (mut row_worst, mut at_worst) = (0.0f64, 0.0f64);
+    for _ in 0..rows {
+        let (light, (start, step, n)) = strategy.new_tree(&mut runner).unwrap().current();
+        let compiled = Light::<T>::compile(&light).unwrap();
+        let mut out = vec![spotlight::Level::<T>::ZERO; n];
+        compiled.along(start, step, &mut out);
+        for (t, got) in out.iter().enumerate() {
+            let p = point_on_line(start, step, t);
+            let x = point_to_f64(p);
+            let b = T::CONTRACT.bracket(&light, x);
+            let exact = reference::light_arriving(&light, x);
+            if exact <= 0.0 || exact >= 1.0 || b.light.hi - b.light.lo >= T::CONTRACT.output_step {
+                continue;
+            }
+            row_worst = row_worst.max((got.to_f64() - exact).abs());
+            at_worst = at_worst.max((compiled.at(p).to_f64() - exact).abs());
+        }
+    }
+    (row_worst, at_worst)
+}
+
+/// Inside the beam, rows are as close to the reference as points are (within the contract's q
+/// and the bracket's width): printed, as the README's accuracy column reports them.
+#[test]
+fn rows_are_as_close_as_points_inside_the_beam() {
+    let rows = testkit::strategies::cases() as usize / 10;
+    for (name, q, (row, at)) in [
+        (
+            "fast",
+            Fast::CONTRACT.output_step,
+            row_and_point_errors::<Fast>(rows),
+        ),
+        (
+            "precise",
+            Precise::CONTRACT.output_step,
+            row_and_point_errors::<Precise>(rows),
+        ),
+    ] {
+        println!("{name}: inside the beam, |along − reference| ≤ {row:e} ({:.3} q), |at − reference| ≤ {at:e} ({:.3} q)", row / q, at / q);
+        assert!(row <= 2.0 * q && at <= 2.0 * q, "{name}: {row} {at}");
     }
 }
 
@@ -237,6 +312,59 @@ fn ray_monotone<E: Evaluate>(
         E::NAME
     );
     Ok(())
+}
+
+/// A row along a ray from the apex (exact points: the location on a 2⁻⁸ grid, the step a
+/// multiple of 2⁻⁸): the angle is the same at every point and the distance grows, so `along`
+/// never brightens by more than one output step from one point to the next (for ramps wide
+/// enough that the tier's angle error moves the spot factor by less than half a step).
+fn row_from_the_apex<T: Tier>(
+    light: &SpotLight,
+    step: [i32; 3],
+    first: i64,
+    n: usize,
+) -> Result<(), TestCaseError> {
+    let located = SpotLight {
+        location: light.location.map(|c| (c * 256.0).round() / 256.0),
+        ..*light
+    };
+    let compiled = Light::<T>::compile(&located).unwrap();
+    let point = |j: i64| -> [f64; 3] {
+        std::array::from_fn(|i| located.location[i] as f64 + (j * step[i] as i64) as f64 / 256.0)
+    };
+    prop_assume!(point(first + n as i64).iter().all(|c| c.abs() < 32767.0));
+    let start = point_from_f64(point(first));
+    let step = point_from_f64(step.map(|c| c as f64 / 256.0));
+    let mut out = vec![spotlight::Level::<T>::ZERO; n];
+    compiled.along(start, step, &mut out);
+    let q = T::CONTRACT.output_step;
+    for t in 1..n {
+        prop_assert!(
+            out[t].to_f64() <= out[t - 1].to_f64() + q,
+            "{}: along rose from the apex at t = {} ({} after {})",
+            T::NAME,
+            t,
+            out[t].to_f64(),
+            out[t - 1].to_f64()
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(testkit::config())]
+
+    #[test]
+    fn rows_from_the_apex_do_not_brighten(
+        (coarse, fine) in (wide_ramp(0.1), wide_ramp(2e-3)),
+        step in prop::array::uniform3(-64i32..64),
+        first in 1i64..20_000,
+        n in 1usize..300,
+    ) {
+        prop_assume!(step != [0, 0, 0]);
+        row_from_the_apex::<Fast>(&coarse, step, first, n)?;
+        row_from_the_apex::<Precise>(&fine, step, first, n)?;
+    }
 }
 
 /// A light whose axis passes through points of the format: its location on a 2⁻⁸ grid and an

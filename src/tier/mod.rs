@@ -33,13 +33,19 @@
 //!    dL = |v|² · 1/|v|;
 //! 10. on × attenuation × spot × intensity, rounded once to the tier's level.
 //!
-//! [`Light::color`] takes the same steps. [`Light::along`] (and [`Rig::render_line`]) takes them
-//! for a row's points at one scale, and settles whole runs of the row without looking at their
-//! points: a row's quadratics in t guess where it crosses the cone, and the screen's looks at the
-//! runs' ends certify them (a dark look with a lit point beyond it, or two lit looks, by the
-//! convexity of the cone and the ball; a row whose plane through the apex misses the cone is
-//! dark whole); see `span.rs`. [`Light::spot`] and [`Light::attenuation`] take steps 3–7 and
-//! 3–5 with 9 alone, without the box test, whatever the radius and `on`.
+//! [`Light::color`] takes the same steps. [`Light::along`] and [`Rig::render_line`] give every
+//! point of a row a value within the tier's contract (`Contract::bracket`), as `at` does at each
+//! point, but not necessarily bit for bit `at`'s value. They settle whole runs of the row
+//! without looking at their points: a row's quadratics in t guess where it crosses the cone, and
+//! the screen's looks at the runs' ends certify them (a dark look with a lit point beyond it, or
+//! two lit looks, by the convexity of the cone and the ball; a row whose plane through the apex
+//! misses the cone is dark whole); see `span.rs`. In `fast`, the points between are lit from
+//! their offsets stepped exactly along the row at one scale (`row.rs`, which states the proven
+//! range: rows of at most 2^15 points, steps below one world unit, ends within 2^14 world units
+//! of the light on each axis, points at least 2^(k − 3) world units from the apex, 2^k being the
+//! row's scale); every other point is looked at as `at` does. [`Light::spot`] and
+//! [`Light::attenuation`] take steps 3–7 and 3–5 with 9 alone, without the box test, whatever
+//! the radius and `on`.
 //!
 //! [`Rig::render_line`]: crate::Rig::render_line
 //!
@@ -54,6 +60,7 @@ mod offset;
 mod only;
 mod radius;
 mod raw;
+mod row;
 pub(crate) mod screen;
 mod span;
 mod verdict;
@@ -73,7 +80,7 @@ use arith::{fraction, gain, level_bits, one, ConeWidth, FalloffWidth, RadiusWidt
 use cone::Cone;
 use core::marker::PhantomData;
 use falloff::Falloff;
-use offset::{Frame, Located, Near};
+use offset::{Frame, Located, Near, Normalised};
 use radius::Radius;
 use screen::Screen;
 use verdict::Verdict;
@@ -399,15 +406,22 @@ impl<T: Tier> Light<T> {
         Level::new(level_bits::<T>(self.light_frac(point)))
     }
 
-    /// The light arriving along a line: `out[t]` = [`at`](Self::at)`(start + t·step)` for
-    /// every `t < out.len()`, each coordinate saturating at the point format's limits (as
+    /// The light arriving along a line, at `start + t·step` for every `t < out.len()`, each
+    /// coordinate saturating at the point format's limits (as
     /// [`point_from_f64`](crate::point_from_f64) does). `step` is a displacement in the point
     /// format.
     ///
-    /// Exactly the values of [`at`](Self::at) point by point, in less time: on a line of at most
-    /// 2^15 points with steps below one world unit (an LED strip, a row of a pixel map) that
-    /// stays inside the format, the runs certainly outside the cone or certainly fully lit get
-    /// their value without a look at each point, and the rest are looked at as `at` does.
+    /// `Light::along` and `Rig::render_line` give every point of a row a value within the
+    /// tier's contract (`Contract::bracket`), as `at` does at each point, but not necessarily
+    /// bit for bit `at`'s value. On a line of at most 2^15 points with steps below one world
+    /// unit (an LED strip, a row of a pixel map) that stays inside the format, the runs
+    /// certainly outside the cone or certainly fully lit get their value without a look at
+    /// each point (exactly `at`'s); in `fast`, for a world-frame light within 2^15 world units
+    /// and a row whose ends lie within 2^14 world units of it on each axis, the other points
+    /// are lit from their offsets stepped along the row (the kernel's cone, radius and
+    /// attenuation at one scale for the whole row, without locating each point), except those
+    /// nearer the apex than 2^13 units of that scale, which, with every point of every other
+    /// row, are looked at as `at` does.
     pub fn along(&self, start: Point, step: Point, out: &mut [Level<T>]) {
         self.line_frac(start, step, out.len(), |t, x| {
             if let Some(o) = out.get_mut(t) {
@@ -437,15 +451,50 @@ impl<T: Tier> Light<T> {
             (0..n).for_each(|t| f(t, self.light_frac(point_on_line(start, step, t))));
             return;
         };
+        // The narrow width's rows step their offsets (`row.rs`); the wide width's points take
+        // the kernel.
+        let steps = if T::OPERAND_BITS <= row::OPERAND_BITS {
+            self.near
+                .rounded()
+                .and_then(|apex| row::Steps::new(&apex, start, step, n))
+        } else {
+            None
+        };
+        let evaluate = |t: usize, p: Point| match &steps {
+            Some(steps) => self.row_light_frac(steps, t, start, step),
+            None => self.kernel_light_frac(p),
+        };
         let look = |t| {
             let (verdict, p) = screen.look(&row, t);
-            (verdict, self.settle(verdict, p))
+            let x = match verdict {
+                Verdict::Dark => 0,
+                Verdict::Lit => self.full(),
+                Verdict::Unknown => evaluate(t, p),
+            };
+            (verdict, x)
+        };
+        // A point that certifies nothing: by its row offset where there is one.
+        let value = |t| match &steps {
+            Some(steps) => self.row_light_frac(steps, t, start, step),
+            None => look(t).1,
         };
         match screen.plan(&row, n) {
-            span::Plan::Walk(spans) => span::walk(n, spans, self.full(), look, f),
+            span::Plan::Walk(spans) => span::walk(n, spans, self.full(), &look, &value, f),
             span::Plan::Dark => (0..n).for_each(|t| f(t, 0)),
-            span::Plan::Each => (0..n).for_each(|t| f(t, look(t).1)),
+            span::Plan::Each => (0..n).for_each(|t| f(t, value(t))),
         }
+    }
+
+    /// The light arriving at point `t` of the row `start + t·step`, from its offset in `steps`: the
+    /// kernel's cone, radius and attenuation at that offset, or the kernel at `p` for a point
+    /// nearer the apex than the row's scale resolves (`row.rs`).
+    #[inline(never)]
+    fn row_light_frac(&self, steps: &row::Steps, t: usize, start: Point, step: Point) -> u64 {
+        let c = steps.at(t);
+        if crate::fixmath::norm2_32(&c) < row::NEAR {
+            return self.kernel_light_frac(point_on_line(start, step, t));
+        }
+        self.normalised_light_frac(&Normalised::new(c, steps.exp()))
     }
 
     /// A light arriving `x` (Q`FRAC_BITS`) times the light's colour, as levels: what
@@ -534,17 +583,23 @@ impl<T: Tier> Light<T> {
             Located::Outside => return 0,
             Located::At(n) => n,
         };
+        self.normalised_light_frac(&n)
+    }
+
+    /// The light arriving at the offset `n` (not the apex): steps 6–10.
+    #[inline(always)]
+    fn normalised_light_frac(&self, n: &Normalised) -> u64 {
         let s = T::dot(&n.u, &self.direction);
         if s <= 0 {
             return 0;
         }
         // The cone first: it rejects more points than the radius in most scenes.
-        let spot = T::Cone::spot::<T>(&self.cone, &n, &self.direction, s);
-        if spot == 0 || !T::Radius::contains(&self.radius, &n) {
+        let spot = T::Cone::spot::<T>(&self.cone, n, &self.direction, s);
+        if spot == 0 || !T::Radius::contains(&self.radius, n) {
             return 0;
         }
         let attenuated = if arith::has::<T>(arith::ATTENUATION) && self.falloff.within_radius {
-            T::mul_frac(spot, T::Falloff::attenuation::<T>(&self.falloff, &n))
+            T::mul_frac(spot, T::Falloff::attenuation::<T>(&self.falloff, n))
         } else {
             spot
         };
