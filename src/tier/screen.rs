@@ -54,6 +54,13 @@ pub(crate) struct Screen {
     lit: Option<Edge>,
     /// The radius, for a bounded light.
     radius: Option<RadiusBand>,
+    /// A power of two above r·(1 + margin) + 1 in point units (`u32::MAX` for an unbounded
+    /// light, or one whose radius reaches 2³¹ point units): a point with some |dᵢ| at least
+    /// this is beyond the radius (d being at most one unit from v on each axis).
+    far: u32,
+    /// The edges as [`classify`](Self::classify) compares them, for a light whose edges are
+    /// both in the cosine form (`None` otherwise).
+    cosines: Option<Cosines>,
     /// The edges for guessing a row's spans (`None` when the cone reaches π/2).
     guide: Option<Guide>,
 }
@@ -67,6 +74,28 @@ pub(crate) struct Row {
     step: [i32; 3],
     k: u32,
     limits: (u32, u32),
+}
+
+/// A light's dark and lit edges, both in the cosine form: cos²α in Q16 ([`Edge::Cosine`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Cosines {
+    dark: u32,
+    lit: Option<u32>,
+}
+
+impl Cosines {
+    /// From the screen's edges: `None` unless the dark edge is in the cosine form and the lit
+    /// one is too or absent.
+    const fn new(dark: Option<Edge>, lit: Option<Edge>) -> Option<Cosines> {
+        match (dark, lit) {
+            (Some(Edge::Cosine(dark)), None) => Some(Cosines { dark, lit: None }),
+            (Some(Edge::Cosine(dark)), Some(Edge::Cosine(lit))) => Some(Cosines {
+                dark,
+                lit: Some(lit),
+            }),
+            _ => None,
+        }
+    }
 }
 
 /// An angle α to compare θ with, in the better conditioned of two forms.
@@ -176,18 +205,25 @@ impl Screen {
         radius: Option<f64>,
         attenuates: bool,
     ) -> Screen {
+        let dark = Edge::new(cut_off + MARGIN);
+        let lit_edge = if attenuates {
+            None
+        } else {
+            Edge::new(lit - MARGIN)
+        };
         Screen {
             floor,
             direction,
-            dark: Edge::new(cut_off + MARGIN),
-            lit: if attenuates {
-                None
-            } else {
-                Edge::new(lit - MARGIN)
-            },
+            dark,
+            lit: lit_edge,
+            cosines: Cosines::new(dark, lit_edge),
             radius: match radius {
                 Some(r) => Some(RadiusBand::new(r / crate::format::POINT_RESOLUTION)),
                 None => None,
+            },
+            far: match radius {
+                Some(r) => far(r / crate::format::POINT_RESOLUTION),
+                None => u32::MAX,
             },
             guide: if cut_off + MARGIN < HALF_PI {
                 Some(Guide {
@@ -221,9 +257,67 @@ impl Screen {
         }
     }
 
-    /// Looks at `point`.
+    /// Looks at `point`: the verdict [`decide`](Self::decide) gives on its offset.
+    ///
+    /// For a light whose edges are both in the cosine form ([`Cosines`]), the common verdicts
+    /// come first and with the fewest live values (the Cortex-M0 has eight low registers):
+    /// beyond the radius's box (`far`, no multiply), behind the light (one dot product),
+    /// outside the cone (|c|² and one square more); only a point inside the dark edge is
+    /// tested against the radius and the lit edge. Other lights take [`decide`](Self::decide).
     #[inline(never)]
     pub(crate) fn classify(&self, point: Point) -> Verdict {
+        let Some(cosines) = self.cosines else {
+            return self.classify_general(point);
+        };
+        let f = &self.floor;
+        let Some(d0) = point[0].to_bits().checked_sub(f[0]) else {
+            return Verdict::Unknown;
+        };
+        let Some(d1) = point[1].to_bits().checked_sub(f[1]) else {
+            return Verdict::Unknown;
+        };
+        let Some(d2) = point[2].to_bits().checked_sub(f[2]) else {
+            return Verdict::Unknown;
+        };
+        // x ^ (x >> 31) is |x| for x ≥ 0 and |x| − 1 below, so the OR is below 2^b exactly
+        // when every dᵢ is in [−2^b, 2^b).
+        let m = ((d0 ^ (d0 >> 31)) | (d1 ^ (d1 >> 31)) | (d2 ^ (d2 >> 31))) as u32;
+        if m >= self.far {
+            // Some |dᵢ| ≥ far, so |v| ≥ far − 1 > r·(1 + margin).
+            return Verdict::Dark;
+        }
+        if m < 1 << (NEAR_BITS - 1) {
+            return Verdict::Unknown;
+        }
+        let k = scale(m);
+        // The largest |cᵢ| is at least 2^13 (the OR's top bit is one dᵢ's), each cᵢ in
+        // [−2^15, 2^15): |c|² ≥ 2^26, as `decide` requires.
+        let c = [d0 >> k, d1 >> k, d2 >> k];
+        let s = fixmath::dot32(&c, &self.direction);
+        if s <= 0 {
+            // θ ≥ π/2 (the dark edge is below it).
+            return Verdict::Dark;
+        }
+        let n2 = fixmath::norm2_32(&c);
+        let x = s as u32 >> PRODUCT_SHIFT;
+        let s2 = x * x;
+        if s2 <= fixmath::mul_hi16(n2, cosines.dark) {
+            return Verdict::Dark;
+        }
+        let (outer, inner) = self.limits(k);
+        if n2 > outer {
+            return Verdict::Dark;
+        }
+        match cosines.lit {
+            Some(lit) if n2 <= inner && s2 > fixmath::mul_hi16(n2, lit) => Verdict::Lit,
+            _ => Verdict::Unknown,
+        }
+    }
+
+    /// [`classify`](Self::classify) for a light with an edge in the tangent form or none
+    /// (a cone reaching π/2).
+    #[inline(never)]
+    fn classify_general(&self, point: Point) -> Verdict {
         let mut d = [0i32; 3];
         for i in 0..3 {
             match point[i].to_bits().checked_sub(self.floor[i]) {
@@ -326,6 +420,24 @@ impl Screen {
             Some(lit) if n2 <= inner && lit.below(s2, n2, w2) => Verdict::Lit,
             _ => Verdict::Unknown,
         }
+    }
+}
+
+/// The least power of two above r·(1 + [`MARGIN`]) + 1 for a radius of `r` point units,
+/// `u32::MAX` when that is not below 2³¹.
+const fn far(r: f64) -> u32 {
+    let bound = r * (1.0 + MARGIN) + 1.0;
+    let mut far = 1u32;
+    while far < 1 << 31 {
+        if far as f64 > bound {
+            return far;
+        }
+        far <<= 1;
+    }
+    if far as f64 > bound {
+        far
+    } else {
+        u32::MAX
     }
 }
 
