@@ -71,6 +71,24 @@ fn bit_length_search(x: u32) -> u32 {
     n + NIBBLE_BITS[(x & 15) as usize] as u32
 }
 
+/// [`bit_length`] of `x` < 2^16, quickest for small `x`: `CLZ` where the target has it, else
+/// one comparison per nibble from the bottom and a table (2–5 instructions for x < 16 on a
+/// Cortex-M0, where the screen's scale of an offset a few world units long lands).
+#[inline(always)]
+pub(crate) fn bit_length16(x: u32) -> u32 {
+    if CLZ {
+        32 - x.leading_zeros()
+    } else if x < 1 << 4 {
+        NIBBLE_BITS[x as usize] as u32
+    } else if x < 1 << 8 {
+        4 + NIBBLE_BITS[(x >> 4) as usize] as u32
+    } else if x < 1 << 12 {
+        8 + NIBBLE_BITS[(x >> 8) as usize] as u32
+    } else {
+        12 + NIBBLE_BITS[((x >> 12) & 15) as usize] as u32
+    }
+}
+
 /// The significant bits of each nibble.
 const NIBBLE_BITS: [u8; 16] = [0, 1, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4];
 
@@ -121,6 +139,9 @@ mod tests {
         {
             assert_eq!(bit_length(x), 32 - x.leading_zeros(), "{x}");
             assert_eq!(bit_length_search(x), 32 - x.leading_zeros(), "{x}");
+            if x < 1 << 16 {
+                assert_eq!(bit_length16(x), 32 - x.leading_zeros(), "{x}");
+            }
         }
         for e in 0..64 {
             for x in [1u64 << e, (1u64 << e) - 1, (1u64 << e) | 1, u64::MAX >> e] {

@@ -30,6 +30,11 @@ pub(crate) const MARGIN: f64 = 1.0 / 256.0;
 /// to the kernel.
 const NEAR_BITS: u32 = 14;
 
+/// For a light with [`Cosines`], points closer to the location than 2^14 point units (1/4
+/// world unit) on every axis are left to the kernel, so that the scaled offset's largest
+/// component has 15 bits.
+const COSINE_NEAR_BITS: u32 = 14;
+
 /// The look's operands are at most 2^15 in magnitude (2^15 only as the floor of a negative).
 const OPERAND_BITS: u32 = 15;
 
@@ -76,7 +81,13 @@ pub(crate) struct Row {
     limits: (u32, u32),
 }
 
-/// A light's dark and lit edges, both in the cosine form: cos²α in Q16 ([`Edge::Cosine`]).
+/// A light's dark and lit edges, both in the cosine form: cos²α in Q16 ([`Edge::Cosine`]),
+/// as [`Screen::classify`] compares them: θ ≥ α (dark) when x² ≤ ⌊|c|² / 2^16⌋·cos²α and θ < α
+/// (lit) when x² > (⌊|c|² / 2^16⌋ + 1)·cos²α, x = (c·d) ≫ 14, c the offset scaled so that its
+/// largest component has 15 bits. The floor makes each test stricter than the exact
+/// x² against |c|²·cos²α (never looser), at most 2⁻¹² relative in cos²α (2⁻¹³·cot θ in angle);
+/// c's rounding and x's truncation are half what [`Screen::decide`] allows (|c| ≥ 2^14), so
+/// the look's angle stays within the 10⁻³ rad of the cosine form.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Cosines {
     dark: u32,
@@ -257,16 +268,20 @@ impl Screen {
         }
     }
 
-    /// Looks at `point`: the verdict [`decide`](Self::decide) gives on its offset.
+    /// Looks at `point`: the verdict [`decide`](Self::decide) gives on its offset, or for a
+    /// point nearer the apex than [`decide`] allows, `Unknown`.
     ///
     /// For a light whose edges are both in the cosine form ([`Cosines`]), the common verdicts
     /// come first and with the fewest live values (the Cortex-M0 has eight low registers):
     /// beyond the radius's box (`far`, no multiply), behind the light (one dot product),
     /// outside the cone (|c|² and one square more); only a point inside the dark edge is
-    /// tested against the radius and the lit edge. Other lights take [`decide`](Self::decide).
+    /// tested against the radius and the lit edge. The offset is scaled by any power of two
+    /// (not only of four) so that its largest component has 15 bits, which lets |c|² enter
+    /// the cosine comparisons through its top 16 bits (one multiply each; see [`Cosines`]).
+    /// Other lights take [`classify_general`](Self::classify_general).
     #[inline(never)]
     pub(crate) fn classify(&self, point: Point) -> Verdict {
-        let Some(cosines) = self.cosines else {
+        let Some(cosines) = &self.cosines else {
             return self.classify_general(point);
         };
         let f = &self.floor;
@@ -286,22 +301,27 @@ impl Screen {
             // Some |dᵢ| ≥ far, so |v| ≥ far − 1 > r·(1 + margin).
             return Verdict::Dark;
         }
-        if m < 1 << (NEAR_BITS - 1) {
+        if m < 1 << COSINE_NEAR_BITS {
             return Verdict::Unknown;
         }
-        let k = scale(m);
-        // The largest |cᵢ| is at least 2^13 (the OR's top bit is one dᵢ's), each cᵢ in
-        // [−2^15, 2^15): |c|² ≥ 2^26, as `decide` requires.
-        let c = [d0 >> k, d1 >> k, d2 >> k];
-        let s = fixmath::dot32(&c, &self.direction);
+        // The least k with m ≫ k below 2^15: each cᵢ = dᵢ ≫ k in [−2^15, 2^15), and the
+        // largest |cᵢ| at least 2^14 (the OR's top bit is one dᵢ's), so |c|² is in
+        // [2^28, 3·2^30] and c·d below √3·2^29.
+        let k = fixmath::bit_length16(m >> OPERAND_BITS);
+        let (c0, c1, c2) = (d0 >> k, d1 >> k, d2 >> k);
+        let dir = &self.direction;
+        let s = c0 * dir[0] + c1 * dir[1] + c2 * dir[2];
         if s <= 0 {
             // θ ≥ π/2 (the dark edge is below it).
             return Verdict::Dark;
         }
-        let n2 = fixmath::norm2_32(&c);
+        let n2 = (c0 * c0) as u32 + (c1 * c1) as u32 + (c2 * c2) as u32;
+        // |c|² ≫ 16 is in [2^12, 3·2^14]: times a cos² in Q16 it stays below 3·2^30 + 2^16,
+        // and its truncation only makes each cone test stricter than with |c|² itself.
+        let h = n2 >> 16;
         let x = s as u32 >> PRODUCT_SHIFT;
         let s2 = x * x;
-        if s2 <= fixmath::mul_hi16(n2, cosines.dark) {
+        if s2 <= h * cosines.dark {
             return Verdict::Dark;
         }
         let (outer, inner) = self.limits(k);
@@ -309,7 +329,7 @@ impl Screen {
             return Verdict::Dark;
         }
         match cosines.lit {
-            Some(lit) if n2 <= inner && s2 > fixmath::mul_hi16(n2, lit) => Verdict::Lit,
+            Some(lit) if n2 <= inner && s2 > (h + 1) * lit => Verdict::Lit,
             _ => Verdict::Unknown,
         }
     }
