@@ -474,7 +474,7 @@ impl<T: Tier> Light<T> {
             return 0;
         }
         match (&self.screen, self.near.usable) {
-            (Some(screen), true) => self.settle(screen.classify(point), point),
+            (Some(screen), true) => self.settle(screen.classify(&point), point),
             _ => self.kernel_light_frac(point),
         }
     }

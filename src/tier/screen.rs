@@ -63,9 +63,13 @@ pub(crate) struct Screen {
     /// light, or one whose radius reaches 2³¹ point units): a point with some |dᵢ| at least
     /// this is beyond the radius (d being at most one unit from v on each axis).
     far: u32,
+    /// For [`classify`](Self::classify)'s scale k (m below 2^(15 + k), m the OR of the offset's
+    /// magnitudes): k below this puts every point inside r·(1 − margin), no radius test
+    /// needed (0 when no k does; `u32::MAX` for an unbounded light).
+    within: u32,
     /// The edges as [`classify`](Self::classify) compares them, for a light whose edges are
-    /// both in the cosine form (`None` otherwise).
-    cosines: Option<Cosines>,
+    /// both in the cosine form (`dark` 0 otherwise).
+    cosines: Cosines,
     /// The edges for guessing a row's spans (`None` when the cone reaches π/2).
     guide: Option<Guide>,
 }
@@ -90,21 +94,24 @@ pub(crate) struct Row {
 /// the look's angle stays within the 10⁻³ rad of the cosine form.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Cosines {
+    /// cos² of the dark edge in Q16, in (0, 2^16) (`Edge::Cosine` angles); 0 for a light
+    /// without the cosine form.
     dark: u32,
+    /// cos² of the lit edge in Q16, if any.
     lit: Option<u32>,
 }
 
 impl Cosines {
-    /// From the screen's edges: `None` unless the dark edge is in the cosine form and the lit
-    /// one is too or absent.
-    const fn new(dark: Option<Edge>, lit: Option<Edge>) -> Option<Cosines> {
+    /// From the screen's edges: `dark` 0 (take [`Screen::classify_general`]) unless the dark
+    /// edge is in the cosine form and the lit one is too or absent.
+    const fn new(dark: Option<Edge>, lit: Option<Edge>) -> Cosines {
         match (dark, lit) {
-            (Some(Edge::Cosine(dark)), None) => Some(Cosines { dark, lit: None }),
-            (Some(Edge::Cosine(dark)), Some(Edge::Cosine(lit))) => Some(Cosines {
+            (Some(Edge::Cosine(dark)), None) => Cosines { dark, lit: None },
+            (Some(Edge::Cosine(dark)), Some(Edge::Cosine(lit))) => Cosines {
                 dark,
                 lit: Some(lit),
-            }),
-            _ => None,
+            },
+            _ => Cosines { dark: 0, lit: None },
         }
     }
 }
@@ -236,6 +243,10 @@ impl Screen {
                 Some(r) => far(r / crate::format::POINT_RESOLUTION),
                 None => u32::MAX,
             },
+            within: match radius {
+                Some(r) => within(r / crate::format::POINT_RESOLUTION),
+                None => u32::MAX,
+            },
             guide: if cut_off + MARGIN < HALF_PI {
                 Some(Guide {
                     dark: cos2_q16(cut_off + MARGIN),
@@ -280,10 +291,11 @@ impl Screen {
     /// the cosine comparisons through its top 16 bits (one multiply each; see [`Cosines`]).
     /// Other lights take [`classify_general`](Self::classify_general).
     #[inline(never)]
-    pub(crate) fn classify(&self, point: Point) -> Verdict {
-        let Some(cosines) = &self.cosines else {
+    pub(crate) fn classify(&self, point: &Point) -> Verdict {
+        let cosines = &self.cosines;
+        if cosines.dark == 0 {
             return self.classify_general(point);
-        };
+        }
         let f = &self.floor;
         let Some(d0) = point[0].to_bits().checked_sub(f[0]) else {
             return Verdict::Unknown;
@@ -324,12 +336,18 @@ impl Screen {
         if s2 <= h * cosines.dark {
             return Verdict::Dark;
         }
-        let (outer, inner) = self.limits(k);
-        if n2 > outer {
-            return Verdict::Dark;
+        if k >= self.within {
+            // Perhaps near the radius: the band's squares at this scale.
+            let (outer, inner) = self.limits(k);
+            if n2 > outer {
+                return Verdict::Dark;
+            }
+            if n2 > inner {
+                return Verdict::Unknown;
+            }
         }
         match cosines.lit {
-            Some(lit) if n2 <= inner && s2 > (h + 1) * lit => Verdict::Lit,
+            Some(lit) if s2 > (h + 1) * lit => Verdict::Lit,
             _ => Verdict::Unknown,
         }
     }
@@ -337,7 +355,7 @@ impl Screen {
     /// [`classify`](Self::classify) for a light with an edge in the tangent form or none
     /// (a cone reaching π/2).
     #[inline(never)]
-    fn classify_general(&self, point: Point) -> Verdict {
+    fn classify_general(&self, point: &Point) -> Verdict {
         let mut d = [0i32; 3];
         for i in 0..3 {
             match point[i].to_bits().checked_sub(self.floor[i]) {
@@ -352,6 +370,12 @@ impl Screen {
         }
         let k = scale(m);
         self.decide(&d.map(|x| x >> k), self.limits(k))
+    }
+
+    /// Whether [`classify`](Self::classify) takes its lean path for this light.
+    #[cfg(test)]
+    pub(crate) fn is_cosine_form(&self) -> bool {
+        self.cosines.dark != 0
     }
 
     /// A line of points `start + t·step`, t < `n`, for [`look`](Self::look): `None` for one
@@ -461,6 +485,25 @@ const fn far(r: f64) -> u32 {
     }
 }
 
+/// For a radius of `r` point units: b − 14 for the largest b ≤ 31 with
+/// √3·(2^b + 1) ≤ r·(1 − [`MARGIN`]), 0 when b < 15 (or none). A point whose offset's OR of
+/// magnitudes is below 2^(15 + k) for k < this has every |dᵢ| ≤ 2^b, so |v| ≤ √3·2^b + √3
+/// (v being within one unit of d on each axis): inside r·(1 − margin).
+const fn within(r: f64) -> u32 {
+    let bound = r * (1.0 - MARGIN) / SQRT_3;
+    let mut b = 31;
+    while b >= 15 {
+        if math::ldexp(1.0, b) + 1.0 <= bound {
+            return (b - 14) as u32;
+        }
+        b -= 1;
+    }
+    0
+}
+
+/// √3, rounded up (so that bounds divided by it stay below the exact ones).
+const SQRT_3: f64 = 1.732_050_807_568_877_4;
+
 /// cos²α in Q16.
 const fn cos2_q16(angle: f64) -> u32 {
     let (_, c) = math::sin_cos(angle);
@@ -525,6 +568,38 @@ mod tests {
                 assert!(m >> k < 1 << OPERAND_BITS, "{m}");
                 assert!(k == 0 || m >> (k - 2) >= 1 << OPERAND_BITS, "{m}");
             }
+        }
+    }
+
+    /// [`far`] is the least power of two above r·(1 + margin) + 1, and [`within`] the
+    /// largest k bound whose points all lie inside r·(1 − margin), over radii from 0 to past
+    /// the format's range.
+    #[test]
+    fn radius_boxes_are_tight_and_safe() {
+        let mut r = 0.0;
+        while r < 1e11 {
+            let f = far(r);
+            if r * (1.0 + MARGIN) + 1.0 < 2147483648.0 {
+                assert!(f.is_power_of_two(), "{r}: {f}");
+                assert!(f as f64 > r * (1.0 + MARGIN) + 1.0, "{r}: {f}");
+                assert!(
+                    f == 1 || (f / 2) as f64 <= r * (1.0 + MARGIN) + 1.0,
+                    "{r}: {f}"
+                );
+            } else {
+                assert_eq!(f, u32::MAX, "{r}");
+            }
+            let w = within(r);
+            let inside =
+                |k: u32| (2f64.powi(k as i32 + 14) + 1.0) * 3f64.sqrt() <= r * (1.0 - MARGIN);
+            if w > 0 {
+                // k < w: the OR below 2^(14 + w), so every |dᵢ| ≤ 2^(14 + w).
+                assert!(inside(w), "{r}: {w}");
+                assert!(w == 17 || !inside(w + 1), "{r}: {w}");
+            } else {
+                assert!(!inside(1), "{r}");
+            }
+            r = r * 1.01 + 0.37;
         }
     }
 }

@@ -313,3 +313,148 @@ fn spans_never_look_more_than_points() {
         }
     }
 }
+
+/// Lights whose edges are all in the screen's cosine form (cutOffAngle + margin and the lit
+/// edge − margin in [0.25, 1.3]), so that `classify` takes its lean path: hard and soft cones,
+/// bounded and not, attenuated and not, aimed along an axis and obliquely, near the origin and
+/// near the location limit.
+fn cosine_form_lights() -> std::vec::Vec<SpotLight> {
+    let mut lights = std::vec::Vec::new();
+    for (beam_width, cut_off_angle) in [(1.5, 0.785398), (0.3, 0.6), (0.9, 1.2), (0.27, 0.28)] {
+        for (location, direction) in [
+            ([0.0, 0.0, 3.0], [0.0, 0.0, -1.0]),
+            ([-1.3, 2.7, 0.4], [0.3, -0.5, 0.8]),
+            ([30000.5, -30000.25, 7.0], [-1.0, 0.2, 0.1]),
+        ] {
+            for (radius, attenuation) in [
+                (100.0, [1.0, 0.0, 0.0]),
+                (10.0, [1.0, 0.1, 0.01]),
+                (0.7, [0.0, 0.0, 0.0]),
+                (1e30, [1.0, 0.0, 0.0]),
+            ] {
+                lights.push(SpotLight {
+                    beam_width,
+                    cut_off_angle,
+                    location,
+                    direction,
+                    radius,
+                    attenuation,
+                    ..SpotLight::VRML97
+                });
+            }
+        }
+    }
+    lights
+}
+
+/// On a sweep of every cosine-form light: at angles stepping across both edges (and behind the
+/// light), at distances stepping across the radius, every settled point gets the kernel's
+/// value; and the look settles what it is for: points clearly outside the cone or beyond the
+/// radius are dark, and those clearly inside the beam of a light that does not attenuate are
+/// lit (a `classify` that left every point to the kernel would fail here).
+#[test]
+fn cosine_look_settles_clear_points_as_the_kernel() {
+    for light in cosine_form_lights() {
+        cosine_sweep::<Fast>(&light);
+        cosine_sweep::<Precise>(&light);
+    }
+}
+
+fn cosine_sweep<T: Tier>(light: &SpotLight) {
+    let m = screen::MARGIN;
+    let compiled = Light::<T>::compile(light).unwrap();
+    let screen = compiled.screen.as_ref().unwrap();
+    assert!(screen.is_cosine_form(), "{light:?}: not the cosine form");
+    let (cut, beam) = (light.cut_off_angle as f64, light.beam_width as f64);
+    let lit_edge = if beam < cut { beam } else { cut };
+    let attenuates = compiled.falloff.within_radius;
+    let radius = light.radius as f64;
+    let (location, direction) = (math::widen(light.location), math::widen(light.direction));
+    let mut angles: std::vec::Vec<f64> = (0..=64).map(|i| PI * i as f64 / 64.0).collect();
+    for edge in [cut, lit_edge, HALF_PI] {
+        angles.extend((-8..=8).map(|i| edge + 0.5 * m * i as f64));
+    }
+    let mut distances = std::vec![0.2, 0.3, 0.5, 1.0, 2.5, 6.0, 40.0, 3e3];
+    if radius < 1e4 {
+        distances.extend((-8..=8).map(|i| radius * (1.0 + 0.5 * m * i as f64)));
+    }
+    let mut settled = [0usize; 2];
+    for &theta in &angles {
+        for &dist in &distances {
+            for phi in [0.3, 2.0, 4.4] {
+                let exact = point_at_angle(location, direction, theta, phi, dist);
+                if exact.iter().any(|c| c.abs() >= 32767.0) {
+                    continue;
+                }
+                let p = format::point_from_f64(exact);
+                let verdict = screen.classify(&p);
+                let kernel = compiled.kernel_light_frac(p);
+                assert_eq!(compiled.light_frac(p), kernel, "{light:?} at {p:?}");
+                match verdict {
+                    Verdict::Dark => assert_eq!(kernel, 0, "{light:?} at {p:?}"),
+                    Verdict::Lit => assert_eq!(kernel, compiled.intensity, "{light:?} at {p:?}"),
+                    Verdict::Unknown => {}
+                }
+                // Clear of every edge by twice the margin, and a quarter unit from the apex
+                // on some axis (dist/√3 on the largest, with room for rounding).
+                let near = dist * 0.57 <= 0.26;
+                let clear_dark = theta >= cut + 2.0 * m || dist > radius * (1.0 + 2.0 * m);
+                let clear_lit =
+                    !attenuates && theta <= lit_edge - 2.0 * m && dist < radius * (1.0 - 2.0 * m);
+                if !near && clear_dark {
+                    assert_eq!(verdict, Verdict::Dark, "{light:?}: θ {theta}, d {dist}");
+                    settled[0] += 1;
+                }
+                if !near && clear_lit {
+                    assert_eq!(verdict, Verdict::Lit, "{light:?}: θ {theta}, d {dist}");
+                    settled[1] += 1;
+                }
+            }
+        }
+    }
+    assert!(settled[0] > 0, "{light:?}: nothing clearly dark");
+    assert!(
+        attenuates || settled[1] > 0,
+        "{light:?}: nothing clearly lit"
+    );
+}
+
+/// Points at the point format's corners and next to the apex, for cosine-form lights near
+/// the location limit and at the origin: the look never settles them differently from the
+/// kernel (offsets that leave an i32 and the apex's neighbourhood are the kernel's).
+#[test]
+fn cosine_look_at_format_limits_and_apex() {
+    for light in cosine_form_lights() {
+        cosine_limits::<Fast>(&light);
+        cosine_limits::<Precise>(&light);
+    }
+}
+
+fn cosine_limits<T: Tier>(light: &SpotLight) {
+    let (lo, hi) = (i32::MIN, i32::MAX);
+    let compiled = Light::<T>::compile(light).unwrap();
+    let floor = compiled.screen.as_ref().unwrap().floor;
+    let mut points = std::vec::Vec::new();
+    for x in [lo, lo + 1, -1, 0, 1, hi - 1, hi] {
+        for y in [lo, 0, hi] {
+            points.push([x, y, x.saturating_mul(3)]);
+        }
+    }
+    for o in [0, 1, -1, (1 << 14) - 1, 1 << 14, -(1 << 14), -(1 << 14) - 1] {
+        for axis in 0..3 {
+            let mut p = floor;
+            p[axis] = p[axis].saturating_add(o);
+            points.push(p);
+            p[(axis + 1) % 3] = p[(axis + 1) % 3].saturating_add(o);
+            points.push(p);
+        }
+    }
+    for p in points {
+        let p = p.map(I16F16::from_bits);
+        assert_eq!(
+            compiled.light_frac(p),
+            compiled.kernel_light_frac(p),
+            "{light:?} at {p:?}"
+        );
+    }
+}
