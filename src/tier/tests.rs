@@ -320,7 +320,10 @@ fn spans_never_look_more_than_points() {
 /// near the location limit.
 fn cosine_form_lights() -> std::vec::Vec<SpotLight> {
     let mut lights = std::vec::Vec::new();
-    for (beam_width, cut_off_angle) in [(1.5, 0.785398), (0.3, 0.6), (0.9, 1.2), (0.27, 0.28)] {
+    let default_cut_off = SpotLight::VRML97.cut_off_angle;
+    for (beam_width, cut_off_angle) in
+        [(1.5, default_cut_off), (0.3, 0.6), (0.9, 1.2), (0.27, 0.28)]
+    {
         for (location, direction) in [
             ([0.0, 0.0, 3.0], [0.0, 0.0, -1.0]),
             ([-1.3, 2.7, 0.4], [0.3, -0.5, 0.8]),
