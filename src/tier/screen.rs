@@ -14,6 +14,13 @@
 //! exact one in the tangent form and 10⁻³ in the cosine form (see [`COSINE_FORM`]). The kernels'
 //! own edge errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so 2⁻⁸ = 3.9·10⁻³
 //! is more than twice the two together.
+//!
+//! A single point ([`Screen::classify`]) of a light whose edges are both in the cosine form
+//! ([`Cosines`]) is looked at more cheaply, with the same margin: a box test against the
+//! radius by the OR of the magnitudes (no multiply), then behind, then outside the cone, with
+//! the offset scaled by any power of two to a 15-bit largest component (points within 2¹⁴ of
+//! the apex on every axis are the kernel's), and the radius band only for points whose scale
+//! does not already put them inside it; see `classify`.
 
 use super::cone::{tan2, Tan2};
 use super::span::{self, Guide, Plan};
@@ -279,14 +286,15 @@ impl Screen {
         }
     }
 
-    /// Looks at `point`: the verdict [`decide`](Self::decide) gives on its offset, or for a
-    /// point nearer the apex than [`decide`] allows, `Unknown`.
+    /// Looks at `point`: `Dark` or `Lit` only where it is clear of every edge by the margin (so
+    /// the kernel gives 0, or on × intensity), `Unknown` otherwise.
     ///
     /// For a light whose edges are both in the cosine form ([`Cosines`]), the common verdicts
     /// come first and with the fewest live values (the Cortex-M0 has eight low registers):
     /// beyond the radius's box (`far`, no multiply), behind the light (one dot product),
-    /// outside the cone (|c|² and one square more); only a point inside the dark edge is
-    /// tested against the radius and the lit edge. The offset is scaled by any power of two
+    /// outside the cone (|c|² and one square more); a point inside the dark edge is tested
+    /// against the radius band only when its scale does not already put it inside
+    /// r·(1 − margin) (`within`), then against the lit edge. The offset is scaled by any power of two
     /// (not only of four) so that its largest component has 15 bits, which lets |c|² enter
     /// the cosine comparisons through its top 16 bits (one multiply each; see [`Cosines`]).
     /// Other lights take [`classify_general`](Self::classify_general).
