@@ -18,9 +18,8 @@ readonly NAME=spotlight-firmware-microbit
 readonly MACHINE=microbit
 readonly ROOT=../..
 # 20 KiB, not firmware.sh's 16: lit by rows (`Rig::pixels_runs`), the firmware links the row
-# kernel (`Light::line_frac`'s span planner) beside the per-point one, about 4.9 KB of .text on
-# the M0. Issue 18's item 6 (a baked rig links only the kernels its lights use) is to bring it
-# back down.
+# path (the span planner and the row offsets) beside the per-point kernel, about 5 KB of .text
+# on the M0; the stage's lights use every part of the model, so `Only` leaves nothing out.
 FLASH_LIMIT=20480
 source ../firmware.sh
 

@@ -15,8 +15,10 @@ cd "$(dirname "${BASH_SOURCE[0]}")"
 readonly TARGET=thumbv6m-none-eabi
 readonly NAME=spotlight-firmware-rp2040
 readonly README=../../README.md
-# The flash the image may take (boot2, vector table, text, rodata, data): 20 KiB.
-FLASH_LIMIT=20480
+# The flash the image may take (boot2, vector table, text, rodata, data): 24 KiB, of the
+# board's 2 MiB: lit by rows (`Rig::pixels_runs`), it links the row path beside the per-point
+# kernel and precise's rows; the limit catches a float or formatting library creeping in.
+FLASH_LIMIT=24576
 export CARGO_TERM_COLOR=never
 # The build, the symbol and size checks and the record in benches/mcu/firmware.csv.
 source ../firmware.sh
