@@ -116,6 +116,17 @@ pub(crate) const fn round(x: f64) -> i64 {
     }
 }
 
+/// A xorshift64 stream from `seed` (not 0): the unit tests' reproducible draws.
+#[cfg(test)]
+pub(crate) fn draws(mut x: u64) -> impl FnMut() -> u64 {
+    move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        x
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

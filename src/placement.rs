@@ -473,13 +473,7 @@ mod tests {
     /// alike; and without a transform, any location, exactly.
     #[test]
     fn fixed_world_location_is_the_exact_one() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut next = crate::math::draws(0x2545_f491_4f6c_dd1d);
         let entry = |r: u64, spread: u64| {
             let m = (r >> 40) as f32 / (1u64 << 24) as f32 - 0.5;
             m * libm::exp2f(((r >> 8) % (2 * spread + 1)) as f32 - spread as f32)

@@ -450,13 +450,7 @@ mod tests {
     /// (|v|² ≤ SHORT2), and is not trusted beyond 256 units or on an overflow.
     #[test]
     fn short_offset_is_the_exact_offset() {
-        let mut x = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut next = crate::math::draws(0x9e37_79b9_7f4a_7c15);
         let mut trusted = 0;
         for k in 0..20_000 {
             let r = next();

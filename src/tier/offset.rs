@@ -498,13 +498,7 @@ mod tests {
     /// the bound.
     #[test]
     fn near_is_the_exact_offset() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut next = crate::math::draws(0x2545_f491_4f6c_dd1d);
         let mut checked = 0;
         for _ in 0..20_000 {
             let location = [0, 1, 2].map(|_| {
@@ -549,15 +543,6 @@ mod tests {
     }
 
     /// xorshift64, for the fixed-point aim's tests.
-    fn draws(mut x: u64) -> impl FnMut() -> u64 {
-        move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        }
-    }
-
     /// An I16F16 component's bits of any magnitude class, either sign, or 0.
     fn component(r: u64) -> i32 {
         match r % 8 {
@@ -603,7 +588,7 @@ mod tests {
     /// length, and axes exact in Q14 (in Q30 within one step).
     #[test]
     fn fixed_aim_is_the_unit_vector() {
-        let mut next = draws(0x9e37_79b9_7f4a_7c15);
+        let mut next = crate::math::draws(0x9e37_79b9_7f4a_7c15);
         let mut worst = [0.0f64; 2];
         let mut checked = 0;
         for _ in 0..60_000 {

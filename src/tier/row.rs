@@ -103,13 +103,7 @@ mod tests {
     /// within the operand range.
     #[test]
     fn steps_round_the_scaled_offset() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut next = crate::math::draws(0x2545_f491_4f6c_dd1d);
         let mut checked = 0;
         for _ in 0..20_000 {
             let r = next();
