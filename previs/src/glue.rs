@@ -93,7 +93,9 @@ impl Glue {
                 let t = tier()?;
                 let curve = gamma(input.get(1).copied().unwrap_or(0));
                 let frame = self.session()?.render(t, curve);
-                let mut out = Vec::with_capacity(frame.raw.len() * 4 + frame.error.len() * 4 + frame.bytes.len());
+                let mut out = Vec::with_capacity(
+                    frame.raw.len() * 4 + frame.error.len() * 4 + frame.bytes.len(),
+                );
                 for r in &frame.raw {
                     out.extend(r.to_le_bytes());
                 }

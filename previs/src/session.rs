@@ -80,7 +80,10 @@ impl Files {
     /// note if it was decoded.
     pub fn add(&mut self, name: &str, bytes: Vec<u8>) -> Result<Option<String>, String> {
         if bytes.len() as u64 > SIZE_LIMIT {
-            return Err(format!("{name}: larger than the limit of {} MiB", SIZE_LIMIT >> 20));
+            return Err(format!(
+                "{name}: larger than the limit of {} MiB",
+                SIZE_LIMIT >> 20
+            ));
         }
         let bytes = if bytes.starts_with(&[0x1f, 0x8b]) {
             let mut out = Vec::new();
@@ -170,6 +173,8 @@ pub struct Session {
     float: Vec<LibmLight>,
     /// The last direction each re-aimed light was given, in its local frame, by light.
     aims: BTreeMap<usize, [I16F16; 3]>,
+    /// The f64 reference at every LED, for the error view: computed when the rig changes.
+    reference: Vec<[f64; 3]>,
 }
 
 /// `m`, `cm`, `mm` or `in`.
@@ -202,9 +207,7 @@ impl Session {
             }
             .to_string()
         })?;
-        Self::compile(
-            scene_name, map_name, unit, scale, lights, warnings, points,
-        )
+        Self::compile(scene_name, map_name, unit, scale, lights, warnings, points)
     }
 
     fn compile(
@@ -226,11 +229,11 @@ impl Session {
             };
             let fail = |e: spotlight::CompileError| format!("{}: {describe}: {e}", l.origin);
             let _ = fast.push(fast::Light::compile_placed(&l.light, &l.ancestors).map_err(fail)?);
-            let _ = precise
-                .push(precise::Light::compile_placed(&l.light, &l.ancestors).map_err(fail)?);
+            let _ =
+                precise.push(precise::Light::compile_placed(&l.light, &l.ancestors).map_err(fail)?);
             float.push(LibmLight::compile_placed(&l.light, &l.ancestors).map_err(fail)?);
         }
-        Ok(Session {
+        let mut session = Session {
             scene_name: scene_name.into(),
             map_name: map_name.into(),
             unit,
@@ -243,7 +246,10 @@ impl Session {
             precise,
             float,
             aims: BTreeMap::new(),
-        })
+            reference: Vec::new(),
+        };
+        session.reference = session.compute_reference();
+        Ok(session)
     }
 
     /// Every LED lit in `tier`: its levels in the tier's raw steps (`fast`: 256 is 1.0, else
@@ -257,7 +263,7 @@ impl Session {
             bytes: Vec::with_capacity(3 * n),
             error: Vec::with_capacity(n),
         };
-        let reference = self.reference();
+        let reference = &self.reference;
         let q = tier.q();
         let mut push_error = |levels: [f64; 3], r: &[f64; 3]| {
             let e = (0..3).map(|k| (levels[k] - r[k]).abs()).fold(0.0, f64::max);
@@ -266,7 +272,7 @@ impl Session {
         match tier {
             TierChoice::Fast => {
                 let rows: Vec<_> = self.fast.rows(&self.runs).collect();
-                for (c, r) in rows.iter().zip(&reference) {
+                for (c, r) in rows.iter().zip(reference) {
                     frame.raw.extend(c.map(|l| l.raw()));
                     push_error(c.map(|l| f64::from(l.raw()) / 256.0), r);
                 }
@@ -274,7 +280,7 @@ impl Session {
             }
             TierChoice::Precise => {
                 let rows: Vec<_> = self.precise.rows(&self.runs).collect();
-                for (c, r) in rows.iter().zip(&reference) {
+                for (c, r) in rows.iter().zip(reference) {
                     frame.raw.extend(c.map(|l| l.raw()));
                     push_error(c.map(|l| f64::from(l.raw()) / 65536.0), r);
                 }
@@ -310,7 +316,11 @@ impl Session {
 
     /// The f64 reference at every LED: each light's reference colour (in its local frame, its
     /// direction as last aimed), summed and saturated at 1 per channel, as a rig sums.
-    pub fn reference(&self) -> Vec<[f64; 3]> {
+    pub fn reference(&self) -> &[[f64; 3]] {
+        &self.reference
+    }
+
+    fn compute_reference(&self) -> Vec<[f64; 3]> {
         let lights: Vec<(SpotLight, Affine)> = self
             .lights
             .iter()
@@ -380,6 +390,7 @@ impl Session {
         }
         self.float[index] = float;
         self.aims.insert(index, direction);
+        self.reference = self.compute_reference();
         Ok(())
     }
 
@@ -448,7 +459,9 @@ impl Session {
             escape(&self.map_name),
         );
         if tier != TierChoice::Fast && tier != TierChoice::Precise {
-            s.push_str("// (the float backend and the reference are not baked: Tier::Fast shown)\n");
+            s.push_str(
+                "// (the float backend and the reference are not baked: Tier::Fast shown)\n",
+            );
         }
         if self.aims.is_empty() {
             s.push_str(&format!(
@@ -498,6 +511,9 @@ impl Session {
             o.field_str("origin", &l.origin);
             o.field_nums("location", &location);
             o.field_nums("direction", &direction);
+            let (aim, outline) = self.cone(i);
+            o.field_nums("aim", &aim);
+            o.field_nums("outline", &outline.concat());
             o.field_num("cutOffAngle", f64::from(l.light.cut_off_angle));
             o.field_num("beamWidth", f64::from(l.light.beam_width));
             o.field_nums("color", &l.light.color.map(f64::from));
@@ -521,6 +537,63 @@ impl Session {
         j.finish()
     }
 
+    /// Light `index`'s aim point (where its axis meets the floor z = 0, or 3 units along it)
+    /// and its cone's rim there: the local cone of half-angle `cutOffAngle` mapped to the world
+    /// by its ancestors, so a non-uniform scale draws the ellipse it lights.
+    pub fn cone(&self, index: usize) -> ([f64; 3], Vec<[f64; 3]>) {
+        let l = &self.lights[index];
+        let (apex, axis) = self.world(index);
+        let t = if axis[2] < -1e-6 {
+            -apex[2] / axis[2]
+        } else {
+            3.0
+        };
+        let t = if t.is_finite() && t > 0.05 {
+            t.min(50.0)
+        } else {
+            3.0
+        };
+        let aim = [0, 1, 2].map(|k| apex[k] + t * axis[k]);
+        let mut d = l.light.direction.map(f64::from);
+        if let Some(a) = self.aims.get(&index) {
+            d = a.map(I16F16::to_num::<f64>);
+        }
+        let n = d.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let d = d.map(|v| v / n);
+        let linear = |v: [f64; 3]| l.ancestors.apply_linear(v);
+        let world_len = linear(d).iter().map(|v| v * v).sum::<f64>().sqrt();
+        let len = if world_len > 0.0 { t / world_len } else { t };
+        // Two unit vectors across the local axis.
+        let pick = if d[0].abs() < 0.9 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let cross = |a: [f64; 3], b: [f64; 3]| {
+            [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ]
+        };
+        let e1 = cross(d, pick);
+        let m = e1.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let e1 = e1.map(|v| v / m);
+        let e2 = cross(d, e1);
+        let tan = f64::from(l.light.cut_off_angle).tan().min(20.0);
+        let location = l.light.location.map(f64::from);
+        let rim = (0..24)
+            .map(|k| {
+                let u = k as f64 * core::f64::consts::TAU / 24.0;
+                let local: [f64; 3] = [0, 1, 2].map(|c| {
+                    location[c] + len * (d[c] + tan * (u.cos() * e1[c] + u.sin() * e2[c]))
+                });
+                l.ancestors.apply(local)
+            })
+            .collect();
+        (aim, rim)
+    }
+
     /// The LEDs' positions in metres, as f32 triples, for drawing.
     pub fn positions(&self) -> Vec<f32> {
         self.points
@@ -537,7 +610,10 @@ impl Session {
 
 /// Levels as the bytes a firmware sends: the library's output stage (`Pixels`, with `curve`),
 /// rounded to nearest (no dithering: one frame).
-fn pixels<T: spotlight::Tier>(levels: Vec<[spotlight::Level<T>; 3]>, curve: Option<&Gamma>) -> Vec<u8> {
+fn pixels<T: spotlight::Tier>(
+    levels: Vec<[spotlight::Level<T>; 3]>,
+    curve: Option<&Gamma>,
+) -> Vec<u8> {
     let mut out = Vec::with_capacity(3 * levels.len());
     match curve {
         Some(g) => {

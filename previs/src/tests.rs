@@ -60,7 +60,11 @@ fn aiming_is_the_checkers_aim_body() {
     let args = s.aim_args();
     assert_eq!(args.len(), 1);
     // The printed direction parses back to the same bits, as the checker parses `--aim`.
-    let parts: Vec<I16F16> = args[0].split(',').skip(1).map(|v| v.parse().unwrap()).collect();
+    let parts: Vec<I16F16> = args[0]
+        .split(',')
+        .skip(1)
+        .map(|v| v.parse().unwrap())
+        .collect();
     assert_eq!(parts, d);
 }
 
@@ -71,7 +75,12 @@ fn every_tier_lights_and_the_reference_has_no_error() {
 
 fn every_tier_lights_and_the_reference_has_no_error_body() {
     let s = session();
-    for tier in [TierChoice::Fast, TierChoice::Precise, TierChoice::Libm, TierChoice::Reference] {
+    for tier in [
+        TierChoice::Fast,
+        TierChoice::Precise,
+        TierChoice::Libm,
+        TierChoice::Reference,
+    ] {
         let f = s.render(tier, crate::session::gamma(1));
         assert_eq!(f.bytes.len(), 3 * s.points.len());
         assert_eq!(f.raw.len(), 3 * s.points.len());
@@ -107,7 +116,9 @@ fn build_rs_names_the_files_and_aims_body() {
         "Bake::new(\"stage.wrl\")\n        .map(LedMap::new(\"leds.json\").unit(Unit::Millimetre))"
     ));
     s.aim_at(1, [0.0, 0.0, 0.0]).unwrap();
-    assert!(s.build_rs(TierChoice::Precise).contains("rig.light_mut(stage::lights::CENTRE)"));
+    assert!(s
+        .build_rs(TierChoice::Precise)
+        .contains("rig.light_mut(stage::lights::CENTRE)"));
 }
 
 #[test]
@@ -118,14 +129,24 @@ fn errors_are_the_checkers() {
 fn errors_are_the_checkers_body() {
     let mut files = Files::default();
     files
-        .add("bad.wrl", b"#VRML V2.0 utf8\nDEF A SpotLight {\n  location 0 0 4\n  cutOffAngle 3 2\n}\n".to_vec())
+        .add(
+            "bad.wrl",
+            b"#VRML V2.0 utf8\nDEF A SpotLight {\n  location 0 0 4\n  cutOffAngle 3 2\n}\n"
+                .to_vec(),
+        )
         .unwrap();
     files.add("leds.json", LEDS.as_bytes().to_vec()).unwrap();
-    let e = Session::load(&files, "bad.wrl", "leds.json", Unit::Millimetre, 1.0).err().unwrap();
+    let e = Session::load(&files, "bad.wrl", "leds.json", Unit::Millimetre, 1.0)
+        .err()
+        .unwrap();
     assert_eq!(e, "bad.wrl:5:1: expected a field value, found `}`");
-    files.add("bad.json", b"[[1, 2, 3],\n [4, x]]".to_vec()).unwrap();
+    files
+        .add("bad.json", b"[[1, 2, 3],\n [4, x]]".to_vec())
+        .unwrap();
     files.add("stage.wrl", STAGE.as_bytes().to_vec()).unwrap();
-    let e = Session::load(&files, "stage.wrl", "bad.json", Unit::Metre, 1.0).err().unwrap();
+    let e = Session::load(&files, "stage.wrl", "bad.json", Unit::Metre, 1.0)
+        .err()
+        .unwrap();
     assert!(e.starts_with("bad.json:2:"), "{e}");
 }
 
@@ -141,7 +162,12 @@ fn the_glue_loads_renders_and_costs_body() {
         assert_eq!(g.call(glue::ADD_FILE), Outcome::Ok);
     }
     g.input = b"stage.wrl\nleds.json\nmm\n1".to_vec();
-    assert_eq!(g.call(glue::LOAD), Outcome::Ok, "{}", String::from_utf8_lossy(&g.output));
+    assert_eq!(
+        g.call(glue::LOAD),
+        Outcome::Ok,
+        "{}",
+        String::from_utf8_lossy(&g.output)
+    );
     let describe = String::from_utf8(g.output.clone()).unwrap();
     assert!(describe.contains("\"name\":\"Follow\""), "{describe}");
     g.input = vec![0, 0];
@@ -159,5 +185,8 @@ fn json_strings_are_escaped() {
 }
 
 fn json_strings_are_escaped_body() {
-    assert_eq!(crate::json::string("a\"<b>\n\u{1b}"), "\"a\\\"<b>\\n\\u001b\"");
+    assert_eq!(
+        crate::json::string("a\"<b>\n\u{1b}"),
+        "\"a\\\"<b>\\n\\u001b\""
+    );
 }
