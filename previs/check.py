@@ -139,7 +139,7 @@ class Page:
         fail(f"timed out after {TIMEOUT:.0f} s waiting for {what} (the page shows: {error!r})")
 
     def snapshot(self):
-        return self.eval("JSON.stringify(previs.snapshot())") and json.loads(self.eval("JSON.stringify(previs.snapshot())"))
+        return json.loads(self.eval("JSON.stringify(previs.snapshot())"))
 
     def open_files(self, *paths):
         """Opens files through the page's file picker (as a user picking them)."""
@@ -287,6 +287,9 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
     for k in range(1, 11):
         page.mouse("mouseMoved", x + 9 * k, y - 4 * k, 1)
     page.mouse("mouseReleased", x + 90, y - 40, 0)
+    # Pointer events may be delivered with the next frame: wait for the page to have re-aimed.
+    page.wait("previs.snapshot().aims.length > 0", "the drag to re-aim light 1")
+    time.sleep(0.5)
     aimed = page.snapshot()
     if not aimed["aims"]:
         fail("the drag re-aimed no light")

@@ -18,7 +18,7 @@ const WARNINGS: usize = 64;
 const NAMES: usize = 4096;
 const NODES: usize = 8192;
 /// The largest file taken (the bake's limit), compressed or not.
-const SIZE_LIMIT: u64 = spotlight_bake::SIZE_LIMIT as u64;
+const SIZE_LIMIT: u64 = spotlight_bake::SIZE_LIMIT;
 
 /// The tiers and backends the page lights in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -380,7 +380,7 @@ impl Session {
         // Checked on a copy first, so that no tier is left re-aimed while another refused it.
         let mut fast = *self.fast.lights().get(index).ok_or("no such light")?;
         fast.aim(direction).map_err(fail)?;
-        let mut float = self.float[index].clone();
+        let mut float = self.float[index];
         float.set_direction(f32s).map_err(fail)?;
         if let Some(l) = self.fast.light_mut(index) {
             *l = fast;
