@@ -263,7 +263,7 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
     page.ws.call("Page.navigate", url=url)
     page.wait("window.previs && previs.ready === true", "the page to load the module and the demo")
     load_ms = page.eval("previs.loadMs")
-    print(f"previs check: page timings (ms since navigation): {page.eval('JSON.stringify(previs.timings)')}")
+    timings = json.loads(page.eval("JSON.stringify(previs.timings)"))
     shown = page.snapshot()
     if shown["error"]:
         fail(f"the demo shows an error: {shown['error']}")
@@ -335,7 +335,12 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
         f.write(base64.b64decode(shot["data"]))
 
     print(f"previs check: module {wasm_size} bytes ({wasm_size / 1024:.0f} KiB)")
-    print(f"previs check: page load (navigation to the demo lit) {load_ms:.0f} ms")
+    t = timings
+    print(f"previs check: page load, navigation to the demo lit: {load_ms:.0f} ms (scripts parsed at "
+          f"{t['scriptTop']:.0f} ms; WebGL context {t['webgl'] - t['scriptTop']:.0f} ms; module decoded, "
+          f"compiled and instantiated {t['instantiated'] - t['scriptStart']:.0f} ms; scene and map loaded and "
+          f"compiled {t['loadCall']:.0f} ms; first lighting {t['firstRender']:.1f} ms; first draw and panels "
+          f"{t['loaded'] - t['added'] - t['loadCall']:.0f} ms)")
     print(f"previs check: frame, demo stage ({len(shown['raw']) // 3} LEDs, 5 lights, fast): "
           f"{demo_frame['median']:.2f} ms (lighting alone {demo_frame['render']:.2f} ms)")
     print(f"previs check: 2 000-LED map opened and lit in {big['loadMs']:.0f} ms; frame, fast: "

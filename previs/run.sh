@@ -34,8 +34,13 @@ command -v python3 >/dev/null || { echo "previs: python3 is needed (CI=true inst
 out="$root/target/previs"
 mkdir -p "$out"
 echo "previs: building the module (wasm32-unknown-unknown, release)" >&2
-cargo build --release --locked -p spotlight-previs --target wasm32-unknown-unknown
-cp "target/wasm32-unknown-unknown/release/spotlight_previs.wasm" "$out/previs.wasm"
+# The release profile (overflow checks on, as the workspace's), with LTO, one codegen unit and
+# symbols stripped for a smaller module, in a target folder of its own so that these settings
+# rebuild nothing of the workspace's.
+CARGO_PROFILE_RELEASE_LTO=true CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 CARGO_PROFILE_RELEASE_STRIP=true \
+  cargo build --release --locked -p spotlight-previs --target wasm32-unknown-unknown \
+  --target-dir target/previs-build
+cp "target/previs-build/wasm32-unknown-unknown/release/spotlight_previs.wasm" "$out/previs.wasm"
 cp previs/web/index.html previs/web/previs.js "$out/"
 # The module and the demo as scripts, so the page opens offline, from a file: url as well.
 python3 - "$out" <<'PY'

@@ -41,6 +41,7 @@ function addFile(name, bytes) {
 function load(scene, map) {
   const t0 = performance.now();
   const r = call(OP.LOAD, [scene, map, $('unit').value, $('scale').value].join('\n'));
+  state.loadCallMs = performance.now() - t0;
   if (!r.ok) { showError(text(r)); return false; }
   showError('');
   state.scene = scene; state.map = map;
@@ -202,7 +203,10 @@ function project(m, p) {
 
 function resize() {
   const r = canvas.getBoundingClientRect(), dpr = window.devicePixelRatio || 1;
-  canvas.width = Math.max(2, Math.round(r.width * dpr)); canvas.height = Math.max(1, Math.round(r.height * dpr));
+  const w = Math.max(2, Math.round(r.width * dpr)), h = Math.max(1, Math.round(r.height * dpr));
+  // Setting a canvas's size, even to the same, reallocates its drawing buffer.
+  if (canvas.width !== w) canvas.width = w;
+  if (canvas.height !== h) canvas.height = h;
 }
 
 function draw() {
@@ -404,6 +408,8 @@ window.previs = {
   t.added = performance.now();
   load(PREVIS_DEMO.scene, PREVIS_DEMO.map);
   t.loaded = performance.now();
+  t.loadCall = state.loadCallMs;
+  t.firstRender = state.renderMs;
   window.previs.loadMs = performance.now();
   window.previs.ready = true;
 })().catch((e) => showError(`the module did not start: ${e}`));
