@@ -326,9 +326,16 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
     reference, command = checker(args, args.scene, grid, "m")
     compare("2 000-LED map, fast levels", big["raw"], reference, command)
     big_frame = page.eval("previs.bench(30)")
+    big_aim = page.eval("previs.benchAim(0, 10)")
     page.select("tier", "1")
     precise_frame = page.eval("previs.bench(10)")
     page.select("tier", "0")
+    # The re-aims of the bench leave light 0 aimed where it pointed: the levels stay the checker's
+    # with the page's --aim.
+    after = page.snapshot()
+    extra = [a for aim in after["aims"] for a in ("--aim", aim)]
+    reference, command = checker(args, args.scene, grid, "m", extra)
+    compare("2 000-LED map after the re-aim bench, fast levels", after["raw"], reference, command)
 
     shot = page.ws.call("Page.captureScreenshot", format="png")
     with open(os.path.join(site, "screenshot.png"), "wb") as f:
@@ -345,7 +352,7 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
           f"{demo_frame['median']:.2f} ms (lighting alone {demo_frame['render']:.2f} ms)")
     print(f"previs check: 2 000-LED map opened and lit in {big['loadMs']:.0f} ms; frame, fast: "
           f"{big_frame['median']:.2f} ms (lighting alone {big_frame['render']:.2f} ms); "
-          f"precise: {precise_frame['median']:.2f} ms")
+          f"precise: {precise_frame['median']:.2f} ms; a drag's step (re-aim, reference, light, draw): {big_aim:.2f} ms")
     print(f"previs check: wrote {os.path.join(site, 'screenshot.png')}")
     print("previs check: passed")
 

@@ -383,6 +383,21 @@ window.previs = {
     raw: Array.from(state.frame.raw), bytes: Array.from(state.frame.bytes), aims: state.info.aims,
     error: $('error').textContent, opened: state.opened || 0, loadMs: state.loadMs }),
   handleScreen,
+  // A drag's step: re-aim light `i` at its own aim point (the module re-aims every tier and
+  // recomputes the reference for the error view), then light and draw.
+  benchAim(i, frames) {
+    const t = [];
+    for (let k = 0; k < frames; k++) {
+      const t0 = performance.now(), p = state.info.lights[i].aim;
+      const r = call(OP.AIM_AT, `${i} ${p[0]} ${p[1]} ${p[2]}`);
+      if (!r.ok) throw new Error(text(r));
+      state.info = JSON.parse(text(r));
+      relight();
+      t.push(performance.now() - t0);
+    }
+    t.sort((a, b) => a - b);
+    return t[t.length >> 1];
+  },
   bench(frames) {
     const t = [];
     for (let i = 0; i < frames; i++) { relight(); t.push(state.frameMs); }
