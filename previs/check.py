@@ -276,6 +276,18 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
     compare("demo stage, linear RGB8", page.snapshot()["bytes"], reference, command)
     page.select("gamma", "1")
     demo_frame = page.eval("previs.bench(30)")
+    build_rs = page.eval("previs.buildRs()")
+    for line in ['Bake::new("stage.wrl")', '.map(LedMap::new("leds.json").unit(Unit::Millimetre))', ".tier(Tier::Fast)"]:
+        if line not in build_rs:
+            fail(f"the build.rs lines lack {line!r}: {build_rs!r}")
+    print("previs check: ok: the build.rs lines name the stage, the map and its unit")
+
+    # The map saved as the bake reads it gives the checker the same LEDs, in metres.
+    saved = os.path.join(work, "leds.points.json")
+    with open(saved, "w") as f:
+        f.write(page.eval("previs.savedMap()"))
+    reference, command = checker(args, args.scene, saved, "m")
+    compare("the saved map (metres), fast levels", shown["raw"], reference, command)
 
     # 2. Re-aim the light Centre (index 1) by dragging its aim point.
     start = page.eval("previs.handleScreen(1)")
@@ -316,6 +328,21 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
         fail("a light's name was read as HTML")
     reference, command = checker(args, hostile, args.map, args.unit)
     compare("a hostile name's scene, fast levels", page.snapshot()["raw"], reference, command)
+
+    # 3c. A gzip-compressed scene dropped on the page (a drop event carrying the file).
+    import gzip
+    packed = base64.b64encode(gzip.compress(open(args.scene, "rb").read())).decode()
+    opened = page.eval("previs.snapshot().opened")
+    page.eval("(() => { const b = atob('" + packed + "'), a = new Uint8Array(b.length);"
+              " for (let i = 0; i < b.length; i++) a[i] = b.charCodeAt(i);"
+              " const dt = new DataTransfer(); dt.items.add(new File([a], 'dropped.wrz'));"
+              " document.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));"
+              " return true; })()")
+    page.wait(f"previs.snapshot().opened > {opened}", "the dropped file to open")
+    dropped = page.snapshot()
+    if dropped["scene"] != "dropped.wrz" or dropped["error"]:
+        fail(f"the dropped gzip scene did not load: {dropped['scene']!r}, {dropped['error']!r}")
+    compare("a dropped gzip scene, fast levels", dropped["raw"], shown["raw"], "spotlight map (the stage)")
 
     # 4. 2 000 LEDs, metres, through the picker, under the stage.
     page.select("unit", "m")

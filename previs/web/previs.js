@@ -383,6 +383,8 @@ window.previs = {
     raw: Array.from(state.frame.raw), bytes: Array.from(state.frame.bytes), aims: state.info.aims,
     error: $('error').textContent, opened: state.opened || 0, loadMs: state.loadMs }),
   handleScreen,
+  savedMap: () => text(call(OP.SAVED_MAP, '')),
+  buildRs: () => $('buildrs').textContent,
   // A drag's step: re-aim light `i` at its own aim point (the module re-aims every tier and
   // recomputes the reference for the error view), then light and draw.
   benchAim(i, frames) {
