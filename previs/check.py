@@ -356,6 +356,14 @@ def run(args, url, site, work, bad, hostile, grid, profile, chromium):
     big_aim = page.eval("previs.benchAim(0, 10)")
     page.select("tier", "1")
     precise_frame = page.eval("previs.bench(10)")
+    errors = {}
+    for code, name in [("0", "fast"), ("1", "precise"), ("2", "libm"), ("3", "reference")]:
+        page.select("tier", code)
+        errors[name] = page.snapshot()["maxError"]
+    if errors["reference"] != 0:
+        fail(f"the reference's error view is not 0: {errors}")
+    print("previs check: ok: every tier lights; largest |tier − reference| on the 2 000 LEDs: "
+          + ", ".join(f"{k} {v:.2f} q" for k, v in errors.items()))
     page.select("tier", "0")
     # The re-aims of the bench leave light 0 aimed where it pointed: the levels stay the checker's
     # with the page's --aim.

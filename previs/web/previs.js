@@ -381,6 +381,7 @@ window.previs = {
   timings: {},
   snapshot: () => ({ scene: state.scene, map: state.map, unit: $('unit').value, leds: state.info.leds,
     raw: Array.from(state.frame.raw), bytes: Array.from(state.frame.bytes), aims: state.info.aims,
+    maxError: state.frame.error.reduce((m, e) => Math.max(m, e), 0),
     error: $('error').textContent, opened: state.opened || 0, loadMs: state.loadMs }),
   handleScreen,
   savedMap: () => text(call(OP.SAVED_MAP, '')),
