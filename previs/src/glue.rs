@@ -1,7 +1,7 @@
 //! The operations the page calls, on bytes: the glue's logic, tested on the host.
 
+use crate::cost;
 use crate::session::{gamma, parse_unit, Files, Session, TierChoice};
-use crate::{cost, json};
 
 /// The buffers and what is loaded.
 #[derive(Default)]
@@ -132,7 +132,7 @@ impl Glue {
                 .flat_map(|v| v.to_le_bytes())
                 .collect()),
             DESCRIBE => Ok(self.session()?.describe().into_bytes()),
-            _ => Err(format!("no operation {op}: {}", json::string("?"))),
+            _ => Err(format!("no operation {op}")),
         }
     }
 }

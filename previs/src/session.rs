@@ -320,6 +320,7 @@ impl Session {
         &self.reference
     }
 
+    /// [`reference`](Self::reference), computed (when the rig is compiled or re-aimed).
     fn compute_reference(&self) -> Vec<[f64; 3]> {
         let lights: Vec<(SpotLight, Affine)> = self
             .lights
