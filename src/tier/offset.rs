@@ -341,6 +341,19 @@ impl Near {
         near
     }
 
+    /// The location rounded to the nearest point unit (a half up), in point units: within
+    /// √3/2 point units of it; `None` for a far location or one that rounds beyond an i32.
+    pub(crate) fn rounded(&self) -> Option<[i32; 3]> {
+        if !self.usable {
+            return None;
+        }
+        let mut r = [0; 3];
+        for ((r, &hi), &lo) in r.iter_mut().zip(&self.hi).zip(&self.lo) {
+            *r = hi.checked_add((lo >> 15) as i32)?;
+        }
+        Some(r)
+    }
+
     /// The world-frame offset of `point` in 32-bit pieces, normalised to `bits` (≤ 30) as
     /// [`normalise32`] would, exactly; `None` where this path does not apply (a far location, an
     /// offset beyond an i32 in point units, or one below 2^-16 world units). With `bound` (the
@@ -485,13 +498,7 @@ mod tests {
     /// the bound.
     #[test]
     fn near_is_the_exact_offset() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        };
+        let mut next = crate::math::draws(0x2545_f491_4f6c_dd1d);
         let mut checked = 0;
         for _ in 0..20_000 {
             let location = [0, 1, 2].map(|_| {
@@ -536,15 +543,6 @@ mod tests {
     }
 
     /// xorshift64, for the fixed-point aim's tests.
-    fn draws(mut x: u64) -> impl FnMut() -> u64 {
-        move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            x
-        }
-    }
-
     /// An I16F16 component's bits of any magnitude class, either sign, or 0.
     fn component(r: u64) -> i32 {
         match r % 8 {
@@ -590,7 +588,7 @@ mod tests {
     /// length, and axes exact in Q14 (in Q30 within one step).
     #[test]
     fn fixed_aim_is_the_unit_vector() {
-        let mut next = draws(0x9e37_79b9_7f4a_7c15);
+        let mut next = crate::math::draws(0x9e37_79b9_7f4a_7c15);
         let mut worst = [0.0f64; 2];
         let mut checked = 0;
         for _ in 0..60_000 {

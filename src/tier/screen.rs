@@ -14,6 +14,13 @@
 //! exact one in the tangent form and 10⁻³ in the cosine form (see [`COSINE_FORM`]). The kernels'
 //! own edge errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so 2⁻⁸ = 3.9·10⁻³
 //! is more than twice the two together.
+//!
+//! A single point ([`Screen::classify`]) of a light whose edges are both in the cosine form
+//! ([`Cosines`]) is looked at more cheaply, with the same margin: a box test against the
+//! radius by the OR of the magnitudes (no multiply), then behind, then outside the cone, with
+//! the offset scaled by any power of two to a 15-bit largest component (points within 2¹⁴ of
+//! the apex on every axis are the kernel's), and the radius band only for points whose scale
+//! does not already put them inside it; see `classify`.
 
 use super::cone::{tan2, Tan2};
 use super::span::{self, Guide, Plan};
@@ -29,6 +36,11 @@ pub(crate) const MARGIN: f64 = 1.0 / 256.0;
 /// Points closer to the location than 2^13 point units (1/8 world unit) on every axis are left
 /// to the kernel.
 const NEAR_BITS: u32 = 14;
+
+/// For a light with [`Cosines`], points closer to the location than 2^14 point units (1/4
+/// world unit) on every axis are left to the kernel, so that the scaled offset's largest
+/// component has 15 bits.
+const COSINE_NEAR_BITS: u32 = 14;
 
 /// The look's operands are at most 2^15 in magnitude (2^15 only as the floor of a negative).
 const OPERAND_BITS: u32 = 15;
@@ -54,6 +66,17 @@ pub(crate) struct Screen {
     lit: Option<Edge>,
     /// The radius, for a bounded light.
     radius: Option<RadiusBand>,
+    /// A power of two above r·(1 + margin) + 1 in point units (`u32::MAX` for an unbounded
+    /// light, or one whose radius reaches 2³¹ point units): a point with some |dᵢ| at least
+    /// this is beyond the radius (d being at most one unit from v on each axis).
+    far: u32,
+    /// For [`classify`](Self::classify)'s scale k (m below 2^(15 + k), m the OR of the offset's
+    /// magnitudes): k below this puts every point inside r·(1 − margin), no radius test
+    /// needed (0 when no k does; `u32::MAX` for an unbounded light).
+    within: u32,
+    /// The edges as [`classify`](Self::classify) compares them, for a light whose edges are
+    /// both in the cosine form (`dark` 0 otherwise).
+    cosines: Cosines,
     /// The edges for guessing a row's spans (`None` when the cone reaches π/2).
     guide: Option<Guide>,
 }
@@ -67,6 +90,37 @@ pub(crate) struct Row {
     step: [i32; 3],
     k: u32,
     limits: (u32, u32),
+}
+
+/// A light's dark and lit edges, both in the cosine form: cos²α in Q16 ([`Edge::Cosine`]),
+/// as [`Screen::classify`] compares them: θ ≥ α (dark) when x² ≤ ⌊|c|² / 2^16⌋·cos²α and θ < α
+/// (lit) when x² > (⌊|c|² / 2^16⌋ + 1)·cos²α, x = (c·d) ≫ 14, c the offset scaled so that its
+/// largest component has 15 bits. The floor makes each test stricter than the exact
+/// x² against |c|²·cos²α (never looser), at most 2⁻¹² relative in cos²α (2⁻¹³·cot θ in angle);
+/// c's rounding and x's truncation are half what [`Screen::decide`] allows (|c| ≥ 2^14), so
+/// the look's angle stays within the 10⁻³ rad of the cosine form.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Cosines {
+    /// cos² of the dark edge in Q16, in (0, 2^16) (`Edge::Cosine` angles); 0 for a light
+    /// without the cosine form.
+    dark: u32,
+    /// cos² of the lit edge in Q16, if any.
+    lit: Option<u32>,
+}
+
+impl Cosines {
+    /// From the screen's edges: `dark` 0 (take [`Screen::classify_general`]) unless the dark
+    /// edge is in the cosine form and the lit one is too or absent.
+    const fn new(dark: Option<Edge>, lit: Option<Edge>) -> Cosines {
+        match (dark, lit) {
+            (Some(Edge::Cosine(dark)), None) => Cosines { dark, lit: None },
+            (Some(Edge::Cosine(dark)), Some(Edge::Cosine(lit))) => Cosines {
+                dark,
+                lit: Some(lit),
+            },
+            _ => Cosines { dark: 0, lit: None },
+        }
+    }
 }
 
 /// An angle α to compare θ with, in the better conditioned of two forms.
@@ -176,18 +230,29 @@ impl Screen {
         radius: Option<f64>,
         attenuates: bool,
     ) -> Screen {
+        let dark = Edge::new(cut_off + MARGIN);
+        let lit_edge = if attenuates {
+            None
+        } else {
+            Edge::new(lit - MARGIN)
+        };
         Screen {
             floor,
             direction,
-            dark: Edge::new(cut_off + MARGIN),
-            lit: if attenuates {
-                None
-            } else {
-                Edge::new(lit - MARGIN)
-            },
+            dark,
+            lit: lit_edge,
+            cosines: Cosines::new(dark, lit_edge),
             radius: match radius {
                 Some(r) => Some(RadiusBand::new(r / crate::format::POINT_RESOLUTION)),
                 None => None,
+            },
+            far: match radius {
+                Some(r) => far(r / crate::format::POINT_RESOLUTION),
+                None => u32::MAX,
+            },
+            within: match radius {
+                Some(r) => within(r / crate::format::POINT_RESOLUTION),
+                None => u32::MAX,
             },
             guide: if cut_off + MARGIN < HALF_PI {
                 Some(Guide {
@@ -221,9 +286,84 @@ impl Screen {
         }
     }
 
-    /// Looks at `point`.
+    /// Looks at `point`: `Dark` or `Lit` only where it is clear of every edge by the margin (so
+    /// the kernel gives 0, or on × intensity), `Unknown` otherwise.
+    ///
+    /// For a light whose edges are both in the cosine form ([`Cosines`]), the common verdicts
+    /// come first and with the fewest live values (the Cortex-M0 has eight low registers):
+    /// beyond the radius's box (`far`, no multiply), behind the light (one dot product),
+    /// outside the cone (|c|² and one square more); a point inside the dark edge is tested
+    /// against the radius band only when its scale does not already put it inside
+    /// r·(1 − margin) (`within`), then against the lit edge. The offset is scaled by any power of two
+    /// (not only of four) so that its largest component has 15 bits, which lets |c|² enter
+    /// the cosine comparisons through its top 16 bits (one multiply each; see [`Cosines`]).
+    /// Other lights take [`classify_general`](Self::classify_general).
     #[inline(never)]
-    pub(crate) fn classify(&self, point: Point) -> Verdict {
+    pub(crate) fn classify(&self, point: &Point) -> Verdict {
+        let cosines = &self.cosines;
+        if cosines.dark == 0 {
+            return self.classify_general(point);
+        }
+        let f = &self.floor;
+        let Some(d0) = point[0].to_bits().checked_sub(f[0]) else {
+            return Verdict::Unknown;
+        };
+        let Some(d1) = point[1].to_bits().checked_sub(f[1]) else {
+            return Verdict::Unknown;
+        };
+        let Some(d2) = point[2].to_bits().checked_sub(f[2]) else {
+            return Verdict::Unknown;
+        };
+        // x ^ (x >> 31) is |x| for x ≥ 0 and |x| − 1 below, so the OR is below 2^b exactly
+        // when every dᵢ is in [−2^b, 2^b).
+        let m = ((d0 ^ (d0 >> 31)) | (d1 ^ (d1 >> 31)) | (d2 ^ (d2 >> 31))) as u32;
+        if m >= self.far {
+            // Some |dᵢ| ≥ far, so |v| ≥ far − 1 > r·(1 + margin).
+            return Verdict::Dark;
+        }
+        if m < 1 << COSINE_NEAR_BITS {
+            return Verdict::Unknown;
+        }
+        // The least k with m ≫ k below 2^15: each cᵢ = dᵢ ≫ k in [−2^15, 2^15), and the
+        // largest |cᵢ| at least 2^14 (the OR's top bit is one dᵢ's), so |c|² is in
+        // [2^28, 3·2^30] and c·d below √3·2^29.
+        let k = fixmath::bit_length16(m >> OPERAND_BITS);
+        let (c0, c1, c2) = (d0 >> k, d1 >> k, d2 >> k);
+        let dir = &self.direction;
+        let s = c0 * dir[0] + c1 * dir[1] + c2 * dir[2];
+        if s <= 0 {
+            // θ ≥ π/2 (the dark edge is below it).
+            return Verdict::Dark;
+        }
+        let n2 = (c0 * c0) as u32 + (c1 * c1) as u32 + (c2 * c2) as u32;
+        // |c|² ≫ 16 is in [2^12, 3·2^14]: times a cos² in Q16 it stays below 3·2^30 + 2^16,
+        // and its truncation only makes each cone test stricter than with |c|² itself.
+        let h = n2 >> 16;
+        let x = s as u32 >> PRODUCT_SHIFT;
+        let s2 = x * x;
+        if s2 <= h * cosines.dark {
+            return Verdict::Dark;
+        }
+        if k >= self.within {
+            // Perhaps near the radius: the band's squares at this scale.
+            let (outer, inner) = self.limits(k);
+            if n2 > outer {
+                return Verdict::Dark;
+            }
+            if n2 > inner {
+                return Verdict::Unknown;
+            }
+        }
+        match cosines.lit {
+            Some(lit) if s2 > (h + 1) * lit => Verdict::Lit,
+            _ => Verdict::Unknown,
+        }
+    }
+
+    /// [`classify`](Self::classify) for a light with an edge in the tangent form or none
+    /// (a cone reaching π/2).
+    #[inline(never)]
+    fn classify_general(&self, point: &Point) -> Verdict {
         let mut d = [0i32; 3];
         for i in 0..3 {
             match point[i].to_bits().checked_sub(self.floor[i]) {
@@ -238,6 +378,12 @@ impl Screen {
         }
         let k = scale(m);
         self.decide(&d.map(|x| x >> k), self.limits(k))
+    }
+
+    /// Whether [`classify`](Self::classify) takes its lean path for this light.
+    #[cfg(test)]
+    pub(crate) fn is_cosine_form(&self) -> bool {
+        self.cosines.dark != 0
     }
 
     /// A line of points `start + t·step`, t < `n`, for [`look`](Self::look): `None` for one
@@ -329,6 +475,43 @@ impl Screen {
     }
 }
 
+/// The least power of two above r·(1 + [`MARGIN`]) + 1 for a radius of `r` point units,
+/// `u32::MAX` when that is not below 2³¹.
+const fn far(r: f64) -> u32 {
+    let bound = r * (1.0 + MARGIN) + 1.0;
+    let mut far = 1u32;
+    while far < 1 << 31 {
+        if far as f64 > bound {
+            return far;
+        }
+        far <<= 1;
+    }
+    if far as f64 > bound {
+        far
+    } else {
+        u32::MAX
+    }
+}
+
+/// For a radius of `r` point units: b − 14 for the largest b ≤ 31 with
+/// √3·(2^b + 1) ≤ r·(1 − [`MARGIN`]), 0 when b < 15 (or none). A point whose offset's OR of
+/// magnitudes is below 2^(15 + k) for k < this has every |dᵢ| ≤ 2^b, so |v| ≤ √3·2^b + √3
+/// (v being within one unit of d on each axis): inside r·(1 − margin).
+const fn within(r: f64) -> u32 {
+    let bound = r * (1.0 - MARGIN) / SQRT_3;
+    let mut b = 31;
+    while b >= 15 {
+        if math::ldexp(1.0, b) + 1.0 <= bound {
+            return (b - 14) as u32;
+        }
+        b -= 1;
+    }
+    0
+}
+
+/// √3, rounded up (so that bounds divided by it stay below the exact ones).
+const SQRT_3: f64 = 1.732_050_807_568_877_4;
+
 /// cos²α in Q16.
 const fn cos2_q16(angle: f64) -> u32 {
     let (_, c) = math::sin_cos(angle);
@@ -393,6 +576,38 @@ mod tests {
                 assert!(m >> k < 1 << OPERAND_BITS, "{m}");
                 assert!(k == 0 || m >> (k - 2) >= 1 << OPERAND_BITS, "{m}");
             }
+        }
+    }
+
+    /// [`far`] is the least power of two above r·(1 + margin) + 1, and [`within`] the
+    /// largest k bound whose points all lie inside r·(1 − margin), over radii from 0 to past
+    /// the format's range.
+    #[test]
+    fn radius_boxes_are_tight_and_safe() {
+        let mut r = 0.0;
+        while r < 1e11 {
+            let f = far(r);
+            if r * (1.0 + MARGIN) + 1.0 < 2147483648.0 {
+                assert!(f.is_power_of_two(), "{r}: {f}");
+                assert!(f as f64 > r * (1.0 + MARGIN) + 1.0, "{r}: {f}");
+                assert!(
+                    f == 1 || (f / 2) as f64 <= r * (1.0 + MARGIN) + 1.0,
+                    "{r}: {f}"
+                );
+            } else {
+                assert_eq!(f, u32::MAX, "{r}");
+            }
+            let w = within(r);
+            let inside =
+                |k: u32| (2f64.powi(k as i32 + 14) + 1.0) * 3f64.sqrt() <= r * (1.0 - MARGIN);
+            if w > 0 {
+                // k < w: the OR below 2^(14 + w), so every |dᵢ| ≤ 2^(14 + w).
+                assert!(inside(w), "{r}: {w}");
+                assert!(w == 17 || !inside(w + 1), "{r}: {w}");
+            } else {
+                assert!(!inside(1), "{r}");
+            }
+            r = r * 1.01 + 0.37;
         }
     }
 }

@@ -94,8 +94,32 @@ proptest! {
     }
 }
 
+/// What the row path gives point `t` of the row `start + t·step` of `n` points from its
+/// offset, or `None` for a row outside its range (or a tier without one).
+fn row_value<T: Tier>(
+    compiled: &Light<T>,
+    start: Point,
+    step: Point,
+    n: usize,
+    t: usize,
+) -> Option<u64> {
+    let apex = compiled.near.rounded()?;
+    let steps = row::Steps::new(&apex, start, step, n)?;
+    (T::OPERAND_BITS <= row::OPERAND_BITS).then(|| compiled.row_light_frac(&steps, t, start, step))
+}
+
+/// Whether the light `x` (Q`FRAC_BITS`), as a level, is within `T`'s contract at `p`.
+fn admitted<T: Tier>(light: &SpotLight, p: Point, x: u64) -> bool {
+    let level = Level::<T>::new(level_bits::<T>(x)).to_f64();
+    T::CONTRACT
+        .bracket(light, format::point_to_f64(p))
+        .light
+        .admits(level, T::CONTRACT.output_step)
+}
+
 /// A row through a point near one of `light`'s edges (or anywhere), in any direction, with
-/// the point at any index: every point of the row visited once, with its per-point value.
+/// the point at any index: every point of the row visited once, with its per-point value or,
+/// where the walk evaluates it, its row value within the contract.
 fn row_equals_points<T: Tier>(
     light: &SpotLight,
     p: Point,
@@ -111,10 +135,13 @@ fn row_equals_points<T: Tier>(
     let mut seen = std::vec![0u32; n];
     compiled.line_frac(start, step, n, |t, x| {
         seen[t] += 1;
-        assert_eq!(
-            x,
-            compiled.light_frac(point_on_line(start, step, t)),
-            "t = {t}"
+        let p = point_on_line(start, step, t);
+        assert!(
+            x == compiled.light_frac(p)
+                || (Some(x) == row_value(&compiled, start, step, n, t)
+                    && admitted::<T>(light, p, x)),
+            "t = {t}: {x} (at gives {})",
+            compiled.light_frac(p)
         );
     });
     prop_assert!(seen.iter().all(|&c| c == 1), "{:?}", seen);
@@ -197,35 +224,38 @@ fn grid_rows<T: Tier>(light: &SpotLight) -> std::vec::Vec<(f64, bool, usize)> {
             let y = -4.0 + 0.5 * j as f64;
             let start = format::point_from_f64([-4.0, y, 0.0]);
             let row = screen.row(start, step, 16).unwrap();
-            let (mut looks, mut seen) = (0, [0u8; 16]);
+            let (looks, mut seen) = (core::cell::Cell::new(0), [0u8; 16]);
             let look = |t| {
-                looks += 1;
+                looks.set(looks.get() + 1);
                 let (v, p) = screen.look(&row, t);
                 (v, compiled.settle(v, p))
             };
+            let value = |t| look(t).1;
             let mut visit = |t: usize, x: u64| {
                 seen[t] += 1;
                 assert_eq!(x, compiled.light_frac(point_on_line(start, step, t)));
             };
             let plan = screen.plan(&row, 16);
             match plan {
-                span::Plan::Walk(spans) => span::walk(16, spans, compiled.intensity, look, visit),
+                span::Plan::Walk(spans) => {
+                    span::walk(16, spans, compiled.intensity, &look, &value, &mut visit)
+                }
                 span::Plan::Dark => (0..16).for_each(|t| visit(t, 0)),
                 span::Plan::Each => {
-                    looks += 16;
+                    looks.set(looks.get() + 16);
                     (0..16)
                         .for_each(|t| visit(t, compiled.light_frac(point_on_line(start, step, t))));
                 }
             }
             assert_eq!(seen, [1; 16], "row {j}");
-            (y, plan == span::Plan::Dark, looks)
+            (y, plan == span::Plan::Dark, looks.get())
         })
         .collect()
 }
 
 /// Rows one point unit in front of and behind the plane of a cone that opens almost to
-/// π/2, next to its apex, and rows beyond its radius on one axis: `along` is `at` point
-/// by point, and the rows behind the plane and beyond the radius are certified dark whole.
+/// π/2, next to its apex, and rows beyond its radius on one axis: `along` is within the
+/// contract point by point, and the rows behind the plane and beyond the radius are certified dark whole.
 #[test]
 fn rows_at_the_half_spaces() {
     let light = SpotLight {
@@ -240,9 +270,7 @@ fn rows_at_the_half_spaces() {
     let check = |z: f64, y: f64, dark: bool| {
         for_each_tier(
             &light,
-            |start, step, n, along, at, plan| {
-                let _ = (start, step, n);
-                assert_eq!(along, at, "z = {z}, y = {y}");
+            |plan| {
                 assert_eq!(plan == span::Plan::Dark, dark, "z = {z}, y = {y}");
             },
             [-8.0 * unit, y, z],
@@ -259,27 +287,30 @@ fn rows_at_the_half_spaces() {
 /// For each tier: the row's levels by `along` and by `at`, and the plan.
 fn for_each_tier(
     light: &SpotLight,
-    check: impl Fn(Point, Point, usize, std::vec::Vec<u64>, std::vec::Vec<u64>, span::Plan),
+    check: impl Fn(span::Plan),
     start: [f64; 3],
     step: [f64; 3],
     n: usize,
 ) {
     fn one<T: Tier>(
         light: &SpotLight,
-        check: &impl Fn(Point, Point, usize, std::vec::Vec<u64>, std::vec::Vec<u64>, span::Plan),
+        check: &impl Fn(span::Plan),
         start: Point,
         step: Point,
         n: usize,
     ) {
         let compiled = Light::<T>::compile(light).unwrap();
-        let mut along = std::vec![0; n];
-        compiled.line_frac(start, step, n, |t, x| along[t] = x);
-        let at = (0..n)
-            .map(|t| compiled.light_frac(point_on_line(start, step, t)))
-            .collect();
+        compiled.line_frac(start, step, n, |t, x| {
+            let p = point_on_line(start, step, t);
+            assert!(
+                x == compiled.light_frac(p) || admitted::<T>(light, p, x),
+                "{}: t = {t}",
+                T::NAME
+            );
+        });
         let screen = compiled.screen.as_ref().unwrap();
         let plan = screen.plan(&screen.row(start, step, n).unwrap(), n);
-        check(start, step, n, along, at, plan);
+        check(plan);
     }
     let (start, step) = (format::point_from_f64(start), format::point_from_f64(step));
     one::<Fast>(light, &check, start, step, n);
@@ -311,5 +342,153 @@ fn spans_never_look_more_than_points() {
                 assert!(dark || !misses(y), "y = {y}: not certified dark");
             }
         }
+    }
+}
+
+/// Lights whose edges are all in the screen's cosine form (cutOffAngle + margin and the lit
+/// edge − margin in [0.25, 1.3]), so that `classify` takes its lean path: hard and soft cones,
+/// bounded and not, attenuated and not, aimed along an axis and obliquely, near the origin and
+/// near the location limit.
+fn cosine_form_lights() -> std::vec::Vec<SpotLight> {
+    let mut lights = std::vec::Vec::new();
+    let default_cut_off = SpotLight::VRML97.cut_off_angle;
+    for (beam_width, cut_off_angle) in
+        [(1.5, default_cut_off), (0.3, 0.6), (0.9, 1.2), (0.27, 0.28)]
+    {
+        for (location, direction) in [
+            ([0.0, 0.0, 3.0], [0.0, 0.0, -1.0]),
+            ([-1.3, 2.7, 0.4], [0.3, -0.5, 0.8]),
+            ([30000.5, -30000.25, 7.0], [-1.0, 0.2, 0.1]),
+        ] {
+            for (radius, attenuation) in [
+                (100.0, [1.0, 0.0, 0.0]),
+                (10.0, [1.0, 0.1, 0.01]),
+                (0.7, [0.0, 0.0, 0.0]),
+                (1e30, [1.0, 0.0, 0.0]),
+            ] {
+                lights.push(SpotLight {
+                    beam_width,
+                    cut_off_angle,
+                    location,
+                    direction,
+                    radius,
+                    attenuation,
+                    ..SpotLight::VRML97
+                });
+            }
+        }
+    }
+    lights
+}
+
+/// On a sweep of every cosine-form light: at angles stepping across both edges (and behind the
+/// light), at distances stepping across the radius, every settled point gets the kernel's
+/// value; and the look settles what it is for: points clearly outside the cone or beyond the
+/// radius are dark, and those clearly inside the beam of a light that does not attenuate are
+/// lit (a `classify` that left every point to the kernel would fail here).
+#[test]
+fn cosine_look_settles_clear_points_as_the_kernel() {
+    for light in cosine_form_lights() {
+        cosine_sweep::<Fast>(&light);
+        cosine_sweep::<Precise>(&light);
+    }
+}
+
+fn cosine_sweep<T: Tier>(light: &SpotLight) {
+    let m = screen::MARGIN;
+    let compiled = Light::<T>::compile(light).unwrap();
+    let screen = compiled.screen.as_ref().unwrap();
+    assert!(screen.is_cosine_form(), "{light:?}: not the cosine form");
+    let (cut, beam) = (light.cut_off_angle as f64, light.beam_width as f64);
+    let lit_edge = if beam < cut { beam } else { cut };
+    let attenuates = compiled.falloff.within_radius;
+    let radius = light.radius as f64;
+    let (location, direction) = (math::widen(light.location), math::widen(light.direction));
+    let mut angles: std::vec::Vec<f64> = (0..=64).map(|i| PI * i as f64 / 64.0).collect();
+    for edge in [cut, lit_edge, HALF_PI] {
+        angles.extend((-8..=8).map(|i| edge + 0.5 * m * i as f64));
+    }
+    let mut distances = std::vec![0.2, 0.3, 0.5, 1.0, 2.5, 6.0, 40.0, 3e3];
+    if radius < 1e4 {
+        distances.extend((-8..=8).map(|i| radius * (1.0 + 0.5 * m * i as f64)));
+    }
+    let mut settled = [0usize; 2];
+    for &theta in &angles {
+        for &dist in &distances {
+            for phi in [0.3, 2.0, 4.4] {
+                let exact = point_at_angle(location, direction, theta, phi, dist);
+                if exact.iter().any(|c| c.abs() >= 32767.0) {
+                    continue;
+                }
+                let p = format::point_from_f64(exact);
+                let verdict = screen.classify(&p);
+                let kernel = compiled.kernel_light_frac(p);
+                assert_eq!(compiled.light_frac(p), kernel, "{light:?} at {p:?}");
+                match verdict {
+                    Verdict::Dark => assert_eq!(kernel, 0, "{light:?} at {p:?}"),
+                    Verdict::Lit => assert_eq!(kernel, compiled.intensity, "{light:?} at {p:?}"),
+                    Verdict::Unknown => {}
+                }
+                // Clear of every edge by twice the margin, and a quarter unit from the apex
+                // on some axis (dist/√3 on the largest, with room for rounding).
+                let near = dist * 0.57 <= 0.26;
+                let clear_dark = theta >= cut + 2.0 * m || dist > radius * (1.0 + 2.0 * m);
+                let clear_lit =
+                    !attenuates && theta <= lit_edge - 2.0 * m && dist < radius * (1.0 - 2.0 * m);
+                if !near && clear_dark {
+                    assert_eq!(verdict, Verdict::Dark, "{light:?}: θ {theta}, d {dist}");
+                    settled[0] += 1;
+                }
+                if !near && clear_lit {
+                    assert_eq!(verdict, Verdict::Lit, "{light:?}: θ {theta}, d {dist}");
+                    settled[1] += 1;
+                }
+            }
+        }
+    }
+    assert!(settled[0] > 0, "{light:?}: nothing clearly dark");
+    assert!(
+        attenuates || settled[1] > 0,
+        "{light:?}: nothing clearly lit"
+    );
+}
+
+/// Points at the point format's corners and next to the apex, for cosine-form lights near
+/// the location limit and at the origin: the look never settles them differently from the
+/// kernel (offsets that leave an i32 and the apex's neighbourhood are the kernel's).
+#[test]
+fn cosine_look_at_format_limits_and_apex() {
+    for light in cosine_form_lights() {
+        cosine_limits::<Fast>(&light);
+        cosine_limits::<Precise>(&light);
+    }
+}
+
+fn cosine_limits<T: Tier>(light: &SpotLight) {
+    let (lo, hi) = (i32::MIN, i32::MAX);
+    let compiled = Light::<T>::compile(light).unwrap();
+    let floor = compiled.screen.as_ref().unwrap().floor;
+    let mut points = std::vec::Vec::new();
+    for x in [lo, lo + 1, -1, 0, 1, hi - 1, hi] {
+        for y in [lo, 0, hi] {
+            points.push([x, y, x.saturating_mul(3)]);
+        }
+    }
+    for o in [0, 1, -1, (1 << 14) - 1, 1 << 14, -(1 << 14), -(1 << 14) - 1] {
+        for axis in 0..3 {
+            let mut p = floor;
+            p[axis] = p[axis].saturating_add(o);
+            points.push(p);
+            p[(axis + 1) % 3] = p[(axis + 1) % 3].saturating_add(o);
+            points.push(p);
+        }
+    }
+    for p in points {
+        let p = p.map(I16F16::from_bits);
+        assert_eq!(
+            compiled.light_frac(p),
+            compiled.kernel_light_frac(p),
+            "{light:?} at {p:?}"
+        );
     }
 }
