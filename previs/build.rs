@@ -1,6 +1,6 @@
-//! The page's module gets a stack large enough for the loader's scene (`Scene` of
-//! `spotlight_bake::MAX_LIGHTS` lights lives on the stack while it is read, as in the checker,
-//! which runs it on a 256 MiB thread); the host build is untouched.
+//! The page's module gets a stack deep enough for the loader's readers, which recurse once per
+//! nesting level up to `Options::HOST`'s 1 024 (a load that deep needs `Options::HOST_STACK`,
+//! 8 MiB, natively; the checker runs it on a 256 MiB thread); the host build is untouched.
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=../benches/mcu/results.csv");

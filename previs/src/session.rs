@@ -6,17 +6,15 @@ use spotlight::float::LibmLight;
 use spotlight::output::{Gamma, Pixels, GAMMA_2_2, GAMMA_2_8, SRGB};
 use spotlight::{fast, precise, Affine, Placed, Point, Rig, Run, SpotLight, I16F16};
 use spotlight_bake::{escape, map, Names, Unit};
-use spotlight_scene::{Options, Resolver, Scene, Source, Workspace};
+use spotlight_scene::{Options, Positions, Resolver, Source, VecScene, VecWorkspace};
 use std::collections::BTreeMap;
 use std::io::Read;
 
-/// The most lights a scene may place: the bake's (and the checker's) limit.
-pub const LIGHTS: usize = spotlight_bake::MAX_LIGHTS;
+/// The most lights the page lights: the checker's `map` rig's (a scene that places more is
+/// refused by name, as `spotlight map` refuses it).
+pub const LIGHTS: usize = 1024;
 /// The most warnings shown (the checker's).
 const WARNINGS: usize = 64;
-/// The checker's workspace.
-const NAMES: usize = 4096;
-const NODES: usize = 8192;
 /// The largest file taken (the bake's limit), compressed or not.
 const SIZE_LIMIT: u64 = spotlight_bake::SIZE_LIMIT;
 
@@ -649,12 +647,17 @@ fn load_scene(
         .get_key_value(name)
         .ok_or_else(|| format!("{name}: no such file"))?;
     let source = Source { name, bytes };
-    let mut workspace = Box::new(Workspace::<NAMES, NODES>::new());
+    let mut workspace = VecWorkspace::new();
     let mut resolver = DroppedResolver { files };
-    let scene = Box::new(
-        Scene::<LIGHTS, WARNINGS>::load_with(source, Options::new(), &mut resolver, &mut workspace)
-            .map_err(|e| escape(&e.to_string()))?,
-    );
+    let scene =
+        VecScene::<WARNINGS>::load_with(source, Options::HOST, &mut resolver, &mut workspace)
+            .map_err(|e| escape(&e.to_string()))?;
+    let count = scene.lights().len();
+    if count > LIGHTS {
+        return Err(format!(
+            "the scene places {count} lights; the page lights at most {LIGHTS}"
+        ));
+    }
     let mut warnings: Vec<String> = scene
         .warnings()
         .kept()
@@ -670,12 +673,14 @@ fn load_scene(
         1 => warnings.push("1 more warning not shown".into()),
         n => warnings.push(format!("{n} more warnings not shown")),
     }
+    // Each file's lines found once, for every light's line and column.
+    let positions = Positions::new();
     let lights = scene
         .lights()
         .iter()
         .enumerate()
         .map(|(i, p)| {
-            let (line, column) = p.origin.line_column();
+            let (line, column) = positions.line_column(&p.origin);
             LightInfo {
                 ident: names
                     .constants()

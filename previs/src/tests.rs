@@ -1,11 +1,12 @@
 //! The module's logic on the host, against the checker's way of lighting a map.
 
 use crate::glue::{self, Glue, Outcome};
-use crate::session::{Files, Session, TierChoice};
+use crate::session::{Files, Session, TierChoice, LIGHTS};
 use spotlight::{fast, Rig, Run, I16F16};
 use spotlight_bake::{map, Unit};
 
-/// The loader's scene lives on the stack (the checker runs it on a 256 MiB thread).
+/// The rigs of 1 024 lights are built on the stack before they are boxed, and the loader
+/// recurses once per nesting level (the checker runs on a 256 MiB thread).
 fn on_big_stack(f: fn()) {
     std::thread::Builder::new()
         .stack_size(256 << 20)
@@ -148,6 +149,34 @@ fn errors_are_the_checkers_body() {
         .err()
         .unwrap();
     assert!(e.starts_with("bad.json:2:"), "{e}");
+}
+
+#[test]
+fn a_scene_of_more_lights_than_the_rig_is_refused_by_count() {
+    on_big_stack(a_scene_of_more_lights_than_the_rig_is_refused_by_count_body);
+}
+
+fn a_scene_of_more_lights_than_the_rig_is_refused_by_count_body() {
+    let stage = |n: usize| {
+        let mut text = String::from("#VRML V2.0 utf8\n");
+        for i in 0..n {
+            text += &format!("SpotLight {{ location {} {} 5 }}\n", i % 32, i / 32);
+        }
+        text.into_bytes()
+    };
+    let mut files = Files::default();
+    files.add("leds.json", LEDS.as_bytes().to_vec()).unwrap();
+    files.add("full.wrl", stage(LIGHTS)).unwrap();
+    let full = Session::load(&files, "full.wrl", "leds.json", Unit::Millimetre, 1.0).unwrap();
+    assert_eq!(full.size().0, LIGHTS);
+    files.add("over.wrl", stage(LIGHTS + 1)).unwrap();
+    let e = Session::load(&files, "over.wrl", "leds.json", Unit::Millimetre, 1.0)
+        .err()
+        .unwrap();
+    assert_eq!(
+        e,
+        "the scene places 1025 lights; the page lights at most 1024"
+    );
 }
 
 #[test]

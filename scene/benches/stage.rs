@@ -88,6 +88,9 @@ fn time(text: &str, n: usize, runs: usize) -> Duration {
         .unwrap_or_default()
 }
 
+/// Writes a stage of `n` lights in one form.
+type Stage = fn(usize) -> String;
+
 fn main() {
     let sizes: Vec<usize> = std::env::var("SPOTLIGHT_BENCH_LIGHTS")
         .ok()
@@ -101,7 +104,7 @@ fn main() {
         .ok()
         .map(|s| s.parse().expect("a count"))
         .unwrap_or(3);
-    let forms: [(&str, fn(usize) -> String); 4] = [
+    let forms: [(&str, Stage); 4] = [
         ("classic transforms", transforms),
         ("classic instances", instances),
         ("xml transforms", transforms_xml),

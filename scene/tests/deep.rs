@@ -12,12 +12,12 @@ use spotlight_scene::{Options, SceneError, SceneErrorKind, VecScene};
 const TEST_STACK: usize = 2 << 20;
 
 /// Loads `text` with `options` on a thread with the stack [`Options::HOST`] needs.
-fn load(text: String, options: Options) -> Result<usize, SceneError> {
+fn load(text: String, options: Options) -> Result<usize, Box<SceneError>> {
     load_on(Options::HOST_STACK, text, options)
 }
 
 /// Loads `text` with `options` on a thread with a `stack`-byte stack: its lights, or the error.
-fn load_on(stack: usize, text: String, options: Options) -> Result<usize, SceneError> {
+fn load_on(stack: usize, text: String, options: Options) -> Result<usize, Box<SceneError>> {
     std::thread::Builder::new()
         .stack_size(stack)
         .spawn(move || {
@@ -31,7 +31,8 @@ fn load_on(stack: usize, text: String, options: Options) -> Result<usize, SceneE
                 options,
                 &mut spotlight_scene::NoResolver,
                 &mut ws,
-            )?;
+            )
+            .map_err(Box::new)?;
             Ok(scene.lights().len())
         })
         .unwrap()
@@ -102,7 +103,7 @@ fn elements(levels: usize) -> String {
     s + "</meta></head><Scene><SpotLight/></Scene></X3D>\n"
 }
 
-fn too_deep(result: Result<usize, SceneError>, limit: usize) {
+fn too_deep(result: Result<usize, Box<SceneError>>, limit: usize) {
     let e = result.expect_err("deeper than the limit loads");
     assert_eq!(e.kind(), SceneErrorKind::TooDeep, "{e}");
     assert_eq!(e.limit(), Some(limit), "{e}");
@@ -111,7 +112,7 @@ fn too_deep(result: Result<usize, SceneError>, limit: usize) {
 #[test]
 fn the_host_default_is_1024_levels() {
     assert_eq!(Options::HOST.depth_limit(), 1024);
-    assert!(Options::HOST_DEPTH >= 1024);
+    assert_eq!(Options::HOST_DEPTH, 1024);
 }
 
 #[test]
