@@ -1,4 +1,5 @@
-//! How long a host load of a large stage takes: `cargo bench -p spotlight-scene --bench stage`.
+//! How long a host load of a large stage takes: `cargo bench -p spotlight-scene --features alloc
+//! --bench stage`.
 //!
 //! Loads stages of 2 000, 10⁴ and 10⁵ SpotLights with [`VecScene`] (the bake's and the checker's
 //! loader), in both encodings and in two forms each: every light under a DEF'd Transform, and
