@@ -5,12 +5,29 @@ use crate::loader::Loader;
 use crate::options::Options;
 use crate::placed::PlacedLight;
 use crate::source::{NoResolver, Resolver, Source};
+use crate::store::{Buf, Storage};
 use crate::version::Version;
 use crate::warning::Warnings;
 #[cfg(feature = "alloc")]
 use crate::workspace::VecWorkspace;
+use crate::workspace::Work;
 use crate::workspace::{DefaultWorkspace, Workspace};
 use heapless::Vec;
+
+/// One load of `source` in `work`: the main file's version, the lights in the order the scene
+/// places them, and the warnings.
+fn read<'a, R: Resolver<'a>, S: Storage<'a>, L: Buf<PlacedLight<'a>>, const W: usize>(
+    source: Source<'a>,
+    options: Options,
+    resolver: &mut R,
+    work: &mut Work<'a, S>,
+) -> Result<(Version, L, Warnings<'a, W>), SceneError> {
+    let mut loader = Loader::new(options, resolver, work);
+    let version = loader.main(source)?;
+    let mut lights = L::empty();
+    loader.place(&mut lights)?;
+    Ok((version, lights, loader.into_warnings()))
+}
 
 /// The SpotLights of a scene, at most `N`, in the order the scene graph places them (a USE adds
 /// its lights where it occurs), and up to `W` of the load's warnings.
@@ -64,14 +81,11 @@ impl<'a, const N: usize, const W: usize> Scene<'a, N, W> {
         resolver: &mut R,
         workspace: &mut Workspace<'a, NAMES, NODES>,
     ) -> Result<Self, SceneError> {
-        let mut loader = Loader::new(options, resolver, &mut workspace.work);
-        let version = loader.main(source)?;
-        let mut lights = Vec::new();
-        loader.place(&mut lights)?;
+        let (version, lights, warnings) = read(source, options, resolver, &mut workspace.work)?;
         Ok(Scene {
             version,
             lights,
-            warnings: loader.into_warnings(),
+            warnings,
         })
     }
 
@@ -133,14 +147,11 @@ impl<'a, const W: usize> VecScene<'a, W> {
         resolver: &mut R,
         workspace: &mut VecWorkspace<'a>,
     ) -> Result<Self, SceneError> {
-        let mut loader = Loader::new(options, resolver, &mut workspace.work);
-        let version = loader.main(source)?;
-        let mut lights = alloc::vec::Vec::new();
-        loader.place(&mut lights)?;
+        let (version, lights, warnings) = read(source, options, resolver, &mut workspace.work)?;
         Ok(VecScene {
             version,
             lights,
-            warnings: loader.into_warnings(),
+            warnings,
         })
     }
 
