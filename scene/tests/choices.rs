@@ -5,19 +5,13 @@
 #![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
 
 mod support;
-use oracle::{Tf, TF};
 use spotlight_scene::{LeftOutBy, Scene, SceneErrorKind, WarningKind};
-use support::{assert_oracle, load, oracle, position_of};
+use support::choices::{
+    assert_chosen_and_used, assert_level_0, assert_the_earlier_def_placed, warnings, LOD, SWITCH,
+};
+use support::{load, position_of};
 
 const VRML: &str = "#VRML V2.0 utf8\n";
-
-/// Each warning's position and message.
-fn warnings(scene: &Scene<'_, 16, 16>) -> Vec<((u32, u32), String)> {
-    let kept = scene.warnings().kept();
-    kept.iter()
-        .map(|w| (w.at.line_column(), w.kind.to_string()))
-        .collect()
-}
 
 #[test]
 fn a_switch_names_each_light_its_unchosen_children_hold() {
@@ -35,50 +29,30 @@ Transform {{ translation 0 3 0 children USE A }}
     );
     let scene = load(&text);
     // The chosen child, and A placed by its USE elsewhere.
-    assert_eq!(scene.lights().len(), 2);
-    assert_eq!(scene.lights()[0].name, Some("B"));
-    let chosen = Tf {
-        translation: [1.0, 0.0, 0.0],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(
-        &scene.lights()[0],
-        &chosen,
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-    );
-    let used = Tf {
-        translation: [0.0, 3.0, 0.0],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[1], &used, [0.0; 3], [0.0, 0.0, -1.0]);
-    let why = "not placed (a Switch places only the child whichChoice names, counted from 0; \
-               -1 places none)";
+    assert_chosen_and_used(&scene);
     assert_eq!(
         warnings(&scene),
         [
             (
                 position_of(&text, "SpotLight { }\n  Transform"),
-                format!("SpotLight `A` in child 0 of a Switch whose whichChoice is 1: {why}")
+                format!("SpotLight `A` in child 0 of a Switch whose whichChoice is 1: {SWITCH}")
             ),
             (
                 position_of(&text, "SpotLight { } SpotLight"),
                 format!(
                     "2 SpotLights (the first `C`) in child 2 of a Switch whose whichChoice is 1: \
-                     {why}"
+                     {SWITCH}"
                 )
             ),
             (
                 position_of(&text, "SpotLight { }\n] }"),
                 format!(
-                    "SpotLight (no DEF name) in child 4 of a Switch whose whichChoice is 1: {why}"
+                    "SpotLight (no DEF name) in child 4 of a Switch whose whichChoice is 1: {SWITCH}"
                 )
             ),
             (
                 position_of(&text, "SpotLight { } }\nTransform"),
-                format!("SpotLight `D` in child 0 of a Switch whose whichChoice is -1: {why}")
+                format!("SpotLight `D` in child 0 of a Switch whose whichChoice is -1: {SWITCH}")
             ),
         ]
     );
@@ -104,21 +78,13 @@ fn an_lod_names_each_light_its_other_levels_hold() {
 "
     );
     let scene = load(&text);
-    assert_eq!(scene.lights().len(), 1);
-    let near = Tf {
-        rotation: [0.0, 1.0, 0.0, 1.5707963],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[0], &near, [0.0; 3], [0.0, 0.0, -1.0]);
-    let why = "not placed (an LOD places only its first, most detailed level, level 0: a scene \
-               file fixes no viewer distance)";
+    assert_level_0(&scene);
     let mid = position_of(&text, "SpotLight { }\n  Group");
     assert_eq!(
         warnings(&scene),
         [
-            (mid, format!("SpotLight `Mid` in level 1 of an LOD: {why}")),
-            (mid, format!("SpotLight `Mid` in level 3 of an LOD: {why}")),
+            (mid, format!("SpotLight `Mid` in level 1 of an LOD: {LOD}")),
+            (mid, format!("SpotLight `Mid` in level 3 of an LOD: {LOD}")),
         ]
     );
 }
@@ -155,18 +121,7 @@ fn a_use_inside_its_own_def_is_a_cycle() {
         "{VRML}DEF L SpotLight {{ location 1 0 0 }}\n\
          DEF L Transform {{ translation 0 2 0 children USE L }}\nUSE L\n"
     );
-    let scene = load(&text);
-    let up = Tf {
-        translation: [0.0, 2.0, 0.0],
-        ..TF
-    }
-    .matrix();
-    let [first, second, third] = scene.lights() else {
-        panic!("{:?}", scene.lights())
-    };
-    assert_oracle(first, &oracle::IDENTITY, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
-    assert_oracle(second, &up, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
-    assert_oracle(third, &up, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
+    assert_the_earlier_def_placed(&load(&text));
     // Inside a PROTO body the names are the body's own: an outer DEF is no cycle there.
     let text = format!(
         "{VRML}PROTO P [ ] {{ Group {{ children USE Outer }} }}\nDEF Outer Group {{ children P {{ }} }}\n"

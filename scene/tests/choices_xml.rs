@@ -6,22 +6,11 @@
 #![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
 
 mod support;
-use oracle::{Tf, TF};
 use spotlight_scene::{Scene, SceneErrorKind};
-use support::{assert_oracle, load, oracle, position_of, x3d};
-
-/// Each warning's position and message.
-fn warnings(scene: &Scene<'_, 16, 16>) -> Vec<((u32, u32), String)> {
-    let kept = scene.warnings().kept();
-    kept.iter()
-        .map(|w| (w.at.line_column(), w.kind.to_string()))
-        .collect()
-}
-
-const SWITCH: &str = "not placed (a Switch places only the child whichChoice names, counted \
-                      from 0; -1 places none)";
-const LOD: &str = "not placed (an LOD places only its first, most detailed level, level 0: a \
-                   scene file fixes no viewer distance)";
+use support::choices::{
+    assert_chosen_and_used, assert_level_0, assert_the_earlier_def_placed, warnings, LOD, SWITCH,
+};
+use support::{load, position_of, x3d};
 
 #[test]
 fn a_switch_names_each_light_its_unchosen_children_hold() {
@@ -37,25 +26,7 @@ fn a_switch_names_each_light_its_unchosen_children_hold() {
          <Transform translation='0 3 0'><SpotLight USE='A'/></Transform>",
     );
     let scene = load(&text);
-    assert_eq!(scene.lights().len(), 2);
-    assert_eq!(scene.lights()[0].name, Some("B"));
-    let chosen = Tf {
-        translation: [1.0, 0.0, 0.0],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(
-        &scene.lights()[0],
-        &chosen,
-        [0.0, 0.0, 1.0],
-        [0.0, 0.0, -1.0],
-    );
-    let used = Tf {
-        translation: [0.0, 3.0, 0.0],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[1], &used, [0.0; 3], [0.0, 0.0, -1.0]);
+    assert_chosen_and_used(&scene);
     assert_eq!(
         warnings(&scene),
         [
@@ -90,13 +61,7 @@ fn an_lod_names_each_light_its_other_levels_hold() {
          </LOD>",
     );
     let scene = load(&text);
-    assert_eq!(scene.lights().len(), 1);
-    let near = Tf {
-        rotation: [0.0, 1.0, 0.0, 1.5707963],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[0], &near, [0.0; 3], [0.0, 0.0, -1.0]);
+    assert_level_0(&scene);
     let mid = position_of(&text, "<SpotLight DEF='Mid'");
     assert_eq!(
         warnings(&scene),
@@ -140,16 +105,5 @@ fn a_use_inside_its_own_def_is_a_cycle() {
         "<SpotLight DEF='L' location='1 0 0'/>\
          <Transform DEF='L' translation='0 2 0'><SpotLight USE='L'/></Transform><Transform USE='L'/>",
     );
-    let scene = load(&text);
-    let up = Tf {
-        translation: [0.0, 2.0, 0.0],
-        ..TF
-    }
-    .matrix();
-    let [first, second, third] = scene.lights() else {
-        panic!("{:?}", scene.lights())
-    };
-    assert_oracle(first, &oracle::IDENTITY, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
-    assert_oracle(second, &up, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
-    assert_oracle(third, &up, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]);
+    assert_the_earlier_def_placed(&load(&text));
 }

@@ -2,6 +2,7 @@
 //! texts. Each test file uses the part it needs.
 #![allow(dead_code)]
 
+pub mod choices;
 pub mod oracle;
 
 use spotlight::Placed;
