@@ -7,8 +7,11 @@
 #![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
 
 mod support;
-use oracle::{Tf, TF};
-use support::{assert_oracle, at, chains, load, load_files, names, oracle, Files};
+use support::names::{
+    assert_key_and_inside, assert_left_and_its_use, assert_outermost_names, assert_p1_p2_and_bl,
+    assert_rig_and_its_use,
+};
+use support::{at, chains, load, load_files, names, Files};
 
 const VRML: &str = "#VRML V2.0 utf8\n";
 
@@ -22,8 +25,6 @@ Lamp {{ at 3 0 0 }}
 "
     );
     let scene = load(&text);
-    // Before: `BL` three times, and P1 and P2 nowhere.
-    assert_eq!(names(&scene), [Some("P1"), Some("P2"), Some("BL")]);
     assert_eq!(
         chains(&scene),
         [
@@ -32,9 +33,8 @@ Lamp {{ at 3 0 0 }}
             format!("PROTO Lamp at {}", at(&text, "Lamp { at 3")),
         ]
     );
-    for (light, x) in scene.lights().iter().zip([1.0, 2.0, 3.0]) {
-        assert_oracle(light, &oracle::IDENTITY, [x, 0.0, 0.0], [0.0, 0.0, -1.0]);
-    }
+    // Before: `BL` three times, and P1 and P2 nowhere.
+    assert_p1_p2_and_bl(&scene);
 }
 
 #[test]
@@ -57,10 +57,6 @@ Top {{ }} # unnamed
 "
     );
     let scene = load(&text);
-    assert_eq!(
-        names(&scene),
-        [Some("TOP"), Some("MID"), Some("T3"), Some("MID")]
-    );
     let inner = format!("PROTO Inner DEF MID at {}", at(&text, "Inner { at IS"));
     let outer = |needle| format!("PROTO Outer at {}", at(&text, needle));
     assert_eq!(
@@ -83,15 +79,7 @@ Top {{ }} # unnamed
             ),
         ]
     );
-    let locations = [
-        [1.0, 2.0, 3.0],
-        [4.0, 5.0, 6.0],
-        [0.0, 0.0, 7.0],
-        [0.0, 0.0, 7.0],
-    ];
-    for (light, location) in scene.lights().iter().zip(locations) {
-        assert_oracle(light, &oracle::IDENTITY, location, [0.0, 0.0, -1.0]);
-    }
+    assert_outermost_names(&scene);
 }
 
 #[test]
@@ -104,27 +92,10 @@ Transform {{ scale 2 2 2 children USE R1 }}
 "
     );
     let scene = load(&text);
-    assert_eq!(names(&scene), [Some("Spot"), Some("Spot")]);
     let rig = format!("PROTO Rig DEF R1 at {}", at(&text, "Rig { }"));
     let used = format!("USE R1 at {}", at(&text, "USE R1"));
     assert_eq!(chains(&scene), [rig.clone(), format!("{used} > {rig}")]);
-    let own = Tf {
-        translation: [1.0, 0.0, 0.0],
-        rotation: [0.0, 1.0, 0.0, 1.5707963],
-        ..TF
-    }
-    .matrix();
-    let scaled = oracle::mul(
-        &Tf {
-            scale: [2.0; 3],
-            ..TF
-        }
-        .matrix(),
-        &own,
-    );
-    for (light, m) in scene.lights().iter().zip([own, scaled]) {
-        assert_oracle(light, &m, [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]);
-    }
+    assert_rig_and_its_use(&scene);
 }
 
 #[test]
@@ -136,7 +107,6 @@ Transform {{ translation 0 5 0 rotation 0 0 1 1.5707963 children USE Left }}
 "
     );
     let scene = load(&text);
-    assert_eq!(names(&scene), [Some("Left"), Some("Left")]);
     let lamp = format!("PROTO Lamp DEF Left at {}", at(&text, "Lamp { }"));
     assert_eq!(
         chains(&scene),
@@ -145,13 +115,7 @@ Transform {{ translation 0 5 0 rotation 0 0 1 1.5707963 children USE Left }}
             format!("USE Left at {} > {lamp}", at(&text, "USE Left"))
         ]
     );
-    let m = Tf {
-        translation: [0.0, 5.0, 0.0],
-        rotation: [0.0, 0.0, 1.0, 1.5707963],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[1], &m, [0.0; 3], [1.0, 0.0, 0.0]);
+    assert_left_and_its_use(&scene);
 }
 
 #[test]
@@ -165,18 +129,11 @@ Transform {{ translation 0 0 2 children Lamp {{ }} }}
     );
     let mut files = Files::new(&[("lib.wrl", lib)]);
     let scene = load_files(&text, &mut files, true).unwrap();
-    assert_eq!(names(&scene), [Some("Key"), Some("Inside")]);
     assert_eq!(
         chains(&scene)[0],
         format!("PROTO Lamp DEF Key at main.wrl:{}", at(&text, "Lamp { i"))
     );
-    assert_eq!(scene.lights()[0].light.intensity, 0.5);
-    let m = Tf {
-        translation: [0.0, 0.0, 2.0],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[1], &m, [0.0; 3], [0.0, 0.0, -1.0]);
+    assert_key_and_inside(&scene);
 }
 
 #[test]

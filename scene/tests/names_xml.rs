@@ -6,8 +6,11 @@
 #![allow(clippy::approx_constant)] // the spec's literal angles, as files are written
 
 mod support;
-use oracle::{Tf, TF};
-use support::{assert_oracle, at, chains, load, load_files, names, oracle, x3d, Files};
+use support::names::{
+    assert_key_and_inside, assert_left_and_its_use, assert_outermost_names, assert_p1_p2_and_bl,
+    assert_rig_and_its_use,
+};
+use support::{at, chains, load, load_files, names, x3d, Files};
 
 /// `Lamp`: a SpotLight DEF'd `BL` at the interface's `at`.
 const LAMP: &str = "<ProtoDeclare name='Lamp'><ProtoInterface>\
@@ -26,7 +29,6 @@ fn a_proto_instances_def_names_the_light_that_is_its_first_node() {
         ),
     );
     let scene = load(&text);
-    assert_eq!(names(&scene), [Some("P1"), Some("P2"), Some("BL")]);
     assert_eq!(
         chains(&scene),
         [
@@ -41,9 +43,7 @@ fn a_proto_instances_def_names_the_light_that_is_its_first_node() {
             format!("PROTO Lamp at {}", at(&text, "<ProtoInstance name='Lamp'>")),
         ]
     );
-    for (light, x) in scene.lights().iter().zip([1.0, 2.0, 3.0]) {
-        assert_oracle(light, &oracle::IDENTITY, [x, 0.0, 0.0], [0.0, 0.0, -1.0]);
-    }
+    assert_p1_p2_and_bl(&scene);
 }
 
 #[test]
@@ -73,10 +73,6 @@ fn nested_instances_take_the_outermost_instances_def() {
         ),
     );
     let scene = load(&text);
-    assert_eq!(
-        names(&scene),
-        [Some("TOP"), Some("MID"), Some("T3"), Some("MID")]
-    );
     let inner = format!(
         "PROTO Lamp DEF MID at {}",
         at(&text, "<ProtoInstance DEF='MID'")
@@ -106,15 +102,7 @@ fn nested_instances_take_the_outermost_instances_def() {
             ),
         ]
     );
-    let locations = [
-        [1.0, 2.0, 3.0],
-        [4.0, 5.0, 6.0],
-        [0.0, 0.0, 7.0],
-        [0.0, 0.0, 7.0],
-    ];
-    for (light, location) in scene.lights().iter().zip(locations) {
-        assert_oracle(light, &oracle::IDENTITY, location, [0.0, 0.0, -1.0]);
-    }
+    assert_outermost_names(&scene);
 }
 
 #[test]
@@ -128,30 +116,13 @@ fn an_instance_whose_first_node_is_a_transform_names_the_transform_not_the_light
          <Transform scale='2 2 2'><ProtoInstance USE='R1'/></Transform>",
     );
     let scene = load(&text);
-    assert_eq!(names(&scene), [Some("Spot"), Some("Spot")]);
     let rig = format!(
         "PROTO Rig DEF R1 at {}",
         at(&text, "<ProtoInstance DEF='R1'")
     );
     let used = format!("USE R1 at {}", at(&text, "<ProtoInstance USE"));
     assert_eq!(chains(&scene), [rig.clone(), format!("{used} > {rig}")]);
-    let own = Tf {
-        translation: [1.0, 0.0, 0.0],
-        rotation: [0.0, 1.0, 0.0, 1.5707963],
-        ..TF
-    }
-    .matrix();
-    let scaled = oracle::mul(
-        &Tf {
-            scale: [2.0; 3],
-            ..TF
-        }
-        .matrix(),
-        &own,
-    );
-    for (light, m) in scene.lights().iter().zip([own, scaled]) {
-        assert_oracle(light, &m, [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]);
-    }
+    assert_rig_and_its_use(&scene);
 }
 
 #[test]
@@ -163,14 +134,7 @@ fn a_use_of_a_named_instance_places_it_again_under_its_name() {
          <Transform translation='0 5 0' rotation='0 0 1 1.5707963'><ProtoInstance USE='Left'/></Transform>",
     );
     let scene = load(&text);
-    assert_eq!(names(&scene), [Some("Left"), Some("Left")]);
-    let m = Tf {
-        translation: [0.0, 5.0, 0.0],
-        rotation: [0.0, 0.0, 1.0, 1.5707963],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[1], &m, [0.0; 3], [1.0, 0.0, 0.0]);
+    assert_left_and_its_use(&scene);
 }
 
 #[test]
@@ -191,7 +155,6 @@ fn an_extern_proto_instances_def_names_its_light() {
     );
     let mut files = Files::new(&[("lib.x3d", &lib)]);
     let scene = load_files(&text, &mut files, true).unwrap();
-    assert_eq!(names(&scene), [Some("Key"), Some("Inside")]);
     assert_eq!(
         chains(&scene)[0],
         format!(
@@ -199,11 +162,5 @@ fn an_extern_proto_instances_def_names_its_light() {
             at(&text, "<ProtoInstance DEF='Key'")
         )
     );
-    assert_eq!(scene.lights()[0].light.intensity, 0.5);
-    let m = Tf {
-        translation: [0.0, 0.0, 2.0],
-        ..TF
-    }
-    .matrix();
-    assert_oracle(&scene.lights()[1], &m, [0.0; 3], [0.0, 0.0, -1.0]);
+    assert_key_and_inside(&scene);
 }
