@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod choices;
+pub mod intensity;
 pub mod names;
 pub mod oracle;
 
