@@ -300,8 +300,7 @@ impl Screen {
     /// Other lights take [`classify_general`](Self::classify_general).
     #[inline(never)]
     pub(crate) fn classify(&self, point: &Point) -> Verdict {
-        let cosines = &self.cosines;
-        if cosines.dark == 0 {
+        if self.cosines.dark == 0 {
             return self.classify_general(point);
         }
         let f = &self.floor;
@@ -314,6 +313,14 @@ impl Screen {
         let Some(d2) = point[2].to_bits().checked_sub(f[2]) else {
             return Verdict::Unknown;
         };
+        self.lean(d0, d1, d2)
+    }
+
+    /// [`classify`](Self::classify)'s lean path on the offset (d0, d1, d2) from the floor, in
+    /// point units, for a light whose edges are both in the cosine form.
+    #[inline(always)]
+    fn lean(&self, d0: i32, d1: i32, d2: i32) -> Verdict {
+        let cosines = &self.cosines;
         // x ^ (x >> 31) is |x| for x ≥ 0 and |x| − 1 below, so the OR is below 2^b exactly
         // when every dᵢ is in [−2^b, 2^b).
         let m = ((d0 ^ (d0 >> 31)) | (d1 ^ (d1 >> 31)) | (d2 ^ (d2 >> 31))) as u32;
@@ -405,7 +412,9 @@ impl Screen {
         })
     }
 
-    /// The verdict on point `t` of `row` and the point itself.
+    /// The verdict on point `t` of `row` and the point itself: for a light whose edges are both
+    /// in the cosine form, [`classify`](Self::classify)'s own (lean) look at the point's
+    /// offset; for others, the look at the row's scale.
     #[inline(always)]
     pub(crate) fn look(&self, row: &Row, t: usize) -> (Verdict, Point) {
         // t·|step_i| < 2^31 and the point and its offset are inside an i32 (`row`).
@@ -415,6 +424,9 @@ impl Screen {
             let run = t as i32 * row.step[i];
             d[i] += run;
             p[i] = I16F16::from_bits(p[i].to_bits() + run);
+        }
+        if self.cosines.dark != 0 {
+            return (self.lean(d[0], d[1], d[2]), p);
         }
         (self.decide(&d.map(|x| x >> row.k), row.limits), p)
     }

@@ -49,6 +49,10 @@ pub fn run() -> Result<(), &'static str> {
         bench.reaims::<Precise>("precise reaim")?;
         bench.moves::<Fast>("fast move")?;
         let hard = Light::<Fast>::compile(&scenes::DEFAULT).map_err(|_| "(a) does not compile")?;
+        bench.region("lines", "fast lines", "(a)", POINTS, || {
+            rows(black_box(&hard), black_box(&mut out))
+        });
+        black_box(&out);
         bench.long_rows("fast lines", "(f)", &light);
         bench.long_rows("fast lines", "(g)", &hard);
         bench.long_rows("precise lines", "(f)", &precise);
