@@ -193,7 +193,7 @@ fn extremes<T: Tier>() {
             .any(|c| c.unsigned_abs() == i32::MAX as u32)
             && T::OPERAND_BITS > 14
         {
-            // 2^31 − 1 is no power of two: within one step of Q30 (offset.rs tests it).
+            // 2^31 − 1 is no power of two: within one step of Q30 (tier/offset/aim.rs tests it).
             continue;
         }
         let mut aimed = Light::<T>::compile(&light).unwrap();

@@ -51,10 +51,15 @@
 //!
 //! What a light does not need is not in its compiled form: [`Kernel`] reports which parts it has.
 
+mod along;
 pub(crate) mod arith;
+mod color;
+mod compile;
 mod cone;
 mod falloff;
+mod kernel;
 mod level;
+mod moving;
 pub(crate) mod narrow;
 mod offset;
 mod only;
@@ -67,16 +72,14 @@ mod verdict;
 pub(crate) mod wide;
 
 pub use arith::Tier;
+pub use kernel::Kernel;
 pub use level::Level;
 pub use only::Only;
 
-use crate::format::{point_on_line, Point, I16F16};
-use crate::light::{check_direction, check_location};
-use crate::math;
-use crate::placement::{placement, world_location, world_location_fixed, CompileError};
-use crate::transform::{Affine, Shape};
-use crate::SpotLight;
-use arith::{fraction, gain, level_bits, one, ConeWidth, FalloffWidth, RadiusWidth};
+use crate::format::Point;
+use crate::transform::Affine;
+use arith::{gain, level_bits, one, ConeWidth, FalloffWidth, RadiusWidth};
+use color::Tint;
 use cone::Cone;
 use core::marker::PhantomData;
 use falloff::Falloff;
@@ -84,55 +87,6 @@ use offset::{Frame, Located, Near, Normalised};
 use radius::Radius;
 use screen::Screen;
 use verdict::Verdict;
-
-/// What [`Light::aim`] refuses a zero direction with: what `set_direction` gives for one (found
-/// at compile time, so that no f32 comparison runs).
-const ZERO_DIRECTION: CompileError = match check_direction([0.0; 3]) {
-    Err(e) => CompileError::Light(e),
-    Ok(()) => panic!("a zero direction is refused"),
-};
-
-/// The parts of the lighting model a compiled light evaluates per point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "defmt", derive(defmt::Format))]
-pub struct Kernel {
-    /// The light is off, has intensity 0, or attenuates below half a level everywhere: every
-    /// point gets 0 without any arithmetic.
-    pub dark: bool,
-    /// Points are mapped into the light's local frame (only under a non-uniform scale).
-    pub affine: bool,
-    /// A radius test is made per point: the radius is below 2³¹ units (a larger one covers every
-    /// point the format can hold).
-    pub radius: bool,
-    /// The cone has a ramp (beamWidth < cutOffAngle by more than the tier's angle tolerance);
-    /// otherwise it is a hard edge and no angle is ever computed.
-    pub ramp: bool,
-    /// The attenuation can be below 1 inside the radius; otherwise no distance is computed.
-    pub attenuation: bool,
-}
-
-impl Kernel {
-    /// [`ramp`](Kernel::ramp) as a bit of [`Only`]'s parts.
-    pub const RAMP: u8 = arith::RAMP;
-    /// [`attenuation`](Kernel::attenuation) as a bit of [`Only`]'s parts.
-    pub const ATTENUATION: u8 = arith::ATTENUATION;
-    /// [`affine`](Kernel::affine) (points mapped into the light's local frame) as a bit of
-    /// [`Only`]'s parts.
-    pub const LOCAL_FRAME: u8 = arith::LOCAL_FRAME;
-    /// Every part: what the tiers themselves evaluate.
-    pub const ALL: u8 = arith::ALL;
-
-    /// The parts this light needs, as [`Only`]'s bits.
-    pub const fn parts(&self) -> u8 {
-        (if self.ramp { Self::RAMP } else { 0 })
-            | (if self.attenuation {
-                Self::ATTENUATION
-            } else {
-                0
-            })
-            | (if self.affine { Self::LOCAL_FRAME } else { 0 })
-    }
-}
 
 /// Spot factor, attenuation and light arriving at one point, as levels.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -144,25 +98,6 @@ pub struct Sample<L> {
     pub attenuation: L,
     /// on × attenuation × spot × intensity, with `on` false beyond the radius.
     pub light: L,
-}
-
-/// A light's colour in Q`FRAC_BITS` (each component at most 1, so within 31 bits).
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Tint {
-    /// (1, 1, 1): the colour multiplies nothing.
-    White,
-    Rgb([u32; 3]),
-}
-
-impl Tint {
-    /// From the components in Q`FRAC_BITS`, `one` being 1.0 there.
-    const fn new(c: [u64; 3], one: u64) -> Tint {
-        if c[0] == one && c[1] == one && c[2] == one {
-            Tint::White
-        } else {
-            Tint::Rgb([c[0] as u32, c[1] as u32, c[2] as u32])
-        }
-    }
 }
 
 /// A SpotLight compiled for tier `T`. Use the aliases [`fast::Light`](crate::fast::Light) and
@@ -204,191 +139,6 @@ pub struct Light<T: Tier> {
 }
 
 impl<T: Tier> Light<T> {
-    /// Compiles `light` in world coordinates (no ancestor transform).
-    pub const fn compile(light: &SpotLight) -> Result<Self, CompileError> {
-        Self::compile_placed(light, &Affine::IDENTITY)
-    }
-
-    /// Compiles `light` placed by `ancestors` (its Transform nodes, composed).
-    ///
-    /// A rotation with uniform scale is folded into the light; any other invertible transform
-    /// makes the light evaluate each point in its local frame.
-    pub const fn compile_placed(
-        light: &SpotLight,
-        ancestors: &Affine,
-    ) -> Result<Self, CompileError> {
-        let (shape, location) = match placement(light, ancestors) {
-            Ok(placed) => placed,
-            Err(e) => return Err(e),
-        };
-        let (frame, length_scale) = match shape {
-            Shape::Uniform(s) => (Frame::World, s),
-            Shape::General(inverse) => (Frame::local(inverse), 1.0),
-        };
-        let [c1, c2, c3] = math::widen(light.attenuation);
-        let (c2, c3) = (c2 / length_scale, c3 / (length_scale * length_scale));
-        let radius = light.radius as f64 * length_scale;
-        let falloff = Falloff::new(
-            [c1, c2, c3],
-            radius,
-            <T::Falloff as FalloffWidth>::FORM,
-            T::LEVEL_BITS,
-        );
-        let apex_attenuation = fraction::<T>(1.0 / if c1 > 1.0 { c1 } else { 1.0 });
-        // The apex is the brightest point; a light that rounds to 0 there is dark everywhere.
-        // Above 2^FRAC_BITS an intensity saturates every point whose light is not 0 in Q.
-        let cap = math::ldexp(1.0, T::FRAC_BITS as i32);
-        let intensity = light.intensity as f64;
-        let intensity = fraction::<T>(if intensity < cap { intensity } else { cap });
-        let dark = !light.on || level_bits::<T>(gain::<T>(apex_attenuation, intensity)) == 0;
-        let intensity = if dark { 0 } else { intensity };
-        let c = math::widen(light.color);
-        let (beam, cut_off) = light.evaluated_angles(T::CONTRACT.angle / 2.0);
-        let cone = Cone::new(
-            beam,
-            cut_off,
-            <T::Cone as ConeWidth>::FORM,
-            T::CONTRACT.angle,
-            T::FRAC_BITS,
-        );
-        let radius_test = Radius::new(radius, <T::Radius as RadiusWidth>::R2_BITS);
-        let near = Near::new(&location);
-        let screen = match frame {
-            Frame::World => {
-                // The edge of the cone's fully lit core.
-                let lit = if cone.is_ramp() { beam } else { cut_off };
-                Some(Screen::new(
-                    near.hi,
-                    frame.aim(ancestors, light.direction, screen::DIRECTION_BITS),
-                    cut_off,
-                    lit,
-                    match radius_test.bound() {
-                        Some(_) => Some(radius),
-                        None => None,
-                    },
-                    falloff.within_radius,
-                ))
-            }
-            Frame::Local { .. } => None,
-        };
-        let light = Light {
-            ancestors: *ancestors,
-            frame,
-            location,
-            near,
-            direction: frame.aim(ancestors, light.direction, T::OPERAND_BITS),
-            screen,
-            radius: radius_test,
-            cone,
-            falloff,
-            intensity,
-            color: Tint::new(
-                [
-                    fraction::<T>(c[0]),
-                    fraction::<T>(c[1]),
-                    fraction::<T>(c[2]),
-                ],
-                one::<T>(),
-            ),
-            apex_attenuation,
-            tier: PhantomData,
-        };
-        // A part the tier leaves out is never evaluated: refused rather than left dark.
-        let missing = light.kernel().parts() & !T::PARTS;
-        if missing != 0 {
-            return Err(CompileError::PartsLeftOut { missing });
-        }
-        Ok(light)
-    }
-
-    /// Re-aims the light: a new `direction` in its local frame; nothing else is recomputed.
-    ///
-    /// Gives exactly the light that compiling with the new direction gives.
-    pub fn set_direction(&mut self, direction: [f32; 3]) -> Result<(), CompileError> {
-        check_direction(direction)?;
-        self.direction = self.frame.aim(&self.ancestors, direction, T::OPERAND_BITS);
-        if let Some(screen) = &mut self.screen {
-            screen.direction = self
-                .frame
-                .aim(&self.ancestors, direction, screen::DIRECTION_BITS);
-        }
-        Ok(())
-    }
-
-    /// Moves the light: a new `location` in its local frame; nothing else is recomputed.
-    ///
-    /// Gives exactly the light that compiling with the new location gives.
-    pub fn set_location(&mut self, location: [f32; 3]) -> Result<(), CompileError> {
-        check_location(location)?;
-        self.location = world_location(&self.ancestors, location)?;
-        self.near = Near::new(&self.location);
-        if let Some(screen) = &mut self.screen {
-            screen.floor = self.near.hi;
-        }
-        Ok(())
-    }
-
-    /// Re-aims the light in fixed point: a new `direction` in its local frame, as for
-    /// [`set_direction`](Self::set_direction), in the point format; nothing else is
-    /// recomputed, and no float routine runs (nor is linked).
-    ///
-    /// Cheap enough for every light every frame (a moving head): on a Cortex-M0 about 300
-    /// instructions a call in `fast` and 670 in `precise` (`benches/mcu`, rows `fast reaim` and
-    /// `precise reaim`) for a light compiled without a transform or under a positive uniform
-    /// scale; under a rotation the ancestors' linear part is applied too (nine 32 × 32-bit
-    /// products more), read from the bits of the light's own f32 transform, so moving lights
-    /// cost no byte more per light.
-    ///
-    /// Accuracy: each component of the new axis is within one step of the tier's operand
-    /// width (`fast`: 2⁻¹⁴) or within half a step and 3e-8 (`precise`: Q30) of the exact unit
-    /// vector along `direction` (for a light evaluated in the world frame, along the ancestors'
-    /// linear part times `direction`); [`set_direction`](Self::set_direction) rounds to half a
-    /// step. That is an angle error below 1.1e-4 rad in `fast` (of its contract's 2⁻¹⁰ ≈ 9.8e-4)
-    /// and below 6e-8 rad in `precise` (of 2⁻¹⁶ ≈ 1.5e-5): it need not be bit for bit the light
-    /// that compiling with the new direction gives (along an axis it is, in `fast`), but it is
-    /// within the tier's [`CONTRACT`](Tier::CONTRACT) of the exact light aimed along
-    /// `direction` (`tests/reaim.rs`, the `reaim` fuzz target).
-    ///
-    /// A zero `direction` is refused with the error `set_direction` gives for one (the light
-    /// is left as it was); every other I16F16 vector, from one step on an axis to the format's
-    /// corners, aims the light.
-    pub fn aim(&mut self, direction: [I16F16; 3]) -> Result<(), CompileError> {
-        let d = direction.map(I16F16::to_bits);
-        if d[0] | d[1] | d[2] == 0 {
-            return Err(ZERO_DIRECTION);
-        }
-        let (operand, screen_direction) =
-            self.frame
-                .aim_fixed(&self.ancestors, d, T::OPERAND_BITS, screen::DIRECTION_BITS);
-        self.direction = operand;
-        if let Some(screen) = &mut self.screen {
-            screen.direction = screen_direction;
-        }
-        Ok(())
-    }
-
-    /// Moves the light in fixed point: a new `location` in its local frame, as for
-    /// [`set_location`](Self::set_location), in the point format; nothing else is recomputed,
-    /// and no float routine runs (nor is linked).
-    ///
-    /// The world location is the ancestors applied to `location` from the bits of their f32
-    /// entries, each term exact before it is rounded: within 2⁻³¹ world units of the exact
-    /// one (`set_location`'s is within 2⁻³²), far below the contract's position tolerance of
-    /// 2⁻¹⁶. A light compiled without a transform only shifts `location` into place.
-    ///
-    /// A world location beyond ±[`LOCATION_LIMIT`](crate::LOCATION_LIMIT) on some axis is
-    /// refused with [`CompileError::LocationOutOfRange`] (its value truncated to f64, or ±∞
-    /// where one product or the translation alone exceeds 2⁹³ world units), and the light is
-    /// left as it was.
-    pub fn move_to(&mut self, location: Point) -> Result<(), CompileError> {
-        self.location = world_location_fixed(&self.ancestors, location.map(I16F16::to_bits))?;
-        self.near = Near::new(&self.location);
-        if let Some(screen) = &mut self.screen {
-            screen.floor = self.near.hi;
-        }
-        Ok(())
-    }
-
     /// Which parts of the model this light evaluates.
     pub const fn kernel(&self) -> Kernel {
         Kernel {
@@ -404,116 +154,6 @@ impl<T: Tier> Light<T> {
     /// output for an intensity above 1.
     pub fn at(&self, point: Point) -> Level<T> {
         Level::new(level_bits::<T>(self.light_frac(point)))
-    }
-
-    /// The light arriving along a line, at `start + t·step` for every `t < out.len()`, each
-    /// coordinate saturating at the point format's limits (as
-    /// [`point_from_f64`](crate::point_from_f64) does). `step` is a displacement in the point
-    /// format.
-    ///
-    /// `Light::along` and `Rig::render_line` give every point of a row a value within the
-    /// tier's contract (`Contract::bracket`), as `at` does at each point, but not necessarily
-    /// bit for bit `at`'s value. On a line of at most 2^15 points with steps below one world
-    /// unit (an LED strip, a row of a pixel map) that stays inside the format, the runs
-    /// certainly outside the cone or certainly fully lit get their value without a look at
-    /// each point (exactly `at`'s); in `fast`, for a world-frame light within 2^15 world units
-    /// and a row whose ends lie within 2^14 world units of it on each axis, the other points
-    /// are lit from their offsets stepped along the row (the kernel's cone, radius and
-    /// attenuation at one scale for the whole row, without locating each point), except those
-    /// nearer the apex than 2^13 units of that scale, which, with every point of every other
-    /// row, are looked at as `at` does.
-    pub fn along(&self, start: Point, step: Point, out: &mut [Level<T>]) {
-        self.line_frac(start, step, out.len(), |t, x| {
-            if let Some(o) = out.get_mut(t) {
-                *o = Level::new(level_bits::<T>(x));
-            }
-        });
-    }
-
-    /// [`light_frac`](Self::light_frac) at `start + t·step` for each t < `n`, as `f(t, light)`.
-    #[inline(always)]
-    pub(crate) fn line_frac(
-        &self,
-        start: Point,
-        step: Point,
-        n: usize,
-        mut f: impl FnMut(usize, u64),
-    ) {
-        if self.intensity == 0 {
-            (0..n).for_each(|t| f(t, 0));
-            return;
-        }
-        let (Some(screen), true) = (&self.screen, self.near.usable) else {
-            (0..n).for_each(|t| f(t, self.kernel_light_frac(point_on_line(start, step, t))));
-            return;
-        };
-        let Some(row) = screen.row(start, step, n) else {
-            (0..n).for_each(|t| f(t, self.light_frac(point_on_line(start, step, t))));
-            return;
-        };
-        // The narrow width's rows step their offsets (`row.rs`); the wide width's points take
-        // the kernel.
-        let steps = if T::OPERAND_BITS <= row::OPERAND_BITS {
-            self.near
-                .rounded()
-                .and_then(|apex| row::Steps::new(&apex, start, step, n))
-        } else {
-            None
-        };
-        let evaluate = |t: usize, p: Point| match &steps {
-            Some(steps) => self.row_light_frac(steps, t, start, step),
-            None => self.kernel_light_frac(p),
-        };
-        let look = |t| {
-            let (verdict, p) = screen.look(&row, t);
-            let x = match verdict {
-                Verdict::Dark => 0,
-                Verdict::Lit => self.full(),
-                Verdict::Unknown => evaluate(t, p),
-            };
-            (verdict, x)
-        };
-        // A point that certifies nothing: by its row offset where there is one.
-        let value = |t| match &steps {
-            Some(steps) => self.row_light_frac(steps, t, start, step),
-            None => look(t).1,
-        };
-        match screen.plan(&row, n) {
-            span::Plan::Walk(spans) => span::walk(n, spans, self.full(), &look, &value, f),
-            span::Plan::Dark => (0..n).for_each(|t| f(t, 0)),
-            span::Plan::Each => (0..n).for_each(|t| f(t, value(t))),
-        }
-    }
-
-    /// The light arriving at point `t` of the row `start + t·step`, from its offset in `steps`: the
-    /// kernel's cone, radius and attenuation at that offset, or the kernel at `p` for a point
-    /// nearer the apex than the row's scale resolves (`row.rs`).
-    #[inline(never)]
-    fn row_light_frac(&self, steps: &row::Steps, t: usize, start: Point, step: Point) -> u64 {
-        let c = steps.at(t);
-        if crate::fixmath::norm2_32(&c) < row::NEAR {
-            return self.kernel_light_frac(point_on_line(start, step, t));
-        }
-        self.normalised_light_frac(&Normalised::new(c, steps.exp()))
-    }
-
-    /// A light arriving `x` (Q`FRAC_BITS`) times the light's colour, as levels: what
-    /// [`color`](Self::color) gives.
-    #[inline(always)]
-    pub(crate) fn colored(&self, x: u64) -> [Level<T>; 3] {
-        // No light (a dark point) and a white light need no product: x × 1 is x.
-        if x == 0 {
-            return [Level::ZERO; 3];
-        }
-        match self.color {
-            Tint::White => [Level::new(level_bits::<T>(x)); 3],
-            Tint::Rgb(c) => c.map(|c| Level::new(level_bits::<T>(T::mul_frac(x, c.into())))),
-        }
-    }
-
-    /// The light arriving at `point` in colour: [`at`](Self::at) × color.
-    pub fn color(&self, point: Point) -> [Level<T>; 3] {
-        self.colored(self.light_frac(point))
     }
 
     /// Spot factor, attenuation and light arriving at `point`.

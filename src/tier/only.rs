@@ -28,6 +28,10 @@ use core::marker::PhantomData;
 /// assert!(Light::<Hard>::compile(&soft).is_err());
 /// assert!(Light::<Only<fast::Fast, { Kernel::RAMP }>>::compile(&soft).is_ok());
 /// ```
+///
+/// [`Kernel::RAMP`]: crate::Kernel::RAMP
+/// [`Kernel::ATTENUATION`]: crate::Kernel::ATTENUATION
+/// [`Kernel::LOCAL_FRAME`]: crate::Kernel::LOCAL_FRAME
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Only<T, const PARTS: u8>(PhantomData<T>);
 

@@ -10,7 +10,9 @@
 
 extern crate std;
 use super::*;
-use crate::math::HALF_PI;
+use crate::format::{point_on_line, I16F16};
+use crate::math::{self, HALF_PI};
+use crate::SpotLight;
 use crate::{fast::Fast, format, precise::Precise};
 use core::f64::consts::PI;
 use proptest::prelude::*;

@@ -11,9 +11,9 @@
 //! with max |dᵢ| ≥ 2¹³ (1/8 world unit from the apex) are looked at, so c's direction is within
 //! √3·2⁻¹³ rad of v's and its length within √3·2⁻¹³ relative. With the direction held to 14 bits
 //! and the products to 16 before they are squared, the look's angle is within 6·10⁻⁴ rad of the
-//! exact one in the tangent form and 10⁻³ in the cosine form (see [`COSINE_FORM`]). The kernels'
-//! own edge errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so 2⁻⁸ = 3.9·10⁻³
-//! is more than twice the two together.
+//! exact one in the tangent form and 10⁻³ in the cosine form (see [`edge::COSINE_FORM`]). The
+//! kernels' own edge errors are below 4.5·10⁻⁴ rad (`fast`) and 10⁻⁶ (`precise`), so
+//! 2⁻⁸ = 3.9·10⁻³ is more than twice the two together.
 //!
 //! A single point ([`Screen::classify`]) of a light whose edges are both in the cosine form
 //! ([`Cosines`]) is looked at more cheaply, with the same margin: a box test against the
@@ -22,12 +22,17 @@
 //! the apex on every axis are the kernel's), and the radius band only for points whose scale
 //! does not already put them inside it; see `classify`.
 
-use super::cone::{tan2, Tan2};
-use super::span::{self, Guide, Plan};
+mod edge;
+mod radius;
+mod row;
+
+use super::span::Guide;
 use super::verdict::Verdict;
 use crate::fixmath;
-use crate::format::{Point, I16F16};
+use crate::format::Point;
 use crate::math::{self, HALF_PI};
+use edge::{cos2_q16, Cosines, Edge};
+use radius::{far, within, RadiusBand};
 
 /// The margin in angle (radians) and in relative distance by which a settled point is clear of
 /// every edge.
@@ -79,141 +84,6 @@ pub(crate) struct Screen {
     cosines: Cosines,
     /// The edges for guessing a row's spans (`None` when the cone reaches π/2).
     guide: Option<Guide>,
-}
-
-/// A line of points as the screen looks at it: its first offset from the floor, its step (both
-/// in point units), the scale 2^-k of every look and the radius's squares at that scale.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Row {
-    start: Point,
-    first: [i32; 3],
-    step: [i32; 3],
-    k: u32,
-    limits: (u32, u32),
-}
-
-/// A light's dark and lit edges, both in the cosine form: cos²α in Q16 ([`Edge::Cosine`]),
-/// as [`Screen::classify`] compares them: θ ≥ α (dark) when x² ≤ ⌊|c|² / 2^16⌋·cos²α and θ < α
-/// (lit) when x² > (⌊|c|² / 2^16⌋ + 1)·cos²α, x = (c·d) ≫ 14, c the offset scaled so that its
-/// largest component has 15 bits. The floor makes each test stricter than the exact
-/// x² against |c|²·cos²α (never looser), at most 2⁻¹² relative in cos²α (2⁻¹³·cot θ in angle);
-/// c's rounding and x's truncation are half what [`Screen::decide`] allows (|c| ≥ 2^14), so
-/// the look's angle stays within the 10⁻³ rad of the cosine form.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Cosines {
-    /// cos² of the dark edge in Q16, in (0, 2^16) (`Edge::Cosine` angles); 0 for a light
-    /// without the cosine form.
-    dark: u32,
-    /// cos² of the lit edge in Q16, if any.
-    lit: Option<u32>,
-}
-
-impl Cosines {
-    /// From the screen's edges: `dark` 0 (take [`Screen::classify_general`]) unless the dark
-    /// edge is in the cosine form and the lit one is too or absent.
-    const fn new(dark: Option<Edge>, lit: Option<Edge>) -> Cosines {
-        match (dark, lit) {
-            (Some(Edge::Cosine(dark)), None) => Cosines { dark, lit: None },
-            (Some(Edge::Cosine(dark)), Some(Edge::Cosine(lit))) => Cosines {
-                dark,
-                lit: Some(lit),
-            },
-            _ => Cosines { dark: 0, lit: None },
-        }
-    }
-}
-
-/// An angle α to compare θ with, in the better conditioned of two forms.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Edge {
-    /// cos²α in Q16 (`COSINE_FORM` angles): θ < α when (c·d)² > cos²α·|c|², squared products only.
-    Cosine(u32),
-    /// The kernel's form, |c × d|² against (c·d)²·tan²α: for angles near 0 or π/2.
-    Tangent(Tan2),
-}
-
-/// The angles for which [`Edge::Cosine`] is used: there, the look's angle stays within
-/// 2⁻¹³ / sin θ (the truncation of c·d) + 2⁻¹⁴·cot θ (|d|² taken as 1) of c's.
-const COSINE_FORM: (f64, f64) = (0.25, 1.3);
-
-impl Edge {
-    /// The edge at `angle`, or `None` outside (0, π/2).
-    const fn new(angle: f64) -> Option<Edge> {
-        if angle <= 0.0 || angle >= HALF_PI {
-            None
-        } else if angle >= COSINE_FORM.0 && angle <= COSINE_FORM.1 {
-            let (_, c) = math::sin_cos(angle);
-            Some(Edge::Cosine(math::round(math::ldexp(c * c, 16)) as u32))
-        } else {
-            Some(Edge::Tangent(tan2(angle)))
-        }
-    }
-
-    /// θ < α, from s2 = (c·d)² and n2 = |c|² (scaled alike), c·d > 0, and the cross products'
-    /// squares `w2` (computed only for the tangent form).
-    #[inline(always)]
-    fn below(self, s2: u32, n2: u32, w2: impl FnOnce() -> u32) -> bool {
-        match self {
-            Edge::Cosine(cos2) => s2 > fixmath::mul_hi16(n2, cos2),
-            Edge::Tangent(tan2) => tan2.below(w2(), s2),
-        }
-    }
-}
-
-/// (r·(1 + margin))² and (r·(1 − margin))² in point units² as `outer · 2^exp` and
-/// `inner · 2^exp`, `outer` in [2^31, 2^32), rounded outwards and inwards.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct RadiusBand {
-    outer: u32,
-    inner: u32,
-    exp: i32,
-}
-
-impl RadiusBand {
-    /// For a radius of `r` point units.
-    const fn new(r: f64) -> RadiusBand {
-        let outer = r * (1.0 + MARGIN) * r * (1.0 + MARGIN);
-        let inner = r * (1.0 - MARGIN) * r * (1.0 - MARGIN);
-        if outer <= 0.0 {
-            // 0, or an underflow: nothing is inside (the look sees no offset below 2^13).
-            return RadiusBand {
-                outer: 0,
-                inner: 0,
-                exp: 0,
-            };
-        }
-        let exp = math::exponent(outer) - 31;
-        let outer = math::ceil(math::ldexp(outer, -exp));
-        let inner = math::ldexp(inner, -exp) as u64 as u32;
-        if outer >= 4294967296.0 {
-            // Rounded up to 2^32.
-            RadiusBand {
-                outer: 1 << 31,
-                inner: inner >> 1,
-                exp: exp + 1,
-            }
-        } else {
-            RadiusBand {
-                outer: outer as u32,
-                inner,
-                exp,
-            }
-        }
-    }
-
-    /// The outer and inner squares scaled by 4^-k (saturating at u32::MAX, truncated: within
-    /// one unit, 2^-26 of any |c|² the look compares them with).
-    #[inline(always)]
-    fn at(self, k: u32) -> (u32, u32) {
-        let sh = 2 * k as i32 - self.exp;
-        if sh < 0 {
-            (u32::MAX, u32::MAX)
-        } else if sh >= 32 {
-            (0, 0)
-        } else {
-            (self.outer >> sh, self.inner >> sh)
-        }
-    }
 }
 
 impl Screen {
@@ -393,56 +263,6 @@ impl Screen {
         self.cosines.dark != 0
     }
 
-    /// A line of points `start + t·step`, t < `n`, for [`look`](Self::look): `None` for one
-    /// of more than 2^15 points, one with a step of a world unit or more, or one whose points or
-    /// offsets leave an i32 (look at those point by point).
-    ///
-    /// The line is scaled once, by its ends (where each |dᵢ| is largest), so its looks are those
-    /// of [`classify`](Self::classify) at one scale for all its points.
-    #[inline(always)]
-    pub(crate) fn row(&self, start: Point, step: Point, n: usize) -> Option<Row> {
-        let (first, m) = line_offsets(&self.floor, start, step, n)?;
-        let k = scale(m);
-        Some(Row {
-            start,
-            first,
-            step: step.map(|c| c.to_bits()),
-            k,
-            limits: self.limits(k),
-        })
-    }
-
-    /// The verdict on point `t` of `row` and the point itself: for a light whose edges are both
-    /// in the cosine form, [`classify`](Self::classify)'s own (lean) look at the point's
-    /// offset; for others, the look at the row's scale.
-    #[inline(always)]
-    pub(crate) fn look(&self, row: &Row, t: usize) -> (Verdict, Point) {
-        // t·|step_i| < 2^31 and the point and its offset are inside an i32 (`row`).
-        let mut d = row.first;
-        let mut p = row.start;
-        for i in 0..3 {
-            let run = t as i32 * row.step[i];
-            d[i] += run;
-            p[i] = I16F16::from_bits(p[i].to_bits() + run);
-        }
-        if self.cosines.dark != 0 {
-            return (self.lean(d[0], d[1], d[2]), p);
-        }
-        (self.decide(&d.map(|x| x >> row.k), row.limits), p)
-    }
-
-    /// What [`span::walk`] starts from on `row` of `n` points.
-    pub(crate) fn plan(&self, row: &Row, n: usize) -> Plan {
-        let Some(guide) = self.guide.filter(|_| n >= span::MIN_POINTS) else {
-            return Plan::Each;
-        };
-        // The last point's offset is inside an i32 (`row`).
-        let last = (n - 1) as i32;
-        let (d, s) = (row.first, row.step);
-        let end = [d[0] + last * s[0], d[1] + last * s[1], d[2] + last * s[2]];
-        guide.plan(&row.first, &end, row.k, &self.direction, n)
-    }
-
     /// The radius's outer and inner squares at scale 2^-k (`u32::MAX` for an unbounded light).
     #[inline(always)]
     fn limits(&self, k: u32) -> (u32, u32) {
@@ -487,49 +307,6 @@ impl Screen {
     }
 }
 
-/// The least power of two above r·(1 + [`MARGIN`]) + 1 for a radius of `r` point units,
-/// `u32::MAX` when that is not below 2³¹.
-const fn far(r: f64) -> u32 {
-    let bound = r * (1.0 + MARGIN) + 1.0;
-    let mut far = 1u32;
-    while far < 1 << 31 {
-        if far as f64 > bound {
-            return far;
-        }
-        far <<= 1;
-    }
-    if far as f64 > bound {
-        far
-    } else {
-        u32::MAX
-    }
-}
-
-/// For a radius of `r` point units: b − 14 for the largest b ≤ 31 with
-/// √3·(2^b + 1) ≤ r·(1 − [`MARGIN`]), 0 when b < 15 (or none). A point whose offset's OR of
-/// magnitudes is below 2^(15 + k) for k < this has every |dᵢ| ≤ 2^b, so |v| ≤ √3·2^b + √3
-/// (v being within one unit of d on each axis): inside r·(1 − margin).
-const fn within(r: f64) -> u32 {
-    let bound = r * (1.0 - MARGIN) / SQRT_3;
-    let mut b = 31;
-    while b >= 15 {
-        if math::ldexp(1.0, b) + 1.0 <= bound {
-            return (b - 14) as u32;
-        }
-        b -= 1;
-    }
-    0
-}
-
-/// √3, rounded up (so that bounds divided by it stay below the exact ones).
-const SQRT_3: f64 = 1.732_050_807_568_877_4;
-
-/// cos²α in Q16.
-const fn cos2_q16(angle: f64) -> u32 {
-    let (_, c) = math::sin_cos(angle);
-    math::round(math::ldexp(c * c, 16)) as u32
-}
-
 /// The shift k (even) that brings an OR of magnitudes `m` < 2^32 below 2^15: then, for k > 0,
 /// the largest magnitude is at least 2^13 after it.
 #[inline(always)]
@@ -542,31 +319,6 @@ fn scale(mut m: u32) -> u32 {
         k += 2;
     }
     k
-}
-
-/// For a line the look can step: its first offset from `floor` and the OR of the magnitudes of
-/// the offsets at both ends. `None` for an empty line, one of more than 2^15 points, one with a
-/// step of a world unit or more, or one whose points or offsets leave an i32.
-#[inline(always)]
-fn line_offsets(floor: &[i32; 3], start: Point, step: Point, n: usize) -> Option<([i32; 3], u32)> {
-    if n == 0 || n > 1 << 15 {
-        return None;
-    }
-    // (n − 1)·|step_i| < 2^15·2^16: no overflow.
-    let last = n as i32 - 1;
-    let mut d = [0i32; 3];
-    let mut m = 0;
-    for i in 0..3 {
-        let (p, delta) = (start[i].to_bits(), step[i].to_bits());
-        if delta.unsigned_abs() >= 1 << 16 {
-            return None;
-        }
-        let run = last * delta;
-        p.checked_add(run)?;
-        d[i] = p.checked_sub(floor[i])?;
-        m |= d[i].unsigned_abs() | d[i].checked_add(run)?.unsigned_abs();
-    }
-    Some((d, m))
 }
 
 #[cfg(test)]
@@ -588,38 +340,6 @@ mod tests {
                 assert!(m >> k < 1 << OPERAND_BITS, "{m}");
                 assert!(k == 0 || m >> (k - 2) >= 1 << OPERAND_BITS, "{m}");
             }
-        }
-    }
-
-    /// [`far`] is the least power of two above r·(1 + margin) + 1, and [`within`] the
-    /// largest k bound whose points all lie inside r·(1 − margin), over radii from 0 to past
-    /// the format's range.
-    #[test]
-    fn radius_boxes_are_tight_and_safe() {
-        let mut r = 0.0;
-        while r < 1e11 {
-            let f = far(r);
-            if r * (1.0 + MARGIN) + 1.0 < 2147483648.0 {
-                assert!(f.is_power_of_two(), "{r}: {f}");
-                assert!(f as f64 > r * (1.0 + MARGIN) + 1.0, "{r}: {f}");
-                assert!(
-                    f == 1 || (f / 2) as f64 <= r * (1.0 + MARGIN) + 1.0,
-                    "{r}: {f}"
-                );
-            } else {
-                assert_eq!(f, u32::MAX, "{r}");
-            }
-            let w = within(r);
-            let inside =
-                |k: u32| (2f64.powi(k as i32 + 14) + 1.0) * 3f64.sqrt() <= r * (1.0 - MARGIN);
-            if w > 0 {
-                // k < w: the OR below 2^(14 + w), so every |dᵢ| ≤ 2^(14 + w).
-                assert!(inside(w), "{r}: {w}");
-                assert!(w == 17 || !inside(w + 1), "{r}: {w}");
-            } else {
-                assert!(!inside(1), "{r}");
-            }
-            r = r * 1.01 + 0.37;
         }
     }
 }
