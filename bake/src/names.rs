@@ -2,7 +2,7 @@
 //! the `lights` module, a valid Rust identifier that no other name's takes, and a warning where
 //! two placed lights share a name or two names would make one identifier.
 
-use crate::source::describe;
+use crate::text::describe;
 use spotlight_scene::{PlacedLight, Positions};
 use std::collections::HashMap;
 

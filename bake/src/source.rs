@@ -2,7 +2,7 @@
 //! items whose every value is a literal that reads back bit for bit.
 
 use crate::names::Names;
-use crate::text;
+use crate::text::{self, describe};
 use crate::{LedMap, Tier};
 use spotlight::{Kernel, Point, Run};
 use spotlight_scene::{PlacedLight, Positions};
@@ -20,23 +20,6 @@ fn literal(x: f32) -> String {
 /// `[a, b, c]` of literals.
 fn vector(v: [f32; 3]) -> String {
     format!("[{}, {}, {}]", literal(v[0]), literal(v[1]), literal(v[2]))
-}
-
-/// A light's description for comments and panics: `SpotLight Name at file:line:column`, and
-/// what placed it, on one line (its control characters [escaped](text::escape)).
-pub(crate) fn describe(placed: &PlacedLight<'_>, positions: &Positions) -> String {
-    let mut s = String::from("SpotLight");
-    if let Some(name) = placed.name {
-        s += " ";
-        s += &text::escape(name);
-    }
-    let origin = positions.origin(&placed.origin).to_string();
-    let _ = write!(s, " at {}", text::escape(&origin));
-    if !placed.chain.steps().is_empty() {
-        let chain = positions.chain(&placed.chain).to_string();
-        let _ = write!(s, ", placed by {}", text::escape(&chain));
-    }
-    s
 }
 
 /// Each part of the model as the generated source names it.

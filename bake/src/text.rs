@@ -1,6 +1,8 @@
 //! Text from files made safe to print: for cargo, which reads its build script's output a line
-//! at a time, for the generated source's comments, and for error messages.
+//! at a time, for the generated source's comments, and for error messages; and a light
+//! described so.
 
+use spotlight_scene::{PlacedLight, Positions};
 use std::fmt::Write as _;
 
 /// Whether `c` is shown escaped: control characters (C0, DEL, C1: line feeds, carriage returns,
@@ -90,6 +92,23 @@ pub(crate) fn excerpt_to(s: &str, limit: usize) -> String {
 /// [`excerpt_to`] [`EXCERPT`] characters.
 pub(crate) fn excerpt(s: &str) -> String {
     excerpt_to(s, EXCERPT)
+}
+
+/// A light's description for comments and panics: `SpotLight Name at file:line:column`, and
+/// what placed it, on one line (its control characters [escaped](escape)).
+pub(crate) fn describe(placed: &PlacedLight<'_>, positions: &Positions) -> String {
+    let mut s = String::from("SpotLight");
+    if let Some(name) = placed.name {
+        s += " ";
+        s += &escape(name);
+    }
+    let origin = positions.origin(&placed.origin).to_string();
+    let _ = write!(s, " at {}", escape(&origin));
+    if !placed.chain.steps().is_empty() {
+        let chain = positions.chain(&placed.chain).to_string();
+        let _ = write!(s, ", placed by {}", escape(&chain));
+    }
+    s
 }
 
 #[cfg(test)]

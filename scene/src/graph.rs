@@ -13,8 +13,7 @@ use crate::source::{Chain, Origin, Step};
 use crate::store::{Buf, Storage};
 use spotlight::{Affine, SpotLight};
 
-/// A built node's index.
-pub(crate) type NodeId = u32;
+pub(crate) use crate::store::NodeId;
 
 enum Node<'a> {
     Light {

@@ -5,7 +5,6 @@
 //! both: it is generic over [`Storage`].
 
 use crate::limits::{MAX_FILES, MAX_NESTING, MAX_PROTOS};
-use crate::workspace::Defined;
 use core::ops::{Deref, DerefMut};
 use heapless::index_map::FnvIndexMap;
 
@@ -53,6 +52,18 @@ impl<T> Buf<T> for alloc::vec::Vec<T> {
     fn truncate(&mut self, len: usize) {
         alloc::vec::Vec::truncate(self, len)
     }
+}
+
+/// A built node's index in the light graph.
+pub(crate) type NodeId = u32;
+
+/// What a DEF name in scope stands for.
+#[derive(Clone, Copy)]
+pub(crate) enum Defined {
+    /// Its node is being read: a USE of the name now is inside its own DEF, a cycle.
+    Open,
+    /// Its node, or `None` if it places no light.
+    Node(Option<NodeId>),
 }
 
 /// A DEF name's key: its scope and the name.

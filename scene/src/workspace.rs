@@ -123,15 +123,6 @@ impl<const NAMES: usize, const NODES: usize> defmt::Format for Workspace<'_, NAM
     }
 }
 
-/// What a DEF name in scope stands for.
-#[derive(Clone, Copy)]
-pub(crate) enum Defined {
-    /// Its node is being read: a USE of the name now is inside its own DEF, a cycle.
-    Open,
-    /// Its node, or `None` if it places no light.
-    Node(Option<NodeId>),
-}
-
 /// A PROTO in scope (an EXTERNPROTO that resolved is the PROTO it names).
 pub(crate) struct Proto<'a> {
     pub(crate) name: &'a str,

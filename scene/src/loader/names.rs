@@ -5,8 +5,9 @@ use super::Loader;
 use crate::error::{Detail, Found, SceneError};
 use crate::graph::Link;
 use crate::source::{Origin, Resolver, Step, StepKind};
+use crate::store::Defined;
 use crate::store::{Buf, Names, Storage};
-use crate::workspace::{Defined, Proto};
+use crate::workspace::Proto;
 
 impl<'a, 'w, R: Resolver<'a>, S: Storage<'a>, const W: usize> Loader<'a, 'w, R, S, W> {
     pub(crate) fn declare(&mut self, at: Origin<'a>, proto: Proto<'a>) -> Result<u32, SceneError> {
