@@ -21,7 +21,7 @@ pub const HOST_DEPTH: usize = 256;
 /// inside the input (its Display works), or lights that compile in every tier (unless their
 /// transform is singular or puts them beyond ±2^30) and evaluate within contract near them,
 /// each named (if at all) by a name the input writes, as is each PROTO instance's DEF in its
-/// chain. The host's loader ([`VecScene`], nesting up to [`HOST_DEPTH`]) holds to the same,
+/// chain. The host's loader ([`VecScene`], nesting up to `HOST_DEPTH`) holds to the same,
 /// and places exactly the firmware's lights wherever the firmware's capacities hold them.
 pub fn scene(data: &[u8]) {
     // Every url resolves to the input itself, so that Inline, EXTERNPROTO and their cycles run.
