@@ -142,4 +142,39 @@ mod tests {
             "{e}"
         );
     }
+    /// A shortened excerpt keeps exactly the last `min(16, …)` characters after the `…`.
+    #[test]
+    fn excerpts_keep_their_tail_exactly() {
+        let s: String = (0..200u32)
+            .map(|i| char::from_u32(0x100 + i).unwrap_or('?'))
+            .collect();
+        for limit in [8, 20, 80] {
+            let e = excerpt_to(&s, limit);
+            let head = limit * 3 / 4;
+            let tail = (limit - head - 1).min(16);
+            let want_tail: String = s.chars().skip(200 - tail).collect();
+            let want = format!("…{want_tail} (200 characters)");
+            assert!(e.ends_with(&want), "{limit}: {e}");
+            assert_eq!(
+                e.chars().count(),
+                head + want.chars().count(),
+                "{limit}: {e}"
+            );
+        }
+    }
+
+    /// A light's description names what placed it only when something did.
+    #[test]
+    fn descriptions_name_the_instance_chain() {
+        let text =
+            "#VRML V2.0 utf8\nPROTO Lamp [] { SpotLight {} }\nDEF P1 Lamp {}\nDEF B SpotLight {}\n";
+        let scene = spotlight_scene::VecScene::<'_, 4>::load(text).expect("loads");
+        let positions = Positions::new();
+        let lights = scene.lights();
+        assert_eq!(
+            describe(&lights[0], &positions),
+            "SpotLight P1 at 2:17, placed by PROTO Lamp DEF P1 at 3:8"
+        );
+        assert_eq!(describe(&lights[1], &positions), "SpotLight B at 4:7");
+    }
 }
