@@ -184,7 +184,14 @@ fn a_csv_without_a_header_is_an_error() {
 fn points_out_of_range_are_errors() {
     let e = error("[[0, 0, 0], [32768, 0, 0]]");
     assert_eq!(e.at, at(1, 1, Some(13)));
-    assert!(e.to_string().contains("outside the point range"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("(32768, 0, 0) m is outside the point range"),
+        "{e}"
+    );
+    // A huge value is written in exponent form, not in its 309 digits.
+    let e = error("[[1e308, 0, 0]]");
+    assert!(e.to_string().contains("(1e308, 0, 0) m is outside"), "{e}");
     // In range in mm, out of range once scaled.
     assert!(parse("[[1000, 0, 0]]", Unit::Millimetre, 1.0).is_ok());
     let e = parse("[[1000, 0, 0]]", Unit::Millimetre, 40000.0).unwrap_err();
