@@ -33,7 +33,8 @@ pub fn light(data: &[u8]) {
     }
 }
 
-/// The first invalid field and component in node order, from the spec's table.
+/// The first invalid field and component in node order, from the spec's table (intensity as
+/// X3D 4 allows it).
 fn first_invalid(l: &SpotLight) -> Option<(Field, Option<u8>)> {
     let unit = |x: f32| (0.0..=1.0).contains(&x);
     let non_negative = |x: f32| x >= 0.0 && x.is_finite();
@@ -50,7 +51,9 @@ fn first_invalid(l: &SpotLight) -> Option<(Field, Option<u8>)> {
         .or_else(|| scalar(Field::CutOffAngle, angle(l.cut_off_angle)))
         .or_else(|| vector(Field::Direction, l.direction, &finite))
         .or_else(|| scalar(Field::Direction, l.direction != [0.0; 3]))
-        .or_else(|| scalar(Field::Intensity, unit(l.intensity)))
+        // [0, ∞): X3D 4 allows an intensity above 1 (a VRML97 or X3D 3 file's [0, 1] is the
+        // loader's to enforce).
+        .or_else(|| scalar(Field::Intensity, non_negative(l.intensity)))
         .or_else(|| vector(Field::Location, l.location, &finite))
         .or_else(|| scalar(Field::Radius, non_negative(l.radius)))
 }
