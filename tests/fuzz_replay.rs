@@ -20,7 +20,7 @@ const TARGETS: [(&str, Target); 4] = [
 
 /// How many minimised findings each target has committed under `fuzz/regressions/<target>/`
 /// (0: no folder). A missing or partly missing folder fails instead of replaying nothing.
-const REGRESSIONS: [(&str, usize); 4] = [("light", 1), ("eval", 8), ("reaim", 1), ("scene", 0)];
+const REGRESSIONS: [(&str, usize); 4] = [("light", 1), ("eval", 10), ("reaim", 1), ("scene", 0)];
 
 /// Replays every file in `fuzz/<dir>/<target>/`; a missing folder replays none.
 fn replay(dir: &str, target: &str, run: Target) -> usize {

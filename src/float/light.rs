@@ -159,8 +159,13 @@ impl<M: FloatMath> Light<M> {
         };
         let [c1, c2, c3] = math::widen(light.attenuation);
         let (c2, c3, radius) = (c2 / s, c3 / (s * s), light.radius as f64 * s);
-        // The floor is libm's: f32's own resolution of an angle at the axis is 6e-8 rad.
-        let (beam, cut_off) = light.evaluated_angles(LIBM.angle / 2.0);
+        // The floor is libm's: f32's own resolution of an angle at the axis is 6e-8 rad. A
+        // beamWidth below it starts the ramp there (within the contract's angle, as the floored
+        // cutOffAngle is), so the beam test never rests on a |v × d|² below f32's normal range,
+        // where underflow would light a point and not the one twice as far along its ray.
+        let floor = LIBM.angle / 2.0;
+        let (beam, cut_off) = light.evaluated_angles(floor);
+        let beam = beam.max(floor);
         let ramp = if beam < cut_off {
             Some((Edge::new(beam), (1.0 / (beam - cut_off)) as f32))
         } else {

@@ -37,11 +37,17 @@ pub fn compile<T: Tier>(light: &SpotLight) -> Light<T> {
     Light::<T>::compile(light).unwrap_or_else(|e| panic!("{}: {light:?}: {e}", T::NAME))
 }
 
+/// The tolerance of the light arriving (and of its colour) for a tier of output step `q`: q, or
+/// q × intensity for an intensity above 1, whose product scales the arithmetic's error with it
+/// (the library's `Contract` docs).
+pub fn light_tolerance(q: f64, light: &SpotLight) -> f64 {
+    q * (light.intensity as f64).max(1.0)
+}
+
 /// The contract check: every output of `compiled` at `point` lies in [0, 1] and within the
 /// bracket `b` widened by the output step q (colour: `b.light` × each channel of the light's
-/// colour); the light and colour by q × intensity for an intensity above 1, whose product
-/// scales the arithmetic's error with it (the library's `Contract` docs). Returns the outputs,
-/// or what lies outside.
+/// colour); the light and colour by [`light_tolerance`]. Returns the outputs, or what lies
+/// outside.
 pub fn within_bracket<E: Evaluate>(
     compiled: &E,
     light: &SpotLight,
@@ -50,9 +56,9 @@ pub fn within_bracket<E: Evaluate>(
 ) -> Result<Out, String> {
     let q = E::CONTRACT.output_step;
     let out = Out::of(compiled, point);
-    let gain = (light.intensity as f64).max(1.0);
+    let tolerance = light_tolerance(q, light);
     let mut checks = vec![
-        ("light".to_string(), out.light, b.light, q * gain),
+        ("light".to_string(), out.light, b.light, tolerance),
         ("spot".to_string(), out.spot, b.spot, q),
         ("attenuation".to_string(), out.attenuation, b.attenuation, q),
     ];
@@ -62,7 +68,7 @@ pub fn within_bracket<E: Evaluate>(
             lo: b.light.lo * c,
             hi: b.light.hi * c,
         };
-        checks.push((format!("color[{k}]"), value, interval, q * gain));
+        checks.push((format!("color[{k}]"), value, interval, tolerance));
     }
     for (what, value, interval, q) in checks {
         if !(0.0..=1.0).contains(&value) || !interval.admits(value, q) {

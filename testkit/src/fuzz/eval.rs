@@ -53,8 +53,9 @@ pub fn eval(data: &[u8]) {
 }
 
 /// The line from `world` through the light's apex and beyond, in 32 steps to the apex, of `n`
-/// points (1–1 024): each fixed tier's `along` is within its contract's bracket at every point
-/// (the points of a row are exact in the point format, so the bracket is centred on them).
+/// points (1–1 024): each fixed tier's `along` is within its contract's bracket at every point,
+/// by [`light_tolerance`](crate::contract::light_tolerance) (the points of a row are exact in
+/// the point format, so the bracket is centred on them).
 fn line_within_contract<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [f64; 3], n: usize) {
     let compiled = Light::<T>::compile_placed(light, ancestors).expect("compiles");
     let apex = ancestors.apply(light.location.map(f64::from));
@@ -62,14 +63,14 @@ fn line_within_contract<T: Tier>(light: &SpotLight, ancestors: &Affine, world: [
     let step = point_from_f64(std::array::from_fn(|i| (apex[i] - world[i]) / 32.0));
     let mut out = vec![spotlight::Level::<T>::ZERO; n];
     compiled.along(start, step, &mut out);
-    let q = T::CONTRACT.output_step;
+    let q = crate::contract::light_tolerance(T::CONTRACT.output_step, light);
     for (t, got) in out.iter().enumerate() {
         let p = point_to_f64(spotlight::point_on_line(start, step, t));
         let b = crate::contract::bracket_placed(&T::CONTRACT, light, ancestors, p);
         let value = got.to_f64();
         assert!(
             (0.0..=1.0).contains(&value) && b.light.admits(value, q),
-            "{}: along outside the contract at t = {t} ({p:?}): {value} not in [{}, {}] ± q (at gives {})\nlight: {light:?}\nancestors: {ancestors:?}\nstart: {world:?}",
+            "{}: along outside the contract at t = {t} ({p:?}): {value} not in [{}, {}] ± {q} (at gives {})\nlight: {light:?}\nancestors: {ancestors:?}\nstart: {world:?}",
             T::NAME,
             b.light.lo,
             b.light.hi,
@@ -137,17 +138,17 @@ fn doubling_never_brightens<E: Evaluate>(
     assert_eq!(
         near.0,
         farther.0,
-        "{}: spot changed along a ray: {point:?}",
+        "{}: spot changed along a ray: {point:?}\nlight: {light:?}\nancestors: {ancestors:?}",
         E::NAME
     );
     assert!(
         farther.1 <= near.1,
-        "{}: attenuation rose: {point:?}",
+        "{}: attenuation rose: {point:?}\nlight: {light:?}\nancestors: {ancestors:?}",
         E::NAME
     );
     assert!(
         farther.2 <= near.2,
-        "{}: light rose along a ray: {point:?}",
+        "{}: light rose along a ray: {point:?}\nlight: {light:?}\nancestors: {ancestors:?}",
         E::NAME
     );
 }

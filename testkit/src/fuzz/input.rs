@@ -74,8 +74,8 @@ impl Fields {
         }
     }
 
-    /// A valid light: every field folded into its range (a valid value is kept as it is), the
-    /// location within the point format and, below 256, on its 2⁻¹⁶ grid.
+    /// A valid light: every field folded into its range (a valid value is kept as it is; the
+    /// intensity into X3D 4's [0, ∞)), the location within the point format and, below 256, on its 2⁻¹⁶ grid.
     pub fn valid(&self) -> SpotLight {
         let unit = |x: f32| fold(x, 0.0, 1.0);
         let angle = |x: f32| fold(x, f32::MIN_POSITIVE, HALF_PI_F32);
@@ -100,7 +100,8 @@ impl Fields {
             color: self.color.map(unit),
             cut_off_angle: angle(self.cut_off_angle),
             direction,
-            intensity: unit(self.intensity),
+            // [0, ∞): X3D 4's range, which validate takes (above 1 the light saturates).
+            intensity: fold(self.intensity, 0.0, f32::MAX),
             location: self.location.map(on_grid),
             on: self.on,
             radius: fold(self.radius, 0.0, f32::MAX),
