@@ -96,6 +96,7 @@ impl<T: Tier> Light<T> {
     /// where one product or the translation alone exceeds 2⁹³ world units), and the light is
     /// left as it was.
     pub fn move_to(&mut self, location: Point) -> Result<(), CompileError> {
+        // By component: assigned whole, the result's payload is copied by memcpy on ARMv6-M.
         let [x, y, z] = world_location_fixed(&self.ancestors, location.map(I16F16::to_bits))?;
         self.location = [x, y, z];
         self.near = Near::new(&self.location);
