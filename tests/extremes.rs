@@ -87,6 +87,35 @@ fn narrow_cone_with_penumbra() {
     narrow_cone::<Precise>(0.5e-3);
 }
 
+/// Cones and beams below the `libm` backend's floor of half its angle tolerance (2⁻²¹ rad): a
+/// cutOffAngle of 1e-7 lights its axis, and neither the floored cone nor the floored ramp reaches
+/// a point 1.5 tolerances off the axis. Distance 1 000, so 2⁻²⁰ rad is 61 point units.
+#[test]
+fn cones_below_the_float_floor() {
+    let tolerance = spotlight::float::LIBM.angle;
+    for (beam_width, cut_off_angle) in [(FRAC_PI_2, 1e-7), (1e-38, 1e-7), (1e-38, 1.2e-6)] {
+        let light = SpotLight {
+            beam_width,
+            cut_off_angle,
+            direction: [0.3, -1.0, 0.2],
+            location: [3.0, -2.0, 1.0],
+            radius: 2e4,
+            ..SpotLight::VRML97
+        };
+        let compiled = LibmLight::compile(&light).unwrap();
+        for angle in [0.0, 0.5, 1.5, 3.0].map(|k| k * tolerance) {
+            for k in 0..6 {
+                let p = point_at(&light, angle, k as f64 + 0.25, 1000.0);
+                if let Err(e) = within_contract(&compiled, &light, &Affine::IDENTITY, p) {
+                    panic!("{e}\nlight: {light:?}\nangle: {angle}");
+                }
+            }
+        }
+        let axis = point_at(&light, 0.0, 0.0, 1000.0);
+        assert_eq!(compiled.at(point_from_f64(axis)), 1.0, "{light:?}");
+    }
+}
+
 /// A penumbra of 1e-4 rad (beamWidth 0.5, cutOffAngle 0.5001), swept at 2e-6 rad steps.
 fn narrow_penumbra<T: Tier>() {
     for direction in [[0.0, 0.0, -1.0], [-2.0, 1.0, 0.5]] {
