@@ -7,6 +7,7 @@
 use crate::placed::Placed;
 use crate::placement::CompileError;
 use crate::text::message;
+use crate::tier::span::Sink;
 use crate::tier::{Level, Light, Tier};
 use crate::{Point, Run};
 use heapless::Vec;
@@ -151,15 +152,44 @@ impl<T: Tier, const N: usize> Rig<T, N> {
             }
         }
         for light in &self.lights {
-            light.line_frac(start, step, out.len(), |t, x| {
-                let Some(o) = out.get_mut(t).filter(|_| x != 0) else {
-                    return;
-                };
-                for (sum, term) in o.iter_mut().zip(light.colored(x)) {
-                    // min(a + b, 1) term by term is min(Σ, 1): the sum `color` saturates once.
-                    *sum = sum.saturating_add(term);
-                }
-            });
+            let n = out.len();
+            light.line_frac(start, step, n, &mut Sum { out: &mut *out, light });
+        }
+    }
+}
+
+/// One light's terms added into a row's colours: a dark run adds nothing, a lit run its one
+/// colour.
+struct Sum<'a, T: Tier> {
+    out: &'a mut [[Level<T>; 3]],
+    light: &'a Light<T>,
+}
+
+impl<T: Tier> Sum<'_, T> {
+    #[inline(always)]
+    fn add(run: &mut [[Level<T>; 3]], term: [Level<T>; 3]) {
+        for o in run {
+            for (sum, term) in o.iter_mut().zip(term) {
+                // min(a + b, 1) term by term is min(Σ, 1): the sum `color` saturates once.
+                *sum = sum.saturating_add(term);
+            }
+        }
+    }
+}
+
+impl<T: Tier> Sink for Sum<'_, T> {
+    #[inline(always)]
+    fn put(&mut self, t: usize, x: u64) {
+        self.fill(t, t + 1, x);
+    }
+
+    #[inline(always)]
+    fn fill(&mut self, from: usize, to: usize, x: u64) {
+        if x == 0 {
+            return;
+        }
+        if let Some(run) = self.out.get_mut(from..to) {
+            Self::add(run, self.light.colored(x));
         }
     }
 }

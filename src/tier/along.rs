@@ -4,6 +4,7 @@
 use super::arith::{level_bits, Tier};
 use super::offset::Normalised;
 use super::verdict::Verdict;
+use super::span::Sink;
 use super::{row, span, Level, Light};
 use crate::format::{point_on_line, Point};
 
@@ -25,32 +26,22 @@ impl<T: Tier> Light<T> {
     /// nearer the apex than 2^13 units of that scale, which, with every point of every other
     /// row, are looked at as `at` does.
     pub fn along(&self, start: Point, step: Point, out: &mut [Level<T>]) {
-        self.line_frac(start, step, out.len(), |t, x| {
-            if let Some(o) = out.get_mut(t) {
-                *o = Level::new(level_bits::<T>(x));
-            }
-        });
+        self.line_frac(start, step, out.len(), &mut Levels(out));
     }
 
-    /// [`light_frac`](Self::light_frac) at `start + t·step` for each t < `n`, as `f(t, light)`.
+    /// [`light_frac`](Self::light_frac) at `start + t·step` for each t < `n`, into `sink`.
     #[inline(always)]
-    pub(crate) fn line_frac(
-        &self,
-        start: Point,
-        step: Point,
-        n: usize,
-        mut f: impl FnMut(usize, u64),
-    ) {
+    pub(crate) fn line_frac(&self, start: Point, step: Point, n: usize, sink: &mut impl Sink) {
         if self.intensity == 0 {
-            (0..n).for_each(|t| f(t, 0));
+            sink.fill(0, n, 0);
             return;
         }
         let (Some(screen), true) = (&self.screen, self.near.usable) else {
-            (0..n).for_each(|t| f(t, self.kernel_light_frac(point_on_line(start, step, t))));
+            (0..n).for_each(|t| sink.put(t, self.kernel_light_frac(point_on_line(start, step, t))));
             return;
         };
         let Some(row) = screen.row(start, step, n) else {
-            (0..n).for_each(|t| f(t, self.light_frac(point_on_line(start, step, t))));
+            (0..n).for_each(|t| sink.put(t, self.light_frac(point_on_line(start, step, t))));
             return;
         };
         // The narrow width's rows step their offsets (`row.rs`); the wide width's points take
@@ -81,9 +72,9 @@ impl<T: Tier> Light<T> {
             None => look(t).1,
         };
         match screen.plan(&row, n) {
-            span::Plan::Walk(spans) => span::walk(n, spans, self.full(), &look, &value, f),
-            span::Plan::Dark => (0..n).for_each(|t| f(t, 0)),
-            span::Plan::Each => (0..n).for_each(|t| f(t, value(t))),
+            span::Plan::Walk(spans) => span::walk(n, spans, self.full(), &look, &value, sink),
+            span::Plan::Dark => sink.fill(0, n, 0),
+            span::Plan::Each => (0..n).for_each(|t| sink.put(t, value(t))),
         }
     }
 
@@ -103,5 +94,24 @@ impl<T: Tier> Light<T> {
             return self.kernel_light_frac(point_on_line(start, step, t));
         }
         self.normalised_light_frac(&Normalised::new(c, steps.exp()))
+    }
+}
+
+/// A row's levels: each run converted once and stored by a slice fill.
+struct Levels<'a, T: Tier>(&'a mut [Level<T>]);
+
+impl<T: Tier> Sink for Levels<'_, T> {
+    #[inline(always)]
+    fn put(&mut self, t: usize, x: u64) {
+        if let Some(o) = self.0.get_mut(t) {
+            *o = Level::new(level_bits::<T>(x));
+        }
+    }
+
+    #[inline(always)]
+    fn fill(&mut self, from: usize, to: usize, x: u64) {
+        if let Some(run) = self.0.get_mut(from..to) {
+            run.fill(Level::new(level_bits::<T>(x)));
+        }
     }
 }

@@ -67,7 +67,7 @@ mod radius;
 mod raw;
 mod row;
 pub(crate) mod screen;
-mod span;
+pub(crate) mod span;
 mod verdict;
 pub(crate) mod wide;
 

@@ -256,11 +256,31 @@ fn clamp((t1, t2): (i64, i64), last: i32) -> Option<(usize, usize)> {
     (first <= end).then_some((first as usize, end as usize))
 }
 
+/// Where a row's light goes: each point once, by [`put`](Sink::put) or as part of a run by
+/// [`fill`](Sink::fill).
+pub(crate) trait Sink {
+    /// Point `t` gets `x`.
+    fn put(&mut self, t: usize, x: u64);
+    /// Every point of `from..to` gets `x` (a run certified dark or lit): a sink that converts
+    /// a value before storing it does so once here.
+    #[inline(always)]
+    fn fill(&mut self, from: usize, to: usize, x: u64) {
+        (from..to).for_each(|t| self.put(t, x));
+    }
+}
+
+impl<F: FnMut(usize, u64)> Sink for F {
+    #[inline(always)]
+    fn put(&mut self, t: usize, x: u64) {
+        self(t, x)
+    }
+}
+
 /// Lights the points 0..n of a row through `look(t)` (the screen's verdict on point t and the
-/// light it gets) and `value(t)` (the light alone, non-zero only inside K), calling
-/// `f(t, light)` once for each: from the guessed `spans`, the runs certified dark or lit (see
-/// the module) get 0 or `lit` without a look; the points of `spans.outer` get their value, and
-/// every other point its look.
+/// light it gets) and `value(t)` (the light alone, non-zero only inside K), giving each to
+/// `sink` once: from the guessed `spans`, the runs certified dark or lit (see the module) get 0
+/// or `lit` without a look, as runs; the points of `spans.outer` get their value, and every
+/// other point its look.
 #[inline(always)]
 pub(crate) fn walk(
     n: usize,
@@ -268,7 +288,7 @@ pub(crate) fn walk(
     lit: u64,
     mut look: impl FnMut(usize) -> (Verdict, u64),
     mut value: impl FnMut(usize) -> u64,
-    mut f: impl FnMut(usize, u64),
+    sink: &mut impl Sink,
 ) {
     // Whether some point looked at so far gets light (it is inside K).
     let mut witness = false;
@@ -285,7 +305,7 @@ pub(crate) fn walk(
         let mut low = None;
         while t <= l2 {
             let (verdict, x) = see(t, &mut witness);
-            f(t, x);
+            sink.put(t, x);
             t += 1;
             if verdict == Verdict::Lit {
                 low = Some(t);
@@ -296,20 +316,20 @@ pub(crate) fn walk(
             let mut high = l2;
             while high >= low {
                 let (verdict, x) = see(high, &mut witness);
-                f(high, x);
+                sink.put(high, x);
                 if verdict == Verdict::Lit {
                     break;
                 }
                 high -= 1;
             }
-            (low..high).for_each(|t| f(t, lit));
+            sink.fill(low, high, lit);
             t = l2 + 1;
         }
     }
     while t <= last {
         let x = value(t);
         witness |= x != 0;
-        f(t, x);
+        sink.put(t, x);
         t += 1;
     }
     // Before the middle: down to the first dark look that a witness after it certifies.
@@ -318,20 +338,20 @@ pub(crate) fn walk(
         a -= 1;
         let (verdict, x) = see(a, &mut witness);
         if verdict == Verdict::Dark && witness {
-            (0..=a).for_each(|t| f(t, 0));
+            sink.fill(0, a + 1, 0);
             break;
         }
-        f(a, x);
+        sink.put(a, x);
     }
     // After it: up to the first dark look after a witness.
     let mut b = last + 1;
     while b < n {
         let (verdict, x) = see(b, &mut witness);
         if verdict == Verdict::Dark && witness {
-            (b..n).for_each(|t| f(t, 0));
+            sink.fill(b, n, 0);
             break;
         }
-        f(b, x);
+        sink.put(b, x);
         b += 1;
     }
 }
@@ -400,7 +420,7 @@ mod tests {
         #[test]
         fn walk_gives_every_point_its_look((n, model, spans) in case()) {
             let mut got: Vec<Option<u64>> = std::vec![None; n];
-            walk(n, spans, LIT, |t| model.look(t), |t| model.look(t).1, |t, x| {
+            walk(n, spans, LIT, |t| model.look(t), |t| model.look(t).1, &mut |t: usize, x: u64| {
                 assert!(got[t].is_none(), "point {t} twice");
                 got[t] = Some(x);
             });

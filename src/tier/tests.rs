@@ -135,7 +135,7 @@ fn row_equals_points<T: Tier>(
         [0, 1, 2].map(|i| format::point_to_f64(p)[i] - (at as f64) * format::point_to_f64(step)[i]),
     );
     let mut seen = std::vec![0u32; n];
-    compiled.line_frac(start, step, n, |t, x| {
+    compiled.line_frac(start, step, n, &mut |t: usize, x: u64| {
         seen[t] += 1;
         let p = point_on_line(start, step, t);
         assert!(
@@ -302,7 +302,7 @@ fn for_each_tier(
         n: usize,
     ) {
         let compiled = Light::<T>::compile(light).unwrap();
-        compiled.line_frac(start, step, n, |t, x| {
+        compiled.line_frac(start, step, n, &mut |t: usize, x: u64| {
             let p = point_on_line(start, step, t);
             assert!(
                 x == compiled.light_frac(p) || admitted::<T>(light, p, x),
