@@ -153,7 +153,15 @@ impl<T: Tier, const N: usize> Rig<T, N> {
         }
         for light in &self.lights {
             let n = out.len();
-            light.line_frac(start, step, n, &mut Sum { out: &mut *out, light });
+            light.line_frac(
+                start,
+                step,
+                n,
+                &mut Sum {
+                    out: &mut *out,
+                    light,
+                },
+            );
         }
     }
 }

@@ -185,6 +185,27 @@ proptest! {
         line_within_contract::<Fast>(&light, line)?;
         line_within_contract::<Precise>(&light, line)?;
     }
+
+    /// Cones within the screen's margin (2⁻⁸ rad) of π/2, attenuated or not: the cone a row's
+    /// walk certifies dark runs by is then not convex, so those rows settle only their lit
+    /// runs. Rows of every kind within the contract.
+    #[test]
+    fn rows_of_cones_reaching_a_half_space_within_the_contract(
+        (light, line) in (light(), 0.0..(1.0 / 256.0), 0.0..1.0f64, any::<bool>())
+            .prop_map(|(light, below, beam, attenuates)| {
+                let cut = std::f64::consts::FRAC_PI_2 - below;
+                SpotLight {
+                    cut_off_angle: cut as f32,
+                    beam_width: (beam * cut) as f32,
+                    attenuation: if attenuates { light.attenuation } else { [1.0, 0.0, 0.0] },
+                    ..light
+                }
+            })
+            .prop_flat_map(|l| (Just(l), row_near(l))),
+    ) {
+        line_within_contract::<Fast>(&light, line)?;
+        line_within_contract::<Precise>(&light, line)?;
+    }
 }
 
 /// The largest |output − reference| over the points of `rows` rows drawn as

@@ -3,8 +3,8 @@
 
 use super::arith::{level_bits, Tier};
 use super::offset::Normalised;
-use super::verdict::Verdict;
 use super::span::Sink;
+use super::verdict::Verdict;
 use super::{row, span, Level, Light};
 use crate::format::{point_on_line, Point};
 
@@ -74,7 +74,7 @@ impl<T: Tier> Light<T> {
         match screen.plan(&row, n) {
             span::Plan::Walk(spans) => span::walk(n, spans, self.full(), &look, &value, sink),
             span::Plan::Dark => sink.fill(0, n, 0),
-            span::Plan::Each => (0..n).for_each(|t| sink.put(t, value(t))),
+            span::Plan::Each => (0..n).for_each(|t| sink.put(t, look(t).1)),
         }
     }
 

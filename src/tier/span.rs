@@ -18,7 +18,9 @@
 //! - two points the screen calls lit make every point between them lit.
 //!
 //! A row that misses K by a half-space (behind the light, beyond the radius on one axis) or by
-//! the plane through the apex is dark whole, with no look. Elsewhere, where to look is guessed
+//! the plane through the apex is dark whole, with no look. Where K's angle reaches π/2 (a
+//! cutOffAngle within the margin of π/2) K is not convex: no dark run is certified there, the
+//! row's outer span is the whole row, and only the lit runs are settled. Elsewhere, where to look is guessed
 //! per row ([`Guide::plan`]): the cone's edges are where a quadratic in t changes sign, and its
 //! roots are taken in 32-bit products with the coefficients to 14 bits, a table square root and
 //! a table reciprocal. The guess decides only which points are looked at: a wrong one costs
@@ -34,8 +36,10 @@ use crate::fixmath;
 /// certify the rows that miss it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Guide {
-    /// cutOffAngle + margin: beyond it the screen calls a point dark.
-    pub dark: u32,
+    /// cutOffAngle + margin: beyond it the screen calls a point dark. `None` where that
+    /// reaches π/2: K is then not convex, so no dark run is certified by looks (a row's outer
+    /// span is the whole row, and only its lit runs are settled).
+    pub dark: Option<u32>,
     /// (beamWidth or the hard edge) − margin: within it (and the radius) the screen calls a
     /// point lit; `None` when it never does.
     pub lit: Option<u32>,
@@ -96,12 +100,13 @@ impl Guide {
             return Plan::Dark;
         }
         let last_t = n as i32 - 1;
-        let Some(outer) = line.inside(self.dark).and_then(|t| clamp(t, last_t)) else {
-            return if self.misses(&p, &e, u) {
-                Plan::Dark
-            } else {
-                Plan::Each
-            };
+        let outer = match self.dark {
+            Some(cos2) => match line.inside(cos2).and_then(|t| clamp(t, last_t)) {
+                Some(outer) => outer,
+                None if self.misses(&p, &e, u) => return Plan::Dark,
+                None => return Plan::Each,
+            },
+            None => (0, n - 1),
         };
         let lit = self
             .lit

@@ -34,6 +34,16 @@ pub const SOFT: SpotLight = SpotLight {
     ..SpotLight::VRML97
 };
 
+/// The flood of scene (h): beamWidth 1.2, cutOffAngle π/2 (as many exported scenes give it),
+/// no attenuation, radius 10, at (0, 0, 3) pointing (0, 0, −1): every point of the floor is
+/// fully lit, and the cone's margin reaches π/2.
+pub const FLOOD: SpotLight = SpotLight {
+    beam_width: 1.2,
+    cut_off_angle: core::f32::consts::FRAC_PI_2,
+    attenuation: [1.0, 0.0, 0.0],
+    ..SOFT
+};
+
 /// The 16×16 floor grid x, y ∈ {−4, −3.5, …, 3.5}, z = 0 (scenes (a), (b), (d)): 16 rows of
 /// [`ROW`] points, row r starting at `GRID[ROW * r]`, stepping by [`ROW_STEP`].
 pub static GRID: [Point; POINTS] = grid();

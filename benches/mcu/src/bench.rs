@@ -55,6 +55,8 @@ pub fn run() -> Result<(), &'static str> {
         black_box(&out);
         bench.long_rows("fast lines", "(f)", &light);
         bench.long_rows("fast lines", "(g)", &hard);
+        let flood = Light::<Fast>::compile(&scenes::FLOOD).map_err(|_| "(h) does not compile")?;
+        bench.long_rows("fast lines", "(h)", &flood);
         bench.long_rows("precise lines", "(f)", &precise);
         return Ok(());
     }
@@ -467,6 +469,8 @@ impl Bench {
         black_box(&out);
         self.long_rows(backend, "(f)", &b);
         self.long_rows(backend, "(g)", &a);
+        let h = Light::<T>::compile(&scenes::FLOOD).map_err(|_| "(h) does not compile")?;
+        self.long_rows(backend, "(h)", &h);
         let rig = <Fixed<T>>::rig(&scenes::rig()).ok_or("(d) does not compile")?;
         let mut out = [[spotlight::Level::<T>::ZERO; 3]; POINTS];
         self.region("lines", backend, "(d)", RIG_LIGHTS * POINTS, || {

@@ -124,34 +124,42 @@ impl Screen {
                 Some(r) => within(r / crate::format::POINT_RESOLUTION),
                 None => u32::MAX,
             },
-            guide: if cut_off + MARGIN < HALF_PI {
-                Some(Guide {
-                    dark: cos2_q16(cut_off + MARGIN),
-                    reach: match radius {
-                        Some(r) => {
-                            let reach = math::ceil(
-                                r * (1.0 + MARGIN / 2.0) / crate::format::POINT_RESOLUTION,
-                            ) + 1.0;
-                            if reach < 2147483647.0 {
-                                Some(reach as i32)
-                            } else {
-                                None
+            guide: {
+                let dark = if cut_off + MARGIN < HALF_PI {
+                    Some(cos2_q16(cut_off + MARGIN))
+                } else {
+                    None
+                };
+                let lit = if !attenuates && lit - MARGIN > 0.0 {
+                    Some(cos2_q16(lit - MARGIN))
+                } else {
+                    None
+                };
+                if dark.is_none() && lit.is_none() {
+                    None
+                } else {
+                    Some(Guide {
+                        dark,
+                        reach: match radius {
+                            Some(r) => {
+                                let reach = math::ceil(
+                                    r * (1.0 + MARGIN / 2.0) / crate::format::POINT_RESOLUTION,
+                                ) + 1.0;
+                                if reach < 2147483647.0 {
+                                    Some(reach as i32)
+                                } else {
+                                    None
+                                }
                             }
-                        }
-                        None => None,
-                    },
-                    miss: {
-                        let (sin, _) = math::sin_cos(cut_off + MARGIN / 2.0 + 1.0 / 8192.0);
-                        math::ceil(math::ldexp(sin * sin, 32)) as u32
-                    },
-                    lit: if !attenuates && lit - MARGIN > 0.0 {
-                        Some(cos2_q16(lit - MARGIN))
-                    } else {
-                        None
-                    },
-                })
-            } else {
-                None
+                            None => None,
+                        },
+                        miss: {
+                            let (sin, _) = math::sin_cos(cut_off + MARGIN / 2.0 + 1.0 / 8192.0);
+                            math::ceil(math::ldexp(sin * sin, 32)) as u32
+                        },
+                        lit,
+                    })
+                }
             },
         }
     }
