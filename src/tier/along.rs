@@ -90,10 +90,14 @@ impl<T: Tier> Light<T> {
         step: Point,
     ) -> u64 {
         let c = steps.at(t);
-        if crate::fixmath::norm2_32(&c) < row::NEAR {
+        let n2 = crate::fixmath::norm2_32(&c);
+        if n2 < row::NEAR {
             return self.kernel_light_frac(point_on_line(start, step, t));
         }
-        self.normalised_light_frac(&Normalised::new(c, steps.exp()))
+        match self.ramp_frac(&c, n2, steps.exp()) {
+            Some(x) => x,
+            None => self.normalised_light_frac(&Normalised::new(c, steps.exp())),
+        }
     }
 }
 
