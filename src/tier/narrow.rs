@@ -33,7 +33,7 @@ fn inverse_length(n: &Normalised) -> (u32, u32) {
 /// within 1.2e-4 relative. It can fall by one unit of r (2^-15 relative) where r steps down by
 /// one as n2 grows by one, so it is non-decreasing only at steps of n2 above 2^-14 relative.
 #[inline(always)]
-fn twice_length(n2: u32, (r, j): (u32, u32)) -> u32 {
+pub(crate) fn twice_length(n2: u32, (r, j): (u32, u32)) -> u32 {
     fixmath::mul_hi16(n2, r) >> (13 - j)
 }
 
@@ -106,17 +106,39 @@ pub(crate) fn ramp_spot<A: Arithmetic>(
     (w2, s2, x): (u32, u32, u32),
     inverse: (u32, u32),
 ) -> u64 {
-    let angle = ramp_angle(
+    let angle = ramp_angle_of::<A>((w2, s2, x), inverse);
+    let below_cut_off = (cut_off_angle - angle).max(0) as u32;
+    let fixmath::Scaled { mant, exp } = inverse_penumbra;
+    fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
+}
+
+/// θ in Q`FRAC_BITS` (Q15) from a point's cone squares and x and 1/|u|: [`ramp_angle`] with
+/// tier `A`'s series.
+#[inline(always)]
+pub(crate) fn ramp_angle_of<A: Arithmetic>(
+    (w2, s2, x): (u32, u32, u32),
+    inverse: (u32, u32),
+) -> i32 {
+    ramp_angle(
         w2,
         s2,
         x,
         inverse,
         const { &fixmath::series_q15(A::ARC) },
         const { half_pi::<A>() as i32 },
-    );
-    let below_cut_off = (cut_off_angle - angle).max(0) as u32;
-    let fixmath::Scaled { mant, exp } = inverse_penumbra;
-    fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
+    )
+}
+
+/// 1 / max(sum, 1) in Q`FRAC_BITS` for an attenuation sum in Q16 (`cap` its largest value).
+#[inline(always)]
+pub(crate) fn reciprocal_sum<A: Arithmetic>(sum: u32, cap: u32) -> u64 {
+    const SUM_BITS: u32 = <Narrow as FalloffWidth>::FORM.sum_bits;
+    if sum <= 1 << SUM_BITS {
+        one::<A>()
+    } else {
+        // 2^16 / sum in Q15, with sum > 2^16.
+        fixmath::recip_q15(sum.min(cap)) as u64
+    }
 }
 
 /// 1 / max(c1 + c2·dL + c3·dL², 1) in Q`FRAC_BITS` for an offset u of |u|² = `n2` (< 3·2^30)
@@ -146,12 +168,7 @@ pub(crate) fn attenuation_at<A: Arithmetic>(
         let t = fixmath::mul_hi16(n2, c3.mant);
         sum = sum.saturating_add(fixmath::shift_saturating32(t, shift, cap));
     }
-    if sum <= 1 << SUM_BITS {
-        one::<A>()
-    } else {
-        // 2^16 / sum in Q15, with sum > 2^16.
-        fixmath::recip_q15(sum.min(cap)) as u64
-    }
+    reciprocal_sum::<A>(sum, cap)
 }
 
 /// |u|² = `n2` ≤ r² for an offset of exponent `exp`, never excluding a point at or inside the

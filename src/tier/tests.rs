@@ -107,7 +107,8 @@ fn row_value<T: Tier>(
 ) -> Option<u64> {
     let apex = compiled.near.rounded()?;
     let steps = row::Steps::new(&apex, start, step, n)?;
-    (T::OPERAND_BITS <= row::OPERAND_BITS).then(|| compiled.row_light_frac(&steps, t, start, step))
+    (T::OPERAND_BITS <= row::OPERAND_BITS)
+        .then(|| compiled.row_light_frac(&(steps, core::cell::OnceCell::new()), t, start, step))
 }
 
 /// Whether the light `x` (Q`FRAC_BITS`), as a level, is within `T`'s contract at `p`.
