@@ -12,7 +12,11 @@
 //! A point with |c| ≥ 2¹³ is lit by the kernel's own cone, radius and attenuation from c
 //! (its normalised offset is within √3/2 units of v / 2ᵏ, half the kernel's truncation bound at
 //! the same least length 2¹³); a nearer point (a row through or near the apex relative to its
-//! ends) is lit by the per-point kernel.
+//! ends) is lit by the per-point kernel. For a light whose cone is a ramp, the row's constants
+//! (the direction, the penumbra's and attenuation terms' shifts at the row's scale, the radius
+//! there) are set up once, when its first point needs them ([`Ramp`]), and a point's one
+//! reciprocal square root serves its angle and its distance; the cone's edges are left to the
+//! ramp's clamp, which decides them within the angle's error (3.5·10⁻⁴ rad), inside the contract.
 //!
 //! The proven range, checked once per row: a world-frame light within 2¹⁵ world units of the
 //! origin whose rounded location fits the point format, a row the screen steps (at most 2¹⁵
