@@ -185,17 +185,19 @@ struct Line {
     nq: u32,
 }
 
-/// τ = ±∞ for the half-lines of a forward cone, in Q16.
-const UNBOUNDED: i64 = 1 << 40;
+/// τ = ±∞ for the half-lines of a forward cone, in Q16: beyond every τ a row's points take
+/// ([−1, 1] decides the same points of [0, 1] as any wider interval).
+const UNBOUNDED: i32 = 1 << 20;
 
 impl Line {
-    /// The interval of τ (Q16) where the row is inside the forward cone of cos²α = `cos2`
-    /// (Q16): h(τ) = cos²α·|v|²·|u|² − (v·u)² < 0 with v·u > 0. `None` where the row misses it,
-    /// crosses only the cone behind the light, or the guess cannot tell.
+    /// The interval of τ (Q16, each end clamped to ±2^20) where the row is inside the forward
+    /// cone of cos²α = `cos2` (Q16): h(τ) = cos²α·|v|²·|u|² − (v·u)² < 0 with v·u > 0. `None`
+    /// where the row misses it, crosses only the cone behind the light, or the guess cannot
+    /// tell.
     ///
     /// A guess: 32-bit products, the quadratic's coefficients to 14 bits, a table square root
     /// and reciprocal.
-    fn inside(&self, cos2: u32) -> Option<(i64, i64)> {
+    fn inside(&self, cos2: u32) -> Option<(i32, i32)> {
         // s/|u| for each end and the step: within 2^15.8.
         let (alpha, beta) = (self.a >> 14, self.b >> 14);
         // h / 2^30 = A·τ² + 2B·τ + C, each term within 3·2^28 after the shift by 2.
@@ -223,13 +225,16 @@ impl Line {
         let bl = fixmath::bit_length(a.unsigned_abs());
         let rr = fixmath::recip16(a.unsigned_abs() << (16 - bl)) as i32;
         let tau = |num: i32| {
-            // num/2 · rr < 2^14.1 · 2^16; τ = num/a in Q16 = (num/2)·rr·2^(2 − bl).
+            // num/2 · rr < 2^14.1 · 2^16; τ = num/a in Q16 = (num/2)·rr·2^(2 − bl), within
+            // ±2^20 (2^(bl − 1) ≤ |a| and |num| ≤ 2^15.1 bound |τ| by 2^(17.1 − bl) in Q16 units
+            // only for bl ≥ 2; a one-bit |a| is clamped).
             let m = (num >> 1) * rr;
             let m = if bl >= 2 {
-                (m >> (bl - 2)) as i64
+                m >> (bl - 2)
             } else {
-                (m as i64) << 1
+                m.clamp(-UNBOUNDED / 2, UNBOUNDED / 2) << 1
             };
+            let m = m.clamp(-UNBOUNDED, UNBOUNDED);
             if a < 0 {
                 -m
             } else {
@@ -237,10 +242,12 @@ impl Line {
             }
         };
         if a > 0 {
-            // Inside between the roots: in front of the light if the middle is.
+            // Inside between the roots: in front of the light if the middle is (its sign
+            // from 2^-13-truncated factors: a guess).
             let (t1, t2) = (tau(low), tau(high));
-            let middle = ((t1 + t2) >> 1).clamp(-(2 << 16), 2 << 16) as i32;
-            let s = self.a as i64 + (fixmath::mul_wide_signed(self.b, middle) >> 16);
+            let middle = ((t1 + t2) >> 1).clamp(-(2 << 16), 2 << 16);
+            // b·middle / 2^16 (|b| < 2^29.8, |middle| ≤ 2^17), within 2^30.8.
+            let s = self.a.saturating_add(2 * ((self.b >> 13) * (middle >> 4)));
             (s > 0).then_some((t1, t2))
         } else if self.b > 0 {
             // Inside beyond the larger root (A < 0 divides the order).
@@ -253,9 +260,9 @@ impl Line {
 
 /// The points t = τ·(n − 1) strictly inside (τ1, τ2) (Q16), within [0, `last`], as (first,
 /// last); `None` for none.
-fn clamp((t1, t2): (i64, i64), last: i32) -> Option<(usize, usize)> {
+fn clamp((t1, t2): (i32, i32), last: i32) -> Option<(usize, usize)> {
     // τ within [−1, 1] decides the same points of [0, 1], and τ·last fits an i32 (last < 2^15).
-    let at = |tau: i64| (tau.clamp(-(1 << 16), 1 << 16) as i32 * last) >> 16;
+    let at = |tau: i32| (tau.clamp(-(1 << 16), 1 << 16) * last) >> 16;
     let first = (at(t1) + 1).max(0);
     let end = at(t2).min(last);
     (first <= end).then_some((first as usize, end as usize))
