@@ -499,7 +499,12 @@ fn cosine_limits<T: Tier>(light: &SpotLight) {
 /// The angle between `c` and a Q14 direction `d`, radians.
 fn angle_to(c: &[i32; 3], d: &[i32; 3]) -> f64 {
     let dot: f64 = (0..3).map(|i| c[i] as f64 * d[i] as f64).sum();
-    let norm = |v: &[i32; 3]| v.iter().map(|&x| (x as f64) * (x as f64)).sum::<f64>().sqrt();
+    let norm = |v: &[i32; 3]| {
+        v.iter()
+            .map(|&x| (x as f64) * (x as f64))
+            .sum::<f64>()
+            .sqrt()
+    };
     (dot / (norm(c) * norm(d))).clamp(-1.0, 1.0).acos()
 }
 
@@ -540,5 +545,29 @@ proptest! {
         prop_assume!((theta - beam).abs() > 1e-3 && (theta - cut).abs() > 1e-3);
         let kernel = compiled.normalised_light_frac(&offset::Normalised::new(c, exp));
         prop_assert_eq!(compiled.ramp_light(&ramp, &c, n2), kernel, "θ = {}", theta);
+    }
+}
+
+/// A point exactly at the radius, on the axis: the row's radius test keeps it, as the kernel's
+/// does (|c|² equal to the row's limit at both scales where such a c fits the operands).
+#[test]
+fn ramp_rows_keep_a_point_at_the_radius() {
+    let light = SpotLight {
+        location: [0.0; 3],
+        direction: [1.0, 0.0, 0.0],
+        beam_width: 0.3,
+        cut_off_angle: 0.6,
+        radius: 1.0,
+        ..SpotLight::VRML97
+    };
+    let compiled = Light::<Fast>::compile(&light).unwrap();
+    for k in [2, 3] {
+        let exp = k + crate::placement::RAW_BITS - 16;
+        let c = [1 << (16 - k), 0, 0];
+        let n2 = crate::fixmath::norm2_32(&c);
+        let ramp = compiled.ramp(exp).unwrap();
+        let kernel = compiled.normalised_light_frac(&offset::Normalised::new(c, exp));
+        assert!(kernel > 0, "k = {k}");
+        assert_eq!(compiled.ramp_light(&ramp, &c, n2), kernel, "k = {k}");
     }
 }
