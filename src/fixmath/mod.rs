@@ -22,7 +22,7 @@ pub(crate) use root::{rsqrt30, rsqrt64, sqrt32, sqrt64};
 pub use scaled::Scaled;
 pub(crate) use series::{series, series15, series_q15};
 pub(crate) use shift::{
-    bit_length, bit_length16, bit_length64, shift_saturating, shift_saturating32, shr64, Shift32,
+    bit_length, bit_length16, bit_length64, shift_saturating, shift_saturating32, shr64,
 };
 
 /// Whether the target is ARMv6-M (Cortex-M0/M0+), told apart from other Arm targets by its lack

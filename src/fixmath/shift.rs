@@ -41,63 +41,6 @@ shift_saturating!(
     u32
 );
 
-/// [`shift_saturating32`] by one shift and cap, set up once for many values: one comparison and
-/// two constant shifts a value.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Shift32 {
-    /// Values above this give `cap`.
-    limit: u32,
-    left: u32,
-    right: u32,
-    cap: u32,
-}
-
-impl Shift32 {
-    /// x · 2^`shift` saturating at `cap`, for `shift` above −32.
-    pub(crate) const fn new(shift: i32, cap: u32) -> Shift32 {
-        if shift >= 32 {
-            // Any x above 0 saturates.
-            Shift32 {
-                limit: 0,
-                left: 0,
-                right: 0,
-                cap,
-            }
-        } else if shift >= 0 {
-            Shift32 {
-                limit: cap >> shift,
-                left: shift as u32,
-                right: 0,
-                cap,
-            }
-        } else {
-            // The largest x with x ≫ −shift ≤ cap.
-            let right = (-shift) as u32;
-            let limit = if cap > u32::MAX >> right {
-                u32::MAX
-            } else {
-                (cap << right) | ((1 << right) - 1)
-            };
-            Shift32 {
-                limit,
-                left: 0,
-                right,
-                cap,
-            }
-        }
-    }
-
-    /// [`shift_saturating32`]`(x, shift, cap)`, exactly.
-    #[inline(always)]
-    pub(crate) fn apply(&self, x: u32) -> u32 {
-        if x > self.limit {
-            self.cap
-        } else {
-            (x << self.left) >> self.right
-        }
-    }
-}
-
 /// The number of significant bits of `x` (0 for 0): `CLZ` where the target has it, else
 /// [`bit_length_search`].
 #[inline(always)]
@@ -175,46 +118,6 @@ pub(crate) fn shr64(m: u64, e: u32) -> u32 {
 
 #[cfg(test)]
 mod tests {
-    extern crate std;
-
-    /// Every shift from −31 to 40, caps across the range, values at and around each limit and
-    /// a pseudo-random sample: the set-up shift gives what the shift itself gives.
-    #[test]
-    fn shift32_is_shift_saturating32() {
-        let mut next = crate::math::draws(0x9e37_79b9_7f4a_7c15);
-        for shift in -31..=40 {
-            for cap in [
-                0,
-                1,
-                255,
-                1 << 15,
-                1 << 16,
-                1 << 26,
-                u32::MAX >> 1,
-                u32::MAX,
-            ] {
-                let s = Shift32::new(shift, cap);
-                let mut xs = std::vec![
-                    0,
-                    1,
-                    2,
-                    u32::MAX,
-                    u32::MAX - 1,
-                    s.limit,
-                    s.limit.wrapping_add(1)
-                ];
-                xs.extend((0..64).map(|_| next() as u32 >> (next() % 32)));
-                for x in xs {
-                    assert_eq!(
-                        s.apply(x),
-                        shift_saturating32(x, shift, cap),
-                        "{x} {shift} {cap}"
-                    );
-                }
-            }
-        }
-    }
-
     use super::*;
 
     #[test]

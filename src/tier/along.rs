@@ -7,7 +7,6 @@ use super::span::Sink;
 use super::verdict::Verdict;
 use super::{row, span, Level, Light};
 use crate::format::{point_on_line, Point};
-use core::cell::OnceCell;
 
 impl<T: Tier> Light<T> {
     /// The light arriving along a line, at `start + t·step` for every `t < out.len()`, each
@@ -51,7 +50,6 @@ impl<T: Tier> Light<T> {
             self.near
                 .rounded()
                 .and_then(|apex| row::Steps::new(&apex, start, step, n))
-                .map(|steps| (steps, OnceCell::new()))
         } else {
             None
         };
@@ -81,27 +79,21 @@ impl<T: Tier> Light<T> {
     }
 
     /// The light arriving at point `t` of the row `start + t·step`, from its offset in `steps`: the
-    /// kernel's cone, radius and attenuation at that offset (by the row's `ramp` constants for a
-    /// ramp light), or the kernel at `p` for a point nearer the apex than the row's scale
-    /// resolves (`row.rs`).
+    /// kernel's cone, radius and attenuation at that offset, or the kernel at `p` for a point
+    /// nearer the apex than the row's scale resolves (`row.rs`).
     #[inline(never)]
     pub(super) fn row_light_frac(
         &self,
-        (steps, ramp): &(row::Steps, OnceCell<Option<row::Ramp>>),
+        steps: &row::Steps,
         t: usize,
         start: Point,
         step: Point,
     ) -> u64 {
         let c = steps.at(t);
-        let n2 = crate::fixmath::norm2_32(&c);
-        if n2 < row::NEAR {
+        if crate::fixmath::norm2_32(&c) < row::NEAR {
             return self.kernel_light_frac(point_on_line(start, step, t));
         }
-        // The ramp's constants once a row, when its first point needs them.
-        match ramp.get_or_init(|| self.ramp(steps.exp())) {
-            Some(ramp) => self.ramp_light(ramp, &c, n2),
-            None => self.normalised_light_frac(&Normalised::new(c, steps.exp())),
-        }
+        self.normalised_light_frac(&Normalised::new(c, steps.exp()))
     }
 }
 

@@ -12,11 +12,7 @@
 //! A point with |c| ≥ 2¹³ is lit by the kernel's own cone, radius and attenuation from c
 //! (its normalised offset is within √3/2 units of v / 2ᵏ, half the kernel's truncation bound at
 //! the same least length 2¹³); a nearer point (a row through or near the apex relative to its
-//! ends) is lit by the per-point kernel. For a light whose cone is a ramp, the row's constants
-//! (the direction, the penumbra's and attenuation terms' shifts at the row's scale, the radius
-//! there) are set up once, when its first point needs them ([`Ramp`]), and a point's one
-//! reciprocal square root serves its angle and its distance; the cone's edges are left to the
-//! ramp's clamp, which decides them within the angle's error (3.5·10⁻⁴ rad), inside the contract.
+//! ends) is lit by the per-point kernel.
 //!
 //! The proven range, checked once per row: a world-frame light within 2¹⁵ world units of the
 //! origin whose rounded location fits the point format, a row the screen steps (at most 2¹⁵
@@ -24,11 +20,6 @@
 //! lie within 2³⁰ point units (2¹⁴ world units) of the rounded location on every axis.
 //! Everything else takes the per-point kernel.
 
-use super::arith::{has, one, FalloffWidth, Tier, ATTENUATION, RAMP};
-use super::cone::{Beam, Cone};
-use super::radius::Radius;
-use super::{narrow, Light};
-use crate::fixmath::{self, Shift32};
 use crate::format::Point;
 use crate::placement::RAW_BITS;
 
@@ -100,120 +91,6 @@ impl Steps {
     #[inline(always)]
     pub(crate) fn exp(&self) -> i32 {
         self.k as i32 + RAW_BITS - 16
-    }
-}
-
-/// A ramp light's constants for the points of one row, at the row's scale 2^`exp`: the
-/// kernel's ramp, radius and attenuation with every shift set up once ([`Shift32`]).
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Ramp {
-    direction: [i32; 3],
-    cut_off_angle: i32,
-    /// 1 / penumbra's mantissa and its shift, saturating at one.
-    penumbra: (u32, Shift32),
-    /// |c|² above this is beyond the radius.
-    limit: u32,
-    /// The attenuation's sum, for a light that attenuates inside its radius.
-    sum: Option<Sum>,
-}
-
-/// c1 + c2·dL + c3·dL² in Q16 at a row's scale: c1, and each other term's mantissa and shift
-/// (a term whose shift leaves nothing is held as a mantissa of 0).
-#[derive(Clone, Copy, Debug)]
-struct Sum {
-    c1: u32,
-    c2: (u32, Shift32),
-    c3: (u32, Shift32),
-    cap: u32,
-}
-
-impl<T: Tier> Light<T> {
-    /// The constants of the row whose offsets are c · 2^`exp` raw units, for a light whose cone
-    /// is a ramp in the tangent form; `None` for any other cone (the row's points take the
-    /// kernel's path).
-    #[inline(always)]
-    pub(super) fn ramp(&self, exp: i32) -> Option<Ramp> {
-        let Cone::Tangent(Beam::Ramp {
-            cut_off_angle,
-            inverse_penumbra,
-            ..
-        }) = self.cone
-        else {
-            return None;
-        };
-        if !has::<T>(RAMP) || inverse_penumbra.exp <= -32 {
-            return None;
-        }
-        let one = one::<T>() as u32;
-        let term = |mant: u32, shift: i32, cap: u32| {
-            if mant == 0 || shift <= -32 {
-                (0, Shift32::new(0, cap))
-            } else {
-                (mant, Shift32::new(shift, cap))
-            }
-        };
-        let sum = (has::<T>(ATTENUATION) && self.falloff.within_radius).then(|| {
-            const SUM_BITS: i32 = <narrow::Narrow as FalloffWidth>::FORM.sum_bits as i32;
-            let cap = const { <narrow::Narrow as FalloffWidth>::FORM.cap(T::LEVEL_BITS) as u32 };
-            let (c2, c3) = (self.falloff.c2, self.falloff.c3);
-            Sum {
-                c1: self.falloff.c1 as u32,
-                // As narrow::attenuation_at shifts them.
-                c2: term(c2.mant, c2.exp + exp - 1 - RAW_BITS + SUM_BITS, cap),
-                c3: term(c3.mant, c3.exp + 2 * (exp - RAW_BITS) + 16 + SUM_BITS, cap),
-                cap,
-            }
-        });
-        Some(Ramp {
-            direction: self.direction,
-            cut_off_angle,
-            penumbra: (
-                inverse_penumbra.mant,
-                Shift32::new(inverse_penumbra.exp, one),
-            ),
-            limit: match self.radius {
-                Radius::Unbounded => u32::MAX,
-                Radius::Bounded { r2, r2_exp, .. } => {
-                    fixmath::shift_saturating32(r2 as u32, r2_exp - 2 * exp, u32::MAX)
-                }
-            },
-            sum,
-        })
-    }
-
-    /// The light arriving at a row's point from its scaled offset `c` (|cᵢ| ≤ 2^14, |c|² = `n2`
-    /// ≥ [`NEAR`]) by the row's `ramp`: the kernel's ramp, radius and attenuation (the same
-    /// values, [`narrow::attenuation_at`] and [`narrow::within`] with their shifts set up per
-    /// row), one reciprocal square root for both, and the cone's edges left to the ramp's
-    /// clamp ([`narrow::ramp_spot`]: within the angle contract).
-    #[inline(always)]
-    pub(super) fn ramp_light(&self, ramp: &Ramp, c: &[i32; 3], n2: u32) -> u64 {
-        let s = fixmath::dot32(c, &ramp.direction);
-        if s <= 0 {
-            return 0;
-        }
-        let (w2, s2) = fixmath::cone_squares(c, &ramp.direction, s, narrow::PRODUCT_SHIFT);
-        let inverse = fixmath::rsqrt30(n2);
-        let x = s as u32 >> narrow::PRODUCT_SHIFT;
-        let angle = narrow::ramp_angle_of::<T>((w2, s2, x), inverse);
-        let below_cut_off = (ramp.cut_off_angle - angle).max(0) as u32;
-        let spot = ramp.penumbra.1.apply(below_cut_off * ramp.penumbra.0) as u64;
-        if spot == 0 || n2 > ramp.limit {
-            return 0;
-        }
-        let Some(sum) = &ramp.sum else {
-            return self.intensified(spot);
-        };
-        let mut total = sum.c1;
-        if sum.c2.0 != 0 {
-            let y = narrow::twice_length(n2, inverse);
-            total = total.saturating_add(sum.c2.1.apply(sum.c2.0 * y));
-        }
-        if sum.c3.0 != 0 {
-            total = total.saturating_add(sum.c3.1.apply(fixmath::mul_hi16(n2, sum.c3.0)));
-        }
-        let attenuation = narrow::reciprocal_sum::<T>(total, sum.cap);
-        self.intensified(T::mul_frac(spot, attenuation))
     }
 }
 
