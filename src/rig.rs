@@ -191,7 +191,9 @@ impl<T: Tier> Sink for Sum<'_, T> {
         self.fill(t, t + 1, x);
     }
 
-    #[inline(always)]
+    // Out of line: the walk gives its points and runs from several places, and one copy of the
+    // colour and its sums serves them all.
+    #[inline(never)]
     fn fill(&mut self, from: usize, to: usize, x: u64) {
         if x == 0 {
             return;
