@@ -173,18 +173,6 @@ struct Sum<'a, T: Tier> {
     light: &'a Light<T>,
 }
 
-impl<T: Tier> Sum<'_, T> {
-    #[inline(always)]
-    fn add(run: &mut [[Level<T>; 3]], term: [Level<T>; 3]) {
-        for o in run {
-            for (sum, term) in o.iter_mut().zip(term) {
-                // min(a + b, 1) term by term is min(Σ, 1): the sum `color` saturates once.
-                *sum = sum.saturating_add(term);
-            }
-        }
-    }
-}
-
 impl<T: Tier> Sink for Sum<'_, T> {
     #[inline(always)]
     fn put(&mut self, t: usize, x: u64) {
@@ -198,8 +186,15 @@ impl<T: Tier> Sink for Sum<'_, T> {
         if x == 0 {
             return;
         }
-        if let Some(run) = self.out.get_mut(from..to) {
-            Self::add(run, self.light.colored(x));
+        let Some(run) = self.out.get_mut(from..to) else {
+            return;
+        };
+        let term = self.light.colored(x);
+        for o in run {
+            for (sum, term) in o.iter_mut().zip(term) {
+                // min(a + b, 1) term by term is min(Σ, 1): the sum `color` saturates once.
+                *sum = sum.saturating_add(term);
+            }
         }
     }
 }

@@ -6,7 +6,7 @@
 #   bash benches/mcu/run.sh               # the table (markdown); writes results.csv and README.md
 #   bash benches/mcu/run.sh --report-only # only rewrites README.md from the committed results.csv
 #   bash benches/mcu/run.sh --profile     # and, per region and core, instructions per eval by function
-#   bash benches/mcu/run.sh --quick       # smoke test: both tiers over scenes (b) and (c) per point, fast (a), (b), (f), (g) and precise (f) by rows, on the M0 and RV32IMC
+#   bash benches/mcu/run.sh --quick       # smoke test: both tiers over scenes (b) and (c) per point, fast by rows (every row scene, the rig's too) and precise (f) by rows, on the M0 and RV32IMC
 #
 # Instruction counts are exact: the firmware runs each region between calls of `bench_begin` and
 # `bench_end`, QEMU's single-step trace (-singlestep -d exec,nochain) logs every executed

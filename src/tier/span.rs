@@ -20,14 +20,15 @@
 //! A row that misses K by a half-space (behind the light, beyond the radius on one axis) or by
 //! the plane through the apex is dark whole, with no look. Where K's angle reaches π/2 (a
 //! cutOffAngle within the margin of π/2) K is not convex: no dark run is certified there, the
-//! row's outer span is the whole row, and only the lit runs are settled. Elsewhere, where to look is guessed
-//! per row ([`Guide::plan`]): the cone's edges are where a quadratic in t changes sign, and its
-//! roots are taken in 32-bit products with the coefficients to 14 bits, a table square root and
-//! a table reciprocal. The guess decides only which points are looked at: a wrong one costs
-//! looks (the walk moves point by point until a look certifies), never a value, so every point
-//! gets what its own look and the kernel give it, or, in the runs between those the walk
-//! certifies from, its value alone (`fast` rows: from the row's stepped offsets, within the
-//! contract, and non-zero only inside K, whose margin is far wider than that path's errors).
+//! row's outer span is the whole row, and only the lit runs are settled. Elsewhere, where to
+//! look is guessed per row ([`Guide::plan`]): the cone's edges are where a quadratic in t
+//! changes sign, and its roots are taken in 32-bit products with the coefficients to 14 bits, a
+//! table square root and a table reciprocal. The guess decides only which points are looked
+//! at: a wrong one costs looks (the walk moves point by point until a look certifies), never a
+//! value, so every point gets what its own look and the kernel give it, or, in the runs between
+//! those the walk certifies from, its value alone (`fast` rows: from the row's stepped offsets,
+//! within the contract, and non-zero only inside K, whose margin is far wider than that path's
+//! errors).
 
 use super::verdict::Verdict;
 use crate::fixmath;

@@ -38,25 +38,12 @@ pub fn run() -> Result<(), &'static str> {
             <Fixed<Precise>>::light(&scenes::SOFT).ok_or("precise: (b) does not compile")?;
         bench.scene("precise", "(b)", &precise, &scenes::GRID);
         bench.scene("precise", "(c)", &precise, &scenes::RAMP);
-        // And the row path: its spans, guesses and certificates.
-        let mut out = [spotlight::Level::<Fast>::ZERO; POINTS];
-        bench.region("lines", "fast lines", "(b)", POINTS, || {
-            rows(black_box(&light), black_box(&mut out))
-        });
-        black_box(&out);
+        // And the row paths: spans, guesses and certificates, a light's rows and a rig's.
+        bench.lines::<Fast>("fast lines")?;
         // Re-aiming and moving scene (b)'s light in fixed point, per call.
         bench.reaims::<Fast>("fast reaim")?;
         bench.reaims::<Precise>("precise reaim")?;
         bench.moves::<Fast>("fast move")?;
-        let hard = Light::<Fast>::compile(&scenes::DEFAULT).map_err(|_| "(a) does not compile")?;
-        bench.region("lines", "fast lines", "(a)", POINTS, || {
-            rows(black_box(&hard), black_box(&mut out))
-        });
-        black_box(&out);
-        bench.long_rows("fast lines", "(f)", &light);
-        bench.long_rows("fast lines", "(g)", &hard);
-        let flood = Light::<Fast>::compile(&scenes::FLOOD).map_err(|_| "(h) does not compile")?;
-        bench.long_rows("fast lines", "(h)", &flood);
         bench.long_rows("precise lines", "(f)", &precise);
         return Ok(());
     }
