@@ -269,8 +269,14 @@ impl<M: FloatMath> Light<M> {
         } else {
             1.0
         };
-        // An intensity above 1 (X3D 4) saturates at full output.
-        (spot * attenuation * self.intensity).min(1.0)
+        // An intensity above 1 (X3D 4) saturates at full output: by a comparison, as `min`
+        // calls fminf on an FPU without VMINNM (the product is never NaN).
+        let arriving = spot * attenuation * self.intensity;
+        if arriving < 1.0 {
+            arriving
+        } else {
+            1.0
+        }
     }
 
     /// The light arriving at `point` in colour: [`at`](Self::at) × color.
