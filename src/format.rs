@@ -73,8 +73,17 @@ pub fn point_to_f64(p: Point) -> [f64; 3] {
 /// [`Rig::render_line`](crate::Rig::render_line) light it: `start + t·step`, each coordinate
 /// saturating at the format's limits.
 pub fn point_on_line(start: Point, step: Point, t: usize) -> Point {
-    let t = i32::try_from(t).unwrap_or(i32::MAX);
     let mut p = start;
+    let reach = step.iter().fold(0, |m, s| m | s.to_bits().unsigned_abs());
+    if t < 1 << 15 && reach < 1 << 16 {
+        // t·step in 32 bits: below 2^15 · 2^16 (a row the kernels step; no 64-bit product).
+        let t = t as i32;
+        for (c, s) in p.iter_mut().zip(step) {
+            *c = c.saturating_add(I16F16::from_bits(s.to_bits() * t));
+        }
+        return p;
+    }
+    let t = i32::try_from(t).unwrap_or(i32::MAX);
     for (c, s) in p.iter_mut().zip(step) {
         *c = c.saturating_add(s.saturating_mul_int(t));
     }
@@ -84,6 +93,41 @@ pub fn point_on_line(start: Point, step: Point, t: usize) -> Point {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// start + t·step per coordinate, the product and the sum each saturating (t beyond an i32
+    /// as i32::MAX), in 64 bits, on both sides of the 32-bit path's limits (t = 2^15,
+    /// |step| = 2^16) and at the format's ends.
+    #[test]
+    fn point_on_line_is_the_saturating_sum() {
+        let bits = [
+            0,
+            1,
+            -1,
+            (1 << 16) - 1,
+            1 << 16,
+            -(1 << 16) + 1,
+            -(1 << 16),
+            1 << 20,
+            i32::MAX,
+            i32::MIN,
+        ];
+        let ts = [0, 1, 7, (1 << 15) - 1, 1 << 15, 1 << 20, usize::MAX];
+        for &a in &bits {
+            for &b in &bits {
+                for &t in &ts {
+                    let start = [a, b, a.wrapping_neg()].map(I16F16::from_bits);
+                    let step = [b, a, 3].map(I16F16::from_bits);
+                    let expected = [0, 1, 2].map(|i| {
+                        let clamp = |x: i64| x.clamp(i32::MIN as i64, i32::MAX as i64);
+                        let t = t.min(i32::MAX as usize) as i64;
+                        let run = clamp(t * step[i].to_bits() as i64);
+                        I16F16::from_bits(clamp(start[i].to_bits() as i64 + run) as i32)
+                    });
+                    assert_eq!(point_on_line(start, step, t), expected, "{a} {b} {t}");
+                }
+            }
+        }
+    }
 
     /// `point` takes integers, floats and fixed-point numbers alike, rounds to nearest,
     /// saturates at the format's limits and reads NaN as 0, as `point_from_f64` does.
