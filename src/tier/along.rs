@@ -22,7 +22,8 @@ impl<T: Tier> Light<T> {
     /// each point (exactly `at`'s); in `fast`, for a world-frame light within 2^15 world units
     /// and a row whose ends lie within 2^14 world units of it on each axis, the other points
     /// are lit from their offsets stepped along the row (the kernel's cone, radius and
-    /// attenuation at one scale for the whole row, without locating each point), except those
+    /// attenuation at one scale for the whole row, without locating each point; a ramp's edges
+    /// left to its clamp, within the angle contract), except those
     /// nearer the apex than 2^13 units of that scale, which, with every point of every other
     /// row, are looked at as `at` does.
     pub fn along(&self, start: Point, step: Point, out: &mut [Level<T>]) {
@@ -90,10 +91,14 @@ impl<T: Tier> Light<T> {
         step: Point,
     ) -> u64 {
         let c = steps.at(t);
-        if crate::fixmath::norm2_32(&c) < row::NEAR {
+        let n2 = crate::fixmath::norm2_32(&c);
+        if n2 < row::NEAR {
             return self.kernel_light_frac(point_on_line(start, step, t));
         }
-        self.normalised_light_frac(&Normalised::new(c, steps.exp()))
+        match self.ramp_frac(&c, n2, steps.exp()) {
+            Some(x) => x,
+            None => self.normalised_light_frac(&Normalised::new(c, steps.exp())),
+        }
     }
 }
 

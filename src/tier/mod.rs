@@ -43,9 +43,9 @@
 //! their offsets stepped exactly along the row at one scale (`row.rs`, which states the proven
 //! range: rows of at most 2^15 points, steps below one world unit, ends within 2^14 world units
 //! of the light on each axis, points at least 2^(k − 3) world units from the apex, 2^k being the
-//! row's scale); every other point is looked at as `at` does. [`Light::spot`] and
-//! [`Light::attenuation`] take steps 3–7 and 3–5 with 9 alone, without the box test, whatever
-//! the radius and `on`.
+//! row's scale; a ramp's edges there are left to its clamp, within the angle contract); every
+//! other point is looked at as `at` does. [`Light::spot`] and [`Light::attenuation`] take steps
+//! 3–7 and 3–5 with 9 alone, without the box test, whatever the radius and `on`.
 //!
 //! [`Rig::render_line`]: crate::Rig::render_line
 //!

@@ -19,7 +19,7 @@ pub enum Narrow {}
 
 /// v·d and the components of v × d are scaled by 2^-13 before they are squared:
 /// |v|·|d| < √3·2^28, so the sum of the squares stays below 3·2^30.
-const PRODUCT_SHIFT: u32 = 13;
+pub(crate) const PRODUCT_SHIFT: u32 = 13;
 
 /// 1/|u| ≈ r · 2^(j − 30) as `(r, j)` ([`fixmath::rsqrt30`] of |u|², which lies in
 /// [2^26, 3·2^28) for an offset normalised to 14 bits): shared by the ramp's angle and the
@@ -43,10 +43,17 @@ fn twice_length(n2: u32, (r, j): (u32, u32)) -> u32 {
 /// series on [0, 0.708] in Q15, `half_pi` is π/2 in Q15. Within 3.5e-4 rad of the angle between
 /// u and the unrounded direction (the square root, the reciprocal, d's rounding to Q14, the
 /// truncation of the squares and the series together, as the test's sweep measures; the
-/// cone's edges are decided before, in the tangent form).
+/// kernel decides the cone's edges before, in the tangent form, and a row's ramp points leave
+/// them to [`ramp_spot`]'s clamp).
 #[inline(always)]
-fn ramp_angle(w2: u32, s2: u32, x: u32, n: &Normalised, coeffs: &[i32; 4], half_pi: i32) -> i32 {
-    let (r, j) = inverse_length(n);
+fn ramp_angle(
+    w2: u32,
+    s2: u32,
+    x: u32,
+    (r, j): (u32, u32),
+    coeffs: &[i32; 4],
+    half_pi: i32,
+) -> i32 {
     if w2 <= s2 {
         // θ ≤ π/4, up to the squares' truncation. √w2 ≈ y·2^-k with y < 2^16, so y·r < 2^32;
         // sin θ = y·2^-k · r·2^(j − 30) / 2.
@@ -78,19 +85,89 @@ impl ConeWidth for Narrow {
             one::<A>(),
             has::<A>(RAMP),
             |cut_off_angle, inverse_penumbra| {
-                let angle = ramp_angle(
-                    w2,
-                    s2,
-                    x,
-                    n,
-                    const { &fixmath::series_q15(A::ARC) },
-                    const { half_pi::<A>() as i32 },
-                );
-                let below_cut_off = (cut_off_angle - angle).max(0) as u32;
-                let fixmath::Scaled { mant, exp } = inverse_penumbra;
-                fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
+                ramp_spot::<A>(
+                    cut_off_angle,
+                    inverse_penumbra,
+                    (w2, s2, x),
+                    inverse_length(n),
+                )
             },
         )
+    }
+}
+
+/// The ramp's factor (cutOffAngle − θ) / (cutOffAngle − beamWidth), clamped to [0, 1], from a
+/// point's cone squares and x (as [`ramp_angle`] takes them) and 1/|u| ≈ r · 2^(j − 30): 0 from
+/// cutOffAngle on and 1 within beamWidth, each up to θ's error (3.5e-4 rad), so that it decides
+/// the cone's edges within the angle contract without them (as a row's points take it).
+#[inline(always)]
+pub(crate) fn ramp_spot<A: Arithmetic>(
+    cut_off_angle: i32,
+    inverse_penumbra: fixmath::Scaled,
+    (w2, s2, x): (u32, u32, u32),
+    inverse: (u32, u32),
+) -> u64 {
+    let angle = ramp_angle(
+        w2,
+        s2,
+        x,
+        inverse,
+        const { &fixmath::series_q15(A::ARC) },
+        const { half_pi::<A>() as i32 },
+    );
+    let below_cut_off = (cut_off_angle - angle).max(0) as u32;
+    let fixmath::Scaled { mant, exp } = inverse_penumbra;
+    fixmath::shift_saturating32(below_cut_off * mant, exp, one::<A>() as u32) as u64
+}
+
+/// 1 / max(c1 + c2·dL + c3·dL², 1) in Q`FRAC_BITS` for an offset u of |u|² = `n2` (in
+/// [2^26, 3·2^28]) and exponent `exp` (dL = |u| · 2^(exp − RAW_BITS) world units), with 1/|u|
+/// as `inverse` where it is known (found from n2 where c2 needs it and it is not). Out of line:
+/// the points and the rows share one copy.
+#[inline(never)]
+pub(crate) fn attenuation_at<A: Arithmetic>(
+    falloff: &Falloff,
+    n2: u32,
+    exp: i32,
+    inverse: Option<(u32, u32)>,
+) -> u64 {
+    const SUM_BITS: u32 = <Narrow as FalloffWidth>::FORM.sum_bits;
+    let cap = const { <Narrow as FalloffWidth>::FORM.cap(A::LEVEL_BITS) as u32 };
+    // c1 is at most the cap, below 2^32.
+    let mut sum = falloff.c1 as u32;
+    let (c2, c3) = (falloff.c2, falloff.c3);
+    if c2.mant != 0 {
+        // dL = |u| · 2^(exp − RAW_BITS) world units, |u| ≈ y / 2.
+        let inverse = inverse.unwrap_or_else(|| fixmath::rsqrt30(n2));
+        let y = twice_length(n2, inverse);
+        let shift = c2.exp + exp - 1 - RAW_BITS + SUM_BITS as i32;
+        sum = sum.saturating_add(fixmath::shift_saturating32(c2.mant * y, shift, cap));
+    }
+    if c3.mant != 0 {
+        // dL² = n2 · 2^(2·exp − 2·RAW_BITS); mul_hi16 takes 2^16 off.
+        let shift = c3.exp + 2 * (exp - RAW_BITS) + 16 + SUM_BITS as i32;
+        let t = fixmath::mul_hi16(n2, c3.mant);
+        sum = sum.saturating_add(fixmath::shift_saturating32(t, shift, cap));
+    }
+    if sum <= 1 << SUM_BITS {
+        one::<A>()
+    } else {
+        // 2^16 / sum in Q15, with sum > 2^16.
+        fixmath::recip_q15(sum.min(cap)) as u64
+    }
+}
+
+/// |u|² = `n2` ≤ r² for an offset of exponent `exp`, never excluding a point at or inside the
+/// radius.
+#[inline(always)]
+pub(crate) fn within(radius: &Radius, n2: u32, exp: i32) -> bool {
+    match *radius {
+        Radius::Unbounded => true,
+        Radius::Bounded { r2, r2_exp, .. } => {
+            // n2 ≤ |v|² / 4^exp (< 3·2^28), so comparing against ⌊r² / 4^exp⌋ keeps every lit
+            // point; r2 has 32 bits.
+            n2 <= fixmath::shift_saturating32(r2 as u32, r2_exp - 2 * exp, u32::MAX)
+        }
     }
 }
 
@@ -103,46 +180,21 @@ impl FalloffWidth for Narrow {
 
     /// For |u_i| < 2^14.
     fn attenuation<A: Arithmetic>(falloff: &Falloff, n: &Normalised) -> u64 {
-        const SUM_BITS: u32 = <Narrow as FalloffWidth>::FORM.sum_bits;
-        let cap = const { <Narrow as FalloffWidth>::FORM.cap(A::LEVEL_BITS) as u32 };
-        let n2 = fixmath::norm2_32(&n.u);
-        // c1 is at most the cap, below 2^32.
-        let mut sum = falloff.c1 as u32;
-        let (c2, c3) = (falloff.c2, falloff.c3);
-        if c2.mant != 0 {
-            // dL = |u| · 2^(exp − RAW_BITS) world units, |u| ≈ y / 2.
-            let y = twice_length(n2, inverse_length(n));
-            let shift = c2.exp + n.exp - 1 - RAW_BITS + SUM_BITS as i32;
-            sum = sum.saturating_add(fixmath::shift_saturating32(c2.mant * y, shift, cap));
-        }
-        if c3.mant != 0 {
-            // dL² = n2 · 2^(2·exp − 2·RAW_BITS); mul_hi16 takes 2^16 off.
-            let shift = c3.exp + 2 * (n.exp - RAW_BITS) + 16 + SUM_BITS as i32;
-            let t = fixmath::mul_hi16(n2, c3.mant);
-            sum = sum.saturating_add(fixmath::shift_saturating32(t, shift, cap));
-        }
-        if sum <= 1 << SUM_BITS {
-            one::<A>()
-        } else {
-            // 2^16 / sum in Q15, with sum > 2^16.
-            fixmath::recip_q15(sum.min(cap)) as u64
-        }
+        attenuation_at::<A>(
+            falloff,
+            fixmath::norm2_32(&n.u),
+            n.exp,
+            n.known_inverse_length(),
+        )
     }
 }
 
 impl RadiusWidth for Narrow {
     const R2_BITS: u32 = 32;
 
+    #[inline(always)]
     fn contains(radius: &Radius, n: &Normalised) -> bool {
-        match *radius {
-            Radius::Unbounded => true,
-            Radius::Bounded { r2, r2_exp, .. } => {
-                // n2 ≤ |v|² / 4^exp (< 3·2^28), so comparing against ⌊r² / 4^exp⌋ keeps every
-                // lit point; r2 has 32 bits.
-                let limit = fixmath::shift_saturating32(r2 as u32, r2_exp - 2 * n.exp, u32::MAX);
-                fixmath::norm2_32(&n.u) <= limit
-            }
-        }
+        within(radius, fixmath::norm2_32(&n.u), n.exp)
     }
 }
 
@@ -183,8 +235,8 @@ mod tests {
                 continue;
             }
             let (w2, s2) = fixmath::cone_squares(&u, &d, s, PRODUCT_SHIFT);
-            let n = Normalised::new(u, 0);
-            let got = ramp_angle(w2, s2, s as u32 >> PRODUCT_SHIFT, &n, &coeffs, half_pi);
+            let inverse = fixmath::rsqrt30(fixmath::norm2_32(&u));
+            let got = ramp_angle(w2, s2, s as u32 >> PRODUCT_SHIFT, inverse, &coeffs, half_pi);
             worst = worst.max((got as f64 / 32768.0 - exact).abs());
         }
         assert!(worst <= 3.5e-4, "{worst}");

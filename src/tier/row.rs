@@ -11,8 +11,11 @@
 //! there): c(t) = round(v(t) / 2ᵏ) with every |cᵢ| ≤ 2¹⁴, the narrow width's operand range.
 //! A point with |c| ≥ 2¹³ is lit by the kernel's own cone, radius and attenuation from c
 //! (its normalised offset is within √3/2 units of v / 2ᵏ, half the kernel's truncation bound at
-//! the same least length 2¹³); a nearer point (a row through or near the apex relative to its
-//! ends) is lit by the per-point kernel.
+//! the same least length 2¹³), for a light with a ramp by the ramp alone: its clamp decides the
+//! cone's edges (0 from cutOffAngle on, 1 within beamWidth, each up to the ramp angle's
+//! 3.5·10⁻⁴ rad, within the angle contract), and one reciprocal square root serves the angle
+//! and the distance; a nearer point (a row through or near the apex relative to its ends) is
+//! lit by the per-point kernel.
 //!
 //! The proven range, checked once per row: a world-frame light within 2¹⁵ world units of the
 //! origin whose rounded location fits the point format, a row the screen steps (at most 2¹⁵
@@ -20,6 +23,10 @@
 //! lie within 2³⁰ point units (2¹⁴ world units) of the rounded location on every axis.
 //! Everything else takes the per-point kernel.
 
+use super::arith::{has, Tier, ATTENUATION, RAMP};
+use super::cone::{Beam, Cone};
+use super::{narrow, Light};
+use crate::fixmath;
 use crate::format::Point;
 use crate::placement::RAW_BITS;
 
@@ -91,6 +98,51 @@ impl Steps {
     #[inline(always)]
     pub(crate) fn exp(&self) -> i32 {
         self.k as i32 + RAW_BITS - 16
+    }
+}
+
+impl<T: Tier> Light<T> {
+    /// The light arriving at a row's point from its scaled offset `c` (|cᵢ| ≤ 2^14, |c|² = `n2`
+    /// ≥ [`NEAR`], the offset ≈ c · 2^`exp` raw units), for a light whose cone is a ramp in the
+    /// tangent form: the kernel's ramp, radius and attenuation with one reciprocal square root
+    /// for both, the cone's edges left to the ramp's clamp ([`narrow::ramp_spot`]: within the
+    /// angle contract). `None` for any other cone (the caller takes the kernel's path).
+    #[inline(always)]
+    pub(super) fn ramp_frac(&self, c: &[i32; 3], n2: u32, exp: i32) -> Option<u64> {
+        let Cone::Tangent(Beam::Ramp {
+            cut_off_angle,
+            inverse_penumbra,
+            ..
+        }) = self.cone
+        else {
+            return None;
+        };
+        if !has::<T>(RAMP) {
+            return None;
+        }
+        let s = fixmath::dot32(c, &self.direction);
+        if s <= 0 {
+            return Some(0);
+        }
+        let squares = fixmath::cone_squares(c, &self.direction, s, narrow::PRODUCT_SHIFT);
+        let inverse = fixmath::rsqrt30(n2);
+        let x = s as u32 >> narrow::PRODUCT_SHIFT;
+        let spot = narrow::ramp_spot::<T>(
+            cut_off_angle,
+            inverse_penumbra,
+            (squares.0, squares.1, x),
+            inverse,
+        );
+        if spot == 0 || !narrow::within(&self.radius, n2, exp) {
+            return Some(0);
+        }
+        let attenuated = if has::<T>(ATTENUATION) && self.falloff.within_radius {
+            let attenuation = narrow::attenuation_at::<T>(&self.falloff, n2, exp, Some(inverse));
+            T::mul_frac(spot, attenuation)
+        } else {
+            spot
+        };
+        Some(self.intensified(attenuated))
     }
 }
 

@@ -494,3 +494,79 @@ fn cosine_limits<T: Tier>(light: &SpotLight) {
         );
     }
 }
+
+/// The angle between `c` and a Q14 direction `d`, radians.
+fn angle_to(c: &[i32; 3], d: &[i32; 3]) -> f64 {
+    let dot: f64 = (0..3).map(|i| c[i] as f64 * d[i] as f64).sum();
+    let norm = |v: &[i32; 3]| {
+        v.iter()
+            .map(|&x| (x as f64) * (x as f64))
+            .sum::<f64>()
+            .sqrt()
+    };
+    (dot / (norm(c) * norm(d))).clamp(-1.0, 1.0).acos()
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// A ramp light's row points (`ramp_frac`) get the kernel's own value from their scaled
+    /// offsets, at every scale a row can take and for any attenuation, the edges aside: within
+    /// 10⁻³ rad of an edge the ramp's clamp may decide a point the tangent form decides the
+    /// other way (within the contract). A light without a ramp is left to the kernel.
+    #[test]
+    fn ramp_rows_are_the_kernel(
+        light in light(),
+        attenuation in prop_oneof![
+            Just(None),
+            (0.0..3.0f32, log_uniform(1e-5, 1e3), log_uniform(1e-6, 1e3))
+                .prop_map(|(a, b, c)| Some([a, b as f32, c as f32])),
+        ],
+        c in prop::array::uniform3(-(1i32 << 14)..=1 << 14).prop_map(|mut c| {
+            // At least 2^13 long, as a row's evaluated offsets are.
+            if crate::fixmath::norm2_32(&c) < row::NEAR {
+                c[0] = if c[0] < 0 { -(1 << 14) } else { 1 << 14 };
+            }
+            c
+        }),
+        k in 0i32..17,
+    ) {
+        let light = SpotLight { attenuation: attenuation.unwrap_or(light.attenuation), ..light };
+        let compiled = Light::<Fast>::compile(&light).unwrap();
+        let exp = k + crate::placement::RAW_BITS - 16;
+        let n2 = crate::fixmath::norm2_32(&c);
+        let Some(row) = compiled.ramp_frac(&c, n2, exp) else {
+            prop_assert!(!compiled.cone.is_ramp());
+            return Ok(());
+        };
+        prop_assert!(compiled.cone.is_ramp());
+        let theta = angle_to(&c, &compiled.direction);
+        let (beam, cut) = (light.beam_width as f64, light.cut_off_angle as f64);
+        prop_assume!((theta - beam).abs() > 1e-3 && (theta - cut).abs() > 1e-3);
+        let kernel = compiled.normalised_light_frac(&offset::Normalised::new(c, exp));
+        prop_assert_eq!(row, kernel, "θ = {}", theta);
+    }
+}
+
+/// A point exactly at the radius, on the axis: a ramp row keeps it, as the kernel does (|c|²
+/// equal to the radius's limit at both scales where such a c fits the operands).
+#[test]
+fn ramp_rows_keep_a_point_at_the_radius() {
+    let light = SpotLight {
+        location: [0.0; 3],
+        direction: [1.0, 0.0, 0.0],
+        beam_width: 0.3,
+        cut_off_angle: 0.6,
+        radius: 1.0,
+        ..SpotLight::VRML97
+    };
+    let compiled = Light::<Fast>::compile(&light).unwrap();
+    for k in [2, 3] {
+        let exp = k + crate::placement::RAW_BITS - 16;
+        let c = [1 << (16 - k), 0, 0];
+        let n2 = crate::fixmath::norm2_32(&c);
+        let kernel = compiled.normalised_light_frac(&offset::Normalised::new(c, exp));
+        assert!(kernel > 0, "k = {k}");
+        assert_eq!(compiled.ramp_frac(&c, n2, exp), Some(kernel), "k = {k}");
+    }
+}

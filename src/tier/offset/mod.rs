@@ -78,6 +78,12 @@ impl Normalised {
         }
     }
 
+    /// 1/|u| in the width's form if it has been found.
+    #[inline(always)]
+    pub(crate) fn known_inverse_length(&self) -> Option<(u32, u32)> {
+        self.inverse_length.get()
+    }
+
     /// 1/|u| in the width's form, found by `find` from u the first time it is asked for.
     #[inline(always)]
     pub(crate) fn inverse_length(&self, find: impl FnOnce(&[i32; 3]) -> (u32, u32)) -> (u32, u32) {
