@@ -6,7 +6,8 @@
 //! cargo run --release --example accuracy [-- --out FILE.svg]
 //! ```
 //!
-//! Prints, per tier and backend: the largest |error| inside the beam (more than 0.03 rad from a
+//! Prints, per tier and backend (and the tiers' rows, `Light::along` over chords of each cone
+//! and its axis): the largest |error| inside the beam (more than 0.03 rad from a
 //! hard edge and 7 % from the radius, one yardstick for all), where it occurred, and in output
 //! steps; the RMS error over every point (edges included, where each tier's angle tolerance
 //! flips points); the largest angle perturbation any point needed to be admitted (with the
@@ -16,11 +17,11 @@
 //! `doc/accuracy.svg`).
 
 use spotlight::float::{LibmLight, MicromathLight};
-use spotlight::{fast, precise, Evaluate};
+use spotlight::{fast, precise, Evaluate, Tier};
 use std::collections::HashMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use testkit::sweep::{sweep, Worst};
+use testkit::sweep::{row_sweep, sweep, Worst};
 
 /// One measured tier or backend.
 struct Row {
@@ -37,6 +38,15 @@ fn measure<E: Evaluate>() -> Row {
     }
 }
 
+/// A tier's rows over the sweep's lights (`Light::along`), named `name`.
+fn measure_rows<T: Tier>(name: &'static str) -> Row {
+    Row {
+        name,
+        q: T::CONTRACT.output_step,
+        worst: row_sweep::<T>(),
+    }
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let out = match args.as_slice() {
@@ -46,7 +56,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let rows = [
         measure::<fast::Light>(),
+        measure_rows::<fast::Fast>("fast, by rows"),
         measure::<precise::Light>(),
+        measure_rows::<precise::Precise>("precise, by rows"),
         measure::<LibmLight>(),
         measure::<MicromathLight>(),
     ];

@@ -72,7 +72,8 @@ fn the_tier_table_quotes_the_measurements() {
 
 #[test]
 fn the_tier_table_quotes_the_accuracy_table() {
-    // The accuracy example's table (benches/mcu/README.md): tier, points, max error inside, ….
+    // The accuracy example's table (benches/mcu/README.md): tier, points, max error inside, …;
+    // a tier's column is the larger of its points' and its rows' figures.
     let header = "| tier or backend | points | max error inside |";
     let at = BENCH_README
         .find(header)
@@ -84,9 +85,18 @@ fn the_tier_table_quotes_the_accuracy_table() {
             assert_eq!(cells[4], "not checked", "README row {shown}");
             continue;
         }
-        let measured = row(table, tier);
+        // A tier's rows (`, by rows`) count too: the larger of the two.
+        let mut measured = row(table, tier)[3];
+        let rows = format!("| {tier}, by rows |");
+        if table.lines().any(|l| l.starts_with(&rows)) {
+            let by_rows = row(table, &format!("{tier}, by rows"))[3];
+            let value = |s: &str| s.parse::<f64>().unwrap();
+            if value(by_rows) > value(measured) {
+                measured = by_rows;
+            }
+        }
         assert_eq!(
-            cells[4], measured[3],
+            cells[4], measured,
             "README row {shown}: its max error inside the beam against benches/mcu/README.md's accuracy table"
         );
     }

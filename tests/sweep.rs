@@ -7,13 +7,16 @@
 use spotlight::float::{LibmLight, MicromathLight};
 use spotlight::{fast, point_from_f64, precise, Affine, Evaluate, SpotLight};
 
-use testkit::sweep::{soft, sweep, Worst};
+use testkit::sweep::{row_sweep, soft, sweep, Worst};
 
 fn report<E: Evaluate>(w: Worst) -> Worst {
-    let c = E::CONTRACT;
+    report_as(E::NAME, E::CONTRACT, w)
+}
+
+fn report_as(name: &str, c: spotlight::Contract, w: Worst) -> Worst {
     println!(
         "| {} | {} | 2^{} | {:.2e} rad | {:.2e} | {:.2} q ({}) | {:.0}% ({}) | {} |",
-        E::NAME,
+        name,
         w.points,
         c.output_step.log2(),
         c.angle,
@@ -40,6 +43,26 @@ fn dense_sweep_within_contract() {
     for w in worst {
         assert_eq!(w.violations, 0);
         assert!(w.flat_error <= 1.0);
+    }
+}
+
+/// The sweep's lights lit by rows (`Light::along`): chords across each cone at distances from
+/// 10⁻² to beyond the radius and a row along the axis, every point within the contract.
+#[test]
+fn rows_of_the_sweep_within_contract() {
+    println!("| tier, by rows | points | q | δθ | δd | max error away from edges | most of δθ, δd needed | violations |");
+    println!("|---|---|---|---|---|---|---|---|");
+    let worst = [
+        report_as("fast rows", fast::CONTRACT, row_sweep::<fast::Fast>()),
+        report_as(
+            "precise rows",
+            precise::CONTRACT,
+            row_sweep::<precise::Precise>(),
+        ),
+    ];
+    for w in worst {
+        assert!(w.points > 10_000, "{}", w.points);
+        assert_eq!(w.violations, 0);
     }
 }
 

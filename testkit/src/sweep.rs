@@ -5,7 +5,10 @@
 use crate::contract::bracket_placed;
 use crate::geometry::{local_point, point_at};
 use core::f32::consts::FRAC_PI_2 as HALF_PI_F32;
-use spotlight::{point_from_f64, point_to_f64, reference, Affine, Contract, Evaluate, SpotLight};
+use spotlight::{
+    point_from_f64, point_on_line, point_to_f64, reference, Affine, Contract, Evaluate,
+};
+use spotlight::{Level, Light, Point, SpotLight, Tier};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// A light under test, with the ancestor transform that places it.
@@ -253,66 +256,133 @@ fn needed(max: f64, ok: impl Fn(f64) -> bool) -> f64 {
 
 /// Sweeps every case with `E`.
 pub fn sweep<E: Evaluate>() -> Worst {
-    let c = E::CONTRACT;
-    let q = c.output_step;
     let mut w = Worst::default();
     for case in cases() {
-        let light = &case.light;
-        let compiled = E::compile_placed(light, &case.ancestors).expect("compiles");
-        for local in points(light) {
+        let compiled = E::compile_placed(&case.light, &case.ancestors).expect("compiles");
+        for local in points(&case.light) {
             let world = case.ancestors.apply(local);
             if world.iter().any(|x| x.abs() > 32767.0) {
                 continue;
             }
             let point = point_from_f64(world);
             let out = E::to_f64(compiled.at(point));
-            let admitted = |contract: Contract| {
-                bracket_placed(&contract, light, &case.ancestors, world)
-                    .light
-                    .admits(out, q)
-            };
-            w.points += 1;
-            let rounded = local_point(&case.ancestors, point_to_f64(point));
-            let error = out - reference::light_arriving(light, rounded);
-            w.squares += error * error;
-            if interior(light, rounded) && error.abs() > w.interior_error {
-                w.interior_error = error.abs();
-                w.interior_where = format!("{}, local point {local:.6?}", case.name);
-            }
-            if !admitted(c) {
-                w.violations += 1;
-                eprintln!("{} {}: {local:?} gives {out}", E::NAME, case.name);
+            w.record(E::CONTRACT, &case, point, out, || {
+                format!("{}, local point {local:.6?}", case.name)
+            });
+        }
+    }
+    w
+}
+
+/// Points along each row of [`rows`].
+pub const ROW_POINTS: usize = 144;
+
+/// Rows for `light` in its local frame, as (start, end): chords across the cone through its
+/// axis in three directions, from 1.3 × cutOffAngle (at most just short of π/2) on one side to
+/// the other, at slant distances from 10⁻² to beyond the radius, and one along the axis from
+/// next to the apex to beyond the radius.
+pub fn rows(light: &SpotLight) -> Vec<([f64; 3], [f64; 3])> {
+    let cut = (light.cut_off_angle as f64).min(FRAC_PI_2);
+    let wide = (1.3 * cut).min(FRAC_PI_2 - 0.01);
+    let radius = (light.radius as f64).clamp(1e-2, 2e4);
+    let mut out = vec![(
+        point_at(light, 0.0, 0.0, 1e-3),
+        point_at(light, 0.0, 0.0, 1.1 * radius),
+    )];
+    for i in 0..=8 {
+        let dist = 1e-2 * (1.1 * radius / 1e-2).powf(i as f64 / 8.0);
+        for phi in [0.4, 0.4 + FRAC_PI_2, 1.1] {
+            out.push((
+                point_at(light, wide, phi, dist),
+                point_at(light, wide, phi + PI, dist),
+            ));
+        }
+    }
+    out
+}
+
+/// Sweeps every case's [`rows`] with tier `T`'s [`Light::along`], each point against the
+/// reference as the point sweep checks it.
+pub fn row_sweep<T: Tier>() -> Worst {
+    let mut w = Worst::default();
+    let mut levels = [Level::<T>::ZERO; ROW_POINTS];
+    for case in cases() {
+        let compiled = Light::<T>::compile_placed(&case.light, &case.ancestors).expect("compiles");
+        for (k, (from, to)) in rows(&case.light).into_iter().enumerate() {
+            let (a, b) = (case.ancestors.apply(from), case.ancestors.apply(to));
+            if a.iter().chain(&b).any(|x| x.abs() > 32767.0) {
                 continue;
             }
-            let here = || format!("{}, local point {local:.6?}", case.name);
-            let bracket = bracket_placed(&c, light, &case.ancestors, world);
-            if bracket.spot.hi == bracket.spot.lo && bracket.light.hi - bracket.light.lo < q {
-                let e = error.abs() / q;
-                if e > w.flat_error {
-                    (w.flat_error, w.flat_where) = (e, here());
-                }
-            }
-            let used = needed(1.0, |t| {
-                admitted(Contract {
-                    angle: t * c.angle,
-                    distance: t * c.distance,
-                    ..c
-                })
-            });
-            if used > w.budget_used {
-                (w.budget_used, w.budget_where) = (used, here());
-            }
-            let angle = c.angle
-                * needed(1.0, |t| {
-                    admitted(Contract {
-                        angle: t * c.angle,
-                        ..c
-                    })
+            let start = point_from_f64(a);
+            let step = point_from_f64([0, 1, 2].map(|i| (b[i] - a[i]) / (ROW_POINTS - 1) as f64));
+            compiled.along(start, step, &mut levels);
+            for (t, level) in levels.iter().enumerate() {
+                let point = point_on_line(start, step, t);
+                w.record(T::CONTRACT, &case, point, level.to_f64(), || {
+                    format!("{}, row {k}, point {t}", case.name)
                 });
-            if angle > w.angle_needed {
-                (w.angle_needed, w.angle_where) = (angle, here());
             }
         }
     }
     w
+}
+
+impl Worst {
+    /// Records the output `out` at `point` (in the point format, world frame) for `case`, under
+    /// `contract`; `here` names the point.
+    fn record(
+        &mut self,
+        c: Contract,
+        case: &Case,
+        point: Point,
+        out: f64,
+        here: impl Fn() -> String,
+    ) {
+        let (light, q) = (&case.light, c.output_step);
+        let world = point_to_f64(point);
+        let admitted = |contract: Contract| {
+            bracket_placed(&contract, light, &case.ancestors, world)
+                .light
+                .admits(out, q)
+        };
+        self.points += 1;
+        let rounded = local_point(&case.ancestors, world);
+        let error = out - reference::light_arriving(light, rounded);
+        self.squares += error * error;
+        if interior(light, rounded) && error.abs() > self.interior_error {
+            (self.interior_error, self.interior_where) = (error.abs(), here());
+        }
+        if !admitted(c) {
+            self.violations += 1;
+            eprintln!("{}: {world:?} gives {out}", here());
+            return;
+        }
+        let bracket = bracket_placed(&c, light, &case.ancestors, world);
+        if bracket.spot.hi == bracket.spot.lo && bracket.light.hi - bracket.light.lo < q {
+            let e = error.abs() / q;
+            if e > self.flat_error {
+                (self.flat_error, self.flat_where) = (e, here());
+            }
+        }
+        let used = needed(1.0, |t| {
+            admitted(Contract {
+                angle: t * c.angle,
+                distance: t * c.distance,
+                ..c
+            })
+        });
+        if used > self.budget_used {
+            (self.budget_used, self.budget_where) = (used, here());
+        }
+        let angle = c.angle
+            * needed(1.0, |t| {
+                admitted(Contract {
+                    angle: t * c.angle,
+                    ..c
+                })
+            });
+        if angle > self.angle_needed {
+            (self.angle_needed, self.angle_where) = (angle, here());
+        }
+    }
 }
